@@ -1,0 +1,56 @@
+"""Parsing LAMMPS logs: thermo tables and springflow's own result lines."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+
+def thermo_blocks(log_text: str) -> list[dict[str, np.ndarray]]:
+    """Thermo tables of a LAMMPS log, one dict {column: values} per run or minimize.
+
+    Raises
+    ------
+    ValueError
+        If a table holds NaN or inf.
+    """
+    blocks = []
+    lines = log_text.splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].split()[:1] == ["Step"]:
+            cols = lines[i].split()
+            rows = []
+            i += 1
+            while i < len(lines) and not lines[i].startswith("Loop time"):
+                toks = lines[i].split()
+                if len(toks) == len(cols):
+                    try:
+                        rows.append([float(t) for t in toks])
+                    except ValueError:
+                        pass  # a message line that happens to have as many words
+                i += 1
+            arr = np.array(rows, float).reshape(-1, len(cols))
+            if not np.all(np.isfinite(arr)):
+                bad = np.argwhere(~np.isfinite(arr))[0]
+                raise ValueError(f"thermo output holds {arr[bad[0], bad[1]]} in column "
+                                 f"{cols[bad[1]]} at step {arr[bad[0], 0]:.0f}")
+            blocks.append({c: arr[:, k] for k, c in enumerate(cols)})
+        i += 1
+    return blocks
+
+
+def result_values(log_text: str, tag: str = "SPRINGFLOW") -> dict[str, float]:
+    """Values printed by the input scripts as ``SPRINGFLOW key value key value ...``."""
+    out: dict[str, float] = {}
+    for m in re.finditer(rf"^{tag} (.+)$", log_text, re.M):
+        toks = m.group(1).split()
+        for k, v in zip(toks[::2], toks[1::2], strict=False):
+            out[k] = float(v)
+    return out
+
+
+def stopping_criteria(log_text: str) -> list[str]:
+    """The 'Stopping criterion' of every minimize in the log."""
+    return re.findall(r"Stopping criterion = (.+)", log_text)

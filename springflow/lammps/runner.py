@@ -1,0 +1,158 @@
+"""Finding and running the LAMMPS executable, and turning its failures into exceptions."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
+"""Directory of the LAMMPS input scripts shipped with springflow."""
+
+
+class LammpsError(RuntimeError):
+    """A LAMMPS run failed: an ERROR line, a non-zero exit, a signal, or bad output."""
+
+    def __init__(self, message: str, log: Path | None = None):
+        super().__init__(message if log is None else f"{message} (log: {log})")
+        self.log = log
+
+
+class LammpsNotFound(RuntimeError):
+    """No LAMMPS executable could be found."""
+
+
+def find_lmp(executable: str | os.PathLike | None = None) -> list[str]:
+    """Command prefix that starts LAMMPS.
+
+    Looked up in this order: ``executable`` (from config ``lammps.executable``, e.g. a
+    cluster build), the environment variable ``SPRINGFLOW_LMP``, the ``lmp`` installed
+    by the ``lammps`` wheel beside this Python interpreter, then ``lmp`` on ``PATH``.
+
+    Raises
+    ------
+    LammpsNotFound
+        With a message naming what was tried and how to fix it.
+    """
+    tried = []
+    for cand in (executable, os.environ.get("SPRINGFLOW_LMP")):
+        if cand:
+            path = shutil.which(str(cand))
+            if path:
+                return [path]
+            tried.append(str(cand))
+            raise LammpsNotFound(f"LAMMPS executable {str(cand)!r} was not found or is not "
+                                 "executable (config lammps.executable / $SPRINGFLOW_LMP)")
+    beside = Path(sys.executable).parent / "lmp"
+    if beside.is_file() and os.access(beside, os.X_OK):
+        return [str(beside)]
+    path = shutil.which("lmp")
+    if path:
+        return [path]
+    raise LammpsNotFound(
+        "no LAMMPS executable found: looked for 'lmp' beside "
+        f"{sys.executable} and on PATH. Install the LAMMPS wheel with "
+        "`python -m pip install -e .` (it depends on lammps[mpi]), or set "
+        "lammps.executable in config.yaml to a LAMMPS binary.")
+
+
+@dataclass
+class LammpsRun:
+    """A finished LAMMPS run."""
+
+    command: list[str]
+    log: Path
+    log_text: str
+    wall_seconds: float
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def version(self) -> str:
+        return lammps_version(self.log_text)
+
+
+def lammps_version(log_text: str) -> str:
+    """LAMMPS version string from the first line of a log, e.g. '22 Jul 2025 - Update 4'."""
+    m = re.search(r"^LAMMPS \((.+?)\)", log_text, re.M)
+    return m.group(1) if m else "unknown"
+
+
+def _error_line(*texts: str) -> str | None:
+    for text in texts:
+        for line in text.splitlines():
+            if line.startswith("ERROR") or " ERROR:" in line[:40]:
+                return line.strip()
+    return None
+
+
+def run_lammps(
+    script: str | os.PathLike,
+    variables: dict[str, object],
+    log: str | os.PathLike,
+    *,
+    cwd: str | os.PathLike | None = None,
+    executable: str | os.PathLike | None = None,
+    nprocs: int = 1,
+    timeout: float | None = None,
+) -> LammpsRun:
+    """Run a LAMMPS input script as a subprocess and keep its log.
+
+    Parameters
+    ----------
+    script : input script; a bare name is looked up in ``lammps_inputs/``.
+    variables : passed as ``-var NAME VALUE`` (overriding the script's ``index`` defaults);
+        ``inputs`` (the input directory, for ``include``) is added when absent.
+    log : where LAMMPS writes its log.
+    cwd : working directory of the run.
+    executable : LAMMPS binary (see :func:`find_lmp`).
+    nprocs : MPI ranks; > 1 runs under ``mpiexec -np``.
+    timeout : seconds before the run is killed and reported as failed.
+
+    Raises
+    ------
+    LammpsError
+        Quoting the LAMMPS ``ERROR`` line, or naming the exit code or signal.
+    """
+    script = Path(script)
+    if not script.is_absolute() and not script.exists():
+        script = INPUTS_DIR / script
+    if not script.is_file():
+        raise FileNotFoundError(f"LAMMPS input script not found: {script}")
+    if not isinstance(nprocs, int) or nprocs < 1:
+        raise ValueError(f"nprocs must be a positive integer, got {nprocs!r}")
+    log = Path(log).resolve()
+    log.parent.mkdir(parents=True, exist_ok=True)
+    variables = {"inputs": str(INPUTS_DIR), **variables}
+    cmd = find_lmp(executable)
+    if nprocs > 1:
+        mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or "mpiexec"
+        cmd = [mpiexec, "-np", str(nprocs), *cmd]
+    cmd += ["-in", str(script), "-log", str(log), "-screen", "none", "-nocite"]
+    for k, v in variables.items():
+        cmd += ["-var", str(k), str(v)]
+    t0 = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
+                              stdin=subprocess.DEVNULL)
+    except subprocess.TimeoutExpired as exc:
+        raise LammpsError(f"LAMMPS run of {script.name} killed after {timeout} s timeout",
+                          log) from exc
+    wall = time.perf_counter() - t0
+    text = log.read_text(errors="replace") if log.is_file() else ""
+    err = _error_line(text, proc.stdout, proc.stderr)
+    if err:
+        raise LammpsError(f"LAMMPS {script.name} failed: {err}", log)
+    if proc.returncode != 0:
+        how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
+               else f"exited with code {proc.returncode}")
+        tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
+        raise LammpsError(f"LAMMPS {script.name} {how}: {' | '.join(tail)}", log)
+    if "Total wall time" not in text:
+        raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
+    warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
+    return LammpsRun(cmd, log, text, wall, warnings)
