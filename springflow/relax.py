@@ -1,0 +1,258 @@
+"""Relaxation of a spring network to its lowest-energy shape with LAMMPS minimizers.
+
+Strategy (:func:`relax`), every stage a real LAMMPS run of ``lammps_inputs/in.minimize``:
+
+1. **direct**: the built network (on its sphere) is minimized with the configured
+   minimizer (default ``cg``) until max|l - l0| < dl_c;
+2. **polish**: if that minimizer stalls above dl_c (LAMMPS cg can stop at ~5e-10 with
+   "linesearch alpha is zero"), FIRE continues from where it stopped;
+3. **multi-start**: if the network is still strained (a local minimum with
+   seven- or eight-fold vertices typically stalls at max|l - l0| ~ 1e-2), up to
+   ``starts`` further attempts run while the best max|l - l0| is above
+   ``restart_above`` (default: the stress-free threshold 1e-9). Each begins from the
+   built positions compressed radially by a factor from ``compressions`` plus a seeded
+   random jitter, is annealed by cooled Langevin dynamics (``anneal_steps``), then
+   minimized and polished. The attempt with the smallest max|l - l0| is kept.
+
+Every attempt is recorded, so that a product can say what was reached and how.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .lammps.datafile import read_data, write_data
+from .lammps.log import stopping_criteria, thermo_blocks
+from .lammps.runner import LammpsError, run_lammps
+from .mesh.base import Mesh
+
+MINIMIZERS = ("sd", "cg", "fire", "quickmin", "hftn")
+
+
+@dataclass(frozen=True)
+class MinimizeResult:
+    """One LAMMPS minimization.
+
+    Attributes
+    ----------
+    positions : (V, 3) relaxed positions, l0
+    max_dl : float, largest |l - l0| over springs, l0 (from LAMMPS, bound sqrt(E_max/K_min))
+    energy : float, spring energy, k0 l0^2
+    iterations : int
+    stop : str, LAMMPS's stopping criterion ('fix halt' when dl_c was reached)
+    style : str, minimizer
+    log : str, path of the LAMMPS log
+    lammps_version : str
+    wall_seconds : float
+    """
+
+    positions: np.ndarray
+    max_dl: float
+    energy: float
+    iterations: int
+    stop: str
+    style: str
+    log: str
+    lammps_version: str
+    wall_seconds: float
+
+
+def minimize(
+    positions: np.ndarray,
+    bonds: np.ndarray,
+    *,
+    dl_c: float,
+    style: str = "cg",
+    maxiter: int = 100000,
+    workdir: str | os.PathLike,
+    tag: str = "min",
+    anneal_steps: int = 0,
+    anneal_T: float = 1e-3,
+    seed: int = 1,
+    executable: str | None = None,
+) -> MinimizeResult:
+    """Minimize the spring energy with LAMMPS until max|l - l0| < ``dl_c`` or ``maxiter``.
+
+    Springs have k0 = 1 and l0 = 1 (the units). Files ``<tag>.data``, ``<tag>.out.data``
+    and ``<tag>.log`` are written in ``workdir``. The result reports what was reached;
+    it does not raise when dl_c was missed (see :func:`relax`).
+    """
+    if style not in MINIMIZERS:
+        raise ValueError(f"minimizer must be one of {MINIMIZERS}, got {style!r}")
+    if not (np.isfinite(dl_c) and dl_c > 0):
+        raise ValueError(f"dl_c must be a positive number, got {dl_c!r}")
+    if not isinstance(maxiter, int) or maxiter < 1:
+        raise ValueError(f"maxiter must be a positive integer, got {maxiter!r}")
+    workdir = Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    data_in = write_data(workdir / f"{tag}.data", positions, bonds)
+    data_out = workdir / f"{tag}.out.data"
+    extent = float(np.ptp(np.asarray(positions), axis=0).max())
+    run = run_lammps("in.minimize", {
+        "data": data_in.resolve(), "out": data_out.resolve(), "min_style": style,
+        "dl_c": f"{dl_c:.6e}", "kmin": 0.5, "maxiter": maxiter, "maxeval": 10 * maxiter,
+        "comm_cutoff": f"{max(4.0, 1.2 * extent):.3f}",
+        "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
+    }, workdir / f"{tag}.log", cwd=workdir, executable=executable)
+    last = thermo_blocks(run.log_text)[-1]
+    data = read_data(data_out)
+    reached = "fix halt condition met" in run.log_text.lower() or (
+        float(last["v_dl_max"][-1]) < dl_c)
+    stop = "fix halt: max|l - l0| < dl_c" if reached else stopping_criteria(run.log_text)[-1]
+    return MinimizeResult(
+        positions=data.positions,
+        max_dl=float(last["v_dl_max"][-1]),
+        energy=float(last["PotEng"][-1]),
+        iterations=int(last["Step"][-1]) - int(last["Step"][0]),
+        stop=stop,
+        style=style,
+        log=str(run.log),
+        lammps_version=run.version,
+        wall_seconds=run.wall_seconds,
+    )
+
+
+@dataclass(frozen=True)
+class RelaxStrategy:
+    """Budget and choices of :func:`relax` (see the module docstring).
+
+    Attributes
+    ----------
+    dl_c : float, target max|l - l0|, l0
+    minimizer : str, main minimizer (``sd`` is the paper's; ``cg`` is fastest here)
+    polish : str or None, minimizer that continues a stalled run
+    maxiter : int, iterations per minimization
+    starts : int, extra attempts after the direct one (0: none)
+    compressions : tuple of float, radial scale factors of the extra attempts
+    jitter : float, standard deviation of the random displacement of each start, l0
+    anneal_steps : int, cooled Langevin steps before minimizing an extra attempt
+    anneal_T : float, initial annealing temperature, k0 l0^2
+    seed : int, seeds the jitter and the annealing
+    restart_above : float, extra attempts run only while the best max|l - l0| exceeds
+        this (l0); a slowly converging but stress-free network is not restarted
+    """
+
+    dl_c: float = 1e-10
+    minimizer: str = "cg"
+    polish: str | None = "fire"
+    maxiter: int = 100000
+    starts: int = 0
+    compressions: tuple[float, ...] = (0.9, 0.8, 0.7)
+    jitter: float = 0.05
+    anneal_steps: int = 0
+    anneal_T: float = 1e-3
+    seed: int = 1
+    restart_above: float = 1e-9
+
+    def __post_init__(self):
+        if not (np.isfinite(self.dl_c) and self.dl_c > 0):
+            raise ValueError(f"dl_c must be > 0, got {self.dl_c!r}")
+        for name in ("minimizer", "polish"):
+            val = getattr(self, name)
+            if val is not None and val not in MINIMIZERS:
+                raise ValueError(f"{name} must be one of {MINIMIZERS}, got {val!r}")
+        if self.starts < 0 or self.anneal_steps < 0 or self.jitter < 0 or self.maxiter < 1:
+            raise ValueError("starts, anneal_steps and jitter must be >= 0, maxiter >= 1")
+        if not self.compressions or any(not (0 < c <= 1.5) for c in self.compressions):
+            raise ValueError(f"compressions must be factors in (0, 1.5], got {self.compressions}")
+
+
+@dataclass
+class RelaxResult:
+    """Outcome of :func:`relax`: the best attempt and the record of all of them."""
+
+    positions: np.ndarray
+    max_dl: float
+    energy: float
+    iterations: int
+    minimizer: str
+    reached: bool
+    best_attempt: int
+    attempts: list[dict] = field(default_factory=list)
+    lammps_version: str = ""
+
+    def summary(self) -> dict:
+        d = asdict(self)
+        d.pop("positions")
+        return d
+
+
+def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Path, tag: str,
+             anneal_steps: int, seed: int, executable: str | None) -> tuple[MinimizeResult, dict]:
+    res = minimize(start, bonds, dl_c=s.dl_c, style=s.minimizer, maxiter=s.maxiter,
+                   workdir=workdir, tag=tag, anneal_steps=anneal_steps,
+                   anneal_T=s.anneal_T, seed=seed, executable=executable)
+    iters, styles = res.iterations, [res.style]
+    if res.max_dl >= s.dl_c and s.polish and res.max_dl < 1e-6:
+        # stalled close to a stress-free state: polish; a strained minimum is left alone
+        pol = minimize(res.positions, bonds, dl_c=s.dl_c, style=s.polish, maxiter=s.maxiter,
+                       workdir=workdir, tag=f"{tag}.polish", executable=executable)
+        iters += pol.iterations
+        styles.append(pol.style)
+        if pol.max_dl <= res.max_dl:
+            res = pol
+    return res, {"tag": tag, "minimizer": "+".join(styles), "max_dl": res.max_dl,
+                 "energy": res.energy, "iterations": iters, "stop": res.stop,
+                 "anneal_steps": anneal_steps}
+
+
+def relax(
+    mesh: Mesh,
+    strategy: RelaxStrategy | None = None,
+    workdir: str | os.PathLike | None = None,
+    executable: str | None = None,
+) -> RelaxResult:
+    """Relax ``mesh`` towards its lowest-energy (stress-free if possible) shape.
+
+    Parameters
+    ----------
+    mesh : network with k0 = l0 = 1 springs.
+    strategy : RelaxStrategy, default RelaxStrategy().
+    workdir : where LAMMPS inputs and logs go (default: a temporary directory, removed).
+    executable : LAMMPS binary (see :func:`springflow.lammps.runner.find_lmp`).
+
+    Returns
+    -------
+    RelaxResult. ``reached`` tells whether max|l - l0| < dl_c; it is not an error to
+    miss it here -- the caller decides (see ``accept_unconverged`` in the workflow).
+    """
+    s = strategy or RelaxStrategy()
+    if workdir is None:
+        with tempfile.TemporaryDirectory(prefix="springflow-relax-") as tmp:
+            return relax(mesh, s, tmp, executable)
+    workdir = Path(workdir)
+    rng = np.random.default_rng(s.seed)
+    best, record, version = None, [], ""
+    x0 = mesh.positions - mesh.positions.mean(axis=0)
+    for k in range(1 + s.starts):
+        if k == 0:
+            start, steps = x0, 0
+        else:
+            c = s.compressions[(k - 1) % len(s.compressions)]
+            start = c * x0 + s.jitter * rng.standard_normal(x0.shape)
+            steps = s.anneal_steps
+        try:
+            res, info = _attempt(start, mesh.bonds, s, workdir, f"attempt{k}", steps,
+                                 int(rng.integers(1, 900_000_000)), executable)
+        except LammpsError as exc:
+            if k == 0:
+                raise
+            record.append({"tag": f"attempt{k}", "error": str(exc)})
+            continue
+        info["start"] = "built" if k == 0 else f"compressed x{c:g}, jitter {s.jitter:g}"
+        record.append(info)
+        version = res.lammps_version
+        if best is None or res.max_dl < best[0].max_dl:
+            best = (res, info, k)
+        if best[0].max_dl < max(s.dl_c, s.restart_above):
+            break
+    res, info, k = best
+    return RelaxResult(
+        positions=res.positions, max_dl=res.max_dl, energy=res.energy,
+        iterations=sum(a.get("iterations", 0) for a in record), minimizer=info["minimizer"],
+        reached=res.max_dl < s.dl_c, best_attempt=k, attempts=record, lammps_version=version)

@@ -1,0 +1,100 @@
+import numpy as np
+import pytest
+
+from springflow.analysis.shape import angle_deficits, bond_strain, out_of_plane, spring_energy
+from springflow.lammps.runner import LammpsError, LammpsNotFound, find_lmp, run_lammps
+from springflow.mesh import amorphous, coordination, regular
+from springflow.relax import RelaxStrategy, minimize, relax
+
+pytestmark = pytest.mark.lammps
+
+
+@pytest.mark.parametrize("style", ["cg", "fire"])
+def test_minimize_reaches_criterion_on_the_bonds(tmp_path, style):
+    m = regular(2, 1)
+    res = minimize(m.positions, m.bonds, dl_c=1e-8, style=style, workdir=tmp_path)
+    assert res.stop.startswith("fix halt")
+    dl = np.abs(bond_strain(res.positions, m.bonds))
+    # measured on the springs of the written file, independently of LAMMPS's own number
+    assert dl.max() < 1e-8
+    assert dl.max() == pytest.approx(res.max_dl, rel=1e-6)
+    assert spring_energy(res.positions, m.bonds) == pytest.approx(res.energy, rel=1e-6, abs=1e-25)
+    assert res.lammps_version != "unknown"
+
+
+def test_steepest_descent_available(tmp_path):
+    m = regular(1, 1)
+    res = minimize(m.positions, m.bonds, dl_c=1e-5, style="sd", workdir=tmp_path)
+    assert res.max_dl < 1e-5
+
+
+def test_unmet_criterion_is_reported_not_hidden(tmp_path):
+    m = regular(3, 0)
+    res = minimize(m.positions, m.bonds, dl_c=1e-12, style="sd", maxiter=20, workdir=tmp_path)
+    assert res.max_dl > 1e-12
+    assert not res.stop.startswith("fix halt")
+    out = relax(m, RelaxStrategy(dl_c=1e-12, minimizer="sd", polish=None, maxiter=20),
+                tmp_path / "r")
+    assert not out.reached and out.max_dl > 1e-12
+
+
+def test_relax_regular_stress_free_with_disclination_curvature(tmp_path):
+    m = regular(3, 1)
+    out = relax(m, RelaxStrategy(dl_c=1e-10), tmp_path)
+    assert out.reached
+    x = out.positions
+    assert np.abs(bond_strain(x, m.bonds)).max() < 1e-9
+    z = coordination(m.bonds, m.V)
+    K = angle_deficits(x, m.triangles)
+    # Gauss-Bonnet holds for any closed polyhedron; stress-free equilateral triangles
+    # put pi/3 exactly at each five-fold vertex and zero at each six-fold one
+    assert K.sum() == pytest.approx(4 * np.pi, abs=1e-9)
+    np.testing.assert_allclose(K[z == 5], np.pi / 3, atol=1e-7)
+    np.testing.assert_allclose(K[z == 6], 0.0, atol=1e-7)
+    oop = out_of_plane(x, np.flatnonzero(z == 5))
+    assert oop.distance.shape == (m.V,) and oop.max >= oop.mean >= 0
+
+
+def test_relax_amorphous_small(tmp_path):
+    m = amorphous(40, 3)
+    out = relax(m, RelaxStrategy(dl_c=1e-10, starts=4, anneal_steps=2000), tmp_path)
+    assert out.attempts[0]["start"] == "built"
+    assert out.max_dl == min(a["max_dl"] for a in out.attempts if "max_dl" in a)
+    assert np.abs(bond_strain(out.positions, m.bonds)).max() == pytest.approx(out.max_dl,
+                                                                              rel=1e-6)
+
+
+def test_lammps_error_is_quoted(tmp_path):
+    script = tmp_path / "in.bad"
+    script.write_text("units lj\nthis_is_not_a_command 1 2\n")
+    with pytest.raises(LammpsError, match=r"ERROR.*this_is_not_a_command"):
+        run_lammps(script, {}, tmp_path / "bad.log", cwd=tmp_path)
+    assert (tmp_path / "bad.log").is_file()  # the log is kept
+
+
+def test_missing_data_file_is_quoted(tmp_path):
+    with pytest.raises(LammpsError, match="ERROR"):
+        run_lammps("in.minimize", {"data": tmp_path / "nope.data"}, tmp_path / "x.log",
+                   cwd=tmp_path)
+
+
+def test_missing_executable_named(clean_env):
+    with pytest.raises(LammpsNotFound, match="no-such-lmp"):
+        find_lmp("no-such-lmp")
+
+
+def test_env_override(monkeypatch, lmp):
+    monkeypatch.setenv("SPRINGFLOW_LMP", lmp[0])
+    assert find_lmp() == [lmp[0]]
+    monkeypatch.setenv("SPRINGFLOW_LMP", "/nonexistent/lmp")
+    with pytest.raises(LammpsNotFound, match="SPRINGFLOW_LMP"):
+        find_lmp()
+
+
+@pytest.mark.parametrize("kwargs,match", [({"style": "newton"}, "minimizer"),
+                                          ({"dl_c": 0.0}, "dl_c"), ({"maxiter": 0}, "maxiter")])
+def test_minimize_bad_arguments(tmp_path, kwargs, match):
+    m = regular(1, 0)
+    args = {"dl_c": 1e-8, **kwargs}
+    with pytest.raises(ValueError, match=match):
+        minimize(m.positions, m.bonds, workdir=tmp_path, **args)
