@@ -1,0 +1,21 @@
+# springflow: geometry and dynamics of spring networks of spherical topology.
+# `snakemake --cores 2` regenerates every product under results/figures/.
+
+from snakemake.utils import min_version, validate
+
+min_version("8.20")
+
+configfile: "config.yaml"
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/mesh.smk"
+include: "workflow/rules/minimize.smk"
+include: "workflow/rules/shapes.smk"
+
+
+rule all:
+    input:
+        all_products(),
+    default_target: True

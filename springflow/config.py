@@ -1,0 +1,75 @@
+"""Reading the workflow configuration: network specs, names, relaxation strategy."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+
+from .mesh.base import Mesh
+
+_REGULAR = re.compile(r"^regular_p(\d+)_q(\d+)$")
+_AMORPHOUS = re.compile(r"^amorphous_n(\d+)_s(\d+)$")
+
+
+def canonical_name(spec: dict) -> str:
+    """Canonical network name: ``regular_p7_q0`` or ``amorphous_n100_s1``."""
+    if spec.get("kind") == "regular":
+        return f"regular_p{int(spec['p'])}_q{int(spec.get('q', 0))}"
+    if spec.get("kind") == "amorphous":
+        return f"amorphous_n{int(spec['n'])}_s{int(spec['seed'])}"
+    raise ValueError(f"network kind must be 'regular' or 'amorphous', got {spec.get('kind')!r}")
+
+
+def resolve_network(name: str, config: dict) -> dict:
+    """Spec of network ``name``: from ``config['networks']`` or parsed from a canonical name."""
+    nets = config.get("networks", {}) or {}
+    if name in nets:
+        return dict(nets[name])
+    if m := _REGULAR.match(name):
+        return {"kind": "regular", "p": int(m.group(1)), "q": int(m.group(2))}
+    if m := _AMORPHOUS.match(name):
+        return {"kind": "amorphous", "n": int(m.group(1)), "seed": int(m.group(2))}
+    raise ValueError(f"unknown network {name!r}: not in config 'networks' and not a canonical "
+                     "name like regular_p7_q0 or amorphous_n100_s1")
+
+
+def build_network(spec: dict) -> Mesh:
+    """Build the mesh of a network spec (``kind`` regular with p, q; amorphous with n, seed)."""
+    from .mesh import amorphous, regular
+
+    kind = spec.get("kind")
+    if kind == "regular":
+        return regular(spec["p"], spec.get("q", 0))
+    if kind == "amorphous":
+        return amorphous(spec["n"], spec["seed"])
+    raise ValueError(f"network kind must be 'regular' or 'amorphous', got {kind!r}")
+
+
+def study_networks(config: dict) -> list[str]:
+    """Canonical names of the amorphous networks of the stress-free study."""
+    st = config.get("stress_free_study") or {}
+    return [canonical_name({"kind": "amorphous", "n": n, "seed": s})
+            for n in st.get("sizes", []) for s in st.get("seeds", [])]
+
+
+def config_hash(config: dict) -> str:
+    """Short SHA-256 of the configuration (key order independent)."""
+    blob = json.dumps(config, sort_keys=True, default=str).encode()
+    return hashlib.sha256(blob).hexdigest()[:16]
+
+
+def check_config(config: dict) -> None:
+    """Cross-key checks the JSON schema cannot express; raises ValueError naming the key."""
+    nets = config.get("networks", {}) or {}
+    for name, spec in nets.items():
+        canonical_name(spec)
+        if spec["kind"] == "regular" and ("n" in spec or "seed" in spec):
+            raise ValueError(f"networks.{name}: a regular network takes p and q, not n/seed")
+        if spec["kind"] == "amorphous" and ("p" in spec or "q" in spec):
+            raise ValueError(f"networks.{name}: an amorphous network takes n and seed, not p/q")
+    for name in config.get("shapes", {}).get("networks", []):
+        try:
+            resolve_network(name, config)
+        except ValueError as exc:
+            raise ValueError(f"shapes.networks: {exc}") from None

@@ -1,0 +1,227 @@
+"""Stage functions behind the workflow's scripts: files in, files out, physics elsewhere.
+
+Each function reads and writes plain files (atomically) and calls the library rooms
+(:mod:`springflow.mesh`, :mod:`springflow.relax`, :mod:`springflow.analysis`,
+:mod:`springflow.plotting`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .analysis.shape import (
+    angle_deficits,
+    bond_strain,
+    out_of_plane,
+    radius_of_gyration,
+    spring_energy,
+)
+from .config import build_network, config_hash
+from .io import atomic_path, write_json
+from .lammps.datafile import read_data, write_data
+from .mesh.base import Mesh
+from .mesh.topology import coordination, topology
+from .relax import RelaxStrategy, relax
+
+STRESS_FREE_STRAIN = 1e-9
+"""A network is called stress-free when max|l - l0|/l0 <= this."""
+
+N7_BINS = [(0, 0), (1, 4), (5, 9), (10, 19), (20, np.inf)]
+"""Bins of the number of seven-fold vertices in the stress-free study."""
+
+
+def save_mesh(mesh: Mesh, path: str | os.PathLike) -> None:
+    """Save positions, bonds and triangles to an ``.npz`` file (atomically)."""
+    with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, positions=mesh.positions, bonds=mesh.bonds, triangles=mesh.triangles,
+                 meta=json.dumps(mesh.meta))
+
+
+def load_mesh(path: str | os.PathLike) -> Mesh:
+    """Load a mesh saved by :func:`save_mesh`."""
+    with np.load(path) as z:
+        return Mesh(z["positions"], z["bonds"], z["triangles"], json.loads(str(z["meta"])))
+
+
+def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str) -> None:
+    """Build network ``spec``; write its LAMMPS data file, mesh and topology JSON."""
+    t0 = time.perf_counter()
+    mesh = build_network(spec)
+    topo = topology(mesh)
+    write_data(data, mesh.positions, mesh.bonds, title=f"springflow network {name}")
+    save_mesh(mesh, npz)
+    write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
+                      "meta": mesh.meta, "build_seconds": time.perf_counter() - t0})
+
+
+def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
+                relaxation: dict, workdir: str, config: dict,
+                executable: str | None = None) -> dict:
+    """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
+
+    Raises
+    ------
+    RuntimeError
+        If dl_c was not reached and ``relaxation['accept_unconverged']`` is false; the
+        message gives the value reached.
+    """
+    mesh = load_mesh(npz)
+    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
+    if "compressions" in opts:
+        opts["compressions"] = tuple(opts["compressions"])
+    strategy = RelaxStrategy(**opts)
+    shutil.rmtree(workdir, ignore_errors=True)
+    t0 = time.perf_counter()
+    res = relax(mesh, strategy, workdir, executable=executable)
+    wall = time.perf_counter() - t0
+    if not res.reached and not relaxation.get("accept_unconverged", False):
+        raise RuntimeError(
+            f"network {name}: minimization did not reach max|l - l0| < {strategy.dl_c:.1e}; "
+            f"best reached {res.max_dl:.3e} l0 after {1 + len(res.attempts) - 1} attempt(s). "
+            "Raise relaxation.starts/maxiter, or set relaxation.accept_unconverged: true "
+            "to report strained minima")
+    write_data(data_out, res.positions, mesh.bonds, title=f"springflow relaxed {name}")
+    strain = bond_strain(res.positions, mesh.bonds)
+    record = {
+        "network": {"name": name, **spec},
+        "V": mesh.V, "E": mesh.E, "F": mesh.F,
+        "dl_c": strategy.dl_c,
+        "reached_dl_c": res.reached,
+        "max_dl_lammps": res.max_dl,
+        "max_strain": float(np.abs(strain).max()),
+        "residual_energy": spring_energy(res.positions, mesh.bonds),
+        "stress_free": bool(np.abs(strain).max() <= STRESS_FREE_STRAIN),
+        "minimizer": res.minimizer,
+        "iterations": res.iterations,
+        "best_attempt": res.best_attempt,
+        "attempts": res.attempts,
+        "strategy": {**opts, "compressions": list(strategy.compressions)},
+        "provenance": {"config_hash": config_hash(config), "lammps_version": res.lammps_version,
+                       "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
+                       "workdir": str(workdir)},
+    }
+    write_json(info_out, record)
+    return record
+
+
+def _rel(path: str | os.PathLike) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def shape_record(relax_json: str, npz: str, data: str) -> dict:
+    """Shape observables of one relaxed network (the ``shapes`` product's row)."""
+    rec = json.loads(Path(relax_json).read_text())
+    mesh = load_mesh(npz)
+    x = read_data(data).positions
+    z = coordination(mesh.bonds, mesh.V)
+    K = angle_deficits(x, mesh.triangles)
+    row = {
+        "network": {k: v for k, v in rec["network"].items() if k != "name"},
+        "name": rec["network"]["name"],
+        "V": mesh.V, "E": mesh.E, "F": mesh.F,
+        "coordination_histogram": {str(k): int(v) for k, v in
+                                   zip(*np.unique(z, return_counts=True), strict=True)},
+        "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
+        "residual_energy": spring_energy(x, mesh.bonds),
+        "stress_free": None,
+        "rg_over_R": radius_of_gyration(x) / radius_of_gyration(mesh.positions),
+        "total_curvature": float(K.sum()),
+        "total_curvature_over_4pi": float(K.sum() / (4 * np.pi)),
+        "disclination_curvature": [float(k) for k in K[z == 5]],
+        "curvature_at_disclinations_fraction": float(K[z == 5].sum() / K.sum()),
+        "minimizer": rec["minimizer"],
+        "iterations": rec["iterations"],
+        "reached_dl_c": rec["reached_dl_c"],
+        "dl_c": rec["dl_c"],
+        "attempts": len(rec["attempts"]),
+        "minimized_data": _rel(data),
+        "lammps_version": rec["provenance"]["lammps_version"],
+        "config_hash": rec["provenance"]["config_hash"],
+    }
+    row["stress_free"] = bool(row["max_strain"] <= STRESS_FREE_STRAIN)
+    if rec["network"]["kind"] == "regular":
+        oop = out_of_plane(x, np.flatnonzero(z == 5))
+        row["out_of_plane_max"] = oop.max
+        row["out_of_plane_mean"] = oop.mean
+    else:
+        row["out_of_plane_max"] = None
+        row["out_of_plane_mean"] = None
+    return row
+
+
+def shapes_product(names: list[str], relax_jsons: list[str], npzs: list[str],
+                   datas: list[str], png: str, pdf: str, out_json: str) -> None:
+    """The ``shapes`` product: figure of relaxed shapes and its JSON."""
+    from .plotting.shapes import plot_shapes
+
+    rows = [shape_record(r, m, d) for r, m, d in zip(relax_jsons, npzs, datas, strict=True)]
+    meshes = [load_mesh(m).with_positions(read_data(d).positions) for m, d in zip(npzs, datas,
+                                                                                   strict=True)]
+    fig = plot_shapes(meshes, rows)
+    for path in (png, pdf):
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    write_json(out_json, {
+        "product": "shapes",
+        "stress_free_threshold": STRESS_FREE_STRAIN,
+        "networks": rows,
+        "runs": [_rel(r) for r in relax_jsons],
+    })
+
+
+def stress_free_study_product(relax_jsons: list[str], topo_jsons: list[str], png: str,
+                              pdf: str, out_json: str) -> None:
+    """Fraction of amorphous networks relaxing stress-free, against V and n7."""
+    from .analysis.stats import wilson_interval
+    from .plotting.study import plot_stress_free_study
+
+    rows = []
+    for rj, tj in zip(relax_jsons, topo_jsons, strict=True):
+        rec = json.loads(Path(rj).read_text())
+        topo = json.loads(Path(tj).read_text())["topology"]
+        hist = {int(k): v for k, v in topo["coordination_histogram"].items()}
+        rows.append({
+            "network": {k: v for k, v in rec["network"].items() if k != "name"},
+            "V": rec["V"], "n5": hist.get(5, 0), "n7": hist.get(7, 0),
+            "n_over7": sum(v for k, v in hist.items() if k > 7),
+            "n_under5": sum(v for k, v in hist.items() if k < 5),
+            "max_strain": rec["max_strain"], "residual_energy": rec["residual_energy"],
+            "stress_free": rec["stress_free"], "best_attempt": rec["best_attempt"],
+            "attempts": len(rec["attempts"]),
+            "direct_max_strain": rec["attempts"][0]["max_dl"],
+        })
+
+    def group(key, bins):
+        out = []
+        for lo_edge, hi_edge in bins:
+            sel = [r for r in rows if lo_edge <= r[key] <= hi_edge]
+            if not sel:
+                continue
+            k = sum(r["stress_free"] for r in sel)
+            lo, hi = wilson_interval(k, len(sel))
+            out.append({key: float(np.mean([r[key] for r in sel])), f"{key}_range":
+                        [lo_edge, hi_edge if np.isfinite(hi_edge) else None],
+                        "networks": len(sel), "stress_free": k, "fraction": k / len(sel),
+                        "ci95_low": lo, "ci95_high": hi})
+        return out
+
+    by_V = group("V", [(v, v) for v in sorted({r["V"] for r in rows})])
+    by_n7 = group("n7", N7_BINS)
+    fig = plot_stress_free_study(rows, by_V, by_n7)
+    for path in (png, pdf):
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    write_json(out_json, {"product": "stress_free_study", "stress_free_threshold":
+                          STRESS_FREE_STRAIN, "by_V": by_V, "by_n7": by_n7, "networks": rows,
+                          "runs": [_rel(r) for r in relax_jsons],
+                          "strategy": json.loads(Path(relax_jsons[0]).read_text())["strategy"]
+                          if relax_jsons else None})

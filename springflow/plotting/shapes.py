@@ -1,0 +1,86 @@
+"""Relaxed shapes in 3D: disclinations marked, faces coloured by out-of-plane deviation."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib import colors
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+from ..analysis.shape import out_of_plane
+from ..mesh.base import Mesh
+from ..mesh.topology import coordination
+from . import STYLE
+
+DEFECT_COLOURS = {4: "#2ca02c", 5: "#d62728", 7: "#1f77b4", 8: "#17becf"}
+DEFECT_LABELS = {4: "4-fold", 5: "5-fold", 7: "7-fold", 8: "8-fold"}
+
+
+def _title(row: dict) -> str:
+    net = row["network"]
+    if net["kind"] == "regular":
+        head = f"regular ({net['p']},{net['q']})"
+    else:
+        head = f"amorphous (seed {net['seed']})"
+    state = "stress-free" if row["stress_free"] else "strained"
+    return (f"{head}, V = {row['V']}\nmax|l-l0|/l0 = {row['max_strain']:.1e} ({state})")
+
+
+def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
+    """One 3D panel per relaxed network.
+
+    Faces of regular networks are coloured by the distance of their particles from the
+    icosahedral reference triangle (l0); amorphous networks are grey. Disclinations on the
+    visible side are marked: five-fold red, seven-fold blue. Returns the figure.
+    """
+    plt.rcParams.update(STYLE)
+    n = len(meshes)
+    fig = plt.figure(figsize=(3.2 * n, 3.9))
+    elev, azim = np.radians(view[0]), np.radians(view[1])
+    eye = np.array([np.cos(elev) * np.cos(azim), np.cos(elev) * np.sin(azim), np.sin(elev)])
+    cmap = plt.get_cmap("viridis")
+    oop_max = max([r["out_of_plane_max"] or 0.0 for r in rows] + [1e-12])
+    norm = colors.Normalize(0.0, oop_max)
+    for k, (mesh, row) in enumerate(zip(meshes, rows, strict=True)):
+        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        x = mesh.positions - mesh.positions.mean(axis=0)
+        z = coordination(mesh.bonds, mesh.V)
+        tri = mesh.triangles
+        if row["network"]["kind"] == "regular":
+            d = out_of_plane(x, np.flatnonzero(z == 5)).distance
+            face_c = cmap(norm(d[tri].mean(axis=1)))
+        else:
+            face_c = np.tile(colors.to_rgba("0.85"), (len(tri), 1))
+        # light shading so the polyhedron reads as a solid
+        nrm = np.cross(x[tri[:, 1]] - x[tri[:, 0]], x[tri[:, 2]] - x[tri[:, 0]])
+        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+        shade = 0.6 + 0.4 * np.clip(nrm @ eye, 0, 1)
+        face_c[:, :3] *= shade[:, None]
+        visible = nrm @ eye > -0.05
+        poly = Poly3DCollection(x[tri[visible]], facecolors=face_c[visible],
+                                edgecolors=(0, 0, 0, 0.35), linewidths=0.25)
+        ax.add_collection3d(poly)
+        outward = x / np.linalg.norm(x, axis=1, keepdims=True)
+        front = outward @ eye > 0.1
+        for zz, col in DEFECT_COLOURS.items():
+            sel = (z == zz) & front
+            if sel.any():
+                ax.scatter(*(1.02 * x[sel]).T, s=14, c=col, depthshade=False,
+                           label=DEFECT_LABELS[zz], edgecolors="k", linewidths=0.3)
+        r = np.abs(x).max()
+        ax.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
+        ax.set_box_aspect((1, 1, 1))
+        ax.view_init(*view)
+        ax.set_axis_off()
+        ax.set_title(_title(row))
+        handles, labels = ax.get_legend_handles_labels()
+        if handles:
+            ax.legend(handles, labels, loc="lower left", frameon=False, ncol=2,
+                      handletextpad=0.2, columnspacing=0.6)
+    if any(r["network"]["kind"] == "regular" for r in rows):
+        sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+        cax = fig.add_axes([0.3, 0.04, 0.4, 0.025])
+        cb = fig.colorbar(sm, cax=cax, orientation="horizontal")
+        cb.set_label(r"distance from the icosahedral reference triangle ($\ell_0$)")
+    fig.subplots_adjust(left=0.01, right=0.99, top=0.86, bottom=0.1, wspace=0.02)
+    return fig

@@ -1,0 +1,32 @@
+# Products of the relaxed shapes: 'shapes' (paper Fig. 1) and 'stress_free_study'.
+
+
+rule shapes:
+    input:
+        relax=expand("results/relaxed/{network}/relax.json", network=config["shapes"]["networks"]),
+        mesh=expand("results/meshes/{network}/mesh.npz", network=config["shapes"]["networks"]),
+        data=expand("results/relaxed/{network}/minimized.data", network=config["shapes"]["networks"]),
+    output:
+        png="results/figures/shapes.png",
+        pdf="results/figures/shapes.pdf",
+        json="results/figures/shapes.json",
+    params:
+        names=config["shapes"]["networks"],
+    log:
+        "logs/shapes.log",
+    script:
+        "../scripts/shapes.py"
+
+
+rule stress_free_study:
+    input:
+        relax=expand("results/relaxed/{network}/relax.json", network=sfc.study_networks(config)),
+        topo=expand("results/meshes/{network}/topology.json", network=sfc.study_networks(config)),
+    output:
+        png="results/figures/stress_free_study.png",
+        pdf="results/figures/stress_free_study.pdf",
+        json="results/figures/stress_free_study.json",
+    log:
+        "logs/stress_free_study.log",
+    script:
+        "../scripts/stress_free_study.py"
