@@ -13,6 +13,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/minimize.smk"
 include: "workflow/rules/shapes.smk"
+include: "workflow/rules/dynamics.smk"
+include: "workflow/rules/energy_ratio.smk"
 
 
 rule all:

@@ -73,3 +73,31 @@ def check_config(config: dict) -> None:
             resolve_network(name, config)
         except ValueError as exc:
             raise ValueError(f"shapes.networks: {exc}") from None
+    scenes = config.get("scenes") or {}
+    for sname, sc in scenes.items():
+        for name in sc["networks"]:
+            try:
+                resolve_network(name, config)
+            except ValueError as exc:
+                raise ValueError(f"scenes.{sname}.networks: {exc}") from None
+        if sc["dt"] >= sc["duration"]:
+            raise ValueError(f"scenes.{sname}: dt = {sc['dt']} must be smaller than duration "
+                             f"= {sc['duration']}")
+        for obs, every in (sc.get("observables") or {}).items():
+            if every < sc["dt"]:
+                raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter than "
+                                 f"dt = {sc['dt']}")
+    er = config.get("energy_ratio")
+    if er:
+        for key, names in (("series_scene", [er["series_scene"]]),
+                           ("strain_scenes", er["strain_scenes"])):
+            for n in names:
+                if n not in scenes:
+                    raise ValueError(f"energy_ratio.{key}: scene {n!r} is not defined under "
+                                     f"scenes (defined: {sorted(scenes)})")
+                if scenes[n]["disturbance"]["kind"] != "uniform":
+                    raise ValueError(f"energy_ratio.{key}: scene {n!r} must use the uniform "
+                                     "disturbance (it is plotted against Gamma)")
+                if "energies" not in scenes[n]["observables"]:
+                    raise ValueError(f"energy_ratio.{key}: scene {n!r} must list the "
+                                     "'energies' observable")

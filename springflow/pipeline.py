@@ -225,3 +225,171 @@ def stress_free_study_product(relax_jsons: list[str], topo_jsons: list[str], png
                           "runs": [_rel(r) for r in relax_jsons],
                           "strategy": json.loads(Path(relax_jsons[0]).read_text())["strategy"]
                           if relax_jsons else None})
+
+
+def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> dict:
+    """Normal modes of a relaxed network: soft-mode counts, lowest and largest frequency."""
+    from .analysis.modes import equipartition_ratio, normal_modes
+
+    mesh = load_mesh(npz)
+    x = read_data(data).positions
+    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds))
+    counts = {f"{t:g}": int(np.count_nonzero(m.omega2 < t)) - 6 for t in thresholds}
+    rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
+           "dt_limit_verlet": 2.0 / m.omega_max,
+           "lowest_nonzero_omegas": m.lowest_nonzero(5),
+           "soft_modes": counts,
+           "predicted_ratio_soft": {t: equipartition_ratio(mesh.V, mesh.E, c)
+                                    for t, c in counts.items()},
+           "predicted_ratio_paper": mesh.V / (mesh.V - 2),
+           "omega2_histogram": np.histogram(np.log10(np.clip(m.omega2, 1e-16, None)),
+                                            bins=np.arange(-16, 1.5, 0.5))[0].tolist(),
+           "omega2": m.omega2.tolist(),
+           "method": "dense scipy.linalg.eigvalsh of the sparse spring Hessian"}
+    write_json(out_json, rec)
+    return rec
+
+
+def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
+                    relaxed_data: str, relax_json: str, out_json: str, workdir: str,
+                    config: dict, executable: str | None = None, nprocs: int = 1) -> dict:
+    """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
+
+    ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
+    (see :func:`springflow.scenes.job_params`).
+    """
+    from .dynamics.ensemble import build_ensemble
+    from .scenes import cadence_steps
+    from .simulate import run_nve
+
+    disturbance = scene["disturbance"]
+    relaxed = read_data(relaxed_data)
+    relax_rec = json.loads(Path(relax_json).read_text())
+    dt = float(scene["dt"])
+    steps = int(round(float(scene["duration"]) / dt))
+    obs = {k: cadence_steps(v, dt) for k, v in (scene.get("observables") or {}).items()}
+    ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
+                         int(scene["replicas"]), int(scene["seed"]),
+                         remove_momentum=bool(scene.get("remove_momentum", False)))
+    label = f"scene {scene_name}, network {network}, {case}"
+    shutil.rmtree(workdir, ignore_errors=True)
+    res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
+                  velocity_log_per_decade=int(scene.get("velocity_log_per_decade", 0)),
+                  energy_tolerance=float(scene["energy_tolerance"]), label=label,
+                  executable=executable, nprocs=nprocs)
+    V = relaxed.positions.shape[0]
+    ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
+           for r in range(ens.replicas)]
+    rec = {
+        "scene": scene_name, "case": case,
+        "network": {"name": network, **spec}, "V": V, "E": int(len(relaxed.bonds)),
+        "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
+        "remove_momentum": bool(scene.get("remove_momentum", False)),
+        "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
+        "observables_every_steps": obs,
+        "files": {k: _rel(v) for k, v in res.files.items()},
+        "data": _rel(res.data), "log": _rel(res.log),
+        "max_rel_energy_error": res.max_rel_energy_error,
+        "energy_tolerance": float(scene["energy_tolerance"]),
+        "initial_kinetic_energy": ek0,
+        "residual_energy": relax_rec["residual_energy"],
+        "stress_free": relax_rec["stress_free"],
+        "residual_over_disturbance": relax_rec["residual_energy"] / max(np.mean(ek0), 1e-300),
+        "provenance": {"config_hash": config_hash(config),
+                       "lammps_version": res.lammps_version,
+                       "lammps_command": " ".join(res.command),
+                       "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
+                       "atom_steps_per_second": ens.positions.shape[0] * res.steps
+                       / res.loop_seconds if res.loop_seconds > 0 else None,
+                       "relaxation": _rel(relax_json)},
+    }
+    write_json(out_json, rec)
+    return rec
+
+
+def soft_modes_explaining(ratio: float, V: int, omega2: np.ndarray) -> dict:
+    """How many quartic soft modes would explain a measured E_K/E_P, and the omega^2 below
+    which the Hessian has that many (see :func:`springflow.analysis.modes.equipartition_ratio`).
+    """
+    needed = 2.0 * (3 * V - 6 - 3 * V / ratio)
+    w2 = np.sort(omega2)[6:]
+    k = int(np.clip(np.ceil(needed), 0, len(w2)))
+    return {"soft_modes_needed": float(needed),
+            "omega2_at_needed": float(w2[k - 1]) if k >= 1 else 0.0}
+
+
+def _energies(run: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    from .lammps.outputs import read_ave_time_vector
+
+    steps, v = read_ave_time_vector(run["files"]["energies"])
+    return steps * run["dt"], v[:, :, 0], v[:, :, 1]
+
+
+def energy_ratio_product(series_runs: list[str], strain_runs: list[str], modes: dict,
+                         late_time: float, blocks: int, png: str, pdf: str,
+                         out_json: str) -> None:
+    """The ``energy_ratio`` product: E_K/E_P(t), late-time ratios, the bond-strain law."""
+    from .analysis.energy import late_ratio, mean_squared_strain
+    from .plotting.energy import plot_energy_ratio
+
+    cases, series = [], []
+    for path in series_runs:
+        run = json.loads(Path(path).read_text())
+        t, ek, ep = _energies(run)
+        lr = late_ratio(t, ek, ep, late_time, blocks)
+        m = modes[run["network"]["name"]]
+        V, E = run["V"], run["E"]
+        net = {k: v for k, v in run["network"].items() if k != "name"}
+        cases.append({
+            "network": net, "name": run["network"]["name"], "V": V, "E": E,
+            "gamma": run["disturbance"]["gamma"], "replicas": run["replicas"],
+            "late_ratio": lr.mean, "late_ratio_err": lr.error, "late_window": [late_time,
+                                                                               float(t[-1])],
+            "predicted_ratio": V / (V - 2),
+            "predicted_ratio_soft_modes": m["predicted_ratio_soft"],
+            "soft_modes": m["soft_modes"],
+            "deviation_sigma": (lr.mean - V / (V - 2)) / lr.error if lr.error > 0 else None,
+            **soft_modes_explaining(lr.mean, V, np.asarray(m["omega2"])),
+            "max_rel_energy_error": run["max_rel_energy_error"], "dt": run["dt"],
+            "stress_free": run["stress_free"], "residual_energy": run["residual_energy"],
+            "residual_over_disturbance": run["residual_over_disturbance"],
+            "run": _rel(path),
+        })
+        series.append((run, t, ek, ep))
+    strain = []
+    for path in strain_runs:
+        run = json.loads(Path(path).read_text())
+        t, ek, ep = _energies(run)
+        sel = t >= late_time
+        msq = mean_squared_strain(ep[sel], run["E"])
+        per_rep = msq.mean(axis=0)
+        g = run["disturbance"]["gamma"]
+        strain.append({
+            "network": {k: v for k, v in run["network"].items() if k != "name"},
+            "name": run["network"]["name"], "V": run["V"], "E": run["E"], "gamma": g,
+            "replicas": run["replicas"],
+            "mean_sq_strain": float(msq.mean()),
+            "mean_sq_strain_err": float(per_rep.std(ddof=1) / np.sqrt(len(per_rep)))
+            if len(per_rep) > 1 else None,
+            "predicted": run["V"] / (2 * run["E"]) * g * g,
+            "ratio_to_predicted": float(msq.mean()) / (run["V"] / (2 * run["E"]) * g * g),
+            "residual_mean_sq_strain": 2 * run["residual_energy"] / run["E"],
+            "max_rel_energy_error": run["max_rel_energy_error"], "dt": run["dt"],
+            "run": _rel(path),
+        })
+    fig = plot_energy_ratio(series, cases, strain, late_time)
+    for path in (png, pdf):
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    write_json(out_json, {
+        "product": "energy_ratio", "late_time": late_time, "blocks": blocks,
+        "cases": cases, "strain_law": strain,
+        "modes": modes,
+        "notes": ("late_ratio = <E_K>/<E_P> over t >= late_time, error from block averages "
+                  "(blocks per replica x replicas). predicted_ratio = V/(V-2) (paper); "
+                  "predicted_ratio_soft_modes treats the Hessian's soft modes (omega^2 below "
+                  "each threshold) as quartic, <E_P> = kT/4 each. mean_sq_strain = "
+                  "2<E_P>/(k0 E), exact for uniform springs; it includes the relaxed "
+                  "network's residual strain (residual_mean_sq_strain)."),
+        "runs": [_rel(p) for p in [*series_runs, *strain_runs]],
+    })

@@ -1,6 +1,7 @@
 """Real Snakemake, real LAMMPS, end to end on a small configuration."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -21,6 +22,14 @@ SMALL = {
                    "accept_unconverged": True},
     "shapes": {"networks": ["amorphous_small", "ico", "chiral", "r20"]},
     "stress_free_study": {"sizes": [20, 30], "seeds": [1, 2]},
+    "scenes": {
+        "ratio": {"networks": ["r20", "amorphous_small"],
+                  "disturbance": {"kind": "uniform", "gamma": [0.05, 0.1]},
+                  "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
+                  "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
+    },
+    "energy_ratio": {"series_scene": "ratio", "strain_scenes": ["ratio"], "late_time": 5.0,
+                     "blocks": 4},
 }
 
 SHAPES_KEYS = {"network", "V", "E", "F", "max_strain", "residual_energy", "out_of_plane_max",
@@ -46,7 +55,7 @@ def small_run(tmp_path_factory, root):
 
 def test_products_and_contract(small_run):
     fig = small_run / "results" / "figures"
-    for product in ("shapes", "stress_free_study"):
+    for product in ("shapes", "stress_free_study", "energy_ratio"):
         for ext in ("png", "pdf", "json"):
             assert (fig / f"{product}.{ext}").stat().st_size > 0
     data = json.loads((fig / "shapes.json").read_text())
@@ -66,6 +75,37 @@ def test_products_and_contract(small_run):
     assert (small_run / "results" / "benchmarks" / "minimize" / "chiral.tsv").is_file()
     study = json.loads((fig / "stress_free_study.json").read_text())
     assert sum(g["networks"] for g in study["by_V"]) == 4
+
+
+def test_energy_ratio_contract(small_run):
+    data = json.loads((small_run / "results" / "figures" / "energy_ratio.json").read_text())
+    assert len(data["cases"]) == 4 and len(data["strain_law"]) == 4
+    for c in data["cases"]:
+        assert {"network", "V", "E", "gamma", "replicas", "late_ratio", "late_ratio_err",
+                "predicted_ratio", "max_rel_energy_error"} <= set(c)
+        assert c["predicted_ratio"] == pytest.approx(c["V"] / (c["V"] - 2))
+        assert 0 < c["max_rel_energy_error"] < 1e-3
+        assert c["late_ratio_err"] > 0
+    for s in data["strain_law"]:
+        assert s["predicted"] == pytest.approx(s["V"] / (2 * s["E"]) * s["gamma"] ** 2)
+    run = json.loads((small_run / "results/ratio/r20/gamma0.1/run.json").read_text())
+    for key in ("config_hash", "lammps_version", "lammps_command", "wall_seconds"):
+        assert run["provenance"][key]
+    assert run["seeds"] == [[1, 0], [1, 1]] and run["dt"] == 0.02
+
+
+def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
+    cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+    cfg["scenes"]["ratio"]["disturbance"]["gamma"].append(0.2)
+    alt = small_run / "config_more.yaml"
+    alt.write_text(yaml.safe_dump(cfg))
+    proc = snakemake(small_run, root, "-n", "--configfile", str(alt))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    out = proc.stdout + proc.stderr
+    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", out, re.M))
+    assert jobs.get("nve") == "2"  # gamma 0.2 on each of the two networks
+    assert jobs.get("energy_ratio") == "1"
+    assert "minimize" not in jobs and "build_mesh" not in jobs
 
 
 def test_rerun_has_nothing_to_do(small_run, root):

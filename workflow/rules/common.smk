@@ -15,4 +15,6 @@ def all_products():
     out = expand("results/figures/shapes.{ext}", ext=["png", "pdf", "json"])
     if sfc.study_networks(config):
         out += expand("results/figures/stress_free_study.{ext}", ext=["png", "pdf", "json"])
+    if config.get("energy_ratio"):
+        out += expand("results/figures/energy_ratio.{ext}", ext=["png", "pdf", "json"])
     return out

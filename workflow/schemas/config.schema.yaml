@@ -100,3 +100,102 @@ properties:
         type: array
         uniqueItems: true
         items: {type: integer, minimum: 0}
+  scenes:
+    type: object
+    description: dynamics scenes; each runs its networks under its disturbances
+    propertyNames:
+      pattern: "^[A-Za-z0-9_-]+$"
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [networks, disturbance, replicas, duration, dt, energy_tolerance, observables]
+      properties:
+        networks:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: string}
+        disturbance:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [uniform, gaussian, breathing]}
+          allOf:
+            - if: {properties: {kind: {const: uniform}}}
+              then:
+                additionalProperties: false
+                required: [gamma]
+                properties:
+                  kind: {const: uniform}
+                  gamma:
+                    type: array
+                    minItems: 1
+                    uniqueItems: true
+                    items: {type: number, exclusiveMinimum: 0}
+            - if: {properties: {kind: {const: gaussian}}}
+              then:
+                additionalProperties: false
+                required: [mu, sigma_over_mu]
+                properties:
+                  kind: {const: gaussian}
+                  mu:
+                    type: array
+                    minItems: 1
+                    uniqueItems: true
+                    items: {type: number, exclusiveMinimum: 0}
+                  sigma_over_mu:
+                    type: array
+                    minItems: 1
+                    uniqueItems: true
+                    items: {type: number, minimum: 0}
+            - if: {properties: {kind: {const: breathing}}}
+              then:
+                additionalProperties: false
+                required: [amplitude]
+                properties:
+                  kind: {const: breathing}
+                  amplitude:
+                    type: array
+                    minItems: 1
+                    items: {type: number, exclusiveMinimum: 0}
+        replicas: {type: integer, minimum: 1, maximum: 10000}
+        seed: {type: integer, minimum: 0, default: 1}
+        duration: {type: number, exclusiveMinimum: 0, description: simulated time, tau0}
+        dt: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: timestep, tau0}
+        energy_tolerance:
+          type: number
+          exclusiveMinimum: 0
+          description: a run whose max|E(t) - E0|/E0 exceeds this fails
+        remove_momentum: {type: boolean, default: false}
+        velocity_log_per_decade: {type: integer, minimum: 0, default: 0}
+        observables:
+          type: object
+          additionalProperties: false
+          description: output cadence of each observable the scene needs, tau0
+          properties:
+            energies: {type: number, exclusiveMinimum: 0}
+            rg: {type: number, exclusiveMinimum: 0}
+            velocities: {type: number, exclusiveMinimum: 0}
+            frames: {type: number, exclusiveMinimum: 0}
+  modes:
+    type: object
+    additionalProperties: false
+    properties:
+      soft_thresholds:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        default: [1.0e-6, 1.0e-4]
+  energy_ratio:
+    type: object
+    additionalProperties: false
+    required: [series_scene, strain_scenes]
+    properties:
+      series_scene: {type: string, description: scene of the E_K/E_P(t) panels}
+      strain_scenes:
+        type: array
+        minItems: 1
+        items: {type: string}
+        description: scenes whose runs make the bond-strain law
+      late_time: {type: number, minimum: 0, default: 50.0}
+      blocks: {type: integer, minimum: 2, default: 10}

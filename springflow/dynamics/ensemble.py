@@ -1,0 +1,84 @@
+"""Replica ensembles: R copies of one network in one LAMMPS data file, one molecule each."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .disturbance import gaussian_speed, remove_rigid_motion, replica_rng, uniform
+
+
+@dataclass(frozen=True)
+class Ensemble:
+    """R non-interacting replicas of a network (springs only, so they never interact).
+
+    Attributes
+    ----------
+    positions, velocities : (R V, 3) arrays, replica r occupying rows r V .. (r+1) V - 1
+    bonds : (R E, 2) int
+    molecules : (R V,) int, replica r has molecule id r + 1
+    replicas : int
+    seeds : list of (seed, replica) pairs that generated each replica's velocities
+    """
+
+    positions: np.ndarray
+    velocities: np.ndarray
+    bonds: np.ndarray
+    molecules: np.ndarray
+    replicas: int
+    seeds: list
+
+
+def disturbance_velocities(n: int, disturbance: dict, rng: np.random.Generator) -> np.ndarray:
+    """Velocities of one replica for a disturbance spec {kind: uniform, gamma} or
+    {kind: gaussian, mu, sigma}."""
+    kind = disturbance.get("kind")
+    if kind == "uniform":
+        return uniform(n, float(disturbance["gamma"]), rng)
+    if kind == "gaussian":
+        return gaussian_speed(n, float(disturbance["mu"]), float(disturbance["sigma"]), rng)
+    if kind == "breathing":
+        return np.zeros((n, 3))
+    raise ValueError(f"disturbance kind must be uniform, gaussian or breathing, got {kind!r}")
+
+
+def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
+                   replicas: int, seed: int, remove_momentum: bool = False,
+                   first_replica: int = 0) -> Ensemble:
+    """Replicas ``first_replica .. first_replica + replicas - 1`` of a disturbed network.
+
+    Replica k's velocities come from :func:`replica_rng` (seed, k) only, so an ensemble and
+    the single-replica runs of its members start from identical states.
+    A ``breathing`` disturbance displaces every particle radially by ``amplitude`` (l0)
+    with zero velocity instead.
+    """
+    if not isinstance(replicas, int) or replicas < 1:
+        raise ValueError(f"replicas must be a positive integer, got {replicas!r}")
+    x = np.asarray(positions, float)
+    b = np.asarray(bonds)
+    n = len(x)
+    xs, vs, seeds = [], [], []
+    for k in range(first_replica, first_replica + replicas):
+        rng = replica_rng(seed, k)
+        v = disturbance_velocities(n, disturbance, rng)
+        xk = x
+        if disturbance.get("kind") == "breathing":
+            c = x.mean(axis=0)
+            r = x - c
+            xk = x + float(disturbance["amplitude"]) * r / np.linalg.norm(r, axis=1,
+                                                                           keepdims=True)
+        if remove_momentum:
+            v = remove_rigid_motion(xk, v)
+        xs.append(xk)
+        vs.append(v)
+        seeds.append([int(seed), int(k)])
+    R = replicas
+    return Ensemble(
+        positions=np.concatenate(xs),
+        velocities=np.concatenate(vs),
+        bonds=np.concatenate([b + r * n for r in range(R)]),
+        molecules=np.repeat(np.arange(1, R + 1), n),
+        replicas=R,
+        seeds=seeds,
+    )

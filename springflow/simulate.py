@@ -1,0 +1,166 @@
+"""NVE velocity-Verlet runs of disturbed networks in LAMMPS (``lammps_inputs/in.nve``).
+
+Only the observables a scene asks for are switched on, each at its own cadence:
+
+=================  ==========================================  ======================
+observable         LAMMPS output                               file
+=================  ==========================================  ======================
+``energies``       ke/atom + pe/atom bond, reduce/chunk         ``energies.txt``
+                   molecule, fix ave/time (per replica)
+``rg``             gyration/chunk molecule, fix ave/time        ``rg.txt``
+``velocities``     dump custom id mol vx vy vz (linear or log)  ``velocities.dump``
+``frames``         dump custom id mol x y z                     ``frames.dump``
+(always)           thermo: step, time, progress, etotal         the LAMMPS log
+=================  ==========================================  ======================
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .dynamics.ensemble import Ensemble
+from .lammps.datafile import write_data
+from .lammps.log import thermo_blocks
+from .lammps.outputs import read_ave_time_vector
+from .lammps.runner import LammpsError, run_lammps
+
+OBSERVABLES = ("energies", "rg", "velocities", "frames")
+
+
+class EnergyConservationError(RuntimeError):
+    """The measured energy error of a run exceeds its tolerance."""
+
+
+@dataclass
+class NVEResult:
+    """A finished NVE run.
+
+    Attributes
+    ----------
+    times : (T,) thermo times, tau0; etotal : (T,) total energy, k0 l0^2
+    max_rel_energy_error : max |E(t) - E0| / E0 over the thermo rows (and, with
+        ``energies``, over every replica's own energy series)
+    files : observable name -> output path
+    data : the ensemble's data file; log : the LAMMPS log
+    """
+
+    times: np.ndarray
+    etotal: np.ndarray
+    max_rel_energy_error: float
+    files: dict[str, str]
+    data: str
+    log: str
+    lammps_version: str
+    command: list[str]
+    wall_seconds: float
+    loop_seconds: float
+    steps: int
+    halted: bool = False
+    extra: dict = field(default_factory=dict)
+
+
+def _loop_time(log_text: str) -> float:
+    for line in log_text.splitlines():
+        if line.startswith("Loop time of"):
+            return float(line.split()[3])
+    return float("nan")
+
+
+def run_nve(
+    ensemble: Ensemble,
+    *,
+    dt: float,
+    steps: int,
+    workdir: str | os.PathLike,
+    observables: dict[str, int] | None = None,
+    velocity_log_per_decade: int = 0,
+    halt_rg: float = 0.0,
+    progress_every: int | None = None,
+    energy_tolerance: float | None = None,
+    label: str = "",
+    executable: str | None = None,
+    nprocs: int = 1,
+) -> NVEResult:
+    """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
+
+    Parameters
+    ----------
+    ensemble : replicas, positions and velocities (springs k0 = l0 = 1)
+    dt : timestep, tau0; steps : number of steps
+    workdir : where the data file, log and outputs go
+    observables : {name: every} for names in :data:`OBSERVABLES` (every in steps);
+        absent names are not computed, stored or dumped at all
+    velocity_log_per_decade : > 0 dumps velocities log-spaced in time instead
+    halt_rg : > 0 stops the run once every replica's R_g is below it (l0)
+    energy_tolerance : raise :class:`EnergyConservationError` if the relative energy
+        error exceeds it (message names ``label``, dt and the error)
+
+    Raises
+    ------
+    LammpsError, EnergyConservationError, ValueError
+    """
+    obs = dict(observables or {})
+    unknown = set(obs) - set(OBSERVABLES)
+    if unknown:
+        raise ValueError(f"unknown observables {sorted(unknown)}; allowed: {OBSERVABLES}")
+    if not (np.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be > 0, got {dt!r}")
+    if not isinstance(steps, int) or steps < 1:
+        raise ValueError(f"steps must be a positive integer, got {steps!r}")
+    for k, v in obs.items():
+        if not isinstance(v, int) or v < 1:
+            raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
+                             f"got {v!r}")
+    workdir = Path(workdir).resolve()
+    workdir.mkdir(parents=True, exist_ok=True)
+    data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
+                      molecules=ensemble.molecules, velocities=ensemble.velocities,
+                      title=f"springflow ensemble {label}")
+    progress = progress_every or max(1, steps // 100)
+    extent = float(np.ptp(ensemble.positions, axis=0).max())
+    variables = {
+        "data": data, "prefix": f"{workdir}/", "dt": repr(float(dt)), "steps": steps,
+        "comm_cutoff": f"{max(4.0, 1.5 * extent):.3f}", "progress_every": progress,
+        "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
+        "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
+        "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
+        "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
+    }
+    run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
+                     executable=executable, nprocs=nprocs)
+    try:
+        blocks = thermo_blocks(run.log_text)
+    except ValueError as exc:
+        raise LammpsError(f"NVE run {label}: {exc} (the integration blew up)", run.log) from exc
+    th = blocks[-1]
+    E = th["TotEng"]
+    err = float(np.max(np.abs(E - E[0])) / abs(E[0])) if E[0] != 0 else float("nan")
+    files = {}
+    names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
+             "frames": "frames.dump"}
+    for k in obs:
+        p = workdir / names[k]
+        if not p.is_file():
+            raise LammpsError(f"NVE run {label}: expected output {p.name} is missing", run.log)
+        files[k] = str(p)
+    if "energies" in files:
+        _, ev = read_ave_time_vector(files["energies"])
+        Er = ev[:, :, 0] + ev[:, :, 1]
+        err = max(err, float(np.max(np.abs(Er - Er[0]) / np.abs(Er[0]))))
+    halted = "fix halt condition met" in run.log_text.lower() or (
+        int(th["Step"][-1]) < steps)
+    res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
+                    data=str(data), log=str(run.log), lammps_version=run.version,
+                    command=run.command, wall_seconds=run.wall_seconds,
+                    loop_seconds=_loop_time(run.log_text), steps=int(th["Step"][-1]),
+                    halted=halted)
+    if energy_tolerance is not None and not err <= energy_tolerance:
+        raise EnergyConservationError(
+            f"{label}: relative energy error {err:.3e} exceeds the tolerance "
+            f"{energy_tolerance:.1e} at dt = {dt} tau0 (LAMMPS log: {run.log}); "
+            "reduce dt (the error of velocity-Verlet scales as dt^2)")
+    return res

@@ -1,0 +1,85 @@
+import numpy as np
+import pytest
+from scipy import stats
+
+from springflow.dynamics import build_ensemble, gaussian_speed, remove_rigid_motion, uniform
+from springflow.dynamics.disturbance import replica_rng
+from springflow.mesh import regular
+
+N = 200_000
+
+
+def test_uniform_moments_and_isotropy():
+    g = 0.2
+    v = uniform(N, g, np.random.default_rng(1))
+    assert v.shape == (N, 3) and np.abs(v).max() <= g
+    # each component uniform on [-g, g]: mean 0, variance g^2/3 (sampling error ~ 1/sqrt(N))
+    se_mean = g / np.sqrt(3 * N)
+    assert np.all(np.abs(v.mean(axis=0)) < 5 * se_mean)
+    var = v.var(axis=0)
+    se_var = np.sqrt((g**4 / 5 - g**4 / 9) / N)
+    assert np.all(np.abs(var - g * g / 3) < 5 * se_var)
+    # components independent: off-diagonal covariances vanish
+    c = np.cov(v.T)
+    assert np.all(np.abs(c[~np.eye(3, dtype=bool)]) < 5 * g * g / 3 / np.sqrt(N))
+    # mean kinetic energy per particle 3 g^2 / 6 = g^2 / 2, as the paper's E_K(0) = V g^2 / 2
+    assert 0.5 * np.mean(np.sum(v * v, axis=1)) == pytest.approx(g * g / 2, rel=0.01)
+    for k in range(3):
+        assert stats.kstest(v[:, k], stats.uniform(-g, 2 * g).cdf).pvalue > 1e-3
+
+
+def test_gaussian_speed_moments_and_isotropic_directions():
+    mu, sigma = 0.1, 0.01
+    v = gaussian_speed(N, mu, sigma, np.random.default_rng(2))
+    s = np.linalg.norm(v, axis=1)
+    assert abs(s.mean() - mu) < 5 * sigma / np.sqrt(N)
+    assert abs(s.std() - sigma) < 5 * sigma / np.sqrt(2 * N)
+    n = v / s[:, None]
+    assert np.all(np.abs(n.mean(axis=0)) < 5 / np.sqrt(3 * N))
+    # cos(theta) uniform on [-1, 1] and phi uniform on [0, 2 pi): directions uniform on sphere
+    assert stats.kstest(n[:, 2], stats.uniform(-1, 2).cdf).pvalue > 1e-3
+    phi = np.mod(np.arctan2(n[:, 1], n[:, 0]), 2 * np.pi)
+    assert stats.kstest(phi, stats.uniform(0, 2 * np.pi).cdf).pvalue > 1e-3
+
+
+def test_gaussian_no_cutoff_folds_negative_speeds():
+    v = gaussian_speed(N, 0.1, 0.1, np.random.default_rng(3))
+    s = np.linalg.norm(v, axis=1)
+    # |N(mu, sigma)| is a folded normal: its mean is known in closed form
+    mu, sig = 0.1, 0.1
+    folded = sig * np.sqrt(2 / np.pi) * np.exp(-mu**2 / (2 * sig**2)) + mu * (
+        1 - 2 * stats.norm.cdf(-mu / sig))
+    assert s.mean() == pytest.approx(folded, rel=0.01)
+
+
+def test_remove_rigid_motion():
+    m = regular(3, 0)
+    v = uniform(m.V, 0.1, np.random.default_rng(4))
+    w = remove_rigid_motion(m.positions, v)
+    r = m.positions - m.positions.mean(axis=0)
+    assert np.abs(w.sum(axis=0)).max() < 1e-13
+    assert np.abs(np.cross(r, w).sum(axis=0)).max() < 1e-12
+    assert 0.5 * np.sum(w * w) < 0.5 * np.sum(v * v)
+
+
+def test_replica_seeds_are_independent_of_ensemble_size():
+    m = regular(2, 0)
+    d = {"kind": "uniform", "gamma": 0.1}
+    big = build_ensemble(m.positions, m.bonds, d, replicas=3, seed=7)
+    one = build_ensemble(m.positions, m.bonds, d, replicas=1, seed=7, first_replica=2)
+    np.testing.assert_array_equal(big.velocities[2 * m.V:], one.velocities)
+    assert not np.allclose(big.velocities[:m.V], big.velocities[m.V:2 * m.V])
+    assert np.array_equal(big.molecules, np.repeat([1, 2, 3], m.V))
+    assert big.bonds.max() == 3 * m.V - 1
+
+
+@pytest.mark.parametrize("call,match", [
+    (lambda: uniform(10, 0.0, replica_rng(1, 0)), "gamma"),
+    (lambda: uniform(10, -1.0, replica_rng(1, 0)), "gamma"),
+    (lambda: gaussian_speed(10, 0.0, 0.1, replica_rng(1, 0)), "mu"),
+    (lambda: gaussian_speed(10, 0.1, -0.1, replica_rng(1, 0)), "sigma"),
+    (lambda: replica_rng(-1, 0), "seed"),
+])
+def test_bad_disturbance_input(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()

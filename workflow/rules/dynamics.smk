@@ -1,0 +1,42 @@
+# Stage 3: disturbed NVE dynamics of relaxed networks, one LAMMPS job per
+# (scene, network, disturbance case), replicas integrated together in that job.
+
+from springflow.scenes import job_params, scene_cases
+
+
+wildcard_constraints:
+    scene="|".join(config.get("scenes", {}) or ["__none__"]),
+
+
+rule nve:
+    input:
+        data="results/relaxed/{network}/minimized.data",
+        relax="results/relaxed/{network}/relax.json",
+    output:
+        run="results/{scene}/{network}/{case}/run.json",
+    params:
+        scene=lambda w: job_params(config["scenes"][w.scene], w.case),
+        spec=lambda w: network_spec(w.network),
+        workdir=lambda w: f"results/{w.scene}/{w.network}/{w.case}/lammps",
+        executable=LAMMPS.get("executable"),
+        nprocs=LAMMPS.get("nprocs", 1),
+    log:
+        "logs/nve/{scene}/{network}/{case}.log",
+    benchmark:
+        "results/benchmarks/nve/{scene}/{network}/{case}.tsv"
+    script:
+        "../scripts/nve.py"
+
+
+rule modes:
+    input:
+        mesh="results/meshes/{network}/mesh.npz",
+        data="results/relaxed/{network}/minimized.data",
+    output:
+        json="results/modes/{network}/modes.json",
+    params:
+        thresholds=config.get("modes", {}).get("soft_thresholds", [1e-6, 1e-4]),
+    log:
+        "logs/modes/{network}.log",
+    script:
+        "../scripts/modes.py"
