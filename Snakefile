@@ -15,6 +15,7 @@ include: "workflow/rules/minimize.smk"
 include: "workflow/rules/shapes.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/energy_ratio.smk"
+include: "workflow/rules/dynamics_products.smk"
 
 
 rule all:

@@ -63,6 +63,75 @@ scenes:
     energy_tolerance: 1.0e-4
     observables: {energies: 0.1}
 
+  spectra:                  # paper Fig. 2: E_K(t) of (7,0), windows up to t = 5000
+    networks: [regular_7_0]
+    disturbance: {kind: uniform, gamma: [1.0e-6, 0.2]}
+    replicas: 1
+    seed: 3
+    duration: 5000.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    observables: {energies: 0.05}
+  spectra_table:            # period of omega_M over (7,q), q = 0..7, and amorphous
+    networks: [regular_p7_q0, regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4,
+               regular_p7_q5, regular_p7_q6, regular_p7_q7, amorphous_n492_s1]
+    disturbance: {kind: uniform, gamma: [1.0e-6, 0.01, 0.2]}
+    replicas: 1
+    seed: 4
+    duration: 1000.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    observables: {energies: 0.05}
+  breathing:                # uniform outward radial displacement, zero velocity
+    networks: [regular_7_0]
+    disturbance: {kind: breathing, amplitude: [0.01]}
+    replicas: 1
+    duration: 200.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    observables: {rg: 0.05}
+  crumpling:                # paper Fig. 3(a-c); stops once every replica has crumpled
+    networks: [regular_7_0, amorphous_n492_s1]
+    disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
+    replicas: 4             # the paper uses 60
+    seed: 5
+    duration: 1500.0
+    dt: 0.02
+    energy_tolerance: 1.0e-3
+    halt_below: 0.25
+    observables: {rg: 1.0, frames: 50.0}
+  crumpling_family:         # paper Fig. 3(d): (7,q), q = 1..7
+    networks: [regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4, regular_p7_q5,
+               regular_p7_q6, regular_p7_q7]
+    disturbance: {kind: uniform, gamma: [0.14, 0.18]}
+    replicas: 3
+    seed: 5
+    duration: 1000.0
+    dt: 0.02
+    energy_tolerance: 1.0e-3
+    halt_below: 0.25
+    observables: {rg: 1.0}
+  speeds:                   # paper Fig. 5: uniform starts
+    networks: [regular_10_0, amorphous_n1002_s1]
+    disturbance: {kind: uniform, gamma: [0.001, 0.01, 0.1, 0.2]}
+    replicas: 4
+    seed: 6
+    duration: 20.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    velocity_log_per_decade: 10
+    observables: {velocities: 0.01}
+  speeds_gaussian:          # paper Fig. 6: isotropic Gaussian-speed starts
+    networks: [regular_10_0, amorphous_n1002_s1]
+    disturbance: {kind: gaussian, mu: [0.01, 0.1], sigma_over_mu: [0.1, 0.25]}
+    replicas: 4
+    seed: 7
+    duration: 20.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    velocity_log_per_decade: 10
+    observables: {velocities: 0.01}
+
 # Hessian normal modes of relaxed networks: soft modes are those with omega^2 below each
 # threshold (k0/m).
 modes:
@@ -74,3 +143,24 @@ energy_ratio:
   strain_scenes: [energy_ratio, strain_law]
   late_time: 50.0
   blocks: 10
+
+# Product 'spectra' (paper Fig. 2 and Sec. III B).
+spectra:
+  main_scene: spectra
+  table_scene: spectra_table
+  breathing_scene: breathing
+  fraction: 0.01            # omega_M rule: highest peak with >= 1% of the largest amplitude
+  windows: [1000, 2000, 5000]
+
+# Product 'crumpling' (paper Fig. 3).
+crumpling:
+  scenes: [crumpling, crumpling_family]
+  threshold: 0.5            # tau_c: first time R_g^2/R^2 < threshold
+  series_network: regular_7_0
+  snapshot_gamma: 0.14
+
+# Products 'speeds' and 'speeds_gaussian' (paper Figs. 5 and 6).
+speeds:
+  scene: speeds
+speeds_gaussian:
+  scene: speeds_gaussian

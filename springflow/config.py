@@ -87,6 +87,33 @@ def check_config(config: dict) -> None:
             if every < sc["dt"]:
                 raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter than "
                                  f"dt = {sc['dt']}")
+    def need(product, key, names, kinds, observable):
+        for n in names:
+            if n not in scenes:
+                raise ValueError(f"{product}.{key}: scene {n!r} is not defined under scenes "
+                                 f"(defined: {sorted(scenes)})")
+            if scenes[n]["disturbance"]["kind"] not in kinds:
+                raise ValueError(f"{product}.{key}: scene {n!r} must use a {' or '.join(kinds)} "
+                                 "disturbance")
+            if observable not in scenes[n]["observables"]:
+                raise ValueError(f"{product}.{key}: scene {n!r} must list the "
+                                 f"{observable!r} observable")
+
+    if sp := config.get("spectra"):
+        need("spectra", "main_scene", [sp["main_scene"]], ["uniform"], "energies")
+        need("spectra", "table_scene", [sp["table_scene"]], ["uniform"], "energies")
+        need("spectra", "breathing_scene", [sp["breathing_scene"]], ["breathing"], "rg")
+    if cp := config.get("crumpling"):
+        need("crumpling", "scenes", cp["scenes"], ["uniform"], "rg")
+        for n in cp["scenes"]:
+            hb = scenes[n].get("halt_below")
+            if hb is not None and hb >= cp["threshold"]:
+                raise ValueError(f"scenes.{n}.halt_below = {hb} must be below "
+                                 f"crumpling.threshold = {cp['threshold']}, or collapse "
+                                 "times are cut off")
+    for prod, kinds in (("speeds", ["uniform"]), ("speeds_gaussian", ["gaussian"])):
+        if pc := config.get(prod):
+            need(prod, "scene", [pc["scene"]], kinds, "velocities")
     er = config.get("energy_ratio")
     if er:
         for key, names in (("series_scene", [er["series_scene"]]),

@@ -235,9 +235,17 @@ def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> 
     x = read_data(data).positions
     m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds))
     counts = {f"{t:g}": int(np.count_nonzero(m.omega2 < t)) - 6 for t in thresholds}
+    # Rayleigh quotient of a uniform radial (breathing) displacement: its frequency if it
+    # were a normal mode
+    from .analysis.modes import hessian
+
+    r = x - x.mean(axis=0)
+    u = (r / np.linalg.norm(r, axis=1, keepdims=True)).ravel()
+    breathing = float(np.sqrt(u @ (hessian(x, mesh.bonds) @ u) / (u @ u)))
     rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
            "dt_limit_verlet": 2.0 / m.omega_max,
            "lowest_nonzero_omegas": m.lowest_nonzero(5),
+           "breathing_rayleigh_omega": breathing,
            "soft_modes": counts,
            "predicted_ratio_soft": {t: equipartition_ratio(mesh.V, mesh.E, c)
                                     for t, c in counts.items()},
@@ -272,9 +280,13 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                          int(scene["replicas"]), int(scene["seed"]),
                          remove_momentum=bool(scene.get("remove_momentum", False)))
     label = f"scene {scene_name}, network {network}, {case}"
+    R = radius_of_gyration(relaxed.positions)
+    halt = scene.get("halt_below")
+    halt_rg = float(np.sqrt(halt) * R) if halt else 0.0
     shutil.rmtree(workdir, ignore_errors=True)
     res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
                   velocity_log_per_decade=int(scene.get("velocity_log_per_decade", 0)),
+                  halt_rg=halt_rg,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
                   executable=executable, nprocs=nprocs)
     V = relaxed.positions.shape[0]
@@ -286,6 +298,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
         "remove_momentum": bool(scene.get("remove_momentum", False)),
         "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
+        "R": R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
         "observables_every_steps": obs,
         "files": {k: _rel(v) for k, v in res.files.items()},
         "data": _rel(res.data), "log": _rel(res.log),

@@ -27,9 +27,38 @@ SMALL = {
                   "disturbance": {"kind": "uniform", "gamma": [0.05, 0.1]},
                   "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
                   "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
+        "spec": {"networks": ["r20"], "disturbance": {"kind": "uniform", "gamma": [1e-6, 0.2]},
+                 "replicas": 1, "duration": 100.0, "dt": 0.02, "energy_tolerance": 1e-3,
+                 "observables": {"energies": 0.05}},
+        "spec_table": {"networks": ["r20", "chiral"],
+                       "disturbance": {"kind": "uniform", "gamma": [0.01]}, "replicas": 1,
+                       "duration": 50.0, "dt": 0.02, "energy_tolerance": 1e-3,
+                       "observables": {"energies": 0.05}},
+        "breathe": {"networks": ["r20"], "disturbance": {"kind": "breathing",
+                                                         "amplitude": [0.01]},
+                    "replicas": 1, "duration": 50.0, "dt": 0.02, "energy_tolerance": 1e-3,
+                    "observables": {"rg": 0.05}},
+        "crumple": {"networks": ["r20", "amorphous_small"],
+                    "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
+                    "duration": 60.0, "dt": 0.02, "energy_tolerance": 1e-2,
+                    "halt_below": 0.2, "observables": {"rg": 0.5, "frames": 10.0}},
+        "speed": {"networks": ["r20", "amorphous_small"],
+                  "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
+                  "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,
+                  "velocity_log_per_decade": 5, "observables": {"velocities": 0.01}},
+        "speed_g": {"networks": ["r20"],
+                    "disturbance": {"kind": "gaussian", "mu": [0.1], "sigma_over_mu": [0.1]},
+                    "replicas": 2, "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,
+                    "velocity_log_per_decade": 5, "observables": {"velocities": 0.01}},
     },
     "energy_ratio": {"series_scene": "ratio", "strain_scenes": ["ratio"], "late_time": 5.0,
                      "blocks": 4},
+    "spectra": {"main_scene": "spec", "table_scene": "spec_table", "breathing_scene": "breathe",
+                "windows": [50, 100]},
+    "crumpling": {"scenes": ["crumple"], "threshold": 0.5, "series_network": "r20",
+                  "snapshot_gamma": 0.6},
+    "speeds": {"scene": "speed"},
+    "speeds_gaussian": {"scene": "speed_g"},
 }
 
 SHAPES_KEYS = {"network", "V", "E", "F", "max_strain", "residual_energy", "out_of_plane_max",
@@ -55,7 +84,8 @@ def small_run(tmp_path_factory, root):
 
 def test_products_and_contract(small_run):
     fig = small_run / "results" / "figures"
-    for product in ("shapes", "stress_free_study", "energy_ratio"):
+    for product in ("shapes", "stress_free_study", "energy_ratio", "spectra", "crumpling",
+                    "speeds", "speeds_gaussian"):
         for ext in ("png", "pdf", "json"):
             assert (fig / f"{product}.{ext}").stat().st_size > 0
     data = json.loads((fig / "shapes.json").read_text())
@@ -92,6 +122,29 @@ def test_energy_ratio_contract(small_run):
     for key in ("config_hash", "lammps_version", "lammps_command", "wall_seconds"):
         assert run["provenance"][key]
     assert run["seeds"] == [[1, 0], [1, 1]] and run["dt"] == 0.02
+
+
+def test_dynamics_products_contract(small_run):
+    fig = small_run / "results" / "figures"
+    sp = json.loads((fig / "spectra.json").read_text())
+    assert len(sp["cases"]) == 2 and len(sp["table"]) == 2
+    for c in sp["cases"]:
+        assert {"network", "gamma", "omega_M", "period_M"} <= set(c)
+        assert c["period_M"] == pytest.approx(2 * 3.141592653589793 / c["omega_M"])
+    b = sp["breathing"][0]
+    assert {"network", "omega_g", "hessian_omegas"} <= set(b) and b["omega_g"] > 0
+    cr = json.loads((fig / "crumpling.json").read_text())
+    for c in cr["collapse"]:
+        assert {"network", "V", "gamma", "replicas", "collapsed", "window", "median_tau_c",
+                "ci_low", "ci_high"} <= set(c)
+        assert 0 <= c["collapsed"] <= c["replicas"]
+    assert set(cr["gamma_c"]) == {"regular", "amorphous"}
+    assert all("definition" in v for v in cr["gamma_c"].values())
+    for name, keys in (("speeds", {"gamma"}), ("speeds_gaussian", {"mu", "sigma"})):
+        d = json.loads((fig / f"{name}.json").read_text())
+        for c in d["cases"]:
+            assert {"network", "v_p", "relaxation_time"} | keys <= set(c)
+            assert c["v_p"] > 0
 
 
 def test_adding_a_gamma_adds_only_its_jobs(small_run, root):

@@ -168,6 +168,11 @@ properties:
           description: a run whose max|E(t) - E0|/E0 exceeds this fails
         remove_momentum: {type: boolean, default: false}
         velocity_log_per_decade: {type: integer, minimum: 0, default: 0}
+        halt_below:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 1
+          description: stop once every replica's R_g^2/R^2 is below this (crumpled)
         observables:
           type: object
           additionalProperties: false
@@ -199,3 +204,41 @@ properties:
         description: scenes whose runs make the bond-strain law
       late_time: {type: number, minimum: 0, default: 50.0}
       blocks: {type: integer, minimum: 2, default: 10}
+  spectra:
+    type: object
+    additionalProperties: false
+    required: [main_scene, table_scene, breathing_scene]
+    properties:
+      main_scene: {type: string}
+      table_scene: {type: string}
+      breathing_scene: {type: string}
+      fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01}
+      windows:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        default: [1000, 2000, 5000]
+  crumpling:
+    type: object
+    additionalProperties: false
+    required: [scenes, threshold, series_network]
+    properties:
+      scenes:
+        type: array
+        minItems: 1
+        items: {type: string}
+      threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      series_network: {type: string}
+      snapshot_gamma: {type: number, exclusiveMinimum: 0}
+  speeds:
+    type: object
+    additionalProperties: false
+    required: [scene]
+    properties:
+      scene: {type: string}
+  speeds_gaussian:
+    type: object
+    additionalProperties: false
+    required: [scene]
+    properties:
+      scene: {type: string}

@@ -1,0 +1,64 @@
+"""Crumpling transition (paper Fig. 3): R_g^2/R^2(t), snapshots, collapse times."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from . import STYLE
+
+
+def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
+    plt.rcParams.update(STYLE)
+    fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
+    gs = fig.add_gridspec(2, 4)
+    ax = fig.add_subplot(gs[0, :2])
+    cmap = plt.get_cmap("plasma")
+    gammas = sorted({r["disturbance"]["gamma"] for r, *_ in series})
+    for run, t, y in sorted(series, key=lambda s: s[0]["disturbance"]["gamma"]):
+        g = run["disturbance"]["gamma"]
+        col = cmap(gammas.index(g) / max(1, len(gammas) - 1) * 0.9)
+        ax.plot(t, y[:, 0], color=col, lw=0.9, label=rf"$\Gamma$ = {g:g}")
+        for k in range(1, y.shape[1]):
+            ax.plot(t, y[:, k], color=col, lw=0.3, alpha=0.5)
+    ax.axhline(threshold, color="k", ls="--", lw=0.7, label=f"collapse threshold {threshold:g}")
+    if snapshots:
+        for ts, _ in snapshots:
+            ax.axvline(ts, color="0.5", lw=0.5, ls=":")
+    name = series[0][0]["network"]["name"] if series else ""
+    ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g^2/R^2$",
+           title=f"{name}: replica 0 bold, others thin (dotted: snapshot times)")
+    ax.legend(fontsize=6, ncol=2)
+    for k, (ts, x) in enumerate(snapshots[:2]):
+        a3 = fig.add_subplot(gs[0, 2 + k], projection="3d")
+        x = x - x.mean(axis=0)
+        a3.scatter(*x.T, s=1.5, c=x[:, 2], cmap="viridis")
+        r = np.abs(x).max()
+        a3.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
+        a3.set_box_aspect((1, 1, 1))
+        a3.set_axis_off()
+        a3.set_title(rf"t = {ts:.0f} $\tau_0$, $\Gamma$ = {snap_run['disturbance']['gamma']:g}")
+    for k, fam in enumerate(("amorphous", "regular")):
+        ax = fig.add_subplot(gs[1, 2 * k:2 * k + 2])
+        rows = [c for c in collapse if c["family"] == fam]
+        names = list(dict.fromkeys(c["name"] for c in rows))
+        for j, name in enumerate(names):
+            sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
+            g = np.array([c["gamma"] for c in sel])
+            med = np.array([c["median_tau_c"] for c in sel], float)
+            lo = np.array([c["ci_low"] for c in sel], float)
+            hi = np.array([c["ci_high"] for c in sel], float)
+            win = np.array([c["window"] for c in sel], float)
+            hi_plot = np.where(np.isnan(hi), win, hi)
+            lo_plot = np.where(np.isnan(lo), med, lo)
+            ok = ~np.isnan(med)
+            ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
+                        fmt="o-", ms=3, capsize=2, color=f"C{j}",
+                        label=f"{name} (V = {sel[0]['V']})")
+            cen = ~ok
+            if cen.any():
+                ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")
+        ax.set(yscale="log", xlabel=r"$\Gamma$", ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI",
+               title=f"{fam} networks (open triangles: no median within the window)")
+        ax.legend(fontsize=6)
+    return fig

@@ -1,0 +1,78 @@
+"""Kinetic-energy spectra (paper Fig. 2), the omega_M table and the breathing mode."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from . import STYLE
+
+
+def plot_spectra(panels, table, breathing):
+    """Rows: one per main case (E_K(t), spectrum with dominant early frequencies and
+    omega_M, T_i series, T_i histogram); last row: period of omega_M over networks and
+    Gamma, and the breathing mode."""
+    plt.rcParams.update(STYLE)
+    nrow = len(panels) + 1
+    fig, axes = plt.subplots(nrow, 4, figsize=(13, 2.9 * nrow), constrained_layout=True)
+    axes = np.atleast_2d(axes)
+    for row, (run, t, ek, spec, dom, wM, tmax, T) in zip(axes, panels, strict=False):
+        g = run["disturbance"]["gamma"]
+        lab = rf"$\Gamma$ = {g:g}, ({run['network'].get('p')},{run['network'].get('q')})"
+        ax = row[0]
+        sel = t <= 200
+        ax.plot(t[sel], ek[sel], lw=0.5)
+        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$E_K$ ($k_0\ell_0^2$)", title=lab)
+        ins = ax.inset_axes([0.55, 0.6, 0.42, 0.35])
+        z = (t >= 100) & (t <= 110)
+        ins.plot(t[z], ek[z], lw=0.7)
+        ins.tick_params(labelsize=6)
+        ax = row[1]
+        ax.semilogy(spec.omega, spec.amplitude + 1e-300, lw=0.5, label=r"$t\in[0,1000]$")
+        amp_d = np.interp(dom, spec.omega, spec.amplitude)
+        ax.plot(dom, amp_d, "o", color="g", ms=3, label=r"dominant, $t\in[0,200]$")
+        ax.axvline(wM, color="r", lw=0.8, label=rf"$\omega_M$ = {wM:.2f} (period {2*np.pi/wM:.2f})")
+        ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel="|FT E_K|", xlim=(0, 1.5 * wM))
+        ax.legend(fontsize=6)
+        ax = row[2]
+        ax.plot(tmax, T, ".", ms=1.5)
+        ax.axhline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
+        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$T_i$ ($\tau_0$)", yscale="log")
+        ax.legend(fontsize=6)
+        ax = row[3]
+        ax.hist(T, bins=np.logspace(np.log10(max(T.min(), 1e-3)), np.log10(T.max()), 60))
+        ax.axvline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
+        ax.set(xscale="log", xlabel=r"$T_i$ ($\tau_0$)", ylabel="count")
+        ax.legend(fontsize=6)
+    last = axes[-1]
+    ax = last[0]
+    names = list(dict.fromkeys(r["name"] for r in table))
+    gammas = sorted({r["gamma"] for r in table})
+    for k, g in enumerate(gammas):
+        rows = [r for r in table if r["gamma"] == g]
+        xs = [names.index(r["name"]) + 0.08 * (k - len(gammas) / 2) for r in rows]
+        ax.plot(xs, [r["period_M"] for r in rows], "o", ms=4, label=rf"$\Gamma$ = {g:g}")
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels([n.replace("regular_", "").replace("amorphous_", "am ") for n in names],
+                       rotation=60, fontsize=6)
+    ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
+    ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")
+    ax.legend(fontsize=6)
+    ax = last[1]
+    for b in breathing:
+        ax.plot(b["t"], b["rg"], lw=0.7, label=f"{b['name']}: ω_g = {b['omega_g']:.3f}")
+    ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g$ ($\ell_0$)", title="breathing mode")
+    ax.legend(fontsize=6)
+    ax = last[2]
+    for k, b in enumerate(breathing):
+        hw = b.get("hessian_omegas") or []
+        ax.plot([k] * len(hw), hw, "_", ms=12, label="lowest Hessian ω" if k == 0 else None)
+        ax.plot(k, b["omega_g"], "o", color="r", label="ω_g (measured)" if k == 0 else None)
+        if b.get("hessian_breathing_rayleigh"):
+            ax.plot(k, b["hessian_breathing_rayleigh"], "s", mfc="none", color="k",
+                    label="Rayleigh quotient of radial mode" if k == 0 else None)
+    ax.set(yscale="log", ylabel=r"$\omega$ ($\tau_0^{-1}$)", xticks=range(len(breathing)),
+           xticklabels=[b["name"] for b in breathing], title="breathing vs normal modes")
+    ax.legend(fontsize=6)
+    last[3].axis("off")
+    return fig

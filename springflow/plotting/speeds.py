@@ -1,0 +1,52 @@
+"""Speed distributions and their relaxation to Maxwell--Boltzmann (paper Figs. 5, 6)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+
+from . import STYLE
+
+
+def _case(run):
+    d = run["disturbance"]
+    if d["kind"] == "uniform":
+        return rf"$\Gamma$ = {d['gamma']:g}"
+    return rf"$\mu$ = {d['mu']:g}, $\sigma$ = {d['sigma']:g}"
+
+
+def plot_speeds(results, kind):
+    plt.rcParams.update(STYLE)
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.3), constrained_layout=True)
+    names = list(dict.fromkeys(run["network"]["name"] for run, _ in results))
+    # pick the middle disturbance for the distribution panels
+    keys = sorted({_case(run) for run, _ in results})
+    pick = keys[len(keys) // 2]
+    ax0 = axes[0]
+    for k, name in enumerate(names[:2]):
+        sel = [(run, r) for run, r in results if run["network"]["name"] == name
+               and _case(run) == pick]
+        if not sel:
+            continue
+        run, r = sel[0]
+        if k == 0:
+            ax0.step(r["centres"], r["f_first"], where="mid", label=f"{name}, t = 0")
+            ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel="f(v)", title=f"initial, {pick}")
+            ax0.legend(fontsize=6)
+        ax = axes[1 + k]
+        ax.step(r["centres"], r["f_last"], where="mid",
+                label=f"t = {r['times'][-1]:.0f} (last 5 frames)")
+        ax.plot(r["centres"], r["f0"], "r--", label=f"MB fit, $v_p$ = {r['v_p']:.4f}")
+        ax.set(xlabel=r"speed $v$ ($v_0$)", ylabel="f(v)", title=f"{name}, {pick}")
+        ax.legend(fontsize=6)
+    ax = axes[3]
+    cases = sorted({_case(run) for run, _ in results})
+    for run, r in results:
+        ls = "-" if run["network"]["kind"] == "regular" else "--"
+        col = f"C{cases.index(_case(run)) % 10}"
+        ok = r["times"] > 0
+        ax.plot(r["times"][ok], r["delta_f"][ok], ls, color=col, lw=0.9,
+                label=f"{_case(run)}" if run["network"]["kind"] == "regular" else None)
+    ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
+           title="solid: regular, dashed: amorphous")
+    ax.legend(fontsize=6)
+    return fig
