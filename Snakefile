@@ -16,6 +16,7 @@ include: "workflow/rules/shapes.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/energy_ratio.smk"
 include: "workflow/rules/dynamics_products.smk"
+include: "workflow/rules/precision.smk"
 
 
 rule all:

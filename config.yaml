@@ -164,3 +164,16 @@ speeds:
   scene: speeds
 speeds_gaussian:
   scene: speeds_gaussian
+
+# Products 'work_precision' and 'stability' (error against run time; stiff and extreme cases).
+integrator:
+  error_coefficient: 0.08   # c in max|dE|/E = c (omega_max dt)^2 (work_precision measures it)
+work_precision:
+  networks: [regular_7_0, regular_10_0, amorphous_n492_s1, amorphous_n1002_s1]
+  gamma: [1.0e-6, 0.01, 0.2]
+  dt: [0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16]
+  duration: 20.0
+  thermo_every: 0.02
+stability:
+  energy_budget: 1.0e-4
+  large_p: 32               # (32,0): V = 10242

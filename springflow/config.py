@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import re
+from pathlib import Path
 
 from .mesh.base import Mesh
 
@@ -53,6 +55,56 @@ def study_networks(config: dict) -> list[str]:
             for n in st.get("sizes", []) for s in st.get("seeds", [])]
 
 
+def omega_max_estimate(name: str, config: dict,
+                       cache: str | os.PathLike = ".snakemake/springflow/omega_max.json"
+                       ) -> float:
+    """Largest normal-mode frequency of a network as built (before relaxation), tau0^-1.
+
+    Used to check scene timesteps before any job runs; the NVE job checks again on the
+    relaxed network. Cached on disk by network spec (amorphous builds take seconds).
+    """
+    from .analysis.modes import largest_frequency
+
+    spec = resolve_network(name, config)
+    key = json.dumps(spec, sort_keys=True)
+    path = Path(cache)
+    data = {}
+    if path.is_file():
+        try:
+            data = json.loads(path.read_text())
+        except ValueError:
+            data = {}
+    if key not in data:
+        mesh = build_network(spec)
+        data[key] = largest_frequency(mesh.positions, mesh.bonds)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(data, indent=1))
+        os.replace(tmp, path)
+    return float(data[key])
+
+
+def error_coefficient(config: dict) -> float:
+    from .stability import DEFAULT_ERROR_COEFFICIENT
+
+    return float((config.get("integrator") or {}).get("error_coefficient",
+                                                      DEFAULT_ERROR_COEFFICIENT))
+
+
+def scene_dt(config: dict, scene_name: str, network: str) -> float:
+    """The timestep of a scene's job on ``network``: ``dt`` if the scene gives it, else the
+    largest dt predicted to keep the energy error within half the scene's
+    ``energy_tolerance`` (:func:`springflow.stability.dt_for_budget`)."""
+    from .stability import dt_for_budget
+
+    sc = config["scenes"][scene_name]
+    if "dt" in sc:
+        return float(sc["dt"])
+    dt = dt_for_budget(sc["energy_tolerance"], omega_max_estimate(network, config),
+                       error_coefficient(config))
+    return float(f"{dt:.3g}")  # three digits: a stable parameter for Snakemake
+
+
 def config_hash(config: dict) -> str:
     """Short SHA-256 of the configuration (key order independent)."""
     blob = json.dumps(config, sort_keys=True, default=str).encode()
@@ -80,13 +132,22 @@ def check_config(config: dict) -> None:
                 resolve_network(name, config)
             except ValueError as exc:
                 raise ValueError(f"scenes.{sname}.networks: {exc}") from None
-        if sc["dt"] >= sc["duration"]:
-            raise ValueError(f"scenes.{sname}: dt = {sc['dt']} must be smaller than duration "
-                             f"= {sc['duration']}")
-        for obs, every in (sc.get("observables") or {}).items():
-            if every < sc["dt"]:
-                raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter than "
-                                 f"dt = {sc['dt']}")
+        from .stability import DtRefused, check_dt
+
+        for name in sc["networks"]:
+            dt = scene_dt(config, sname, name)
+            try:
+                check_dt(dt, omega_max_estimate(name, config), sc["energy_tolerance"],
+                         error_coefficient(config), where=f"scenes.{sname} on {name}")
+            except DtRefused as exc:
+                raise ValueError(str(exc)) from None
+            if dt >= sc["duration"]:
+                raise ValueError(f"scenes.{sname}: dt = {dt} must be smaller than duration "
+                                 f"= {sc['duration']}")
+            for obs, every in (sc.get("observables") or {}).items():
+                if every < dt:
+                    raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter "
+                                     f"than dt = {dt}")
     def need(product, key, names, kinds, observable):
         for n in names:
             if n not in scenes:

@@ -280,13 +280,22 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                          int(scene["replicas"]), int(scene["seed"]),
                          remove_momentum=bool(scene.get("remove_momentum", False)))
     label = f"scene {scene_name}, network {network}, {case}"
+    from .analysis.modes import largest_frequency
+    from .config import error_coefficient
+    from .stability import check_dt, dt_limit, predicted_error
+
+    omega_max = largest_frequency(relaxed.positions, relaxed.bonds, relaxed.k0[0],
+                                  relaxed.l0[0])
+    c = error_coefficient(config)
+    check_dt(dt, omega_max, float(scene["energy_tolerance"]), c, where=label)
     R = radius_of_gyration(relaxed.positions)
     halt = scene.get("halt_below")
     halt_rg = float(np.sqrt(halt) * R) if halt else 0.0
     shutil.rmtree(workdir, ignore_errors=True)
+    thermo = scene.get("thermo_every")
     res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
                   velocity_log_per_decade=int(scene.get("velocity_log_per_decade", 0)),
-                  halt_rg=halt_rg,
+                  halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
                   executable=executable, nprocs=nprocs)
     V = relaxed.positions.shape[0]
@@ -299,6 +308,9 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "remove_momentum": bool(scene.get("remove_momentum", False)),
         "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
         "R": R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
+        "omega_max": omega_max, "dt_limit": dt_limit(omega_max),
+        "predicted_energy_error": predicted_error(dt, omega_max, c),
+        "dt_from_budget": bool(scene.get("dt_from_budget", False)),
         "observables_every_steps": obs,
         "files": {k: _rel(v) for k, v in res.files.items()},
         "data": _rel(res.data), "log": _rel(res.log),

@@ -43,10 +43,14 @@ def cadence_steps(every_tau0: float, dt: float) -> int:
     return max(1, int(round(float(every_tau0) / float(dt))))
 
 
-def job_params(scene: dict, case: str) -> dict:
+def job_params(scene: dict, case: str, dt: float | None = None) -> dict:
     """What one (scene, case) job depends on: the scene's settings with its disturbance
     list replaced by this case's disturbance, so adding a value to the list leaves the
-    parameters of the existing jobs, and hence their results, untouched."""
+    parameters of the existing jobs, and hence their results, untouched. ``dt`` fills in
+    a timestep chosen from the energy budget."""
     out = {k: v for k, v in scene.items() if k != "disturbance"}
     out["disturbance"] = scene_cases(scene)[case]
+    if dt is not None:
+        out["dt_from_budget"] = "dt" not in scene
+        out["dt"] = float(dt)
     return out

@@ -32,7 +32,11 @@ OBSERVABLES = ("energies", "rg", "velocities", "frames")
 
 
 class EnergyConservationError(RuntimeError):
-    """The measured energy error of a run exceeds its tolerance."""
+    """The measured energy error of a run exceeds its tolerance (``.error`` holds it)."""
+
+    def __init__(self, message: str, error: float = float("nan")):
+        super().__init__(message)
+        self.error = error
 
 
 @dataclass
@@ -84,6 +88,9 @@ def run_nve(
     label: str = "",
     executable: str | None = None,
     nprocs: int = 1,
+    k0: float | np.ndarray = 1.0,
+    l0: float | np.ndarray = 1.0,
+    bond_types: np.ndarray | None = None,
 ) -> NVEResult:
     """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
 
@@ -98,6 +105,8 @@ def run_nve(
     halt_rg : > 0 stops the run once every replica's R_g is below it (l0)
     energy_tolerance : raise :class:`EnergyConservationError` if the relative energy
         error exceeds it (message names ``label``, dt and the error)
+    k0, l0, bond_types : spring stiffness and rest length per bond type (heterogeneous
+        springs), as in :func:`springflow.lammps.datafile.write_data`
 
     Raises
     ------
@@ -119,6 +128,7 @@ def run_nve(
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
                       molecules=ensemble.molecules, velocities=ensemble.velocities,
+                      k0=k0, l0=l0, bond_types=bond_types,
                       title=f"springflow ensemble {label}")
     progress = progress_every or max(1, steps // 100)
     extent = float(np.ptp(ensemble.positions, axis=0).max())
@@ -162,5 +172,5 @@ def run_nve(
         raise EnergyConservationError(
             f"{label}: relative energy error {err:.3e} exceeds the tolerance "
             f"{energy_tolerance:.1e} at dt = {dt} tau0 (LAMMPS log: {run.log}); "
-            "reduce dt (the error of velocity-Verlet scales as dt^2)")
+            "reduce dt (the error of velocity-Verlet scales as dt^2)", error=err)
     return res

@@ -44,8 +44,8 @@ SMALL = {
                     "halt_below": 0.2, "observables": {"rg": 0.5, "frames": 10.0}},
         "speed": {"networks": ["r20", "amorphous_small"],
                   "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
-                  "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,
-                  "velocity_log_per_decade": 5, "observables": {"velocities": 0.01}},
+                  "duration": 5.0, "energy_tolerance": 1e-4,
+                  "velocity_log_per_decade": 5, "observables": {"velocities": 0.05}},
         "speed_g": {"networks": ["r20"],
                     "disturbance": {"kind": "gaussian", "mu": [0.1], "sigma_over_mu": [0.1]},
                     "replicas": 2, "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,
@@ -59,6 +59,9 @@ SMALL = {
                   "snapshot_gamma": 0.6},
     "speeds": {"scene": "speed"},
     "speeds_gaussian": {"scene": "speed_g"},
+    "work_precision": {"networks": ["r20", "amorphous_small"], "gamma": [0.01],
+                       "dt": [0.01, 0.02, 0.04], "duration": 2.0},
+    "stability": {"energy_budget": 1e-4, "large_p": 4},
 }
 
 SHAPES_KEYS = {"network", "V", "E", "F", "max_strain", "residual_energy", "out_of_plane_max",
@@ -85,7 +88,7 @@ def small_run(tmp_path_factory, root):
 def test_products_and_contract(small_run):
     fig = small_run / "results" / "figures"
     for product in ("shapes", "stress_free_study", "energy_ratio", "spectra", "crumpling",
-                    "speeds", "speeds_gaussian"):
+                    "speeds", "speeds_gaussian", "work_precision", "stability"):
         for ext in ("png", "pdf", "json"):
             assert (fig / f"{product}.{ext}").stat().st_size > 0
     data = json.loads((fig / "shapes.json").read_text())
@@ -147,6 +150,27 @@ def test_dynamics_products_contract(small_run):
             assert c["v_p"] > 0
 
 
+def test_precision_products_and_budget_dt(small_run):
+    fig = small_run / "results" / "figures"
+    wp = json.loads((fig / "work_precision.json").read_text())
+    assert wp["slope"] == pytest.approx(2.0, abs=0.2)
+    for r in wp["rows"]:
+        assert {"network", "V", "gamma", "dt", "steps", "max_rel_energy_error",
+                "loop_seconds", "atom_steps_per_second"} <= set(r)
+    st = json.loads((fig / "stability.json").read_text())
+    outcomes = {r["outcome"] for r in st["rows"]}
+    assert {"ok", "refused", "over budget"} <= outcomes
+    for r in st["rows"]:
+        assert {"case", "network", "k0", "gamma", "dt", "dt_limit", "max_rel_energy_error",
+                "outcome", "detected_by"} <= set(r)
+        if r["dt"] >= r["dt_limit"] and "run anyway" not in r["case"]:
+            assert r["outcome"] == "refused"
+    # the speed scene gives no dt: it is chosen from its energy budget, and meets it
+    run = json.loads((small_run / "results/speed/r20/gamma0.1/run.json").read_text())
+    assert run["dt_from_budget"] and run["dt"] < run["dt_limit"]
+    assert run["max_rel_energy_error"] <= run["energy_tolerance"]
+
+
 def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
     cfg = yaml.safe_load((small_run / "config.yaml").read_text())
     cfg["scenes"]["ratio"]["disturbance"]["gamma"].append(0.2)
@@ -174,6 +198,9 @@ def test_rerun_has_nothing_to_do(small_run, root):
     ({"relaxation": {"dl_c": -1.0}}, "dl_c"),
     ({"unknown_key": 1}, "unknown_key"),
     ({"shapes": {"networks": ["missing_net"]}}, "missing_net"),
+    ({"scenes": {"ratio": {**SMALL["scenes"]["ratio"], "dt": 5.0}}},
+     "beyond the velocity-Verlet stability limit"),
+    ({"scenes": {"ratio": {**SMALL["scenes"]["ratio"], "dt": 0.3}}}, "over the budget"),
 ])
 def test_bad_config_rejected_before_any_job(tmp_path, root, patch, message):
     cfg = json.loads(json.dumps(SMALL))

@@ -15,7 +15,8 @@ def all_products():
     out = expand("results/figures/shapes.{ext}", ext=["png", "pdf", "json"])
     if sfc.study_networks(config):
         out += expand("results/figures/stress_free_study.{ext}", ext=["png", "pdf", "json"])
-    for product in ("energy_ratio", "spectra", "crumpling", "speeds", "speeds_gaussian"):
+    for product in ("energy_ratio", "spectra", "crumpling", "speeds", "speeds_gaussian",
+                    "work_precision", "stability"):
         if config.get(product):
             out += expand(f"results/figures/{product}.{{ext}}", ext=["png", "pdf", "json"])
     return out

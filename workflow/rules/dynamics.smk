@@ -15,7 +15,8 @@ rule nve:
     output:
         run="results/{scene}/{network}/{case}/run.json",
     params:
-        scene=lambda w: job_params(config["scenes"][w.scene], w.case),
+        scene=lambda w: job_params(config["scenes"][w.scene], w.case,
+                                   sfc.scene_dt(config, w.scene, w.network)),
         spec=lambda w: network_spec(w.network),
         workdir=lambda w: f"results/{w.scene}/{w.network}/{w.case}/lammps",
         executable=LAMMPS.get("executable"),

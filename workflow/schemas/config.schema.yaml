@@ -108,7 +108,7 @@ properties:
     additionalProperties:
       type: object
       additionalProperties: false
-      required: [networks, disturbance, replicas, duration, dt, energy_tolerance, observables]
+      required: [networks, disturbance, replicas, duration, energy_tolerance, observables]
       properties:
         networks:
           type: array
@@ -161,7 +161,10 @@ properties:
         replicas: {type: integer, minimum: 1, maximum: 10000}
         seed: {type: integer, minimum: 0, default: 1}
         duration: {type: number, exclusiveMinimum: 0, description: simulated time, tau0}
-        dt: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: timestep, tau0}
+        dt:
+          type: number
+          exclusiveMinimum: 0
+          description: timestep, tau0; omitted, it is chosen from energy_tolerance
         energy_tolerance:
           type: number
           exclusiveMinimum: 0
@@ -182,6 +185,15 @@ properties:
             rg: {type: number, exclusiveMinimum: 0}
             velocities: {type: number, exclusiveMinimum: 0}
             frames: {type: number, exclusiveMinimum: 0}
+  integrator:
+    type: object
+    additionalProperties: false
+    properties:
+      error_coefficient:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.08
+        description: c in max|dE|/E = c (omega_max dt)^2, measured by work_precision
   modes:
     type: object
     additionalProperties: false
@@ -242,3 +254,19 @@ properties:
     required: [scene]
     properties:
       scene: {type: string}
+  work_precision:
+    type: object
+    additionalProperties: false
+    required: [networks, gamma, dt, duration]
+    properties:
+      networks: {type: array, minItems: 1, items: {type: string}}
+      gamma: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+      dt: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}}
+      duration: {type: number, exclusiveMinimum: 0}
+      thermo_every: {type: number, exclusiveMinimum: 0, default: 0.02}
+  stability:
+    type: object
+    additionalProperties: false
+    properties:
+      energy_budget: {type: number, exclusiveMinimum: 0, default: 1.0e-4}
+      large_p: {type: integer, minimum: 1, default: 32}

@@ -1,0 +1,62 @@
+"""Work-precision (energy error against dt and against run time) and stability cases."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from . import STYLE
+
+
+def plot_work_precision(rows, fit):
+    plt.rcParams.update(STYLE)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
+    ok = [r for r in rows if r["outcome"] == "ok"]
+    keys = list(dict.fromkeys((r["name"], r["gamma"]) for r in ok))
+    names = list(dict.fromkeys(r["name"] for r in ok))
+    gammas = sorted({r["gamma"] for r in ok})
+    for name, g in keys:
+        sel = sorted((r for r in ok if r["name"] == name and r["gamma"] == g),
+                     key=lambda r: r["dt"])
+        col = f"C{names.index(name)}"
+        mk = "osD^v"[gammas.index(g) % 5]
+        lab = f"{name}, Γ = {g:g}"
+        err = [max(r["max_rel_energy_error"], 1e-17) for r in sel]
+        axes[0].plot([r["dt"] for r in sel], err, marker=mk, color=col, lw=0.8, ms=3, label=lab)
+        axes[1].plot([r["loop_seconds"] for r in sel], err, marker=mk, color=col, lw=0.8, ms=3)
+    if fit.get("slope") is not None:
+        dts = np.array(sorted({r["dt"] for r in ok}))
+        axes[0].plot(dts, fit["error_over_dt2_median"] * dts ** 2, "k--", lw=1,
+                     label=f"{fit['error_over_dt2_median']:.2f} dt² "
+                           f"(median slope {fit['slope']:.2f})")
+    axes[0].set(xscale="log", yscale="log", xlabel=r"timestep dt ($\tau_0$)",
+                ylabel=r"max$|E(t)-E_0|/E_0$", title="error against timestep")
+    axes[0].legend(fontsize=5.5, ncol=2)
+    axes[1].set(xscale="log", yscale="log", xlabel="LAMMPS loop time (s)",
+                ylabel=r"max$|E(t)-E_0|/E_0$", title="error against run time (same runs)")
+    return fig
+
+
+OUTCOME_COLOURS = {"ok": "C2", "refused": "C0", "over budget": "C1", "blew up": "C3"}
+
+
+def plot_stability(rows):
+    plt.rcParams.update(STYLE)
+    fig, ax = plt.subplots(figsize=(10, 0.32 * len(rows) + 1.2), constrained_layout=True)
+    y = np.arange(len(rows))[::-1]
+    for yi, r in zip(y, rows, strict=True):
+        ratio = r["dt"] / r["dt_limit"]
+        ax.barh(yi, ratio, color=OUTCOME_COLOURS.get(r["outcome"], "0.5"))
+        err = r.get("max_rel_energy_error")
+        txt = r["outcome"] + (f", error {err:.1e}" if err is not None else "")
+        ax.text(max(ratio, 1e-3) * 1.1, yi, txt, va="center", fontsize=6.5)
+    ax.axvline(1.0, color="k", lw=0.8, ls="--")
+    ax.set_yticks(y)
+    ax.set_yticklabels([r["case"] for r in rows], fontsize=6.5)
+    ax.set(xscale="log", xlabel=r"dt / (2/$\omega_{max}$)", xlim=(1e-3, 30),
+           title="stiff and extreme cases: dt against the velocity-Verlet limit (dashed)")
+    from matplotlib.patches import Patch
+
+    ax.legend(handles=[Patch(color=c, label=k) for k, c in OUTCOME_COLOURS.items()],
+              fontsize=7, loc="lower right")
+    return fig

@@ -1,0 +1,82 @@
+"""Numerical stability of velocity-Verlet on spring networks: limits, error model, dt choice.
+
+Velocity-Verlet is stable for dt < 2/omega_max, omega_max the largest normal-mode
+frequency (:func:`springflow.analysis.modes.largest_frequency`). Below the limit its
+relative energy error is a bounded oscillation of amplitude ~ C dt^2 (no drift); the
+error model used here is C = c omega_max^2 with c measured by the ``work_precision``
+product (README).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+DEFAULT_ERROR_COEFFICIENT = 0.08
+"""c in max|dE|/E ~ c (omega_max dt)^2; measured: 0.46 dt^2 on (7,0) with omega_max = 2.42."""
+
+
+class DtRefused(ValueError):
+    """A timestep beyond the stability limit, or predicted to exceed the energy budget."""
+
+
+def dt_limit(omega_max: float) -> float:
+    """Velocity-Verlet stability limit 2/omega_max (tau0)."""
+    if not (np.isfinite(omega_max) and omega_max > 0):
+        raise ValueError(f"omega_max must be positive, got {omega_max!r}")
+    return 2.0 / omega_max
+
+
+def predicted_error(dt: float, omega_max: float, c: float = DEFAULT_ERROR_COEFFICIENT) -> float:
+    """Predicted max relative energy error c (omega_max dt)^2."""
+    return float(c * (omega_max * dt) ** 2)
+
+
+def dt_for_budget(budget: float, omega_max: float, c: float = DEFAULT_ERROR_COEFFICIENT,
+                  safety: float = 0.5) -> float:
+    """Largest dt whose predicted error is ``safety`` x ``budget`` (and below 0.2 dt_limit)."""
+    if not (np.isfinite(budget) and budget > 0):
+        raise ValueError(f"energy budget must be positive, got {budget!r}")
+    dt = np.sqrt(safety * budget / c) / omega_max
+    return float(min(dt, 0.2 * dt_limit(omega_max)))
+
+
+def check_dt(dt: float, omega_max: float, budget: float | None,
+             c: float = DEFAULT_ERROR_COEFFICIENT, where: str = "") -> None:
+    """Refuse ``dt`` beyond the stability limit or predicted over ``budget``.
+
+    Raises
+    ------
+    DtRefused
+        Naming the limit, the predicted error and the dt that would meet the budget.
+    """
+    lim = dt_limit(omega_max)
+    pre = f"{where}: " if where else ""
+    if dt >= lim:
+        hint = f"; dt = {dt_for_budget(budget, omega_max, c):.3g} meets the energy budget " \
+               f"{budget:g}" if budget else ""
+        raise DtRefused(f"{pre}dt = {dt:g} tau0 is beyond the velocity-Verlet stability limit "
+                        f"2/omega_max = {lim:.4g} tau0 (omega_max = {omega_max:.4g}){hint}")
+    if budget is not None:
+        err = predicted_error(dt, omega_max, c)
+        if err > budget:
+            raise DtRefused(f"{pre}dt = {dt:g} tau0 has a predicted energy error {err:.2e} over "
+                            f"the budget {budget:g}; dt = {dt_for_budget(budget, omega_max, c):.3g}"
+                            f" meets it (stability limit {lim:.4g} tau0)")
+
+
+def check_residual(residual_energy: float, disturbance_energy: float,
+                   max_fraction: float = 1e-3, where: str = "") -> None:
+    """Refuse a start whose residual spring energy is not far below the disturbance energy.
+
+    Raises
+    ------
+    DtRefused
+        With the measured ratio and the advice to tighten dl_c.
+    """
+    ratio = residual_energy / disturbance_energy
+    if ratio > max_fraction:
+        pre = f"{where}: " if where else ""
+        raise DtRefused(f"{pre}the relaxed network's residual energy {residual_energy:.3e} is "
+                        f"{ratio:.2e} of the disturbance energy {disturbance_energy:.3e} (more "
+                        f"than {max_fraction:g}): the signal would be residual stress, not the "
+                        "disturbance. Tighten relaxation.dl_c")
