@@ -111,6 +111,30 @@ def config_hash(config: dict) -> str:
     return hashlib.sha256(blob).hexdigest()[:16]
 
 
+def check_duplicate_keys(paths) -> None:
+    """Raise ValueError if a YAML config file repeats a key in one mapping (YAML loaders
+    silently keep the last one, so a duplicated network or scene would vanish)."""
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def construct(loader, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = loader.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise ValueError(f"{node.start_mark.name}: duplicate key {key!r} at line "
+                                 f"{key_node.start_mark.line + 1}")
+            seen.add(key)
+        return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
+
+    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct)
+    for p in paths:
+        with open(p) as fh:
+            yaml.load(fh, Loader=Loader)  # noqa: S506 - SafeLoader subclass
+
+
 def check_config(config: dict) -> None:
     """Cross-key checks the JSON schema cannot express; raises ValueError naming the key."""
     nets = config.get("networks", {}) or {}
@@ -175,6 +199,17 @@ def check_config(config: dict) -> None:
     for prod, kinds in (("speeds", ["uniform"]), ("speeds_gaussian", ["gaussian"])):
         if pc := config.get(prod):
             need(prod, "scene", [pc["scene"]], kinds, "velocities")
+    if wp := config.get("work_precision"):
+        for name in wp["networks"]:
+            try:
+                resolve_network(name, config)
+            except ValueError as exc:
+                raise ValueError(f"work_precision.networks: {exc}") from None
+    if cp := config.get("crumpling"):
+        nets = {n for sc in cp["scenes"] for n in scenes[sc]["networks"]}
+        if cp["series_network"] not in nets:
+            raise ValueError(f"crumpling.series_network {cp['series_network']!r} is not a "
+                             f"network of the crumpling scenes ({sorted(nets)})")
     er = config.get("energy_ratio")
     if er:
         for key, names in (("series_scene", [er["series_scene"]]),

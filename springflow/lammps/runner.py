@@ -148,9 +148,14 @@ def run_lammps(
     if err:
         raise LammpsError(f"LAMMPS {script.name} failed: {err}", log)
     if proc.returncode != 0:
-        how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
-               else f"exited with code {proc.returncode}")
-        tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
+        code = proc.returncode
+        if code < 0:
+            how = f"was killed by signal {-code}"
+        elif code > 128:  # the lmp wrapper exits with 256 - signal when lmp is killed
+            how = f"exited with code {code} (killed by signal {256 - code})"
+        else:
+            how = f"exited with code {code}"
+        tail = (proc.stderr or proc.stdout or "no output").strip().splitlines()[-3:]
         raise LammpsError(f"LAMMPS {script.name} {how}: {' | '.join(tail)}", log)
     if "Total wall time" not in text:
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)

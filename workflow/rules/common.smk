@@ -2,6 +2,7 @@
 
 import springflow.config as sfc
 
+sfc.check_duplicate_keys(workflow.configfiles)
 sfc.check_config(config)
 
 LAMMPS = config.get("lammps", {})

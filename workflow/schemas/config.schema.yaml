@@ -21,7 +21,7 @@ properties:
     description: named networks; a name is referenced by products and scenes
     minProperties: 1
     propertyNames:
-      pattern: "^[A-Za-z0-9_.-]+$"
+      pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*$"
     additionalProperties:
       type: object
       required: [kind]
@@ -104,7 +104,7 @@ properties:
     type: object
     description: dynamics scenes; each runs its networks under its disturbances
     propertyNames:
-      pattern: "^[A-Za-z0-9_-]+$"
+      pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"
     additionalProperties:
       type: object
       additionalProperties: false
