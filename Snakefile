@@ -17,9 +17,11 @@ include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/energy_ratio.smk"
 include: "workflow/rules/dynamics_products.smk"
 include: "workflow/rules/precision.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
     input:
         all_products(),
+        "results/report/reproduction.json",
     default_target: True

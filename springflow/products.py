@@ -167,6 +167,7 @@ def crumpling_product(runs_paths: list[str], threshold: float, series_network: s
                 f.append(k / n)
             out[f"{frac:g}"] = cr.critical_gamma(gs, f)
         gamma_c[fam] = {"gamma_c": out["1"], "by_window_fraction": out,
+                        "upper_bound": bool(f and f[0] >= 0.5),
                         "networks": sorted({c["name"] for c in rows})}
     definition = (f"tau_c: first time R_g^2/R^2 < {threshold:g} (R: radius of gyration of the "
                   "undisturbed network; for particles spread uniformly over the surface the "

@@ -9,6 +9,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from springflow.report import CLAIMS, Tolerance, verdict
+
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
 SMALL = {
@@ -186,6 +188,7 @@ def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
 
 
 def test_rerun_has_nothing_to_do(small_run, root):
+    assert (small_run / "results/report/reproduction.json").is_file()
     proc = snakemake(small_run, root, "-n")
     assert proc.returncode == 0
     assert "Nothing to be done" in proc.stdout + proc.stderr
@@ -213,3 +216,17 @@ def test_bad_config_rejected_before_any_job(tmp_path, root, patch, message):
     assert proc.returncode != 0
     assert message in proc.stdout + proc.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_every_verdict_follows_from_its_numbers(small_run):
+    rep = json.loads((small_run / "results/report/reproduction.json").read_text())
+    assert len(rep["claims"]) == len(CLAIMS)
+    for c in rep["claims"]:
+        assert {"id", "section", "claim", "paper_value", "measured_value", "uncertainty",
+                "product", "verdict", "reason"} <= set(c)
+        tol = Tolerance(c["tolerance"]["kind"], c["tolerance"]["value"])
+        assert verdict(c["measured_value"], c["paper_value"], tol, c["uncertainty"])[0] == \
+            c["verdict"], c["id"]
+    md = (small_run / "results/report/reproduction.md").read_text()
+    assert md.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
+    assert (small_run / "results/report/reproduction.html").stat().st_size > 0

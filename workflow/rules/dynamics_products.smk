@@ -19,7 +19,8 @@ if config.get("spectra"):
             modes=lambda w: modes_of(scene_networks(config["spectra"]["table_scene"],
                                                     config["spectra"]["breathing_scene"])),
         output:
-            png="results/figures/spectra.png",
+            png=report("results/figures/spectra.png", caption="../report/spectra.rst",
+                     category="Dynamics"),
             pdf="results/figures/spectra.pdf",
             json="results/figures/spectra.json",
         params:
@@ -36,7 +37,8 @@ if config.get("crumpling"):
         input:
             runs=lambda w: [r for s in config["crumpling"]["scenes"] for r in scene_runs(s)],
         output:
-            png="results/figures/crumpling.png",
+            png=report("results/figures/crumpling.png", caption="../report/crumpling.rst",
+                     category="Dynamics"),
             pdf="results/figures/crumpling.pdf",
             json="results/figures/crumpling.json",
         params:
@@ -53,7 +55,8 @@ rule speeds:
     input:
         runs=lambda w: scene_runs(config[w.product]["scene"]),
     output:
-        png="results/figures/{product}.png",
+        png=report("results/figures/{product}.png",
+                   caption="../report/speeds.rst", category="Dynamics"),
         pdf="results/figures/{product}.pdf",
         json="results/figures/{product}.json",
     wildcard_constraints:

@@ -20,7 +20,8 @@ rule energy_ratio:
         modes=lambda w: expand("results/modes/{network}/modes.json",
                                network=energy_ratio_networks()),
     output:
-        png="results/figures/energy_ratio.png",
+        png=report("results/figures/energy_ratio.png", caption="../report/energy_ratio.rst",
+                     category="Dynamics"),
         pdf="results/figures/energy_ratio.pdf",
         json="results/figures/energy_ratio.json",
     params:

@@ -24,7 +24,8 @@ if config.get("work_precision"):
             rows=expand("results/work_precision/{network}/rows.json",
                         network=config.get("work_precision", {}).get("networks", [])),
         output:
-            png="results/figures/work_precision.png",
+            png=report("results/figures/work_precision.png", caption="../report/work_precision.rst",
+                     category="Numerics"),
             pdf="results/figures/work_precision.pdf",
             json="results/figures/work_precision.json",
         log:
@@ -37,7 +38,8 @@ if config.get("stability"):
 
     rule stability:
         output:
-            png="results/figures/stability.png",
+            png=report("results/figures/stability.png", caption="../report/stability.rst",
+                     category="Numerics"),
             pdf="results/figures/stability.pdf",
             json="results/figures/stability.json",
         params:

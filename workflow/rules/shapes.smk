@@ -7,7 +7,8 @@ rule shapes:
         mesh=expand("results/meshes/{network}/mesh.npz", network=config["shapes"]["networks"]),
         data=expand("results/relaxed/{network}/minimized.data", network=config["shapes"]["networks"]),
     output:
-        png="results/figures/shapes.png",
+        png=report("results/figures/shapes.png", caption="../report/shapes.rst",
+                     category="Geometry"),
         pdf="results/figures/shapes.pdf",
         json="results/figures/shapes.json",
     params:
@@ -23,7 +24,8 @@ rule stress_free_study:
         relax=expand("results/relaxed/{network}/relax.json", network=sfc.study_networks(config)),
         topo=expand("results/meshes/{network}/topology.json", network=sfc.study_networks(config)),
     output:
-        png="results/figures/stress_free_study.png",
+        png=report("results/figures/stress_free_study.png", caption="../report/stress_free_study.rst",
+                     category="Geometry"),
         pdf="results/figures/stress_free_study.pdf",
         json="results/figures/stress_free_study.json",
     log:
