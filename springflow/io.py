@@ -34,6 +34,8 @@ def write_json(path: str | os.PathLike, data) -> None:
 def _default(o):
     import numpy as np
 
+    if isinstance(o, np.bool_):
+        return bool(o)
     if isinstance(o, np.integer):
         return int(o)
     if isinstance(o, np.floating):

@@ -54,3 +54,18 @@ def job_params(scene: dict, case: str, dt: float | None = None) -> dict:
         out["dt_from_budget"] = "dt" not in scene
         out["dt"] = float(dt)
     return out
+
+
+def network_size(spec: dict) -> int:
+    """Number of particles of a network spec without building it."""
+    if spec["kind"] == "regular":
+        p, q = int(spec["p"]), int(spec.get("q", 0))
+        return 10 * (p * p + p * q + q * q) + 2
+    return int(spec["n"])
+
+
+def estimated_minutes(V: int, replicas: int, steps: int,
+                      atom_steps_per_second: float = 1.0e7) -> int:
+    """Cluster runtime request for an NVE job: its atom-steps at a conservative rate
+    (benchmarks measure 2-3e7 per core) plus start-up, in whole minutes (at least 2)."""
+    return int(max(2, 1 + 2 * V * replicas * steps / atom_steps_per_second / 60))

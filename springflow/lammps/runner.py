@@ -61,6 +61,19 @@ def find_lmp(executable: str | os.PathLike | None = None) -> list[str]:
         "lammps.executable in config.yaml to a LAMMPS binary.")
 
 
+def mpi_launcher(nprocs: int) -> list[str]:
+    """How to start ``nprocs`` MPI ranks: ``$SPRINGFLOW_MPI_LAUNCHER`` if set (e.g.
+    ``srun``), ``srun -n`` inside a SLURM allocation, else the ``mpiexec`` of the MPICH
+    wheel beside this Python (then on ``PATH``)."""
+    custom = os.environ.get("SPRINGFLOW_MPI_LAUNCHER")
+    if custom:
+        return [*custom.split(), "-n", str(nprocs)]
+    if "SLURM_JOB_ID" in os.environ and shutil.which("srun"):
+        return ["srun", "-n", str(nprocs)]
+    mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or "mpiexec"
+    return [mpiexec, "-np", str(nprocs)]
+
+
 @dataclass
 class LammpsRun:
     """A finished LAMMPS run."""
@@ -130,8 +143,7 @@ def run_lammps(
     variables = {"inputs": str(INPUTS_DIR), **variables}
     cmd = find_lmp(executable)
     if nprocs > 1:
-        mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or "mpiexec"
-        cmd = [mpiexec, "-np", str(nprocs), *cmd]
+        cmd = [*mpi_launcher(nprocs), *cmd]
     cmd += ["-in", str(script), "-log", str(log), "-screen", "none", "-nocite"]
     for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]

@@ -1,7 +1,13 @@
 # Stage 3: disturbed NVE dynamics of relaxed networks, one LAMMPS job per
 # (scene, network, disturbance case), replicas integrated together in that job.
 
-from springflow.scenes import job_params, scene_cases
+from springflow.scenes import estimated_minutes, job_params, network_size, scene_cases
+
+
+def nve_minutes(w):
+    sc = config["scenes"][w.scene]
+    steps = int(round(sc["duration"] / sfc.scene_dt(config, w.scene, w.network)))
+    return estimated_minutes(network_size(network_spec(w.network)), sc["replicas"], steps)
 
 
 wildcard_constraints:
@@ -21,6 +27,11 @@ rule nve:
         workdir=lambda w: f"results/{w.scene}/{w.network}/{w.case}/lammps",
         executable=LAMMPS.get("executable"),
         nprocs=LAMMPS.get("nprocs", 1),
+    resources:
+        tasks=LAMMPS.get("nprocs", 1),
+        mem_mb=lambda w: 500 + network_size(network_spec(w.network))
+        * config["scenes"][w.scene]["replicas"] // 50,
+        runtime=nve_minutes,
     log:
         "logs/nve/{scene}/{network}/{case}.log",
     benchmark:

@@ -1,0 +1,210 @@
+"""springflow benchmarks: measured side by side in one run, written with the machine.
+
+    python benchmarks/bench.py            # full (about 5 minutes on 2 cores)
+    python benchmarks/bench.py --quick    # small sizes only
+
+Writes benchmarks/results.json and benchmarks/RESULTS.md. Compare ratios measured in one
+run: the machines are shared and noisy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from springflow.dynamics import build_ensemble  # noqa: E402
+from springflow.io import write_json  # noqa: E402
+from springflow.mesh import regular  # noqa: E402
+from springflow.relax import minimize  # noqa: E402
+from springflow.simulate import run_nve  # noqa: E402
+
+
+def machine() -> dict:
+    cpu = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "platform": platform.platform(), "date": time.strftime("%Y-%m-%d %H:%M:%S")}
+
+
+def numpy_verlet(x, v, bonds, dt, steps):
+    """Independent vectorized velocity-Verlet for unit masses and k0 = l0 = 1 springs."""
+    x, v = x.copy(), v.copy()
+    i, j = bonds[:, 0], bonds[:, 1]
+    n = len(x)
+
+    def force(x):
+        d = x[j] - x[i]
+        ln = np.sqrt(np.einsum("ij,ij->i", d, d))
+        f = ((ln - 1.0) / ln)[:, None] * d
+        out = np.empty_like(x)
+        for k in range(3):
+            out[:, k] = np.bincount(i, f[:, k], n) - np.bincount(j, f[:, k], n)
+        return out, 0.5 * np.sum((ln - 1.0) ** 2)
+
+    f, _ = force(x)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        v += 0.5 * dt * f
+        x += dt * v
+        f, pe = force(x)
+        v += 0.5 * dt * f
+    wall = time.perf_counter() - t0
+    return 0.5 * np.sum(v * v) + pe, wall
+
+
+def bench_throughput(sizes, steps, work):
+    rows = []
+    for p in sizes:
+        m = regular(p, 0)
+        ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+        res = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"tp{p}", progress_every=steps)
+        e_lmp = float(res.etotal[-1])
+        e_np, wall_np = numpy_verlet(ens.positions, ens.velocities, ens.bonds, 0.01, steps)
+        rows.append({"V": m.V, "steps": steps,
+                     "lammps_atom_steps_per_s": m.V * steps / res.loop_seconds,
+                     "numpy_atom_steps_per_s": m.V * steps / wall_np,
+                     "ratio_lammps_over_numpy": wall_np / res.loop_seconds,
+                     "energy_lammps": e_lmp, "energy_numpy": e_np,
+                     "energy_rel_difference": abs(e_lmp - e_np) / abs(e_np),
+                     "agree_12_digits": abs(e_lmp - e_np) / abs(e_np) < 1e-12})
+        print(rows[-1], flush=True)
+    return rows
+
+
+def bench_ensemble(Rs, steps, work):
+    m = regular(7, 0)
+    rows = []
+    d = {"kind": "uniform", "gamma": 0.1}
+    for R in Rs:
+        ens = build_ensemble(m.positions, m.bonds, d, R, 1)
+        t0 = time.perf_counter()
+        one = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"ens{R}",
+                      observables={"energies": 10})
+        wall_ens = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        loops = 0.0
+        for k in range(R):
+            single = build_ensemble(m.positions, m.bonds, d, 1, 1, first_replica=k)
+            r = run_nve(single, dt=0.01, steps=steps, workdir=work / f"sep{R}_{k}",
+                        observables={"energies": 10})
+            loops += r.loop_seconds
+        wall_sep = time.perf_counter() - t0
+        atom_steps = R * m.V * steps
+        rows.append({"R": R, "V": m.V, "steps": steps, "ensemble_wall_s": wall_ens,
+                     "separate_wall_s": wall_sep, "ensemble_loop_s": one.loop_seconds,
+                     "separate_loop_s": loops,
+                     "ensemble_ns_per_atom_step": 1e9 * one.loop_seconds / atom_steps,
+                     "separate_ns_per_atom_step": 1e9 * loops / atom_steps,
+                     "wall_speedup": wall_sep / wall_ens})
+        print(rows[-1], flush=True)
+    return rows
+
+
+def bench_ranks(sizes, steps, work):
+    rows = []
+    for p in sizes:
+        m = regular(p, 0)
+        ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+        out = {"V": m.V, "steps": steps}
+        for n in (1, 2):
+            r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"np{n}_{p}", nprocs=n,
+                        progress_every=steps)
+            out[f"loop_s_np{n}"] = r.loop_seconds
+            out[f"energy_np{n}"] = float(r.etotal[-1])
+        out["speedup"] = out["loop_s_np1"] / out["loop_s_np2"]
+        out["energy_rel_difference"] = abs(out["energy_np1"] - out["energy_np2"]) / abs(
+            out["energy_np1"])
+        rows.append(out)
+        print(out, flush=True)
+    return rows
+
+
+def bench_minimizers(work, maxiter):
+    m = regular(7, 0)
+    rows = []
+    for style in ("sd", "cg", "fire"):
+        for dl_c in (1e-5, 1e-7, 1e-10):
+            t0 = time.perf_counter()
+            r = minimize(m.positions, m.bonds, dl_c=dl_c, style=style, maxiter=maxiter,
+                         workdir=work / f"min_{style}_{dl_c:g}")
+            rows.append({"minimizer": style, "dl_c": dl_c, "reached": r.max_dl < dl_c,
+                         "max_dl": r.max_dl, "iterations": r.iterations,
+                         "wall_s": time.perf_counter() - t0})
+            print(rows[-1], flush=True)
+    return rows
+
+
+def markdown(res: dict) -> str:
+    m = res["machine"]
+    out = ["# springflow benchmarks", "",
+           f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}, {m['platform']}; "
+           f"run {m['date']}. Command: `python benchmarks/bench.py`.", ""]
+
+    def table(rows, cols):
+        lines = ["| " + " | ".join(cols) + " |", "|" + " --- |" * len(cols)]
+        for r in rows:
+            cells = []
+            for c in cols:
+                v = r.get(c)
+                cells.append(f"{v:.3g}" if isinstance(v, float) else str(v))
+            lines.append("| " + " | ".join(cells) + " |")
+        return lines
+
+    out += ["## a. NVE throughput: LAMMPS (as the workflow renders it) against numpy", ""]
+    out += table(res["throughput"], ["V", "steps", "lammps_atom_steps_per_s",
+                                      "numpy_atom_steps_per_s", "ratio_lammps_over_numpy",
+                                      "energy_rel_difference", "agree_12_digits"])
+    out += ["", "## b. Ensemble of R replicas in one run against R separate runs", ""]
+    out += table(res["ensemble"], ["R", "V", "steps", "ensemble_wall_s", "separate_wall_s",
+                                    "wall_speedup", "ensemble_ns_per_atom_step",
+                                    "separate_ns_per_atom_step"])
+    out += ["", "## c. 1 against 2 MPI ranks", ""]
+    out += table(res["ranks"], ["V", "steps", "loop_s_np1", "loop_s_np2", "speedup",
+                                 "energy_rel_difference"])
+    out += ["", "## d. Minimizers on (7,0)", ""]
+    out += table(res["minimizers"], ["minimizer", "dl_c", "reached", "max_dl", "iterations",
+                                      "wall_s"])
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default=str(ROOT / "benchmarks"))
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="springflow-bench-") as tmp:
+        work = Path(tmp)
+        sizes = [1, 2, 7, 10] if a.quick else [1, 2, 7, 10, 32, 100]
+        res = {"machine": machine(),
+               "lammps_version": subprocess.run(
+                   [sys.executable, "-c", "import lammps; print(lammps.__version__)"],
+                   capture_output=True, text=True).stdout.strip(),
+               "throughput": bench_throughput(sizes, 1000, work),
+               "ensemble": bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64], 2000, work),
+               "ranks": bench_ranks([10] if a.quick else [10, 32, 100], 1000, work),
+               "minimizers": bench_minimizers(work, 20000 if a.quick else 300000)}
+    out = Path(a.out)
+    write_json(out / "results.json", res)
+    (out / "RESULTS.md").write_text(markdown(res))
+    print(markdown(res))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,47 @@
+"""The SLURM profile renders every job's submission resources (dry run, no cluster here)."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from springflow.lammps.runner import mpi_launcher
+from springflow.scenes import estimated_minutes, network_size
+
+pytestmark = pytest.mark.workflow
+
+
+def test_slurm_dry_run_renders_resources(tmp_path, root):
+    cfg = {"networks": {"r20": {"kind": "regular", "p": 2, "q": 0}},
+           "relaxation": {"dl_c": 1e-8}, "shapes": {"networks": ["r20"]},
+           "lammps": {"nprocs": 2},
+           "scenes": {"s": {"networks": ["r20"], "disturbance": {"kind": "uniform",
+                                                                  "gamma": [0.1]},
+                            "replicas": 4, "duration": 1000.0, "dt": 0.01,
+                            "energy_tolerance": 1e-3, "observables": {"energies": 1.0}}},
+           "energy_ratio": {"series_scene": "s", "strain_scenes": ["s"]}}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(cfg))
+    exe = Path(sys.executable).parent / "snakemake"
+    proc = subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
+                           str(tmp_path), "--profile", str(root / "profiles/slurm"), "-n"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    out = proc.stdout + proc.stderr
+    nve = re.search(r"rule nve:.*?resources: ([^\n]+)", out, re.S)
+    assert nve, out[-2000:]
+    res = dict(kv.split("=", 1) for kv in nve.group(1).split(", "))
+    assert res["tasks"] == "2"
+    assert int(res["runtime"]) == estimated_minutes(42, 4, 100000)
+    assert "slurm_partition" in res and int(res["mem_mb"]) > 0
+
+
+def test_size_and_runtime_estimates(monkeypatch):
+    assert network_size({"kind": "regular", "p": 7, "q": 3}) == 792
+    assert network_size({"kind": "amorphous", "n": 100, "seed": 1}) == 100
+    assert estimated_minutes(1000, 60, 150000) > estimated_minutes(1000, 1, 150000)
+    monkeypatch.setenv("SLURM_JOB_ID", "1")
+    monkeypatch.setenv("SPRINGFLOW_MPI_LAUNCHER", "srun --mpi=pmi2")
+    assert mpi_launcher(4) == ["srun", "--mpi=pmi2", "-n", "4"]
