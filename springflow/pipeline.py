@@ -27,6 +27,7 @@ from .io import atomic_path, write_json
 from .lammps.datafile import read_data, write_data
 from .mesh.base import Mesh
 from .mesh.topology import coordination, topology
+from .plotting import save_figure
 from .relax import RelaxStrategy, relax
 
 STRESS_FREE_STRAIN = 1e-9
@@ -167,9 +168,7 @@ def shapes_product(names: list[str], relax_jsons: list[str], npzs: list[str],
     meshes = [load_mesh(m).with_positions(read_data(d).positions) for m, d in zip(npzs, datas,
                                                                                    strict=True)]
     fig = plot_shapes(meshes, rows)
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    save_figure(fig, png, pdf)
     write_json(out_json, {
         "product": "shapes",
         "stress_free_threshold": STRESS_FREE_STRAIN,
@@ -217,9 +216,7 @@ def stress_free_study_product(relax_jsons: list[str], topo_jsons: list[str], png
     by_V = group("V", [(v, v) for v in sorted({r["V"] for r in rows})])
     by_n7 = group("n7", N7_BINS)
     fig = plot_stress_free_study(rows, by_V, by_n7)
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    save_figure(fig, png, pdf)
     write_json(out_json, {"product": "stress_free_study", "stress_free_threshold":
                           STRESS_FREE_STRAIN, "by_V": by_V, "by_n7": by_n7, "networks": rows,
                           "runs": [_rel(r) for r in relax_jsons],
@@ -403,9 +400,7 @@ def energy_ratio_product(series_runs: list[str], strain_runs: list[str], modes: 
             "run": _rel(path),
         })
     fig = plot_energy_ratio(series, cases, strain, late_time)
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    save_figure(fig, png, pdf)
     write_json(out_json, {
         "product": "energy_ratio", "late_time": late_time, "blocks": blocks,
         "cases": cases, "strain_law": strain,

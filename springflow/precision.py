@@ -12,6 +12,7 @@ from .analysis.shape import spring_energy
 from .dynamics import build_ensemble
 from .lammps.runner import LammpsError
 from .mesh import regular
+from .plotting import save_figure
 from .relax import RelaxStrategy, relax
 from .simulate import EnergyConservationError, run_nve
 from .stability import (
@@ -172,7 +173,7 @@ def stability_cases(workdir: str, budget: float = 1e-4, c: float = 0.08,
 def work_precision_product(row_files: list[str], png: str, pdf: str, out_json: str) -> None:
     import json
 
-    from .io import atomic_path, write_json
+    from .io import write_json
     from .plotting.precision import plot_work_precision
 
     rows = [r for f in row_files for r in json.loads(Path(f).read_text())["rows"]]
@@ -186,9 +187,7 @@ def work_precision_product(row_files: list[str], png: str, pdf: str, out_json: s
            "slope_definition": "median over (network, Gamma) of the least-squares exponent "
                                "of error against dt"}
     fig = plot_work_precision(rows, fit)
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    save_figure(fig, png, pdf)
     per = {}
     for name in dict.fromkeys(r["name"] for r in rows):
         per[name] = fit_slope([r for r in rows if r["name"] == name])
@@ -200,11 +199,9 @@ def work_precision_product(row_files: list[str], png: str, pdf: str, out_json: s
 
 
 def stability_product(rows: list[dict], png: str, pdf: str, out_json: str) -> None:
-    from .io import atomic_path, write_json
+    from .io import write_json
     from .plotting.precision import plot_stability
 
     fig = plot_stability(rows)
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
+    save_figure(fig, png, pdf)
     write_json(out_json, {"product": "stability", "rows": rows})

@@ -14,9 +14,10 @@ import numpy as np
 from .analysis import crumpling as cr
 from .analysis import spectra as sp
 from .analysis import speeds as spd
-from .io import atomic_path, write_json
+from .io import write_json
 from .lammps.outputs import read_ave_time_vector
 from .pipeline import _rel
+from .plotting import save_figure
 
 
 def _load(path: str) -> dict:
@@ -27,12 +28,6 @@ def _load(path: str) -> dict:
 
 def _net(run: dict) -> dict:
     return {k: v for k, v in run["network"].items() if k != "name"}
-
-
-def _save(fig, png: str, pdf: str) -> None:
-    for path in (png, pdf):
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
 
 
 def _provenance(runs: list[dict]) -> list[dict]:
@@ -101,7 +96,7 @@ def spectra_product(main_runs: list[str], table_runs: list[str], breathing_runs:
                           "omega_max_hessian": m.get("omega_max"),
                           "t": t.tolist(), "rg": rg.tolist(), "run": run["_path"]})
     fig = plot_spectra(panels, table, breathing)
-    _save(fig, png, pdf)
+    save_figure(fig, png, pdf)
     for b in breathing:
         b.pop("t"), b.pop("rg")
     periods = [r["period_M"] for r in table]
@@ -190,7 +185,7 @@ def crumpling_product(runs_paths: list[str], threshold: float, series_network: s
             t, _, x = frames[i]
             snapshots.append((t, x[:V]))
     fig = plot_crumpling(series, collapse, snapshots, threshold, snap_run)
-    _save(fig, png, pdf)
+    save_figure(fig, png, pdf)
     write_json(out_json, {"product": "crumpling", "threshold": threshold,
                           "collapse": collapse, "gamma_c": gamma_c,
                           "definition": definition,
@@ -246,7 +241,7 @@ def speeds_product(runs_paths: list[str], kind: str, png: str, pdf: str,
                     else {"mu": d["mu"], "sigma": d["sigma"]})
         cases.append(case)
     fig = plot_speeds(results, kind)
-    _save(fig, png, pdf)
+    save_figure(fig, png, pdf)
     write_json(out_json, {
         "product": "speeds" if kind == "uniform" else "speeds_gaussian", "cases": cases,
         "definition": ("f_t: histogram density of the speeds of all particles of all "
