@@ -135,6 +135,8 @@ class RelaxStrategy:
     seed : int, seeds the jitter and the annealing
     restart_above : float, extra attempts run only while the best max|l - l0| exceeds
         this (l0); a slowly converging but stress-free network is not restarted
+    multistart_max_V : int or None, no extra attempts for networks with more particles
+        (the stress-free study found none rescued above V = 200)
     """
 
     dl_c: float = 1e-10
@@ -148,6 +150,7 @@ class RelaxStrategy:
     anneal_T: float = 1e-3
     seed: int = 1
     restart_above: float = 1e-9
+    multistart_max_V: int | None = None
 
     def __post_init__(self):
         if not (np.isfinite(self.dl_c) and self.dl_c > 0):
@@ -229,7 +232,8 @@ def relax(
     rng = np.random.default_rng(s.seed)
     best, record, version = None, [], ""
     x0 = mesh.positions - mesh.positions.mean(axis=0)
-    for k in range(1 + s.starts):
+    starts = s.starts if s.multistart_max_V is None or mesh.V <= s.multistart_max_V else 0
+    for k in range(1 + starts):
         if k == 0:
             start, steps = x0, 0
         else:

@@ -98,3 +98,10 @@ def test_minimize_bad_arguments(tmp_path, kwargs, match):
     args = {"dl_c": 1e-8, **kwargs}
     with pytest.raises(ValueError, match=match):
         minimize(m.positions, m.bonds, workdir=tmp_path, **args)
+
+
+def test_multistart_cap_skips_extra_attempts(tmp_path):
+    m = amorphous(60, 2)
+    s = RelaxStrategy(dl_c=1e-14, starts=2, anneal_steps=200, maxiter=200, polish=None,
+                      multistart_max_V=50)
+    assert len(relax(m, s, tmp_path / "a").attempts) == 1

@@ -72,6 +72,10 @@ properties:
         exclusiveMinimum: 0
         default: 1.0e-9
         description: extra starts run only while the best max|l - l0| exceeds this (l0)
+      multistart_max_V:
+        type: [integer, "null"]
+        minimum: 4
+        description: no extra starts for networks with more particles (absent = no cap)
       accept_unconverged:
         type: boolean
         default: false
