@@ -92,11 +92,13 @@ def minimize(
     workdir.mkdir(parents=True, exist_ok=True)
     data_in = write_data(workdir / f"{tag}.data", positions, bonds)
     data_out = workdir / f"{tag}.out.data"
-    extent = float(np.ptp(np.asarray(positions), axis=0).max())
+    x = np.asarray(positions)
+    b = np.asarray(bonds)
+    longest = float(np.max(np.linalg.norm(x[b[:, 1]] - x[b[:, 0]], axis=1)))
     run = run_lammps("in.minimize", {
         "data": data_in.resolve(), "out": data_out.resolve(), "min_style": style,
         "dl_c": f"{dl_c:.6e}", "kmin": 0.5, "maxiter": maxiter, "maxeval": 10 * maxiter,
-        "comm_cutoff": f"{max(4.0, 1.2 * extent):.3f}",
+        "comm_cutoff": f"{max(5.0, 4.0 * longest):.3f}",
         "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
     }, workdir / f"{tag}.log", cwd=workdir, executable=executable)
     last = thermo_blocks(run.log_text)[-1]

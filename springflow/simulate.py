@@ -131,10 +131,14 @@ def run_nve(
                       k0=k0, l0=l0, bond_types=bond_types,
                       title=f"springflow ensemble {label}")
     progress = progress_every or max(1, steps // 100)
-    extent = float(np.ptp(ensemble.positions, axis=0).max())
+    b = ensemble.bonds
+    longest = float(np.max(np.linalg.norm(ensemble.positions[b[:, 1]]
+                                          - ensemble.positions[b[:, 0]], axis=1)))
     variables = {
         "data": data, "prefix": f"{workdir}/", "dt": repr(float(dt)), "steps": steps,
-        "comm_cutoff": f"{max(4.0, 1.5 * extent):.3f}", "progress_every": progress,
+        # ghost cutoff: longer than any bond can become (a longer one stops LAMMPS with
+        # "Bond atoms missing", a clear failure), short enough for MPI ranks to pay off
+        "comm_cutoff": f"{max(5.0, 4.0 * longest):.3f}", "progress_every": progress,
         "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
         "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
         "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
