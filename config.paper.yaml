@@ -1,6 +1,6 @@
 # Paper-fidelity configuration: the paper's 60 crumpling replicas, its Gamma grids and
-# windows. Run with `snakemake --cores 2 --configfile config.paper.yaml` (it replaces
-# the default config.yaml). Predicted cost: `python benchmarks/predict_cost.py
+# windows. Run with `snakemake --cores 2 --configfile config.paper.yaml` (it overrides
+# the values of config.yaml). Predicted cost: `python benchmarks/predict_cost.py
 # config.paper.yaml` (README, Benchmarks).
 lammps:
   executable: null

@@ -41,7 +41,7 @@ if __name__ == "__main__":
         rate = float(sys.argv[2])
     else:
         res = json.loads((ROOT / "benchmarks/results.json").read_text())
-        rate = max(r["lammps_atom_steps_per_s"] for r in res["throughput"] if r["V"] >= 500)
+        rate = min(res["throughput"], key=lambda r: abs(r["V"] - 1002))["lammps_atom_steps_per_s"]
     rows = atom_steps(cfg)
     total = sum(r["atom_steps"] for r in rows)
     print(f"{len(rows)} NVE jobs, {total:.3g} atom-steps; at {rate:.3g} atom-steps/s per "

@@ -45,10 +45,11 @@ def cadence_steps(every_tau0: float, dt: float) -> int:
 
 def job_params(scene: dict, case: str, dt: float | None = None) -> dict:
     """What one (scene, case) job depends on: the scene's settings with its disturbance
-    list replaced by this case's disturbance, so adding a value to the list leaves the
-    parameters of the existing jobs, and hence their results, untouched. ``dt`` fills in
+    list replaced by this case's disturbance and without its list of networks, so adding a
+    value or a network leaves the parameters of the existing jobs, and hence their
+    results, untouched. ``dt`` fills in
     a timestep chosen from the energy budget."""
-    out = {k: v for k, v in scene.items() if k != "disturbance"}
+    out = {k: v for k, v in scene.items() if k not in ("disturbance", "networks")}
     out["disturbance"] = scene_cases(scene)[case]
     if dt is not None:
         out["dt_from_budget"] = "dt" not in scene

@@ -185,6 +185,13 @@ def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
     assert jobs.get("nve") == "2"  # gamma 0.2 on each of the two networks
     assert jobs.get("energy_ratio") == "1"
     assert "minimize" not in jobs and "build_mesh" not in jobs
+    # a network added to the scene adds its own jobs only (it is already relaxed)
+    cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+    cfg["scenes"]["ratio"]["networks"].append("chiral")
+    alt.write_text(yaml.safe_dump(cfg))
+    out = snakemake(small_run, root, "-n", "--configfile", str(alt))
+    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", out.stdout + out.stderr, re.M))
+    assert jobs.get("nve") == "2" and "minimize" not in jobs, jobs
 
 
 def test_rerun_has_nothing_to_do(small_run, root):
