@@ -9,7 +9,7 @@ from ase.calculators.calculator import Calculator, all_changes
 from scipy import optimize
 from scipy.spatial import cKDTree
 
-from .base import Mesh, bonds_from_triangles, hull_triangles
+from .base import Mesh, bonds_from_triangles, check_int, check_l0, hull_triangles
 
 _R6 = 2.0 ** (1.0 / 6.0)
 
@@ -218,15 +218,9 @@ def amorphous(n: int, seed: int, l0: float = 1.0, ftol: float = 1e-6) -> Mesh:
     -------
     Mesh, with ``meta["sphere_relaxation"]`` holding the residual tangential force.
     """
-    for name, val in (("n", n), ("seed", seed)):
-        if isinstance(val, bool) or not isinstance(val, (int, np.integer)):
-            raise ValueError(f"{name} must be an integer, got {val!r}")
-    if n < 4:
-        raise ValueError(f"n must be >= 4 (a tetrahedron is the smallest closed network), got {n}")
-    if seed < 0:
-        raise ValueError(f"seed must be >= 0, got {seed}")
-    if not (np.isfinite(l0) and l0 > 0):
-        raise ValueError(f"l0 must be a positive finite number, got {l0!r}")
+    n = check_int("n", n, 4, " (a tetrahedron is the smallest closed network)")
+    seed = check_int("seed", seed, 0)
+    l0 = check_l0(l0)
     rng = np.random.default_rng(seed)
     x, info = relax_on_sphere(random_points_on_sphere(int(n), rng), ftol=ftol)
     tri = hull_triangles(x)

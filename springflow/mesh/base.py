@@ -7,6 +7,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 
+def check_int(name: str, value, minimum: int, why: str = "") -> int:
+    """``value`` as an int, or ValueError naming ``name`` if it is not an integer >= minimum."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}{why}, got {name}={value}")
+    return int(value)
+
+
+def check_l0(l0: float) -> float:
+    if not (np.isfinite(l0) and l0 > 0):
+        raise ValueError(f"l0 must be a positive finite number, got {l0!r}")
+    return float(l0)
+
+
 def _frozen(a: np.ndarray, dtype) -> np.ndarray:
     out = np.array(a, dtype=dtype, copy=True)
     out.setflags(write=False)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .base import Mesh, bonds_from_triangles, hull_triangles
+from .base import Mesh, bonds_from_triangles, check_int, check_l0, hull_triangles
 
 
 def icosahedron() -> tuple[np.ndarray, np.ndarray]:
@@ -20,14 +20,7 @@ def icosahedron() -> tuple[np.ndarray, np.ndarray]:
 
 
 def _check_pq(p: int, q: int) -> tuple[int, int]:
-    for name, val in (("p", p), ("q", q)):
-        if isinstance(val, bool) or not isinstance(val, (int, np.integer)):
-            raise ValueError(f"{name} must be an integer, got {val!r}")
-    if p < 1:
-        raise ValueError(f"p must be >= 1, got p={p}")
-    if q < 0:
-        raise ValueError(f"q must be >= 0, got q={q}")
-    return int(p), int(q)
+    return check_int("p", p, 1), check_int("q", q, 0)
 
 
 def triangulation_number(p: int, q: int) -> int:
@@ -60,8 +53,7 @@ def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
         V = 10 T + 2 particles, E = 30 T bonds, F = 20 T outward triangles.
     """
     p, q = _check_pq(p, q)
-    if not (np.isfinite(l0) and l0 > 0):
-        raise ValueError(f"l0 must be a positive finite number, got {l0!r}")
+    l0 = check_l0(l0)
     T = p * p + p * q + q * q
     a = np.array([1.0, 0.0])
     b = np.array([0.5, np.sqrt(3.0) / 2.0])
