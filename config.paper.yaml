@@ -170,10 +170,7 @@ scenes:
   crumpling:
     networks:
     - regular_7_0
-    - amorphous_n492_s1
-    - amorphous_n792_s1
-    - amorphous_n1002_s1
-    disturbance:
+    disturbance: &id001
       kind: uniform
       gamma:
       - 0.1
@@ -195,6 +192,20 @@ scenes:
     observables:
       rg: 1.0
       frames: 50.0
+  crumpling_amorphous:
+    networks:
+    - amorphous_n492_s1
+    - amorphous_n792_s1
+    - amorphous_n1002_s1
+    disturbance: *id001
+    replicas: 60
+    seed: 5
+    duration: 2000.0
+    dt: 0.02
+    energy_tolerance: 0.001
+    halt_below: 0.25
+    observables:
+      rg: 1.0
   crumpling_family:
     networks:
     - regular_p7_q1
@@ -289,6 +300,7 @@ spectra:
 crumpling:
   scenes:
   - crumpling
+  - crumpling_amorphous
   - crumpling_family
   threshold: 0.5
   series_network: regular_7_0

@@ -91,7 +91,7 @@ scenes:
     energy_tolerance: 1.0e-4
     observables: {rg: 0.05}
   crumpling:                # paper Fig. 3(a-c); stops once every replica has crumpled
-    networks: [regular_7_0, amorphous_n492_s1]
+    networks: [regular_7_0]   # frames: the snapshots of Fig. 3(b)
     disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
     replicas: 4             # the paper uses 60
     seed: 5
@@ -100,6 +100,16 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0, frames: 50.0}
+  crumpling_amorphous:      # paper Fig. 3(c): same runs, no frames (no snapshot needed)
+    networks: [amorphous_n492_s1]
+    disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
+    replicas: 4
+    seed: 5
+    duration: 1500.0
+    dt: 0.02
+    energy_tolerance: 1.0e-3
+    halt_below: 0.25
+    observables: {rg: 1.0}
   crumpling_family:         # paper Fig. 3(d): (7,q), q = 1..7
     networks: [regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4, regular_p7_q5,
                regular_p7_q6, regular_p7_q7]
@@ -154,7 +164,7 @@ spectra:
 
 # Product 'crumpling' (paper Fig. 3).
 crumpling:
-  scenes: [crumpling, crumpling_family]
+  scenes: [crumpling, crumpling_amorphous, crumpling_family]
   threshold: 0.5            # tau_c: first time R_g^2/R^2 < threshold
   series_network: regular_7_0
   snapshot_gamma: 0.14
