@@ -84,7 +84,7 @@ def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
     if not res.reached and not relaxation.get("accept_unconverged", False):
         raise RuntimeError(
             f"network {name}: minimization did not reach max|l - l0| < {strategy.dl_c:.1e}; "
-            f"best reached {res.max_dl:.3e} l0 after {1 + len(res.attempts) - 1} attempt(s). "
+            f"best reached {res.max_dl:.3e} l0 after {len(res.attempts)} attempt(s). "
             "Raise relaxation.starts/maxiter, or set relaxation.accept_unconverged: true "
             "to report strained minima")
     write_data(data_out, res.positions, mesh.bonds, title=f"springflow relaxed {name}")
@@ -125,15 +125,16 @@ def shape_record(relax_json: str, npz: str, data: str) -> dict:
     x = read_data(data).positions
     z = coordination(mesh.bonds, mesh.V)
     K = angle_deficits(x, mesh.triangles)
+    max_strain = float(np.abs(bond_strain(x, mesh.bonds)).max())
     row = {
         "network": {k: v for k, v in rec["network"].items() if k != "name"},
         "name": rec["network"]["name"],
         "V": mesh.V, "E": mesh.E, "F": mesh.F,
         "coordination_histogram": {str(k): int(v) for k, v in
                                    zip(*np.unique(z, return_counts=True), strict=True)},
-        "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
+        "max_strain": max_strain,
         "residual_energy": spring_energy(x, mesh.bonds),
-        "stress_free": None,
+        "stress_free": bool(max_strain <= STRESS_FREE_STRAIN),
         "rg_over_R": radius_of_gyration(x) / radius_of_gyration(mesh.positions),
         "total_curvature": float(K.sum()),
         "total_curvature_over_4pi": float(K.sum() / (4 * np.pi)),
@@ -148,7 +149,6 @@ def shape_record(relax_json: str, npz: str, data: str) -> dict:
         "lammps_version": rec["provenance"]["lammps_version"],
         "config_hash": rec["provenance"]["config_hash"],
     }
-    row["stress_free"] = bool(row["max_strain"] <= STRESS_FREE_STRAIN)
     if rec["network"]["kind"] == "regular":
         oop = out_of_plane(x, np.flatnonzero(z == 5))
         row["out_of_plane_max"] = oop.max
@@ -226,19 +226,18 @@ def stress_free_study_product(relax_jsons: list[str], topo_jsons: list[str], png
 
 def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> dict:
     """Normal modes of a relaxed network: soft-mode counts, lowest and largest frequency."""
-    from .analysis.modes import equipartition_ratio, normal_modes
+    from .analysis.modes import equipartition_ratio, hessian, normal_modes
 
     mesh = load_mesh(npz)
     x = read_data(data).positions
-    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds))
+    H = hessian(x, mesh.bonds)
+    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H)
     counts = {f"{t:g}": int(np.count_nonzero(m.omega2 < t)) - 6 for t in thresholds}
     # Rayleigh quotient of a uniform radial (breathing) displacement: its frequency if it
     # were a normal mode
-    from .analysis.modes import hessian
-
     r = x - x.mean(axis=0)
     u = (r / np.linalg.norm(r, axis=1, keepdims=True)).ravel()
-    breathing = float(np.sqrt(u @ (hessian(x, mesh.bonds) @ u) / (u @ u)))
+    breathing = float(np.sqrt(u @ (H @ u) / (u @ u)))
     rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
            "dt_limit_verlet": 2.0 / m.omega_max,
            "lowest_nonzero_omegas": m.lowest_nonzero(5),

@@ -50,9 +50,10 @@ def spectra_product(main_runs: list[str], table_runs: list[str], breathing_runs:
 
     fraction = float(rule.get("fraction", 0.01))
     windows = [float(w) for w in rule.get("windows", [1000, 2000, 5000])]
+    loaded = {p: _load(p) for p in [*main_runs, *table_runs, *breathing_runs]}
     cases, panels = [], []
     for path in main_runs:
-        run = _load(path)
+        run = loaded[path]
         t, ek = kinetic_series(run)
         spec = sp.amplitude_spectrum(t, ek, (0.0, min(1000.0, t[-1])))
         early = sp.amplitude_spectrum(t, ek, (0.0, min(200.0, t[-1])))
@@ -72,7 +73,7 @@ def spectra_product(main_runs: list[str], table_runs: list[str], breathing_runs:
         panels.append((run, t, ek, spec, dom, omega_M, tmax, T))
     table = []
     for path in table_runs:
-        run = _load(path)
+        run = loaded[path]
         t, ek = kinetic_series(run)
         w = sp.maximum_frequency(sp.amplitude_spectrum(t, ek, (0.0, t[-1])), fraction)
         table.append({"network": _net(run), "name": run["network"]["name"], "V": run["V"],
@@ -82,7 +83,7 @@ def spectra_product(main_runs: list[str], table_runs: list[str], breathing_runs:
                       "run": run["_path"]})
     breathing = []
     for path in breathing_runs:
-        run = _load(path)
+        run = loaded[path]
         steps, g = read_ave_time_vector(run["files"]["rg"])
         t = steps * run["dt"]
         rg = g[:, 0, 0]
@@ -108,7 +109,7 @@ def spectra_product(main_runs: list[str], table_runs: list[str], breathing_runs:
                          f"spectrum of E_K(t) over [0, window] whose amplitude is at least "
                          f"{fraction:g} of the largest peak's; reported for the largest window"),
         "paper": {"period_M": "1.4 +- 0.1", "omega_g_7_0": 0.86},
-        "runs": _provenance([_load(p) for p in [*main_runs, *table_runs, *breathing_runs]]),
+        "runs": _provenance(list(loaded.values())),
     })
 
 
@@ -177,13 +178,16 @@ def crumpling_product(runs_paths: list[str], threshold: float, series_network: s
     snap_run = next((r for r, *_ in series if abs(r["disturbance"]["gamma"] - snapshot_gamma)
                      < 1e-12 and "frames" in r["files"]), None)
     if snap_run is not None:
-        V = snap_run["V"]
-        frames = list(iter_positions(snap_run["data"], snap_run["files"]["frames"],
-                                     snap_run["dt"]))
-        picks = sorted({0, len(frames) - 1})  # the undisturbed and the last recorded shape
-        for i in picks:
-            t, _, x = frames[i]
-            snapshots.append((t, x[:V]))
+        # the undisturbed and the last recorded shape of replica 0, streaming the dump
+        V, last = snap_run["V"], None
+        for k, (t, _, x) in enumerate(iter_positions(snap_run["data"],
+                                                     snap_run["files"]["frames"],
+                                                     snap_run["dt"])):
+            if k == 0:
+                snapshots.append((t, x[:V].copy()))
+            last = (t, x[:V].copy())
+        if last is not None and last[0] != snapshots[0][0]:
+            snapshots.append(last)
     fig = plot_crumpling(series, collapse, snapshots, threshold, snap_run)
     save_figure(fig, png, pdf)
     write_json(out_json, {"product": "crumpling", "threshold": threshold,
@@ -199,25 +203,41 @@ def crumpling_product(runs_paths: list[str], threshold: float, series_network: s
 
 def speed_relaxation(run: dict, bins: int = 60, late_frames: int = 5) -> dict:
     """delta_f(t) of one run: histograms of all replicas' speeds per frame, f0 the
-    Maxwell-Boltzmann fit to the pooled last ``late_frames`` frames."""
+    Maxwell-Boltzmann fit to the pooled last ``late_frames`` frames.
+
+    Streams the dump twice (memory of one frame): the first pass fixes the bins, the
+    second histograms every frame.
+    """
     from .trajectory import iter_velocities
 
-    frames = [(t, np.linalg.norm(v, axis=1)) for t, _, v in
-              iter_velocities(run["data"], run["files"]["velocities"], run["dt"])]
-    vmax = max(float(np.quantile(s, 0.999)) for _, s in frames) * 1.1
-    edges = np.linspace(0.0, vmax, bins + 1)
+    def speeds():
+        for t, _, v in iter_velocities(run["data"], run["files"]["velocities"], run["dt"]):
+            yield t, np.linalg.norm(v, axis=1)
+
+    times, top = [], 0.0
+    for t, sp_ in speeds():
+        times.append(t)
+        top = max(top, float(np.quantile(sp_, 0.999)))
+    times = np.array(times)
+    edges = np.linspace(0.0, 1.1 * top, bins + 1)
     c = 0.5 * (edges[1:] + edges[:-1])
     w = np.diff(edges)
-    late = np.concatenate([s for _, s in frames[-late_frames:]])
-    A, vp = spd.fit_maxwell_boltzmann(c, spd.speed_density(late, edges))
+    first_late = len(times) - late_frames
+    dens, late_counts, late_n, late_v2 = [], np.zeros(bins), 0, 0.0
+    for k, (_, sp_) in enumerate(speeds()):
+        dens.append(spd.speed_density(sp_, edges))
+        if k >= first_late:
+            late_counts += np.histogram(sp_, bins=edges)[0]
+            late_n += len(sp_)
+            late_v2 += float(np.sum(sp_ * sp_))
+    f_last = late_counts / (late_n * w)
+    A, vp = spd.fit_maxwell_boltzmann(c, f_last)
     f0 = spd.maxwell_boltzmann(c, A, vp)
-    times = np.array([t for t, _ in frames])
-    dens = [spd.speed_density(s, edges) for _, s in frames]
     df = np.array([spd.delta_f(d, f0, w) for d in dens])
     return {"times": times, "delta_f": df, "v_p": vp, "A": A, "centres": c,
-            "f0": f0, "f_first": dens[0], "f_last": spd.speed_density(late, edges),
+            "f0": f0, "f_first": dens[0], "f_last": f_last,
             "relaxation_time": spd.relaxation_time(times, df),
-            "v_p_equipartition": float(np.sqrt(2 * np.mean(late**2) / 3))}
+            "v_p_equipartition": float(np.sqrt(2 * late_v2 / late_n / 3))}
 
 
 def speeds_product(runs_paths: list[str], kind: str, png: str, pdf: str,

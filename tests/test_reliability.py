@@ -21,23 +21,24 @@ from springflow.simulate import run_nve
 pytestmark = pytest.mark.lammps
 
 
-def test_killed_lammps_run_is_a_failure_naming_the_signal(tmp_path):
+def _run_script(tmp_path, body: str, **kwargs):
+    """Run a LAMMPS script of in.setup plus ``body`` on a small network."""
     m = regular(2, 0)
     data = write_data(tmp_path / "n.data", m.positions, m.bonds)
-    script = tmp_path / "in.kill"
-    script.write_text("include ${inputs}/in.setup\nshell \"kill -KILL $PPID\"\nrun 10\n")
+    script = tmp_path / "in.test"
+    script.write_text("include ${inputs}/in.setup\n" + body)
+    return run_lammps(script, {"data": data, "comm_cutoff": 10}, tmp_path / "t.log",
+                      cwd=tmp_path, **kwargs)
+
+
+def test_killed_lammps_run_is_a_failure_naming_the_signal(tmp_path):
     with pytest.raises(LammpsError, match="signal 9"):
-        run_lammps(script, {"data": data, "comm_cutoff": 10}, tmp_path / "k.log", cwd=tmp_path)
+        _run_script(tmp_path, 'shell "kill -KILL $PPID"\nrun 10\n')
 
 
 def test_timeout_kills_and_reports(tmp_path):
-    m = regular(2, 0)
-    data = write_data(tmp_path / "n.data", m.positions, m.bonds)
-    script = tmp_path / "in.slow"
-    script.write_text("include ${inputs}/in.setup\nfix 1 all nve\nrun 100000000\n")
     with pytest.raises(LammpsError, match="timeout"):
-        run_lammps(script, {"data": data, "comm_cutoff": 10}, tmp_path / "s.log",
-                   cwd=tmp_path, timeout=2)
+        _run_script(tmp_path, "fix 1 all nve\nrun 100000000\n", timeout=2)
 
 
 def test_same_seed_same_numbers_different_seed_different(tmp_path):

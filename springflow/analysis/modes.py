@@ -66,14 +66,17 @@ class Modes:
 
 
 def normal_modes(positions: np.ndarray, bonds: np.ndarray, k0=1.0, l0=1.0,
-                 soft_threshold: float = 1e-6, dense_limit: int = 9000) -> Modes:
+                 soft_threshold: float = 1e-6, dense_limit: int = 9000,
+                 H: scipy.sparse.csr_matrix | None = None) -> Modes:
     """Eigenvalues of the Hessian; soft modes counted below ``soft_threshold`` (k0/m).
 
     Dense ``scipy.linalg.eigvalsh`` for 3V <= ``dense_limit`` (every eigenvalue, so the
     soft modes are counted exactly); for larger networks sparse ``eigsh`` gives the
-    largest eigenvalue and the soft count is not computed (-1).
+    largest eigenvalue and the soft count is not computed (-1). ``H``: the Hessian, if the
+    caller has built it already.
     """
-    H = hessian(positions, bonds, k0, l0)
+    if H is None:
+        H = hessian(positions, bonds, k0, l0)
     n = H.shape[0]
     if n <= dense_limit:
         w2 = scipy.linalg.eigvalsh(H.toarray())
