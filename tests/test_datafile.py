@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from springflow.lammps.datafile import read_data, write_data
+from springflow.lammps.runner import lammps_env
 from springflow.mesh import amorphous, regular
 
 
@@ -58,7 +59,7 @@ def test_lammps_reads_back(tmp_path, datafile, net, lmp, root):
         "run 0\n")
     subprocess.run([*lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none",
                     "-var", "data", str(path), "-var", "comm_cutoff", "20"],
-                   cwd=tmp_path, check=True)
+                   cwd=tmp_path, check=True, env=lammps_env(lmp))
     rows = np.loadtxt(tmp_path / "atoms.dump", skiprows=9)
     np.testing.assert_allclose(rows[:, 2:5], net.positions, rtol=0, atol=1e-13)
     np.testing.assert_allclose(rows[:, 5:8], v, rtol=0, atol=1e-15)

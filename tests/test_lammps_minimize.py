@@ -105,3 +105,34 @@ def test_multistart_cap_skips_extra_attempts(tmp_path):
     s = RelaxStrategy(dl_c=1e-14, starts=2, anneal_steps=200, maxiter=200, polish=None,
                       multistart_max_V=50)
     assert len(relax(m, s, tmp_path / "a").attempts) == 1
+
+
+def test_wheel_binary_started_directly_matches_its_launcher(tmp_path, clean_env):
+    """The compiled lmp started without the wheel's Python launcher gives the same run."""
+    import shutil
+    import sys
+    from pathlib import Path
+
+    from springflow.dynamics import build_ensemble
+    from springflow.lammps.runner import wheel_binary
+    from springflow.simulate import run_nve
+
+    wheel = wheel_binary()
+    launcher = Path(sys.executable).parent / "lmp"
+    if wheel is None or not launcher.is_file():
+        pytest.skip("the lammps wheel is not installed beside this Python")
+    assert find_lmp() == [wheel[0]]
+    m = regular(3, 1)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 2, 3)
+    runs = {}
+    for name, exe, n in (("direct", None, 1), ("launcher", str(launcher), 1),
+                         ("direct_np2", None, 2)):
+        if n > 1 and shutil.which("mpiexec", path=str(launcher.parent)) is None:
+            continue
+        runs[name] = run_nve(ens, dt=0.01, steps=300, workdir=tmp_path / name,
+                             observables={"energies": 10}, executable=exe, nprocs=n)
+    assert runs["direct"].command[0] == wheel[0]
+    np.testing.assert_array_equal(runs["direct"].etotal, runs["launcher"].etotal)
+    if "direct_np2" in runs:  # MPI ranks: same physics to round-off
+        np.testing.assert_allclose(runs["direct_np2"].etotal, runs["direct"].etotal,
+                                   rtol=1e-12)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import os
 import re
 import shutil
@@ -9,6 +11,7 @@ import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
+from importlib import metadata
 from pathlib import Path
 
 INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
@@ -27,27 +30,70 @@ class LammpsNotFound(RuntimeError):
     """No LAMMPS executable could be found."""
 
 
+@functools.lru_cache(maxsize=1)
+def wheel_binary() -> tuple[str, str] | None:
+    """The ``lammps`` wheel's compiled ``lmp`` and the MPICH library directory it needs.
+
+    The wheel's ``lmp`` on ``PATH`` is a Python launcher: it starts an interpreter, looks
+    up MPICH's ``libmpi.so`` and LAMMPS plugins in the package metadata, sets
+    ``LD_LIBRARY_PATH`` and then runs the compiled binary, about 0.1-0.2 CPU-s per run
+    (``benchmarks/RESULTS.md``). springflow does the same look-up once per process and
+    starts the binary itself. None when the wheel is not installed this way, or when
+    LAMMPS plugins are registered (then the launcher, which sets their path, is used).
+    """
+    spec = importlib.util.find_spec("lammps")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    binary = Path(next(iter(spec.submodule_search_locations))) / "lmp"
+    if not (binary.is_file() and os.access(binary, os.X_OK)):
+        return None
+    try:
+        if metadata.entry_points(group="lammps.plugins"):
+            return None
+        libs = [f for f in metadata.files("mpich") or () if "libmpi.so" in str(f)]
+    except metadata.PackageNotFoundError:
+        return None
+    if not libs:
+        return None
+    return str(binary), str(Path(libs[0].locate()).parent.resolve())
+
+
+def lammps_env(cmd: list[str]) -> dict[str, str] | None:
+    """Environment for running ``cmd``: with MPICH's library directory on
+    ``LD_LIBRARY_PATH`` when ``cmd`` starts the wheel's binary (directly or under an MPI
+    launcher), else None (inherit)."""
+    wheel = wheel_binary()
+    if wheel is None or wheel[0] not in cmd:
+        return None
+    env = dict(os.environ)
+    env["LD_LIBRARY_PATH"] = os.pathsep.join(
+        p for p in (env.get("LD_LIBRARY_PATH", ""), wheel[1]) if p)
+    return env
+
+
 def find_lmp(executable: str | os.PathLike | None = None) -> list[str]:
     """Command prefix that starts LAMMPS.
 
     Looked up in this order: ``executable`` (from config ``lammps.executable``, e.g. a
-    cluster build), the environment variable ``SPRINGFLOW_LMP``, the ``lmp`` installed
-    by the ``lammps`` wheel beside this Python interpreter, then ``lmp`` on ``PATH``.
+    cluster build), the environment variable ``SPRINGFLOW_LMP``, the compiled ``lmp`` of
+    the ``lammps`` wheel (:func:`wheel_binary`, started without its Python launcher), the
+    ``lmp`` launcher beside this Python interpreter, then ``lmp`` on ``PATH``.
 
     Raises
     ------
     LammpsNotFound
         With a message naming what was tried and how to fix it.
     """
-    tried = []
     for cand in (executable, os.environ.get("SPRINGFLOW_LMP")):
         if cand:
             path = shutil.which(str(cand))
             if path:
                 return [path]
-            tried.append(str(cand))
             raise LammpsNotFound(f"LAMMPS executable {str(cand)!r} was not found or is not "
                                  "executable (config lammps.executable / $SPRINGFLOW_LMP)")
+    wheel = wheel_binary()
+    if wheel is not None:
+        return [wheel[0]]
     beside = Path(sys.executable).parent / "lmp"
     if beside.is_file() and os.access(beside, os.X_OK):
         return [str(beside)]
@@ -55,7 +101,7 @@ def find_lmp(executable: str | os.PathLike | None = None) -> list[str]:
     if path:
         return [path]
     raise LammpsNotFound(
-        "no LAMMPS executable found: looked for 'lmp' beside "
+        "no LAMMPS executable found: looked for the lammps wheel's binary, 'lmp' beside "
         f"{sys.executable} and on PATH. Install the LAMMPS wheel with "
         "`python -m pip install -e .` (it depends on lammps[mpi]), or set "
         "lammps.executable in config.yaml to a LAMMPS binary.")
@@ -150,7 +196,7 @@ def run_lammps(
     t0 = time.perf_counter()
     try:
         proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                              stdin=subprocess.DEVNULL)
+                              stdin=subprocess.DEVNULL, env=lammps_env(cmd))
     except subprocess.TimeoutExpired as exc:
         raise LammpsError(f"LAMMPS run of {script.name} killed after {timeout} s timeout",
                           log) from exc
