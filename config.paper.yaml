@@ -41,6 +41,7 @@ relaxation:
   anneal_T: 0.01
   seed: 1
   accept_unconverged: true
+  multistart_max_V: 500
 shapes:
   networks:
   - amorphous_V100

@@ -29,6 +29,8 @@ relaxation:
   anneal_T: 1.0e-2
   seed: 1
   accept_unconverged: true  # strained minima are reported (stress_free: false), not failures
+  multistart_max_V: 500     # no multi-start above this V: measured, none of 12 starts improved
+                            # on the direct relaxation at V = 1000 or 1002 (130-190 s each)
 
 # Product 'shapes' (paper Fig. 1).
 shapes:
