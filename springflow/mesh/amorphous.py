@@ -99,6 +99,18 @@ class _LJCalculator(Calculator):
         self.radius = radius
         self.plist = _PairList(2.5 / _R6, 0.3)
 
+    def check_state(self, atoms, tol=1e-15):
+        """Only positions change during the relaxation: compare those alone.
+
+        ASE's default compares every property of the Atoms with ``allclose`` on each call,
+        a third of the relaxation's time at n = 1000 (measured with cProfile). The test is
+        the same as ASE's for positions: changed when some |x - x_cached| > ``tol``.
+        """
+        if self.atoms is None or self.atoms.positions.shape != atoms.positions.shape or not (
+                np.max(np.abs(self.atoms.positions - atoms.positions)) <= tol):
+            return ["positions"]
+        return []
+
     def calculate(self, atoms=None, properties=("energy",), system_changes=all_changes):
         super().calculate(atoms, properties, system_changes)
         e, g = _energy_gradient(self.atoms.positions, 1.0, "lj", self.plist)
