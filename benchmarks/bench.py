@@ -69,7 +69,18 @@ def numpy_verlet(x, v, bonds, dt, steps):
     return 0.5 * np.sum(v * v) + pe, wall
 
 
-def bench_throughput(sizes, steps, work):
+def throughput_steps(V: int) -> int:
+    """Steps of a throughput run: about 2e7 atom-steps (a loop of ~0.5 s), 1000 at least."""
+    return int(min(200_000, max(1000, 2e7 // V)))
+
+
+def bench_throughput(sizes, steps, work, repeats):
+    """(a) LAMMPS against numpy: energies after ``steps`` steps, and throughput.
+
+    The agreement run has ``steps`` steps (both integrators); the LAMMPS throughput is the
+    median over ``repeats`` runs of :func:`throughput_steps` steps each, so that the loop
+    is long against start-up and timer noise.
+    """
     rows = []
     for p in sizes:
         m = regular(p, 0)
@@ -77,10 +88,17 @@ def bench_throughput(sizes, steps, work):
         res = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"tp{p}", progress_every=steps)
         e_lmp = float(res.etotal[-1])
         e_np, wall_np = numpy_verlet(ens.positions, ens.velocities, ens.bonds, 0.01, steps)
-        rows.append({"V": m.V, "steps": steps,
-                     "lammps_atom_steps_per_s": m.V * steps / res.loop_seconds,
+        n = throughput_steps(m.V)
+        rates = []
+        for k in range(repeats):
+            r = run_nve(ens, dt=0.01, steps=n, workdir=work / f"tp{p}_{k}", progress_every=n)
+            rates.append(m.V * n / r.loop_seconds)
+        rows.append({"V": m.V, "steps": steps, "throughput_steps": n, "repeats": repeats,
+                     "lammps_atom_steps_per_s": float(np.median(rates)),
+                     "lammps_min": float(min(rates)), "lammps_max": float(max(rates)),
                      "numpy_atom_steps_per_s": m.V * steps / wall_np,
-                     "ratio_lammps_over_numpy": wall_np / res.loop_seconds,
+                     "ratio_lammps_over_numpy": float(np.median(rates)) * wall_np
+                     / (m.V * steps),
                      "energy_lammps": e_lmp, "energy_numpy": e_np,
                      "energy_rel_difference": abs(e_lmp - e_np) / abs(e_np),
                      "agree_12_digits": abs(e_lmp - e_np) / abs(e_np) < 1e-12})
@@ -88,47 +106,68 @@ def bench_throughput(sizes, steps, work):
     return rows
 
 
-def bench_ensemble(Rs, steps, work):
+def bench_ensemble(Rs, steps, work, repeats):
+    """(b) R replicas in one run against one long single-replica run of R x steps steps
+    (the same atom-steps and the same rows of output) and against R separate runs.
+
+    Cost per atom-step is LAMMPS loop time over atom-steps, median over ``repeats``
+    interleaved pairs; wall times include start-up, as a workflow job sees it.
+    """
     m = regular(7, 0)
     rows = []
     d = {"kind": "uniform", "gamma": 0.1}
+    obs = {"energies": 10}
     for R in Rs:
         ens = build_ensemble(m.positions, m.bonds, d, R, 1)
-        t0 = time.perf_counter()
-        one = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"ens{R}",
-                      observables={"energies": 10})
-        wall_ens = time.perf_counter() - t0
+        one = build_ensemble(m.positions, m.bonds, d, 1, 1)
+        atom_steps = R * m.V * steps
+        ens_ns, long_ns, ens_wall = [], [], []
+        for k in range(repeats):
+            t0 = time.perf_counter()
+            r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"ens{R}_{k}", observables=obs)
+            ens_wall.append(time.perf_counter() - t0)
+            ens_ns.append(1e9 * r.loop_seconds / atom_steps)
+            r = run_nve(one, dt=0.01, steps=R * steps, workdir=work / f"long{R}_{k}",
+                        observables=obs)
+            long_ns.append(1e9 * r.loop_seconds / atom_steps)
         t0 = time.perf_counter()
         loops = 0.0
         for k in range(R):
             single = build_ensemble(m.positions, m.bonds, d, 1, 1, first_replica=k)
             r = run_nve(single, dt=0.01, steps=steps, workdir=work / f"sep{R}_{k}",
-                        observables={"energies": 10})
+                        observables=obs)
             loops += r.loop_seconds
         wall_sep = time.perf_counter() - t0
-        atom_steps = R * m.V * steps
-        rows.append({"R": R, "V": m.V, "steps": steps, "ensemble_wall_s": wall_ens,
-                     "separate_wall_s": wall_sep, "ensemble_loop_s": one.loop_seconds,
-                     "separate_loop_s": loops,
-                     "ensemble_ns_per_atom_step": 1e9 * one.loop_seconds / atom_steps,
+        e_ns, l_ns = float(np.median(ens_ns)), float(np.median(long_ns))
+        rows.append({"R": R, "V": m.V, "steps": steps, "repeats": repeats,
+                     "ensemble_ns_per_atom_step": e_ns,
+                     "long_single_ns_per_atom_step": l_ns,
+                     "overhead_over_long_single": e_ns / l_ns - 1.0,
+                     "overhead_spread": [float(a / b - 1.0)
+                                         for a, b in zip(ens_ns, long_ns, strict=True)],
                      "separate_ns_per_atom_step": 1e9 * loops / atom_steps,
-                     "wall_speedup": wall_sep / wall_ens})
+                     "ensemble_wall_s": float(np.median(ens_wall)),
+                     "separate_wall_s": wall_sep,
+                     "wall_speedup": wall_sep / float(np.median(ens_wall))})
         print(rows[-1], flush=True)
     return rows
 
 
-def bench_ranks(sizes, steps, work):
+def bench_ranks(sizes, work):
+    """(c) 1 against 2 MPI ranks, :func:`throughput_steps` steps each."""
     rows = []
     for p in sizes:
         m = regular(p, 0)
         ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+        steps = throughput_steps(m.V)
         out = {"V": m.V, "steps": steps}
         for n in (1, 2):
             r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"np{n}_{p}", nprocs=n,
-                        progress_every=steps)
+                        progress_every=1000)
             out[f"loop_s_np{n}"] = r.loop_seconds
-            out[f"energy_np{n}"] = float(r.etotal[-1])
+            out[f"energy_np{n}"] = float(r.etotal[1])  # after 1000 steps
         out["speedup"] = out["loop_s_np1"] / out["loop_s_np2"]
+        # after 1000 steps: later, round-off separates the two trajectories (chaos)
         out["energy_rel_difference"] = abs(out["energy_np1"] - out["energy_np2"]) / abs(
             out["energy_np1"])
         rows.append(out)
@@ -167,14 +206,21 @@ def markdown(res: dict) -> str:
             lines.append("| " + " | ".join(cells) + " |")
         return lines
 
-    out += ["## a. NVE throughput: LAMMPS (as the workflow renders it) against numpy", ""]
-    out += table(res["throughput"], ["V", "steps", "lammps_atom_steps_per_s",
+    out += ["## a. NVE throughput: LAMMPS (as the workflow renders it) against numpy", "",
+            "Energies compared after `steps`; LAMMPS throughput: median (min, max) over "
+            "`repeats` runs of `throughput_steps` steps; numpy timed on the `steps` run.", ""]
+    out += table(res["throughput"], ["V", "steps", "throughput_steps", "repeats",
+                                      "lammps_atom_steps_per_s", "lammps_min", "lammps_max",
                                       "numpy_atom_steps_per_s", "ratio_lammps_over_numpy",
                                       "energy_rel_difference", "agree_12_digits"])
-    out += ["", "## b. Ensemble of R replicas in one run against R separate runs", ""]
-    out += table(res["ensemble"], ["R", "V", "steps", "ensemble_wall_s", "separate_wall_s",
-                                    "wall_speedup", "ensemble_ns_per_atom_step",
-                                    "separate_ns_per_atom_step"])
+    out += ["", "## b. Ensemble of R replicas in one run against one long single-replica run "
+            "(R x steps steps) and R separate runs", "",
+            "Loop cost per atom-step, median over `repeats` interleaved pairs; wall times "
+            "include LAMMPS start-up.", ""]
+    out += table(res["ensemble"], ["R", "V", "steps", "repeats", "ensemble_ns_per_atom_step",
+                                    "long_single_ns_per_atom_step",
+                                    "overhead_over_long_single", "separate_ns_per_atom_step",
+                                    "ensemble_wall_s", "separate_wall_s", "wall_speedup"])
     out += ["", "## c. 1 against 2 MPI ranks", ""]
     out += table(res["ranks"], ["V", "steps", "loop_s_np1", "loop_s_np2", "speedup",
                                  "energy_rel_difference"])
@@ -196,9 +242,11 @@ def main():
                "lammps_version": subprocess.run(
                    [sys.executable, "-c", "import lammps; print(lammps.__version__)"],
                    capture_output=True, text=True).stdout.strip(),
-               "throughput": bench_throughput(sizes, 1000, work),
-               "ensemble": bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64], 2000, work),
-               "ranks": bench_ranks([10] if a.quick else [10, 32, 100], 1000, work),
+               "throughput": bench_throughput(sizes, 1000, work, 1 if a.quick else 3),
+               "ensemble": bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64],
+                                          1000 if a.quick else 5000, work,
+                                          1 if a.quick else 3),
+               "ranks": bench_ranks([10] if a.quick else [10, 32, 100], work),
                "minimizers": bench_minimizers(work, 20000 if a.quick else 300000)}
     out = Path(a.out)
     write_json(out / "results.json", res)
