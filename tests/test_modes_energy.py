@@ -45,6 +45,14 @@ def test_icosahedron_has_six_zero_modes_and_sparse_agrees():
     assert largest_frequency(m.positions, m.bonds) == pytest.approx(modes.omega_max, rel=1e-10)
 
 
+def test_largest_frequency_is_reproducible_to_the_bit():
+    m = regular(5, 2)
+    dense = normal_modes(m.positions, m.bonds).omega_max
+    runs = [largest_frequency(m.positions, m.bonds) for _ in range(3)]
+    assert runs[0] == runs[1] == runs[2]  # seeded ARPACK start: dt from it is reproducible
+    assert runs[0] == pytest.approx(dense, rel=1e-10)
+
+
 def test_equipartition_ratio():
     assert equipartition_ratio(492, 1470) == pytest.approx(492 / 490)
     assert equipartition_ratio(492, 1470, soft=60) > 492 / 490

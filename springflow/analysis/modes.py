@@ -83,7 +83,7 @@ def normal_modes(positions: np.ndarray, bonds: np.ndarray, k0=1.0, l0=1.0,
         soft = int(np.count_nonzero(w2 < soft_threshold)) - 6
         return Modes(omega2=w2, soft=soft, omega_max=float(np.sqrt(w2[-1])),
                      soft_threshold=soft_threshold)
-    top = scipy.sparse.linalg.eigsh(H, k=1, which="LA", return_eigenvectors=False)
+    top = _largest_eigenvalue(H)
     return Modes(omega2=np.array(top), soft=-1, omega_max=float(np.sqrt(top[0])),
                  soft_threshold=soft_threshold)
 
@@ -92,8 +92,15 @@ def largest_frequency(positions: np.ndarray, bonds: np.ndarray, k0=1.0, l0=1.0) 
     """omega_max (tau0^-1) from sparse ``eigsh``; velocity-Verlet is stable for
     dt < 2 / omega_max."""
     H = hessian(positions, bonds, k0, l0)
-    top = scipy.sparse.linalg.eigsh(H, k=1, which="LA", return_eigenvectors=False)
-    return float(np.sqrt(top[0]))
+    return float(np.sqrt(_largest_eigenvalue(H)[0]))
+
+
+def _largest_eigenvalue(H) -> np.ndarray:
+    """Largest eigenvalue of a symmetric sparse matrix with ARPACK, from a fixed seeded
+    start vector (ARPACK's default start is random, which changes the last digits from run
+    to run; a seeded one makes omega_max, and the dt derived from it, reproducible)."""
+    v0 = np.random.default_rng(0).standard_normal(H.shape[0])
+    return scipy.sparse.linalg.eigsh(H, k=1, which="LA", v0=v0, return_eigenvectors=False)
 
 
 def equipartition_ratio(V: int, E: int, soft: int = 0) -> float:
