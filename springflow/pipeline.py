@@ -27,7 +27,6 @@ from .io import atomic_path, write_json
 from .lammps.datafile import read_data, write_data
 from .mesh.base import Mesh
 from .mesh.topology import coordination, topology
-from .plotting import save_figure
 from .relax import RelaxStrategy, relax
 
 STRESS_FREE_STRAIN = 1e-9
@@ -162,6 +161,7 @@ def shape_record(relax_json: str, npz: str, data: str) -> dict:
 def shapes_product(names: list[str], relax_jsons: list[str], npzs: list[str],
                    datas: list[str], png: str, pdf: str, out_json: str) -> None:
     """The ``shapes`` product: figure of relaxed shapes and its JSON."""
+    from .plotting import save_figure
     from .plotting.shapes import plot_shapes
 
     rows = [shape_record(r, m, d) for r, m, d in zip(relax_jsons, npzs, datas, strict=True)]
@@ -181,6 +181,7 @@ def stress_free_study_product(relax_jsons: list[str], topo_jsons: list[str], png
                               pdf: str, out_json: str) -> None:
     """Fraction of amorphous networks relaxing stress-free, against V and n7."""
     from .analysis.stats import wilson_interval
+    from .plotting import save_figure
     from .plotting.study import plot_stress_free_study
 
     rows = []
@@ -351,6 +352,7 @@ def energy_ratio_product(series_runs: list[str], strain_runs: list[str], modes: 
                          out_json: str) -> None:
     """The ``energy_ratio`` product: E_K/E_P(t), late-time ratios, the bond-strain law."""
     from .analysis.energy import late_ratio, mean_squared_strain
+    from .plotting import save_figure
     from .plotting.energy import plot_energy_ratio
 
     cases, series = [], []
