@@ -190,6 +190,9 @@ def bench_minimizers(work, maxiter):
     return rows
 
 
+KEEP_MARKER = "<!-- below: measured separately, kept when bench.py rewrites this file -->"
+
+
 def markdown(res: dict) -> str:
     m = res["machine"]
     out = ["# springflow benchmarks", "",
@@ -250,7 +253,11 @@ def main():
                "minimizers": bench_minimizers(work, 20000 if a.quick else 300000)}
     out = Path(a.out)
     write_json(out / "results.json", res)
-    (out / "RESULTS.md").write_text(markdown(res))
+    results_md = out / "RESULTS.md"
+    kept = ""  # the workflow measurement (e) and the targets are measured separately
+    if results_md.is_file() and KEEP_MARKER in results_md.read_text():
+        kept = results_md.read_text().split(KEEP_MARKER, 1)[1]
+    results_md.write_text(markdown(res) + ("\n" + KEEP_MARKER + kept if kept else ""))
     print(markdown(res))
 
 
