@@ -110,8 +110,9 @@ def bench_ensemble(Rs, steps, work, repeats):
     """(b) R replicas in one run against one long single-replica run of R x steps steps
     (the same atom-steps and the same rows of output) and against R separate runs.
 
-    Cost per atom-step is LAMMPS loop time over atom-steps, median over ``repeats``
-    interleaved pairs; wall times include start-up, as a workflow job sees it.
+    Cost per atom-step is LAMMPS loop time over atom-steps, median over ``repeats`` pairs
+    run back to back; the overhead is the median of the pairs' ratios. Wall times include
+    start-up, as a workflow job sees it.
     """
     m = regular(7, 0)
     rows = []
@@ -139,12 +140,14 @@ def bench_ensemble(Rs, steps, work, repeats):
             loops += r.loop_seconds
         wall_sep = time.perf_counter() - t0
         e_ns, l_ns = float(np.median(ens_ns)), float(np.median(long_ns))
+        # each pair ran back to back, so its ratio sees the same load of the machine
+        pair = [float(a / b - 1.0) for a, b in zip(ens_ns, long_ns, strict=True)]
         rows.append({"R": R, "V": m.V, "steps": steps, "repeats": repeats,
                      "ensemble_ns_per_atom_step": e_ns,
                      "long_single_ns_per_atom_step": l_ns,
-                     "overhead_over_long_single": e_ns / l_ns - 1.0,
-                     "overhead_spread": [float(a / b - 1.0)
-                                         for a, b in zip(ens_ns, long_ns, strict=True)],
+                     "overhead_over_long_single": float(np.median(pair)),
+                     "overhead_min": min(pair), "overhead_max": max(pair),
+                     "overhead_per_pair": pair,
                      "separate_ns_per_atom_step": 1e9 * loops / atom_steps,
                      "ensemble_wall_s": float(np.median(ens_wall)),
                      "separate_wall_s": wall_sep,
@@ -173,6 +176,58 @@ def bench_ranks(sizes, work):
         rows.append(out)
         print(out, flush=True)
     return rows
+
+
+def bench_observables(work, repeats):
+    """What the observables cost: the (7,0) ensemble of 4 replicas with each observable of
+    the workflow's scenes (cadences in steps as the default config renders them), median
+    atom-steps/s over ``repeats`` interleaved rounds."""
+    m = regular(7, 0)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 4, 1)
+    steps = 10000
+    cases = {"none": {}, "energies every 5": {"energies": 5},
+             "energies every 10": {"energies": 10}, "rg every 50": {"rg": 50},
+             "velocities every 100": {"velocities": 100}}
+    rates = {k: [] for k in cases}
+    for k in range(repeats):
+        for name, obs in cases.items():
+            r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"obs{k}_{len(rates[name])}"
+                        f"_{name.split()[0]}", observables=obs)
+            rates[name].append(len(ens.positions) * steps / r.loop_seconds)
+    base = float(np.median(rates["none"]))
+    rows = [{"observables": name, "V": m.V, "replicas": 4, "steps": steps, "repeats": repeats,
+             "atom_steps_per_s": float(np.median(v)),
+             "relative_to_none": float(np.median(v)) / base} for name, v in rates.items()]
+    for r in rows:
+        print(r, flush=True)
+    return rows
+
+
+def bench_two_at_once(work, repeats):
+    """One bare (7,0) run alone against two started together (as ``--cores 2`` runs two
+    jobs): atom-steps/s of each, median over ``repeats`` rounds."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    m = regular(7, 0)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+    steps = throughput_steps(m.V)
+
+    def one(tag):
+        r = run_nve(ens, dt=0.01, steps=steps, workdir=work / tag, progress_every=steps)
+        return m.V * steps / r.loop_seconds
+
+    alone, paired = [], []
+    for k in range(repeats):
+        alone.append(one(f"alone{k}"))
+        with ThreadPoolExecutor(2) as pool:
+            paired += list(pool.map(one, (f"pair{k}a", f"pair{k}b")))
+    row = {"V": m.V, "steps": steps, "repeats": repeats,
+           "alone_atom_steps_per_s": float(np.median(alone)),
+           "two_at_once_atom_steps_per_s": float(np.median(paired)),
+           "two_at_once_min": float(min(paired)), "two_at_once_max": float(max(paired)),
+           "ratio": float(np.median(paired) / np.median(alone))}
+    print(row, flush=True)
+    return [row]
 
 
 def bench_minimizers(work, maxiter):
@@ -218,15 +273,23 @@ def markdown(res: dict) -> str:
                                       "energy_rel_difference", "agree_12_digits"])
     out += ["", "## b. Ensemble of R replicas in one run against one long single-replica run "
             "(R x steps steps) and R separate runs", "",
-            "Loop cost per atom-step, median over `repeats` interleaved pairs; wall times "
-            "include LAMMPS start-up.", ""]
+            "Loop cost per atom-step, median over `repeats` pairs run back to back; overhead: "
+            "median (min, max) of the pairs' ratios; wall times include LAMMPS start-up.", ""]
     out += table(res["ensemble"], ["R", "V", "steps", "repeats", "ensemble_ns_per_atom_step",
                                     "long_single_ns_per_atom_step",
-                                    "overhead_over_long_single", "separate_ns_per_atom_step",
+                                    "overhead_over_long_single", "overhead_min",
+                                    "overhead_max", "separate_ns_per_atom_step",
                                     "ensemble_wall_s", "separate_wall_s", "wall_speedup"])
     out += ["", "## c. 1 against 2 MPI ranks", ""]
     out += table(res["ranks"], ["V", "steps", "loop_s_np1", "loop_s_np2", "speedup",
                                  "energy_rel_difference"])
+    out += ["", "## a2. What the observables cost (ensemble of 4 (7,0) replicas)", ""]
+    out += table(res["observables"], ["observables", "V", "replicas", "steps", "repeats",
+                                       "atom_steps_per_s", "relative_to_none"])
+    out += ["", "## a3. One run alone against two at once (the 2 cores of `--cores 2`)", ""]
+    out += table(res["two_at_once"], ["V", "steps", "repeats", "alone_atom_steps_per_s",
+                                       "two_at_once_atom_steps_per_s", "two_at_once_min",
+                                       "two_at_once_max", "ratio"])
     out += ["", "## d. Minimizers on (7,0)", ""]
     out += table(res["minimizers"], ["minimizer", "dl_c", "reached", "max_dl", "iterations",
                                       "wall_s"])
@@ -245,10 +308,12 @@ def main():
                "lammps_version": subprocess.run(
                    [sys.executable, "-c", "import lammps; print(lammps.__version__)"],
                    capture_output=True, text=True).stdout.strip(),
-               "throughput": bench_throughput(sizes, 1000, work, 1 if a.quick else 3),
+               "throughput": bench_throughput(sizes, 1000, work, 1 if a.quick else 5),
                "ensemble": bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64],
                                           1000 if a.quick else 5000, work,
-                                          1 if a.quick else 3),
+                                          1 if a.quick else 5),
+               "observables": bench_observables(work, 1 if a.quick else 3),
+               "two_at_once": bench_two_at_once(work, 1 if a.quick else 3),
                "ranks": bench_ranks([10] if a.quick else [10, 32, 100], work),
                "minimizers": bench_minimizers(work, 20000 if a.quick else 300000)}
     out = Path(a.out)
