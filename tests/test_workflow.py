@@ -237,3 +237,33 @@ def test_every_verdict_follows_from_its_numbers(small_run):
     md = (small_run / "results/report/reproduction.md").read_text()
     assert md.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
     assert (small_run / "results/report/reproduction.html").stat().st_size > 0
+
+
+def test_workflow_share_accounts_for_every_job_and_lammps_run(small_run, root, capsys):
+    """benchmarks/workflow_share.py, which records the default run's time per rule, reads
+    this run's Snakemake log and LAMMPS logs completely."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("workflow_share",
+                                                  root / "benchmarks" / "workflow_share.py")
+    ws = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ws)
+    results = small_run / "results"
+    log = sorted((small_run / ".snakemake" / "log").glob("*.snakemake.log"))[0]
+    walls = ws.rule_wall(log)
+    finished = log.read_text().count("Finished jobid:")
+    assert sum(n for n, _ in walls.values()) == finished > 0
+    runs = sorted(results.glob("*/*/*/run.json"))
+    assert walls["nve"][0] == len(runs) > 0
+    loops = ws.lammps_loops(results)
+    assert loops["nve"][1] == len(runs)  # one LAMMPS run (one loop) per NVE job
+    assert loops["minimize"][1] >= walls["minimize"][0]
+    assert sum(json.loads(r.read_text())["provenance"]["loop_seconds"] for r in runs) == \
+        pytest.approx(loops["nve"][0], rel=1e-3, abs=1e-3)
+    time_txt = small_run / "time.txt"
+    time_txt.write_text("\tUser time (seconds): 90.00\n\tSystem time (seconds): 10.00\n"
+                        "\tElapsed (wall clock) time (h:mm:ss or m:ss): 1:02.50\n")
+    assert ws.cpu_seconds(time_txt) == (100.0, 62.5)
+    ws.main([str(results), str(time_txt), str(log)])
+    out = capsys.readouterr().out
+    assert "| nve |" in out and "**total**" in out
