@@ -43,6 +43,12 @@ def machine() -> dict:
             "platform": platform.platform(), "date": time.strftime("%Y-%m-%d %H:%M:%S")}
 
 
+def uniform_ensemble(m, replicas: int, first_replica: int = 0):
+    """``replicas`` copies of network ``m`` disturbed uniformly at Gamma = 0.1 (seed 1)."""
+    return build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, replicas,
+                          1, first_replica=first_replica)
+
+
 def numpy_verlet(x, v, bonds, dt, steps):
     """Independent vectorized velocity-Verlet for unit masses and k0 = l0 = 1 springs."""
     x, v = x.copy(), v.copy()
@@ -84,7 +90,7 @@ def bench_throughput(sizes, steps, work, repeats):
     rows = []
     for p in sizes:
         m = regular(p, 0)
-        ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+        ens = uniform_ensemble(m, 1)
         res = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"tp{p}", progress_every=steps)
         e_lmp = float(res.etotal[-1])
         e_np, wall_np = numpy_verlet(ens.positions, ens.velocities, ens.bonds, 0.01, steps)
@@ -93,12 +99,12 @@ def bench_throughput(sizes, steps, work, repeats):
         for k in range(repeats):
             r = run_nve(ens, dt=0.01, steps=n, workdir=work / f"tp{p}_{k}", progress_every=n)
             rates.append(m.V * n / r.loop_seconds)
+        lammps_rate, numpy_rate = float(np.median(rates)), m.V * steps / wall_np
         rows.append({"V": m.V, "steps": steps, "throughput_steps": n, "repeats": repeats,
-                     "lammps_atom_steps_per_s": float(np.median(rates)),
+                     "lammps_atom_steps_per_s": lammps_rate,
                      "lammps_min": float(min(rates)), "lammps_max": float(max(rates)),
-                     "numpy_atom_steps_per_s": m.V * steps / wall_np,
-                     "ratio_lammps_over_numpy": float(np.median(rates)) * wall_np
-                     / (m.V * steps),
+                     "numpy_atom_steps_per_s": numpy_rate,
+                     "ratio_lammps_over_numpy": lammps_rate / numpy_rate,
                      "energy_lammps": e_lmp, "energy_numpy": e_np,
                      "energy_rel_difference": abs(e_lmp - e_np) / abs(e_np),
                      "agree_12_digits": abs(e_lmp - e_np) / abs(e_np) < 1e-12})
@@ -116,11 +122,9 @@ def bench_ensemble(Rs, steps, work, repeats):
     """
     m = regular(7, 0)
     rows = []
-    d = {"kind": "uniform", "gamma": 0.1}
     obs = {"energies": 10}
     for R in Rs:
-        ens = build_ensemble(m.positions, m.bonds, d, R, 1)
-        one = build_ensemble(m.positions, m.bonds, d, 1, 1)
+        ens, one = uniform_ensemble(m, R), uniform_ensemble(m, 1)
         atom_steps = R * m.V * steps
         ens_ns, long_ns, ens_wall = [], [], []
         for k in range(repeats):
@@ -134,7 +138,7 @@ def bench_ensemble(Rs, steps, work, repeats):
         t0 = time.perf_counter()
         loops = 0.0
         for k in range(R):
-            single = build_ensemble(m.positions, m.bonds, d, 1, 1, first_replica=k)
+            single = uniform_ensemble(m, 1, first_replica=k)
             r = run_nve(single, dt=0.01, steps=steps, workdir=work / f"sep{R}_{k}",
                         observables=obs)
             loops += r.loop_seconds
@@ -161,7 +165,7 @@ def bench_ranks(sizes, work):
     rows = []
     for p in sizes:
         m = regular(p, 0)
-        ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+        ens = uniform_ensemble(m, 1)
         steps = throughput_steps(m.V)
         out = {"V": m.V, "steps": steps}
         for n in (1, 2):
@@ -183,16 +187,16 @@ def bench_observables(work, repeats):
     the workflow's scenes (cadences in steps as the default config renders them), median
     atom-steps/s over ``repeats`` interleaved rounds."""
     m = regular(7, 0)
-    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 4, 1)
+    ens = uniform_ensemble(m, 4)
     steps = 10000
     cases = {"none": {}, "energies every 5": {"energies": 5},
              "energies every 10": {"energies": 10}, "rg every 50": {"rg": 50},
              "velocities every 100": {"velocities": 100}}
     rates = {k: [] for k in cases}
     for k in range(repeats):
-        for name, obs in cases.items():
-            r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"obs{k}_{len(rates[name])}"
-                        f"_{name.split()[0]}", observables=obs)
+        for c, (name, obs) in enumerate(cases.items()):
+            r = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"obs{k}_{c}",
+                        observables=obs)
             rates[name].append(len(ens.positions) * steps / r.loop_seconds)
     base = float(np.median(rates["none"]))
     rows = [{"observables": name, "V": m.V, "replicas": 4, "steps": steps, "repeats": repeats,
@@ -209,7 +213,7 @@ def bench_two_at_once(work, repeats):
     from concurrent.futures import ThreadPoolExecutor
 
     m = regular(7, 0)
-    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 1, 1)
+    ens = uniform_ensemble(m, 1)
     steps = throughput_steps(m.V)
 
     def one(tag):
