@@ -26,9 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .defaults import DEFAULTS
 from .lammps.datafile import read_data, write_data
-from .lammps.log import stopping_criteria, thermo_blocks
-from .lammps.runner import LammpsError, run_lammps
+from .lammps.log import halt_fired, stopping_criteria, thermo_blocks
+from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 from .mesh.base import Mesh
 
 MINIMIZERS = ("sd", "cg", "fire", "quickmin", "hftn")
@@ -92,18 +93,15 @@ def minimize(
     workdir.mkdir(parents=True, exist_ok=True)
     data_in = write_data(workdir / f"{tag}.data", positions, bonds)
     data_out = workdir / f"{tag}.out.data"
-    x = np.asarray(positions)
-    b = np.asarray(bonds)
-    longest = float(np.max(np.linalg.norm(x[b[:, 1]] - x[b[:, 0]], axis=1)))
     run = run_lammps("in.minimize", {
         "data": data_in.resolve(), "out": data_out.resolve(), "min_style": style,
         "dl_c": f"{dl_c:.6e}", "kmin": 0.5, "maxiter": maxiter, "maxeval": 10 * maxiter,
-        "comm_cutoff": f"{max(5.0, 4.0 * longest):.3f}",
+        "comm_cutoff": ghost_cutoff(positions, bonds),
         "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
     }, workdir / f"{tag}.log", cwd=workdir, executable=executable)
     last = thermo_blocks(run.log_text)[-1]
     data = read_data(data_out)
-    reached = "fix halt condition met" in run.log_text.lower() or (
+    reached = halt_fired(run.log_text) or (
         float(last["v_dl_max"][-1]) < dl_c)
     stop = "fix halt: max|l - l0| < dl_c" if reached else stopping_criteria(run.log_text)[-1]
     return MinimizeResult(
@@ -117,6 +115,9 @@ def minimize(
         lammps_version=run.version,
         wall_seconds=run.wall_seconds,
     )
+
+
+_D = DEFAULTS["relaxation"]
 
 
 @dataclass(frozen=True)
@@ -141,18 +142,18 @@ class RelaxStrategy:
         (the stress-free study found none rescued above V = 200)
     """
 
-    dl_c: float = 1e-10
-    minimizer: str = "cg"
-    polish: str | None = "fire"
-    maxiter: int = 100000
-    starts: int = 0
-    compressions: tuple[float, ...] = (0.9, 0.8, 0.7)
-    jitter: float = 0.05
-    anneal_steps: int = 0
-    anneal_T: float = 1e-3
-    seed: int = 1
-    restart_above: float = 1e-9
-    multistart_max_V: int | None = None
+    dl_c: float = _D["dl_c"]
+    minimizer: str = _D["minimizer"]
+    polish: str | None = _D["polish"]
+    maxiter: int = _D["maxiter"]
+    starts: int = _D["starts"]
+    compressions: tuple[float, ...] = tuple(_D["compressions"])
+    jitter: float = _D["jitter"]
+    anneal_steps: int = _D["anneal_steps"]
+    anneal_T: float = _D["anneal_T"]
+    seed: int = _D["seed"]
+    restart_above: float = _D["restart_above"]
+    multistart_max_V: int | None = _D["multistart_max_V"]
 
     def __post_init__(self):
         if not (np.isfinite(self.dl_c) and self.dl_c > 0):

@@ -75,6 +75,7 @@ properties:
       multistart_max_V:
         type: [integer, "null"]
         minimum: 4
+        default: null
         description: no extra starts for networks with more particles (absent = no cap)
       accept_unconverged:
         type: boolean
@@ -245,7 +246,11 @@ properties:
         items: {type: string}
       threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       series_network: {type: string}
-      snapshot_gamma: {type: number, exclusiveMinimum: 0}
+      snapshot_gamma:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: Gamma of the run whose first and last frames are drawn (null - none)
   speeds:
     type: object
     additionalProperties: false

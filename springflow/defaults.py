@@ -1,0 +1,56 @@
+"""Every default of springflow in one place.
+
+The workflow's schema (``workflow/schemas/config.schema.yaml``) carries the same values as
+``default:`` entries (Snakemake fills them in before any job); ``tests/test_defaults.py``
+checks that the two agree key for key. The Python API (``RelaxStrategy``, the products'
+options) reads its defaults from here.
+"""
+
+from __future__ import annotations
+
+import copy
+
+STRESS_FREE_STRAIN = 1e-9
+"""A relaxed network is called stress-free when max|l - l0|/l0 <= this (l0)."""
+
+DEFAULTS: dict[str, dict] = {
+    "lammps": {"executable": None, "nprocs": 1},
+    "relaxation": {
+        "dl_c": 1.0e-10, "minimizer": "cg", "polish": "fire", "maxiter": 100000,
+        "starts": 0, "compressions": [0.95, 0.9, 0.85], "jitter": 0.05, "anneal_steps": 0,
+        "anneal_T": 1.0e-2, "seed": 1, "restart_above": STRESS_FREE_STRAIN,
+        "multistart_max_V": None, "accept_unconverged": False,
+    },
+    # every scene (under scenes.<name>)
+    "scene": {"seed": 1, "remove_momentum": False, "velocity_log_per_decade": 0},
+    "integrator": {"error_coefficient": 0.08},
+    "modes": {"soft_thresholds": [1.0e-6, 1.0e-4]},
+    "energy_ratio": {"late_time": 50.0, "blocks": 10},
+    "spectra": {"fraction": 0.01, "windows": [1000, 2000, 5000]},
+    "crumpling": {"snapshot_gamma": None},
+    "work_precision": {"thermo_every": 0.02},
+    "stability": {"energy_budget": 1.0e-4, "large_p": 32},
+}
+"""Defaults by config section (``scene``: the keys of every scene)."""
+
+SPECTRA_DOMINANT = 8
+"""Number of dominant early frequencies the spectra product lists."""
+
+N7_BINS = [(0, 0), (1, 4), (5, 9), (10, 19), (20, float("inf"))]
+"""Bins of the number of seven-fold vertices in the stress-free study."""
+
+MAX_STRAIN_FOR_BOUNDS = 0.01
+"""Largest bond strain of a relaxed network assumed by the cheap omega_max bounds of the
+configuration check (measured: at most 0.87% on the amorphous networks of the workflow)."""
+
+
+def section(name: str, config: dict | None = None) -> dict:
+    """The defaults of config section ``name`` overlaid with what ``config`` sets there."""
+    out = copy.deepcopy(DEFAULTS[name])
+    out.update((config or {}).get(name) or {})
+    return out
+
+
+def with_scene_defaults(scene: dict) -> dict:
+    """A scene's settings with the scene defaults filled in."""
+    return {**copy.deepcopy(DEFAULTS["scene"]), **scene}
