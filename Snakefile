@@ -12,11 +12,9 @@ validate(config, "workflow/schemas/config.schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/minimize.smk"
-include: "workflow/rules/shapes.smk"
 include: "workflow/rules/dynamics.smk"
-include: "workflow/rules/energy_ratio.smk"
-include: "workflow/rules/dynamics_products.smk"
-include: "workflow/rules/precision.smk"
+include: "workflow/rules/numerics.smk"
+include: "workflow/rules/products.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -18,8 +18,8 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from springflow.config import resolve_network  # noqa: E402
-from springflow.scenes import network_size, scene_cases  # noqa: E402
+from springflow import networks  # noqa: E402
+from springflow.scenes import scene_cases  # noqa: E402
 
 
 def atom_steps(cfg: dict) -> list[dict]:
@@ -28,7 +28,7 @@ def atom_steps(cfg: dict) -> list[dict]:
         dt = sc.get("dt", 0.01)
         steps = int(round(sc["duration"] / dt))
         for net in sc["networks"]:
-            V = network_size(resolve_network(net, cfg))
+            V = networks.size(networks.resolve(net, cfg))
             for case in scene_cases(sc):
                 rows.append({"scene": name, "network": net, "case": case,
                              "atom_steps": V * sc["replicas"] * steps})

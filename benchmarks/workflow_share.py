@@ -22,7 +22,7 @@ LOOP = re.compile(r"^Loop time of ([\d.eE+-]+) on (\d+) procs", re.M)
 
 # output directory (first component under results/) -> rule that ran LAMMPS there
 RULE_OF_DIR = {"relaxed": "minimize", "work_precision": "work_precision_network",
-               "stability": "stability"}
+               "stability": "stability_cases"}
 
 
 def lammps_loops(results: Path) -> dict[str, tuple[float, int]]:

@@ -43,26 +43,15 @@ def cadence_steps(every_tau0: float, dt: float) -> int:
     return max(1, int(round(float(every_tau0) / float(dt))))
 
 
-def job_params(scene: dict, case: str, dt: float | None = None) -> dict:
+def job_params(scene: dict, case: str) -> dict:
     """What one (scene, case) job depends on: the scene's settings with its disturbance
     list replaced by this case's disturbance and without its list of networks, so adding a
     value or a network leaves the parameters of the existing jobs, and hence their
-    results, untouched. ``dt`` fills in
-    a timestep chosen from the energy budget."""
+    results, untouched. A scene without ``dt`` has its dt chosen by the job
+    (:func:`springflow.stages.scene_timestep`)."""
     out = {k: v for k, v in scene.items() if k not in ("disturbance", "networks")}
     out["disturbance"] = scene_cases(scene)[case]
-    if dt is not None:
-        out["dt_from_budget"] = "dt" not in scene
-        out["dt"] = float(dt)
     return out
-
-
-def network_size(spec: dict) -> int:
-    """Number of particles of a network spec without building it."""
-    if spec["kind"] == "regular":
-        p, q = int(spec["p"]), int(spec.get("q", 0))
-        return 10 * (p * p + p * q + q * q) + 2
-    return int(spec["n"])
 
 
 def estimated_minutes(V: int, replicas: int, steps: int,

@@ -22,11 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .analysis.energy import relative_energy_error
 from .dynamics.ensemble import Ensemble
 from .lammps.datafile import write_data
-from .lammps.log import thermo_blocks
+from .lammps.log import halt_fired, thermo_blocks
 from .lammps.outputs import read_ave_time_vector
-from .lammps.runner import LammpsError, run_lammps
+from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 
 OBSERVABLES = ("energies", "rg", "velocities", "frames")
 
@@ -131,14 +132,10 @@ def run_nve(
                       k0=k0, l0=l0, bond_types=bond_types,
                       title=f"springflow ensemble {label}")
     progress = progress_every or max(1, steps // 100)
-    b = ensemble.bonds
-    longest = float(np.max(np.linalg.norm(ensemble.positions[b[:, 1]]
-                                          - ensemble.positions[b[:, 0]], axis=1)))
     variables = {
         "data": data, "prefix": f"{workdir}/", "dt": repr(float(dt)), "steps": steps,
-        # ghost cutoff: longer than any bond can become (a longer one stops LAMMPS with
-        # "Bond atoms missing", a clear failure), short enough for MPI ranks to pay off
-        "comm_cutoff": f"{max(5.0, 4.0 * longest):.3f}", "progress_every": progress,
+        "comm_cutoff": ghost_cutoff(ensemble.positions, ensemble.bonds),
+        "progress_every": progress,
         "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
         "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
         "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
@@ -152,7 +149,7 @@ def run_nve(
         raise LammpsError(f"NVE run {label}: {exc} (the integration blew up)", run.log) from exc
     th = blocks[-1]
     E = th["TotEng"]
-    err = float(np.max(np.abs(E - E[0])) / abs(E[0])) if E[0] != 0 else float("nan")
+    err = relative_energy_error(E) if E[0] != 0 else float("nan")
     files = {}
     names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
              "frames": "frames.dump"}
@@ -164,8 +161,8 @@ def run_nve(
     if "energies" in files:
         _, ev = read_ave_time_vector(files["energies"])
         Er = ev[:, :, 0] + ev[:, :, 1]
-        err = max(err, float(np.max(np.abs(Er - Er[0]) / np.abs(Er[0]))))
-    halted = "fix halt condition met" in run.log_text.lower() or (
+        err = max(err, relative_energy_error(Er))
+    halted = halt_fired(run.log_text) or (
         int(th["Step"][-1]) < steps)
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,

@@ -55,19 +55,21 @@ def _check_frame_complete(dump, offset: int, n_atoms: int) -> None:
         raise ValueError(f"last frame holds {len(rows)} rows for {n_atoms} atoms, or a short row")
 
 
+def frames(universe, what: str) -> Iterator[tuple[float, np.ndarray, np.ndarray]]:
+    """Stream (time, molecule ids, ``what``) frame by frame from a Universe, ``what`` one of
+    ``positions`` or ``velocities`` (float64 copies); memory of one frame."""
+    resid = universe.atoms.resids.copy()
+    for ts in universe.trajectory:
+        if what == "velocities" and not ts.has_velocities:
+            raise ValueError(f"trajectory {universe.trajectory.filename} has no velocities")
+        yield float(ts.time), resid, getattr(universe.atoms, what).astype(float)
+
+
 def iter_velocities(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndarray]]:
-    """Stream (time, molecule ids, velocities) frame by frame; memory of one frame."""
-    u = open_universe(data, dump, dt)
-    resid = u.atoms.resids.copy()
-    for ts in u.trajectory:
-        if not ts.has_velocities:
-            raise ValueError(f"dump {dump} has no velocities")
-        yield float(ts.time), resid, u.atoms.velocities.astype(float)
+    """Stream (time, molecule ids, velocities) of a dump frame by frame."""
+    return frames(open_universe(data, dump, dt), "velocities")
 
 
 def iter_positions(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndarray]]:
-    """Stream (time, molecule ids, positions) frame by frame."""
-    u = open_universe(data, dump, dt)
-    resid = u.atoms.resids.copy()
-    for ts in u.trajectory:
-        yield float(ts.time), resid, u.atoms.positions.astype(float)
+    """Stream (time, molecule ids, positions) of a dump frame by frame."""
+    return frames(open_universe(data, dump, dt), "positions")

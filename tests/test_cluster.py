@@ -9,7 +9,8 @@ import pytest
 import yaml
 
 from springflow.lammps.runner import mpi_launcher
-from springflow.scenes import estimated_minutes, network_size
+from springflow.networks import size as network_size
+from springflow.scenes import estimated_minutes
 
 pytestmark = pytest.mark.workflow
 

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from springflow import networks
 from springflow.report import CLAIMS, Tolerance, verdict
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
@@ -66,6 +67,11 @@ SMALL = {
     "stability": {"energy_budget": 1e-4, "large_p": 4},
 }
 
+def canon(name: str) -> str:
+    """The canonical name under which the workflow keeps a network of SMALL."""
+    return networks.canonical(name, SMALL)
+
+
 SHAPES_KEYS = {"network", "V", "E", "F", "max_strain", "residual_energy", "out_of_plane_max",
                "out_of_plane_mean", "disclination_curvature", "total_curvature", "stress_free",
                "minimizer", "iterations", "minimized_data"}
@@ -95,19 +101,20 @@ def test_products_and_contract(small_run):
             assert (fig / f"{product}.{ext}").stat().st_size > 0
     data = json.loads((fig / "shapes.json").read_text())
     rows = {r["name"]: r for r in data["networks"]}
-    assert set(rows) == set(SMALL["shapes"]["networks"])
+    assert set(rows) == {canon(n) for n in SMALL["shapes"]["networks"]}
     for name, row in rows.items():
         assert SHAPES_KEYS <= set(row), name
         assert (small_run / row["minimized_data"]).is_file()
         assert row["total_curvature"] == pytest.approx(4 * 3.141592653589793, abs=1e-8)
         assert row["stress_free"] == (row["max_strain"] <= 1e-9)
-    assert rows["chiral"]["V"] == 72 and rows["chiral"]["network"] == {
+    assert rows[canon("chiral")]["V"] == 72 and rows[canon("chiral")]["network"] == {
         "kind": "regular", "p": 2, "q": 1}
-    assert len(rows["r20"]["disclination_curvature"]) == 12
-    assert rows["amorphous_small"]["out_of_plane_max"] is None
+    assert len(rows[canon("r20")]["disclination_curvature"]) == 12
+    assert rows[canon("amorphous_small")]["out_of_plane_max"] is None
     # logs and benchmarks exist for the LAMMPS rules
-    assert (small_run / "logs" / "minimize" / "chiral.log").is_file()
-    assert (small_run / "results" / "benchmarks" / "minimize" / "chiral.tsv").is_file()
+    assert (small_run / "logs" / "minimize" / f"{canon('chiral')}.log").is_file()
+    assert (small_run / "results" / "benchmarks" / "minimize" / f"{canon('chiral')}.tsv"
+            ).is_file()
     study = json.loads((fig / "stress_free_study.json").read_text())
     assert sum(g["networks"] for g in study["by_V"]) == 4
 
@@ -123,7 +130,8 @@ def test_energy_ratio_contract(small_run):
         assert c["late_ratio_err"] > 0
     for s in data["strain_law"]:
         assert s["predicted"] == pytest.approx(s["V"] / (2 * s["E"]) * s["gamma"] ** 2)
-    run = json.loads((small_run / "results/ratio/r20/gamma0.1/run.json").read_text())
+    run = json.loads((small_run / f"results/ratio/{canon('r20')}/gamma0.1/run.json"
+                      ).read_text())
     for key in ("config_hash", "lammps_version", "lammps_command", "wall_seconds"):
         assert run["provenance"][key]
     assert run["seeds"] == [[1, 0], [1, 1]] and run["dt"] == 0.02
@@ -168,7 +176,8 @@ def test_precision_products_and_budget_dt(small_run):
         if r["dt"] >= r["dt_limit"] and "run anyway" not in r["case"]:
             assert r["outcome"] == "refused"
     # the speed scene gives no dt: it is chosen from its energy budget, and meets it
-    run = json.loads((small_run / "results/speed/r20/gamma0.1/run.json").read_text())
+    run = json.loads((small_run / f"results/speed/{canon('r20')}/gamma0.1/run.json"
+                      ).read_text())
     assert run["dt_from_budget"] and run["dt"] < run["dt_limit"]
     assert run["max_rel_energy_error"] <= run["energy_tolerance"]
 

@@ -87,3 +87,30 @@ def critical_gamma(gammas: np.ndarray, fraction_collapsed: np.ndarray) -> float:
     if i == 0:
         return float(g[0])
     return float(g[i - 1] + (0.5 - f[i - 1]) * (g[i] - g[i - 1]) / (f[i] - f[i - 1]))
+
+
+def fraction_collapsed_within(rows: list[dict], window_fraction: float
+                              ) -> tuple[list[float], list[float]]:
+    """(Gammas, fraction of replicas collapsed by ``window_fraction`` x each run's window)
+    over ``rows`` of collapse records (``gamma``, ``replicas``, ``tau_c``, ``censored``,
+    ``window``), pooling the rows of one Gamma."""
+    gs = sorted({c["gamma"] for c in rows})
+    f = []
+    for g in gs:
+        sel = [c for c in rows if c["gamma"] == g]
+        n = sum(c["replicas"] for c in sel)
+        k = sum(sum(1 for tc, cen in zip(c["tau_c"], c["censored"], strict=True)
+                    if not cen and tc <= window_fraction * c["window"]) for c in sel)
+        f.append(k / n)
+    return gs, f
+
+
+def gamma_c_by_window(rows: list[dict], fractions=(0.25, 0.5, 1.0)) -> dict:
+    """Gamma_c (:func:`critical_gamma`) of pooled collapse records for windows cut to each
+    fraction; ``upper_bound`` when half collapse already at the lowest Gamma (full window)."""
+    out, f = {}, []
+    for frac in fractions:
+        gs, f = fraction_collapsed_within(rows, frac)
+        out[f"{frac:g}"] = critical_gamma(gs, f)
+    return {"gamma_c": out["1"], "by_window_fraction": out,
+            "upper_bound": bool(f and f[0] >= 0.5)}

@@ -113,3 +113,27 @@ def equipartition_ratio(V: int, E: int, soft: int = 0) -> float:
     """
     harmonic = 3 * V - 6 - soft
     return 3 * V / (harmonic + soft / 2.0)
+
+
+def soft_mode_counts(omega2: np.ndarray, thresholds: list[float]) -> dict[str, int]:
+    """{threshold: number of modes with omega^2 below it, beyond the six rigid ones}."""
+    return {f"{t:g}": int(np.count_nonzero(omega2 < t)) - 6 for t in thresholds}
+
+
+def breathing_rayleigh_omega(positions: np.ndarray, H) -> float:
+    """sqrt of the Rayleigh quotient of a uniform radial (breathing) displacement: its
+    frequency if it were a normal mode (tau0^-1)."""
+    r = positions - positions.mean(axis=0)
+    u = (r / np.linalg.norm(r, axis=1, keepdims=True)).ravel()
+    return float(np.sqrt(u @ (H @ u) / (u @ u)))
+
+
+def soft_modes_explaining(ratio: float, V: int, omega2: np.ndarray) -> dict:
+    """How many quartic soft modes would explain a measured E_K/E_P (inverting
+    :func:`equipartition_ratio` with E = 3V - 6), and the omega^2 below which the Hessian
+    has that many."""
+    needed = 2.0 * (3 * V - 6 - 3 * V / ratio)
+    w2 = np.sort(omega2)[6:]
+    k = int(np.clip(np.ceil(needed), 0, len(w2)))
+    return {"soft_modes_needed": float(needed),
+            "omega2_at_needed": float(w2[k - 1]) if k >= 1 else 0.0}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 from scipy import stats
 
 
@@ -13,3 +14,20 @@ def wilson_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, fl
         raise ValueError(f"k must be in 0..n, got k={k}, n={n}")
     ci = stats.binomtest(int(k), int(n)).proportion_ci(confidence, method="wilson")
     return float(ci.low), float(ci.high)
+
+
+def binned_fractions(rows: list[dict], key: str, bins, flag: str) -> list[dict]:
+    """Fraction of ``rows`` with ``row[flag]`` true in each bin of ``row[key]`` (inclusive
+    edges), with its 95% Wilson interval; empty bins are left out."""
+    out = []
+    for lo_edge, hi_edge in bins:
+        sel = [r for r in rows if lo_edge <= r[key] <= hi_edge]
+        if not sel:
+            continue
+        k = sum(r[flag] for r in sel)
+        lo, hi = wilson_interval(k, len(sel))
+        out.append({key: float(np.mean([r[key] for r in sel])), f"{key}_range":
+                    [lo_edge, hi_edge if np.isfinite(hi_edge) else None],
+                    "networks": len(sel), flag: k, "fraction": k / len(sel),
+                    "ci95_low": lo, "ci95_high": hi})
+    return out

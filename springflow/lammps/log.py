@@ -54,3 +54,8 @@ def result_values(log_text: str, tag: str = "SPRINGFLOW") -> dict[str, float]:
 def stopping_criteria(log_text: str) -> list[str]:
     """The 'Stopping criterion' of every minimize in the log."""
     return re.findall(r"Stopping criterion = (.+)", log_text)
+
+
+def halt_fired(log_text: str) -> bool:
+    """Whether a ``fix halt`` stopped the run (LAMMPS prints "Fix halt condition met")."""
+    return "fix halt condition met" in log_text.lower()

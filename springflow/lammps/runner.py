@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 
+import numpy as np
+
 INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
 """Directory of the LAMMPS input scripts shipped with springflow."""
 
@@ -219,3 +221,12 @@ def run_lammps(
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
     warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
     return LammpsRun(cmd, log, text, wall, warnings)
+
+
+def ghost_cutoff(positions: np.ndarray, bonds: np.ndarray) -> str:
+    """``comm_modify cutoff`` for a network: longer than any bond can become (a longer one
+    stops LAMMPS with "Bond atoms missing", a clear failure), short enough for MPI ranks to
+    pay off: max(5, 4 x the longest bond), l0."""
+    x, b = np.asarray(positions), np.asarray(bonds)
+    longest = float(np.max(np.linalg.norm(x[b[:, 1]] - x[b[:, 0]], axis=1)))
+    return f"{max(5.0, 4.0 * longest):.3f}"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .. import networks
 from . import STYLE
 
 
@@ -38,7 +39,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
         a3.set_box_aspect((1, 1, 1))
         a3.set_axis_off()
         a3.set_title(rf"t = {ts:.0f} $\tau_0$, $\Gamma$ = {snap_run['disturbance']['gamma']:g}")
-    for k, fam in enumerate(("amorphous", "regular")):
+    for k, fam in enumerate(sorted(networks.FAMILIES)):
         ax = fig.add_subplot(gs[1, 2 * k:2 * k + 2])
         rows = [c for c in collapse if c["family"] == fam]
         names = list(dict.fromkeys(c["name"] for c in rows))

@@ -5,13 +5,13 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .. import networks
 from . import STYLE
 
 
 def _label(net: dict, V: int) -> str:
-    if net["kind"] == "regular":
-        return f"regular ({net['p']},{net['q']}), V = {V}"
-    return f"amorphous (seed {net['seed']}), V = {V}"
+    text = networks.label(net)
+    return text if "V =" in text else f"{text}, V = {V}"
 
 
 def plot_energy_ratio(series, cases, strain, late_time: float):

@@ -7,6 +7,7 @@ import numpy as np
 from matplotlib import colors
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from .. import networks
 from ..analysis.shape import out_of_plane
 from ..mesh.base import Mesh
 from ..mesh.topology import coordination
@@ -17,11 +18,7 @@ DEFECT_LABELS = {4: "4-fold", 5: "5-fold", 7: "7-fold", 8: "8-fold"}
 
 
 def _title(row: dict) -> str:
-    net = row["network"]
-    if net["kind"] == "regular":
-        head = f"regular ({net['p']},{net['q']})"
-    else:
-        head = f"amorphous (seed {net['seed']})"
+    head = networks.label(row["network"])
     state = "stress-free" if row["stress_free"] else "strained"
     return (f"{head}, V = {row['V']}\nmax|l-l0|/l0 = {row['max_strain']:.1e} ({state})")
 
@@ -46,7 +43,7 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
         x = mesh.positions - mesh.positions.mean(axis=0)
         z = coordination(mesh.bonds, mesh.V)
         tri = mesh.triangles
-        if row["network"]["kind"] == "regular":
+        if networks.icosahedral(row["network"]):
             d = out_of_plane(x, np.flatnonzero(z == 5)).distance
             face_c = cmap(norm(d[tri].mean(axis=1)))
         else:
@@ -77,7 +74,7 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
         if handles:
             ax.legend(handles, labels, loc="lower left", frameon=False, ncol=2,
                       handletextpad=0.2, columnspacing=0.6)
-    if any(r["network"]["kind"] == "regular" for r in rows):
+    if any(networks.icosahedral(r["network"]) for r in rows):
         sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
         cax = fig.add_axes([0.3, 0.04, 0.4, 0.025])
         cb = fig.colorbar(sm, cax=cax, orientation="horizontal")

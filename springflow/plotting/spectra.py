@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .. import networks
 from . import STYLE
 
 
@@ -53,8 +54,8 @@ def plot_spectra(panels, table, breathing):
         xs = [names.index(r["name"]) + 0.08 * (k - len(gammas) / 2) for r in rows]
         ax.plot(xs, [r["period_M"] for r in rows], "o", ms=4, label=rf"$\Gamma$ = {g:g}")
     ax.set_xticks(range(len(names)))
-    ax.set_xticklabels([n.replace("regular_", "").replace("amorphous_", "am ") for n in names],
-                       rotation=60, fontsize=6)
+    labels = {r["name"]: networks.label(r["network"]) for r in table}
+    ax.set_xticklabels([labels[n] for n in names], rotation=60, fontsize=6)
     ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
     ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")
     ax.legend(fontsize=6)

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
+from .. import networks
 from . import STYLE
+
+FAMILY_LINESTYLE = {"regular": "-", "amorphous": "--"}
 
 
 def _case(run):
@@ -41,11 +44,12 @@ def plot_speeds(results, kind):
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
     for run, r in results:
-        ls = "-" if run["network"]["kind"] == "regular" else "--"
+        fam = networks.family(run["network"])
+        ls = FAMILY_LINESTYLE[fam]
         col = f"C{cases.index(_case(run)) % 10}"
         ok = r["times"] > 0
         ax.plot(r["times"][ok], r["delta_f"][ok], ls, color=col, lw=0.9,
-                label=f"{_case(run)}" if run["network"]["kind"] == "regular" else None)
+                label=f"{_case(run)}" if fam == "regular" else None)
     ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
            title="solid: regular, dashed: amorphous")
     ax.legend(fontsize=6)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..defaults import STRESS_FREE_STRAIN
 from . import STYLE
 
 
@@ -32,7 +33,7 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     V = np.array([r["V"] for r in rows])
     sc = ax.scatter(n7, s, c=V, cmap="plasma", s=18, label="after multi-start")
     ax.scatter(n7, sd, facecolors="none", edgecolors="0.5", s=18, label="direct minimization")
-    ax.axhline(1e-9, color="k", ls="--", lw=0.8, label="stress-free threshold")
+    ax.axhline(STRESS_FREE_STRAIN, color="k", ls="--", lw=0.8, label="stress-free threshold")
     ax.set(yscale="log", xlabel="number of seven-fold vertices",
            ylabel=r"max$|\ell-\ell_0|/\ell_0$")
     fig.colorbar(sc, ax=ax, label="V")

@@ -1,23 +1,26 @@
-# Helpers shared by the rules: network lookup and the list of products.
+# Helpers shared by the rules: the config check, network lookup, the products' registry.
+# Parsing builds nothing: names resolve through springflow.networks, dt is checked against
+# cheap bounds (springflow.config.check_scene_dt).
 
 import springflow.config as sfc
+from springflow import layout, networks
+from springflow.defaults import section
+from springflow.products import PRODUCTS, enabled_products
+from springflow.scenes import estimated_minutes, job_params, scene_cases
 
 sfc.check_duplicate_keys(workflow.configfiles)
 sfc.check_config(config)
 
-LAMMPS = config.get("lammps", {})
+LAMMPS = section("lammps", config)
+
+
+wildcard_constraints:
+    network="|".join(k.pattern.pattern for k in networks.KINDS.values()),
 
 
 def network_spec(name):
-    return sfc.resolve_network(name, config)
+    return networks.resolve(name, config)
 
 
 def all_products():
-    out = expand("results/figures/shapes.{ext}", ext=["png", "pdf", "json"])
-    if sfc.study_networks(config):
-        out += expand("results/figures/stress_free_study.{ext}", ext=["png", "pdf", "json"])
-    for product in ("energy_ratio", "spectra", "crumpling", "speeds", "speeds_gaussian",
-                    "work_precision", "stability"):
-        if config.get(product):
-            out += expand(f"results/figures/{product}.{{ext}}", ext=["png", "pdf", "json"])
-    return out
+    return [f for name in enabled_products(config) for f in layout.figure_files(name)]

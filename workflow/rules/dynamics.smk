@@ -1,13 +1,20 @@
 # Stage 3: disturbed NVE dynamics of relaxed networks, one LAMMPS job per
-# (scene, network, disturbance case), replicas integrated together in that job.
+# (scene, network, disturbance case), replicas integrated together in that job;
+# normal modes of relaxed networks for the products that compare with them.
 
-from springflow.scenes import estimated_minutes, job_params, network_size, scene_cases
+
+def nve_inputs(w):
+    inputs = {"data": f"{layout.RELAXED.format(network=w.network)}/minimized.data",
+              "relax": f"{layout.RELAXED.format(network=w.network)}/relax.json"}
+    if "dt" not in config["scenes"][w.scene]:  # dt chosen by the job from the budget
+        inputs["plan"] = layout.PLAN.format(network=w.network)
+    return inputs
 
 
 def nve_minutes(w):
     sc = config["scenes"][w.scene]
-    steps = int(round(sc["duration"] / sfc.scene_dt(config, w.scene, w.network)))
-    return estimated_minutes(network_size(network_spec(w.network)), sc["replicas"], steps)
+    steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
+    return estimated_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
 
 
 wildcard_constraints:
@@ -16,20 +23,18 @@ wildcard_constraints:
 
 rule nve:
     input:
-        data="results/relaxed/{network}/minimized.data",
-        relax="results/relaxed/{network}/relax.json",
+        unpack(nve_inputs),
     output:
-        run="results/{scene}/{network}/{case}/run.json",
+        run=layout.RUN,
     params:
-        scene=lambda w: job_params(config["scenes"][w.scene], w.case,
-                                   sfc.scene_dt(config, w.scene, w.network)),
+        scene=lambda w: job_params(config["scenes"][w.scene], w.case),
         spec=lambda w: network_spec(w.network),
         workdir=lambda w: f"results/{w.scene}/{w.network}/{w.case}/lammps",
-        executable=LAMMPS.get("executable"),
-        nprocs=LAMMPS.get("nprocs", 1),
+        executable=LAMMPS["executable"],
+        nprocs=LAMMPS["nprocs"],
     resources:
-        tasks=LAMMPS.get("nprocs", 1),
-        mem_mb=lambda w: 500 + network_size(network_spec(w.network))
+        tasks=LAMMPS["nprocs"],
+        mem_mb=lambda w: 500 + networks.size(network_spec(w.network))
         * config["scenes"][w.scene]["replicas"] // 50,
         runtime=nve_minutes,
     log:
@@ -42,12 +47,12 @@ rule nve:
 
 rule modes:
     input:
-        mesh="results/meshes/{network}/mesh.npz",
-        data="results/relaxed/{network}/minimized.data",
+        mesh=f"{layout.MESH}/mesh.npz",
+        data=f"{layout.RELAXED}/minimized.data",
     output:
-        json="results/modes/{network}/modes.json",
+        json=layout.MODES,
     params:
-        thresholds=config.get("modes", {}).get("soft_thresholds", [1e-6, 1e-4]),
+        thresholds=section("modes", config)["soft_thresholds"],
     log:
         "logs/modes/{network}.log",
     script:

@@ -3,15 +3,15 @@
 
 rule minimize:
     input:
-        mesh="results/meshes/{network}/mesh.npz",
+        mesh=f"{layout.MESH}/mesh.npz",
     output:
-        data="results/relaxed/{network}/minimized.data",
-        info="results/relaxed/{network}/relax.json",
+        data=f"{layout.RELAXED}/minimized.data",
+        info=f"{layout.RELAXED}/relax.json",
     params:
         spec=lambda w: network_spec(w.network),
-        relaxation=config["relaxation"],
-        workdir=lambda w: f"results/relaxed/{w.network}/lammps",
-        executable=LAMMPS.get("executable"),
+        relaxation=section("relaxation", config),
+        workdir=lambda w: f"{layout.RELAXED.format(network=w.network)}/lammps",
+        executable=LAMMPS["executable"],
     log:
         "logs/minimize/{network}.log",
     benchmark:

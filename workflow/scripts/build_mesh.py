@@ -1,12 +1,10 @@
-import sys
-from pathlib import Path
+# Workflow script: the job's log first, then the stage (see springflow.stages).
+from springflow.joblog import log_to
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from _log import to_log  # noqa: E402
+log_to(snakemake.log[0])  # noqa: F821
 
-to_log(snakemake)  # noqa: F821
+from springflow.stages import build_mesh_files  # noqa: E402
 
-from springflow.pipeline import build_mesh_files  # noqa: E402
-
-build_mesh_files(snakemake.wildcards.network, snakemake.params.spec,  # noqa: F821
-                 snakemake.output.data, snakemake.output.mesh, snakemake.output.info)  # noqa: F821
+sm = snakemake  # noqa: F821
+build_mesh_files(sm.wildcards.network, sm.params.spec, sm.output.data, sm.output.mesh,
+                 sm.output.info)

@@ -1,12 +1,9 @@
-import sys
-from pathlib import Path
+# Workflow script: the job's log first, then the stage (see springflow.stages).
+from springflow.joblog import log_to
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from _log import to_log  # noqa: E402
+log_to(snakemake.log[0])  # noqa: F821
 
-to_log(snakemake)  # noqa: F821
+from springflow.stages import modes_files  # noqa: E402
 
-from springflow.pipeline import modes_files  # noqa: E402
-
-modes_files(snakemake.input.mesh, snakemake.input.data, snakemake.output.json,  # noqa: F821
-            snakemake.params.thresholds)  # noqa: F821
+sm = snakemake  # noqa: F821
+modes_files(sm.input.mesh, sm.input.data, sm.output.json, sm.params.thresholds)

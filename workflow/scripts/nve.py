@@ -1,18 +1,16 @@
-import sys
-from pathlib import Path
+# Workflow script: the job's log first, then the stage (see springflow.stages).
+from springflow.joblog import log_to
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from _log import to_log  # noqa: E402
+log_to(snakemake.log[0])  # noqa: F821
 
-to_log(snakemake)  # noqa: F821
+from springflow.stages import run_scene_files  # noqa: E402
 
-from springflow.pipeline import run_scene_files  # noqa: E402
-
-w = snakemake.wildcards  # noqa: F821
+sm = snakemake  # noqa: F821
+w = sm.wildcards
 rec = run_scene_files(
-    w.scene, snakemake.params.scene, w.network, snakemake.params.spec, w.case,  # noqa: F821
-    snakemake.input.data, snakemake.input.relax, snakemake.output.run,  # noqa: F821
-    snakemake.params.workdir, snakemake.config,  # noqa: F821
-    executable=snakemake.params.executable, nprocs=snakemake.params.nprocs)  # noqa: F821
+    w.scene, sm.params.scene, w.network, sm.params.spec, w.case, sm.input.data,
+    sm.input.relax, sm.output.run, sm.params.workdir, sm.config,
+    plan_json=sm.input.get("plan"), executable=sm.params.executable,
+    nprocs=sm.params.nprocs)
 print(f"{w.scene}/{w.network}/{w.case}: {rec['steps_run']} steps, "
       f"energy error {rec['max_rel_energy_error']:.2e}")

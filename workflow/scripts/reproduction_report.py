@@ -1,17 +1,17 @@
-import sys
-from pathlib import Path
+# Workflow script: the job's log first, then the report (springflow.report).
+from springflow.joblog import log_to
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from _log import to_log  # noqa: E402
+log_to(snakemake.log[0])  # noqa: F821
 
-to_log(snakemake)  # noqa: F821
+from pathlib import Path  # noqa: E402
 
 from springflow.io import atomic_path, write_json  # noqa: E402
 from springflow.report import build_report, to_html, to_markdown  # noqa: E402
 
-rep = build_report({Path(p).stem: p for p in snakemake.input})  # noqa: F821
+sm = snakemake  # noqa: F821
+rep = build_report({Path(p).stem: p for p in sm.input})
 md = to_markdown(rep)
-for path, text in ((snakemake.output.md, md), (snakemake.output.html, to_html(md))):  # noqa: F821
+for path, text in ((sm.output.md, md), (sm.output.html, to_html(md))):
     with atomic_path(path) as tmp:
         tmp.write_text(text)
-write_json(snakemake.output.json, rep)  # noqa: F821
+write_json(sm.output.json, rep)

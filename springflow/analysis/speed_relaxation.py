@@ -1,0 +1,98 @@
+"""The relaxation of the speed distribution to Maxwell--Boltzmann, frame by frame, in
+MDAnalysis's ``AnalysisBase`` pattern (``_prepare``, ``_single_frame``, ``_conclude``).
+
+Works on any Universe with velocities: a LAMMPS dump through
+:func:`springflow.trajectory.open_universe`, or arrays in memory (``MemoryReader``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from MDAnalysis.analysis.base import AnalysisBase
+
+from . import speeds as spd
+
+
+def _speeds(atoms) -> np.ndarray:
+    ts = atoms.universe.trajectory.ts
+    if not ts.has_velocities:
+        raise ValueError(f"frame {ts.frame} of the trajectory has no velocities")
+    return np.linalg.norm(atoms.velocities.astype(float), axis=1)
+
+
+class SpeedQuantile(AnalysisBase):
+    """The largest per-frame ``q``-quantile of the speeds (fixes the histogram range).
+
+    Results: ``results.top`` (l0/tau0).
+    """
+
+    def __init__(self, atoms, q: float = 0.999, **kwargs):
+        super().__init__(atoms.universe.trajectory, **kwargs)
+        self._atoms, self._q = atoms, q
+
+    def _prepare(self):
+        self.results.top = 0.0
+
+    def _single_frame(self):
+        self.results.top = max(self.results.top, float(np.quantile(_speeds(self._atoms),
+                                                                   self._q)))
+
+
+class SpeedHistograms(AnalysisBase):
+    """Speed densities of every frame on fixed bins, and the pooled late frames.
+
+    Results: ``density`` (frames, bins); ``late_density`` (bins,) of the last
+    ``late_frames`` frames pooled; ``late_v2`` <v^2> over those frames.
+    """
+
+    def __init__(self, atoms, edges: np.ndarray, late_frames: int = 5, **kwargs):
+        super().__init__(atoms.universe.trajectory, **kwargs)
+        self._atoms, self._edges, self._late = atoms, np.asarray(edges), late_frames
+
+    def _prepare(self):
+        self._dens = []
+        self._late_counts = np.zeros(len(self._edges) - 1)
+        self._late_n, self._late_v2 = 0, 0.0
+        self._first_late = self.n_frames - self._late
+
+    def _single_frame(self):
+        sp = _speeds(self._atoms)
+        self._dens.append(spd.speed_density(sp, self._edges))
+        if self._frame_index >= self._first_late:
+            self._late_counts += np.histogram(sp, bins=self._edges)[0]
+            self._late_n += len(sp)
+            self._late_v2 += float(np.sum(sp * sp))
+
+    def _conclude(self):
+        self.results.density = self._dens
+        self.results.late_density = self._late_counts / (self._late_n * np.diff(self._edges))
+        self.results.late_v2 = self._late_v2 / self._late_n
+
+
+def speed_relaxation(universe, bins: int = 60, late_frames: int = 5) -> dict:
+    """delta_f(t) of a run: histograms of all replicas' speeds per frame, f0 the
+    Maxwell--Boltzmann fit to the pooled last ``late_frames`` frames.
+
+    Two passes over the frames (memory of one frame): the first fixes the bins to
+    [0, 1.1 x the largest 99.9% quantile], the second histograms every frame.
+
+    Returns
+    -------
+    dict with times (tau0), delta_f, v_p and A of the fit, bin centres, f0, the first and
+    the late density, relaxation_time (tau0) and v_p_equipartition = sqrt(2 <v^2> / 3).
+    """
+    atoms = universe.atoms
+    rng = SpeedQuantile(atoms).run()
+    times = np.asarray(rng.times, float)
+    edges = np.linspace(0.0, 1.1 * rng.results.top, bins + 1)
+    c = 0.5 * (edges[1:] + edges[:-1])
+    w = np.diff(edges)
+    h = SpeedHistograms(atoms, edges, late_frames).run()
+    f_last = h.results.late_density
+    A, vp = spd.fit_maxwell_boltzmann(c, f_last)
+    f0 = spd.maxwell_boltzmann(c, A, vp)
+    df = np.array([spd.delta_f(d, f0, w) for d in h.results.density])
+    return {"times": times, "delta_f": df, "v_p": vp, "A": A, "centres": c,
+            "f0": f0, "f_first": h.results.density[0], "f_last": f_last,
+            "relaxation_time": spd.relaxation_time(times, df),
+            "v_p_equipartition": float(np.sqrt(2 * h.results.late_v2 / 3))}

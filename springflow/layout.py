@@ -1,0 +1,58 @@
+"""Where the workflow keeps its files: one definition of every path, used by the rules
+(``workflow/rules/*.smk``) and by the products' declarations of their inputs.
+
+Networks appear in paths under their canonical names (:mod:`springflow.networks`), so one
+network is built, relaxed and run once whatever it is called in the config.
+"""
+
+from __future__ import annotations
+
+from . import networks
+from .scenes import scene_cases
+
+MESH = "results/meshes/{network}"
+RELAXED = "results/relaxed/{network}"
+PLAN = "results/plan/{network}/omega_max.json"
+MODES = "results/modes/{network}/modes.json"
+RUN = "results/{scene}/{network}/{case}/run.json"
+WORK_PRECISION_ROWS = "results/work_precision/{network}/rows.json"
+STABILITY_ROWS = "results/stability/rows.json"
+FIGURE = "results/figures/{product}.{ext}"
+REPORT = "results/report/reproduction.{ext}"
+CONFIGS = "results/configs/{config_hash}.yaml"
+FIGURE_EXTS = ("png", "pdf", "json")
+
+
+def mesh_files(names: list[str], file: str) -> list[str]:
+    """``results/meshes/<net>/<file>`` of each canonical name."""
+    return [f"{MESH.format(network=n)}/{file}" for n in names]
+
+
+def relaxed_files(names: list[str], file: str) -> list[str]:
+    """``results/relaxed/<net>/<file>`` of each canonical name."""
+    return [f"{RELAXED.format(network=n)}/{file}" for n in names]
+
+
+def modes_files(names: list[str]) -> list[str]:
+    return [MODES.format(network=n) for n in dict.fromkeys(names)]
+
+
+def scene_networks(config: dict, *scenes: str) -> list[str]:
+    """Canonical names of the networks of ``scenes``, in order, each once."""
+    return networks.canonical_list([n for s in scenes for n in config["scenes"][s]["networks"]],
+                                   config)
+
+
+def scene_runs(config: dict, scene: str) -> list[str]:
+    """run.json of every (network, case) of a scene."""
+    sc = config["scenes"][scene]
+    return [RUN.format(scene=scene, network=net, case=case)
+            for net in scene_networks(config, scene) for case in scene_cases(sc)]
+
+
+def runs_of(config: dict, scenes: list[str]) -> list[str]:
+    return [r for s in scenes for r in scene_runs(config, s)]
+
+
+def figure_files(product: str) -> list[str]:
+    return [FIGURE.format(product=product, ext=e) for e in FIGURE_EXTS]

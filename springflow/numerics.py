@@ -1,0 +1,163 @@
+"""Numerical experiments behind the ``work_precision`` and ``stability`` products: real
+LAMMPS runs of error against dt and of the stiff and extreme cases."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+
+from .analysis.modes import largest_frequency
+from .analysis.shape import spring_energy
+from .dynamics import build_ensemble
+from .lammps.runner import LammpsError
+from .relax import RelaxStrategy, relax
+from .simulate import EnergyConservationError, run_nve
+from .stability import (
+    DtRefused,
+    check_dt,
+    check_residual,
+    dt_for_budget,
+    dt_limit,
+    predicted_error,
+)
+
+
+def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.ndarray,
+                        gammas: list[float], dts: list[float], duration: float,
+                        thermo_every: float, workdir: str, executable=None) -> list[dict]:
+    """Max relative energy error and LAMMPS loop time for every (Gamma, dt)."""
+    rows = []
+    omega = largest_frequency(positions, bonds)
+    for g in gammas:
+        ens = build_ensemble(positions, bonds, {"kind": "uniform", "gamma": g}, 1, 1)
+        for dt in dts:
+            steps = int(round(duration / dt))
+            wd = Path(workdir) / f"gamma{g:g}_dt{dt:g}"
+            shutil.rmtree(wd, ignore_errors=True)
+            row = {"network": spec, "name": name, "V": len(positions), "gamma": g, "dt": dt,
+                   "steps": steps, "dt_limit": dt_limit(omega)}
+            try:
+                check_dt(dt, omega, None)
+                res = run_nve(ens, dt=dt, steps=steps, workdir=wd,
+                              progress_every=max(1, int(round(thermo_every / dt))),
+                              label=f"work-precision {name}", executable=executable)
+                row.update(max_rel_energy_error=res.max_rel_energy_error,
+                           loop_seconds=res.loop_seconds,
+                           atom_steps_per_second=len(positions) * steps / res.loop_seconds,
+                           outcome="ok")
+            except (DtRefused, LammpsError) as exc:
+                row.update(max_rel_energy_error=None, loop_seconds=None,
+                           atom_steps_per_second=None, outcome="refused or blew up",
+                           reason=str(exc)[:300])
+            rows.append(row)
+    return rows
+
+
+def _case(row: dict, fn) -> dict:
+    try:
+        out = fn()
+        row.update(out)
+        row.setdefault("outcome", "ok")
+        row.setdefault("detected_by", "energy error within the budget")
+    except DtRefused as exc:
+        row.update(outcome="refused", detected_by=f"check before the run: {exc}")
+    except EnergyConservationError as exc:
+        row.update(outcome="over budget", detected_by=f"measured energy error: {exc}",
+                   max_rel_energy_error=exc.error)
+    except LammpsError as exc:
+        row.update(outcome="blew up", detected_by=f"run failure: {exc}")
+    return row
+
+
+STABILITY_NETWORKS = {"base": {"kind": "regular", "p": 3, "q": 1},
+                      "smallest": {"kind": "regular", "p": 1, "q": 0}}
+"""The networks of the stability experiment besides the large one ((large_p, 0))."""
+
+
+def stability_cases(workdir: str, meshes: dict, budget: float = 1e-4, c: float = 0.08,
+                    large_p: int = 32, executable=None) -> list[dict]:
+    """The stiff and extreme cases of the ``stability`` product (see README).
+
+    ``meshes``: the built networks {"base": (3,1), "smallest": (1,0), "large":
+    (large_p, 0)} (:data:`STABILITY_NETWORKS`).
+    """
+    work = Path(workdir)
+    shutil.rmtree(work, ignore_errors=True)
+    base = meshes["base"]
+    relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31").positions
+    rows = []
+
+    def nve(tag, x, bonds, dt, gamma=0.1, k0=1.0, types=None, duration=5.0, force=False,
+            tol=budget):
+        kb = k0 if types is None else np.asarray(k0)[types - 1]
+        omega = largest_frequency(x, bonds, kb)
+        if not force:
+            check_dt(dt, omega, tol, c, where=tag)
+        ens = build_ensemble(x, bonds, {"kind": "uniform", "gamma": gamma}, 1, 1)
+        steps = max(1, int(round(duration / dt)))
+        res = run_nve(ens, dt=dt, steps=steps, workdir=work / tag, energy_tolerance=tol,
+                      progress_every=max(1, steps // 400), label=tag, k0=k0,
+                      bond_types=types, executable=executable)
+        return {"max_rel_energy_error": res.max_rel_energy_error, "steps": steps}
+
+    def row(case, network, k0, gamma, dt, omega):
+        return {"case": case, "network": network, "k0": k0, "gamma": gamma, "dt": dt,
+                "dt_limit": dt_limit(omega), "predicted_error": predicted_error(dt, omega, c),
+                "max_rel_energy_error": None}
+
+    net31 = {"kind": "regular", "p": 3, "q": 1}
+    for k0 in (1.0, 100.0, 1e4):
+        om = largest_frequency(relaxed, base.bonds, k0)
+        dt_ok = float(f"{dt_for_budget(budget, om, c):.3g}")
+        for label, dt, force in (("budget dt", dt_ok, False),
+                                 ("1.2 x limit", 1.2 * dt_limit(om), False),
+                                 ("1.2 x limit, run anyway", 1.2 * dt_limit(om), True),
+                                 ("0.5 x limit", 0.5 * dt_limit(om), True)):
+            r = row(f"stiff k0={k0:g}, {label}", net31, k0, 0.1, dt, om)
+            rows.append(_case(r, lambda dt=dt, force=force, k0=k0, label=label: nve(
+                f"k{k0:g}_{label.replace(' ', '_').replace(',', '')}", relaxed, base.bonds,
+                dt, k0=k0, force=force)))
+    rng = np.random.default_rng(3)
+    for ratio in (10.0, 1e3):
+        types = np.where(rng.random(base.E) < 0.1, 2, 1)
+        kb = np.array([1.0, ratio])[types - 1]
+        om = largest_frequency(relaxed, base.bonds, kb)
+        dt_ok = float(f"{dt_for_budget(budget, om, c):.3g}")
+        r = row(f"heterogeneous k ratio {ratio:g} (10% stiff)", net31, [1.0, ratio], 0.1,
+                dt_ok, om)
+        rows.append(_case(r, lambda types=types, ratio=ratio, dt_ok=dt_ok: nve(
+            f"het{ratio:g}", relaxed, base.bonds, dt_ok, k0=[1.0, ratio], types=types)))
+    om1 = largest_frequency(relaxed, base.bonds)
+    dt1 = float(f"{dt_for_budget(budget, om1, c):.3g}")
+    for g in (1e-6, 1.0, 3.0):
+        r = row(f"disturbance Gamma={g:g}", net31, 1.0, g, dt1, om1)
+        rows.append(_case(r, lambda g=g: nve(f"gamma{g:g}", relaxed, base.bonds, dt1,
+                                             gamma=g)))
+    ico = meshes["smallest"]
+    omi = largest_frequency(ico.positions, ico.bonds)
+    dti = float(f"{dt_for_budget(budget, omi, c):.3g}")
+    rows.append(_case(row("smallest network (1,0)", {"kind": "regular", "p": 1, "q": 0}, 1.0,
+                          0.1, dti, omi),
+                      lambda: nve("ico", ico.positions, ico.bonds, dti)))
+    big = meshes["large"]
+    omb = largest_frequency(big.positions, big.bonds)
+    dtb = float(f"{dt_for_budget(budget, omb, c):.3g}")
+    rows.append(_case(row(f"large network ({large_p},0), V={big.V}, unrelaxed (prestressed)",
+                          {"kind": "regular", "p": large_p, "q": 0}, 1.0, 0.1, dtb, omb),
+                      lambda: nve("large", big.positions, big.bonds, dtb, duration=2.0)))
+    squeezed = 0.7 * relaxed
+    oms = largest_frequency(squeezed, base.bonds)
+    dts = float(f"{dt_for_budget(budget, oms, c):.3g}")
+    rows.append(_case(row("strongly prestressed start (compressed to 0.7)", net31, 1.0, 0.1,
+                          dts, oms), lambda: nve("squeezed", squeezed, base.bonds, dts)))
+    # tiny Gamma on a network relaxed only to dl_c = 1e-3: residual stress dominates
+    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose").positions
+    res_e = spring_energy(loose, base.bonds)
+    dist_e = 0.5 * base.V * 1e-12
+    r = row("Gamma=1e-6 on a network relaxed to dl_c=1e-3", net31, 1.0, 1e-6, dt1, om1)
+    r["residual_over_disturbance"] = res_e / dist_e
+    rows.append(_case(r, lambda: (check_residual(res_e, dist_e, where="tiny Gamma"),
+                                  nve("loose", loose, base.bonds, dt1, gamma=1e-6))[1]))
+    return rows

@@ -1,0 +1,90 @@
+"""Product ``shapes`` (paper Fig. 1): relaxed shapes, strain, curvature, out-of-plane."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import layout, networks
+from ..analysis.shape import (
+    angle_deficits,
+    bond_strain,
+    out_of_plane,
+    radius_of_gyration,
+    spring_energy,
+)
+from ..defaults import STRESS_FREE_STRAIN
+from ..mesh.topology import coordination
+from ..records import net_spec
+
+NAME = "shapes"
+CATEGORY = "Geometry"
+PAPER = {"max_strain_10_0": 1e-10, "max_strain_7_0": 1e-6, "out_of_plane_7_0": 0.10,
+         "disclination_curvature": "pi/3", "total_curvature_deviation": 1.6e-5}
+DEFINITION = ("max_strain = max|l - l0|/l0 of the relaxed network; total_curvature = sum "
+              "of the angle deficits; out_of_plane: distance of each particle from the plane "
+              "of its icosahedral reference triangle (spanned by the five-fold vertices)")
+
+
+def inputs(config: dict) -> dict[str, list[str]]:
+    names = networks.canonical_list(config["shapes"]["networks"], config)
+    return {"relax": layout.relaxed_files(names, "relax.json"),
+            "mesh": layout.mesh_files(names, "mesh.npz"),
+            "data": layout.relaxed_files(names, "minimized.data")}
+
+
+def options(config: dict) -> dict:
+    return {}
+
+
+def shape_row(rec: dict, mesh, x: np.ndarray, data_path: str) -> dict:
+    """Shape observables of one relaxed network (positions ``x``) and its build ``mesh``."""
+    z = coordination(mesh.bonds, mesh.V)
+    K = angle_deficits(x, mesh.triangles)
+    max_strain = float(np.abs(bond_strain(x, mesh.bonds)).max())
+    row = {
+        "network": net_spec(rec),
+        "name": rec["network"]["name"],
+        "V": mesh.V, "E": mesh.E, "F": mesh.F,
+        "coordination_histogram": {str(k): int(v) for k, v in
+                                   zip(*np.unique(z, return_counts=True), strict=True)},
+        "max_strain": max_strain,
+        "residual_energy": spring_energy(x, mesh.bonds),
+        "stress_free": bool(max_strain <= STRESS_FREE_STRAIN),
+        "rg_over_R": radius_of_gyration(x) / radius_of_gyration(mesh.positions),
+        "total_curvature": float(K.sum()),
+        "total_curvature_over_4pi": float(K.sum() / (4 * np.pi)),
+        "disclination_curvature": [float(k) for k in K[z == 5]],
+        "curvature_at_disclinations_fraction": float(K[z == 5].sum() / K.sum()),
+        "minimizer": rec["minimizer"],
+        "iterations": rec["iterations"],
+        "reached_dl_c": rec["reached_dl_c"],
+        "dl_c": rec["dl_c"],
+        "attempts": len(rec["attempts"]),
+        "minimized_data": data_path,
+        "lammps_version": rec["provenance"]["lammps_version"],
+        "config_hash": rec["provenance"]["config_hash"],
+        "out_of_plane_max": None, "out_of_plane_mean": None,
+    }
+    if networks.icosahedral(rec["network"]):
+        oop = out_of_plane(x, np.flatnonzero(z == 5))
+        row["out_of_plane_max"] = oop.max
+        row["out_of_plane_mean"] = oop.mean
+    return row
+
+
+def measure(records: dict, options: dict) -> dict:
+    rows, shapes = [], []
+    for r, mesh, data in zip(records["relax"], records["mesh"], records["data"], strict=True):
+        data_path = str(Path(r.path).with_name("minimized.data")) if r.path else None
+        rows.append(shape_row(r, mesh, data.positions, data_path))
+        shapes.append(mesh.with_positions(data.positions))
+    return {"product": NAME, "stress_free_threshold": STRESS_FREE_STRAIN, "networks": rows,
+            "runs": [r.path for r in records["relax"]], "_meshes": shapes}
+
+
+def plot(result: dict):
+    from ..plotting.shapes import plot_shapes
+
+    return plot_shapes(result["_meshes"], result["networks"])

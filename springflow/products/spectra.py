@@ -1,0 +1,119 @@
+"""Product ``spectra`` (paper Fig. 2 and Sec. III B): spectra of E_K(t), the period of
+omega_M over networks and Gamma, and the breathing mode."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import layout
+from ..analysis import spectra as sp
+from ..defaults import SPECTRA_DOMINANT, section
+from ..records import net_spec, network_of, provenance
+
+NAME = "spectra"
+CATEGORY = "Dynamics"
+PAPER = {"period_M": "1.4 +- 0.1", "omega_g_7_0": 0.86}
+MAIN_WINDOW = 1000.0
+"""E_K spectrum shown in the main panels: [0, MAIN_WINDOW] (tau0)."""
+EARLY_WINDOW = 200.0
+"""Dominant early frequencies: from [0, EARLY_WINDOW] (tau0)."""
+
+
+def omega_M_rule(fraction: float) -> str:
+    return (f"omega_M is the highest-frequency peak (scipy.signal.find_peaks, "
+            f"prominence 1% of the largest) of the Hann-windowed amplitude "
+            f"spectrum of E_K(t) over [0, window] whose amplitude is at least "
+            f"{fraction:g} of the largest peak's; reported for the largest window")
+
+
+def inputs(config: dict) -> dict[str, list[str]]:
+    s = config["spectra"]
+    return {"main": layout.scene_runs(config, s["main_scene"]),
+            "table": layout.scene_runs(config, s["table_scene"]),
+            "breathing": layout.scene_runs(config, s["breathing_scene"]),
+            "modes": layout.modes_files(layout.scene_networks(config, s["table_scene"],
+                                                              s["breathing_scene"]))}
+
+
+def options(config: dict) -> dict:
+    s = section("spectra", config)
+    return {"fraction": float(s["fraction"]), "windows": [float(w) for w in s["windows"]],
+            "dominant": SPECTRA_DOMINANT}
+
+
+def main_case(run, fraction: float, windows: list[float], dominant: int):
+    """omega_M of one run for each window, the early dominant frequencies and the
+    separations T_i of the maxima of E_K."""
+    t, ek = run.kinetic()
+    spec = sp.amplitude_spectrum(t, ek, (0.0, min(MAIN_WINDOW, t[-1])))
+    early = sp.amplitude_spectrum(t, ek, (0.0, min(EARLY_WINDOW, t[-1])))
+    dom = sp.dominant_frequencies(early, count=dominant)
+    wM = {w: sp.maximum_frequency(sp.amplitude_spectrum(t, ek, (0.0, w)), fraction)
+          for w in windows if w <= t[-1] + 1e-9}
+    omega_M = wM[max(wM)]
+    tmax, T = sp.maxima_separations(t, ek)
+    case = {"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
+            "gamma": run["disturbance"]["gamma"], "omega_M": omega_M,
+            "period_M": 2 * np.pi / omega_M,
+            "omega_M_by_window": {f"{w:g}": v for w, v in wM.items()},
+            "dominant_omegas_0_200": dom.tolist(),
+            "T_i_median": float(np.median(T)), "T_i_mean": float(T.mean()),
+            "residual_over_disturbance": run["residual_over_disturbance"],
+            "max_rel_energy_error": run["max_rel_energy_error"], "run": run.path}
+    return case, (run, t, ek, spec, dom, omega_M, tmax, T)
+
+
+def table_row(run, fraction: float, modes: dict) -> dict:
+    """omega_M of one run over its whole window."""
+    t, ek = run.kinetic()
+    w = sp.maximum_frequency(sp.amplitude_spectrum(t, ek, (0.0, t[-1])), fraction)
+    return {"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
+            "gamma": run["disturbance"]["gamma"], "omega_M": w,
+            "period_M": 2 * np.pi / w, "window": [0.0, float(t[-1])],
+            "omega_max_hessian": modes.get(run["network"]["name"], {}).get("omega_max"),
+            "run": run.path}
+
+
+def breathing_row(run, modes: dict) -> dict:
+    """omega_g: the highest peak of the spectrum of R_g(t) after a radial start."""
+    t, rg_all = run.rg()
+    rg = rg_all[:, 0]
+    spec = sp.amplitude_spectrum(t, rg, (0.0, t[-1]))
+    m = modes.get(run["network"]["name"], {})
+    return {"network": net_spec(run), "name": run["network"]["name"],
+            "amplitude": run["disturbance"]["amplitude"],
+            "omega_g": float(spec.omega[np.argmax(spec.amplitude)]),
+            "hessian_omegas": m.get("lowest_nonzero_omegas"),
+            "hessian_breathing_rayleigh": m.get("breathing_rayleigh_omega"),
+            "omega_max_hessian": m.get("omega_max"), "run": run.path,
+            "_t": t.tolist(), "_rg": rg.tolist()}
+
+
+def measure(records: dict, options: dict) -> dict:
+    fraction = options["fraction"]
+    modes = {network_of(m.path): dict(m) for m in records["modes"]}
+    cases, panels = [], []
+    for run in records["main"]:
+        case, panel = main_case(run, fraction, options["windows"], options["dominant"])
+        cases.append(case)
+        panels.append(panel)
+    table = [table_row(run, fraction, modes) for run in records["table"]]
+    breathing = [breathing_row(run, modes) for run in records["breathing"]]
+    periods = [r["period_M"] for r in table]
+    runs = list({id(r): r for g in ("main", "table", "breathing") for r in records[g]}.values())
+    return {
+        "product": NAME, "cases": cases, "table": table,
+        "breathing": [{k: v for k, v in b.items() if not k.startswith("_")}
+                      for b in breathing],
+        "table_period_M_range": [min(periods), max(periods)] if periods else None,
+        "omega_M_rule": omega_M_rule(fraction), "paper": PAPER,
+        "runs": provenance(runs),
+        "_panels": panels, "_breathing": breathing,
+    }
+
+
+def plot(result: dict):
+    from ..plotting.spectra import plot_spectra
+
+    breathing = [{**b, "t": b["_t"], "rg": b["_rg"]} for b in result["_breathing"]]
+    return plot_spectra(result["_panels"], result["table"], breathing)

@@ -1,0 +1,56 @@
+"""Product ``speeds`` (paper Fig. 5, Sec. III D): relaxation of the speed distribution
+after uniform starts. ``speeds_gaussian`` (:mod:`.speeds_gaussian`) reuses it for the
+Gaussian-speed starts of the Appendix."""
+
+from __future__ import annotations
+
+from .. import layout
+from ..records import net_spec, provenance
+
+NAME = "speeds"
+CATEGORY = "Dynamics"
+DISTURBANCE = "uniform"
+PAPER = {"v_p": "15.99 (10,0) and 15.96 (amorphous) at Gamma = 0.1, units not stated",
+         "relaxation_time": "about 1 tau0"}
+DEFINITION = ("f_t: histogram density of the speeds of all particles of all "
+              "replicas at time t; f0 = A v^2 exp(-v^2/v_p^2) fitted (least squares) "
+              "to the pooled last five frames; delta_f = int (f_t - f0)^2 dv / int "
+              "f0^2 dv; relaxation_time: first time delta_f falls to floor + "
+              "(delta_f(0) - floor)/e, floor the median delta_f of the last quarter")
+
+
+def inputs(config: dict, name: str = NAME) -> dict[str, list[str]]:
+    return {"runs": layout.scene_runs(config, config[name]["scene"])}
+
+
+def options(config: dict) -> dict:
+    return {}
+
+
+def speed_case(run, r: dict) -> dict:
+    d = run["disturbance"]
+    case = {"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
+            "replicas": run["replicas"], "v_p": r["v_p"],
+            "v_p_equipartition": r["v_p_equipartition"],
+            "relaxation_time": r["relaxation_time"],
+            "delta_f_initial": float(r["delta_f"][0]),
+            "delta_f_final": float(r["delta_f"][-1]), "run": run.path}
+    case.update({"gamma": d["gamma"]} if d["kind"] == "uniform"
+                else {"mu": d["mu"], "sigma": d["sigma"]})
+    return case
+
+
+def measure(records: dict, options: dict, name: str = NAME) -> dict:
+    from ..analysis.speed_relaxation import speed_relaxation
+
+    runs = records["runs"]
+    results = [(run, speed_relaxation(run.universe("velocities"))) for run in runs]
+    return {"product": name, "cases": [speed_case(run, r) for run, r in results],
+            "definition": DEFINITION, "paper": PAPER, "runs": provenance(runs),
+            "_results": results, "_disturbance": DISTURBANCE if name == NAME else "gaussian"}
+
+
+def plot(result: dict):
+    from ..plotting.speeds import plot_speeds
+
+    return plot_speeds(result["_results"], result["_disturbance"])

@@ -1,0 +1,27 @@
+"""Product ``speeds_gaussian`` (paper Appendix, Fig. 6): the speed relaxation of
+:mod:`.speeds` after isotropic Gaussian-speed starts."""
+
+from __future__ import annotations
+
+from . import speeds
+
+NAME = "speeds_gaussian"
+CATEGORY = "Dynamics"
+DISTURBANCE = "gaussian"
+PAPER = speeds.PAPER
+DEFINITION = speeds.DEFINITION
+
+
+def inputs(config: dict) -> dict[str, list[str]]:
+    return speeds.inputs(config, NAME)
+
+
+def options(config: dict) -> dict:
+    return {}
+
+
+def measure(records: dict, options: dict) -> dict:
+    return speeds.measure(records, options, NAME)
+
+
+plot = speeds.plot

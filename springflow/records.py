@@ -1,0 +1,153 @@
+"""Reading what the stages wrote, for every product: run records and their series,
+relaxed networks, normal modes, rows of the numerics experiments.
+
+A product's ``measure`` gets these objects, never paths: a :class:`Run` gives its series
+(energies, R_g, velocity and position trajectories) as arrays or MDAnalysis Universes,
+read from the files on first use. A test builds the same objects from arrays
+(``Run(record, series=..., universes=...)``) without any file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+
+def rel(path: str | os.PathLike) -> str:
+    """``path`` relative to the working directory (as the products record it)."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
+class Record(dict):
+    """A JSON record with the path it was read from (``.path``, relative; None if made in
+    memory)."""
+
+    def __init__(self, data: dict, path: str | os.PathLike | None = None):
+        super().__init__(data)
+        self.path = None if path is None else rel(path)
+
+
+class Run(Record):
+    """The ``run.json`` of one NVE job, with its series.
+
+    Parameters
+    ----------
+    data : the run record
+    path : where it was read from
+    series : {"energies": (t, ek, ep), "rg": (t, rg)} given directly (tests); otherwise
+        each is read from the file the record names on first use
+    universes : {"velocities": u, "frames": u} MDAnalysis Universes given directly
+    """
+
+    def __init__(self, data: dict, path=None, series: dict | None = None,
+                 universes: dict | None = None):
+        super().__init__(data, path)
+        self._series = dict(series or {})
+        self._universes = dict(universes or {})
+
+    def _vector(self, key: str):
+        from .lammps.outputs import read_ave_time_vector
+
+        steps, v = read_ave_time_vector(self["files"][key])
+        return steps * self["dt"], v
+
+    def energies(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(t (T,), E_K (T, R), E_P (T, R)): per-replica kinetic and spring energy."""
+        if "energies" not in self._series:
+            t, v = self._vector("energies")
+            self._series["energies"] = (t, v[:, :, 0], v[:, :, 1])
+        return self._series["energies"]
+
+    def kinetic(self, replica: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """(t, E_K(t)) of one replica."""
+        t, ek, _ = self.energies()
+        return t, ek[:, replica]
+
+    def rg(self) -> tuple[np.ndarray, np.ndarray]:
+        """(t (T,), R_g (T, R)) per replica, l0."""
+        if "rg" not in self._series:
+            t, v = self._vector("rg")
+            self._series["rg"] = (t, v[:, :, 0])
+        return self._series["rg"]
+
+    def rg2_over_R2(self) -> tuple[np.ndarray, np.ndarray]:
+        """(t, R_g^2/R^2) per replica, R the R_g of the undisturbed network."""
+        t, rg = self.rg()
+        return t, (rg / self["R"]) ** 2
+
+    def universe(self, kind: str):
+        """MDAnalysis Universe of the run's ``velocities`` or ``frames`` dump."""
+        if kind not in self._universes:
+            from .trajectory import open_universe
+
+            self._universes[kind] = open_universe(self["data"], self["files"][kind],
+                                                  self["dt"])
+        return self._universes[kind]
+
+    def has(self, observable: str) -> bool:
+        return observable in self._universes or observable in self._series or \
+            observable in self.get("files", {})
+
+
+def load(path: str | os.PathLike):
+    """One stage output: ``run.json`` -> :class:`Run`, other ``.json`` -> :class:`Record`,
+    ``.npz`` -> :class:`~springflow.mesh.base.Mesh`, ``.data`` -> relaxed positions
+    (:class:`~springflow.lammps.datafile.DataFile`).
+
+    Raises
+    ------
+    ValueError
+        A JSON file that does not parse, naming the file.
+    """
+    p = Path(path)
+    if p.suffix == ".json":
+        try:
+            data = json.loads(p.read_text())
+        except ValueError as exc:
+            raise ValueError(f"{p}: not a valid JSON record ({exc})") from None
+        return Run(data, p) if p.name == "run.json" else Record(data, p)
+    if p.suffix == ".npz":
+        from .mesh.io import load_mesh
+
+        return load_mesh(p)
+    if p.suffix == ".data":
+        from .lammps.datafile import read_data
+
+        return read_data(p)
+    raise ValueError(f"{p}: no reader for this kind of stage output")
+
+
+def load_all(inputs: dict[str, list[str]]) -> dict[str, list]:
+    """{group: [loaded object]} of a product's declared inputs; each file read once."""
+    cache: dict[str, object] = {}
+    out = {}
+    for group, paths in inputs.items():
+        out[group] = []
+        for p in paths:
+            if p not in cache:
+                cache[p] = load(p)
+            out[group].append(cache[p])
+    return out
+
+
+def network_of(path: str) -> str:
+    """The network a per-network stage output belongs to (``results/modes/<net>/...``)."""
+    return Path(path).parent.name
+
+
+def provenance(runs: list[Run]) -> list[dict]:
+    """The provenance rows of a product's runs."""
+    return [{"run": r.path, "dt": r["dt"], "max_rel_energy_error": r["max_rel_energy_error"],
+             "lammps_version": r["provenance"]["lammps_version"],
+             "config_hash": r["provenance"]["config_hash"], "seeds": r["seeds"]} for r in runs]
+
+
+def net_spec(record: dict) -> dict:
+    """The network spec of a record without its name."""
+    return {k: v for k, v in record["network"].items() if k != "name"}

@@ -1,0 +1,99 @@
+"""The reproduction report: each quantitative claim of the paper beside the measurement.
+
+Every verdict is computed by :func:`verdict` from the product JSONs and the claim's stated
+tolerance; nothing is written by hand. The claims are data (:mod:`.claims`); the
+rendering to markdown and html is :mod:`.render`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """How close a measurement must be to the paper's value to agree.
+
+    kind: "abs" (|m - p| <= value + 2 u), "rel" (|m - p| <= value |p| + 2 u),
+    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound).
+    """
+
+    kind: str
+    value: float
+
+    def describe(self) -> str:
+        return {"abs": f"|measured - paper| <= {self.value:g} + 2 uncertainty",
+                "rel": f"|measured - paper| <= {self.value:g} x |paper| + 2 uncertainty",
+                "log": f"|log10(measured / paper)| <= {self.value:g}",
+                "max": f"measured <= paper + {self.value:g}"}[self.kind]
+
+
+def verdict(measured: float | None, paper: float, tol: Tolerance,
+            uncertainty: float | None = None) -> tuple[str, str]:
+    """(verdict, reason): 'agrees', 'disagrees' or 'not measured'."""
+    if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
+        return "not measured", "the workflow's products hold no finite value for it"
+    u = 0.0 if uncertainty is None or not math.isfinite(uncertainty) else float(uncertainty)
+    m, p = float(measured), float(paper)
+    if tol.kind == "abs":
+        ok, dev = abs(m - p) <= tol.value + 2 * u, abs(m - p)
+    elif tol.kind == "rel":
+        ok, dev = abs(m - p) <= tol.value * abs(p) + 2 * u, abs(m - p) / abs(p)
+    elif tol.kind == "log":
+        ok = m > 0 and p > 0 and abs(math.log10(m / p)) <= tol.value
+        dev = abs(math.log10(m / p)) if m > 0 and p > 0 else float("inf")
+    elif tol.kind == "max":
+        ok, dev = m <= p + tol.value, m - p
+    else:
+        raise ValueError(f"unknown tolerance kind {tol.kind!r}")
+    if ok:
+        return "agrees", ""
+    return "disagrees", (f"measured {m:.4g} vs paper {p:.4g} (deviation {dev:.3g}) fails "
+                         f"{tol.describe()}")
+
+
+@dataclass(frozen=True)
+class Claim:
+    id: str
+    section: str
+    claim: str
+    paper_value: float
+    tolerance: Tolerance
+    product: str
+    measure: Callable[[dict], tuple[float | None, float | None, str]]
+    note: str = ""
+
+
+def build_report(product_jsons: dict[str, str]) -> dict:
+    """Evaluate every claim against the product JSONs {product name: path}."""
+    products = {k: json.loads(Path(v).read_text()) for k, v in product_jsons.items()
+                if Path(v).is_file()}
+    claims = []
+    for c in CLAIMS:
+        try:
+            m, u, how = c.measure(products)
+        except (KeyError, IndexError, TypeError, ValueError) as exc:
+            m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
+        v, reason = verdict(m, c.paper_value, c.tolerance, u)
+        claims.append({"id": c.id, "section": c.section, "claim": c.claim,
+                       "paper_value": c.paper_value,
+                       "measured_value": None if m is None or not math.isfinite(m) else m,
+                       "uncertainty": None if u is None or not math.isfinite(u) else u,
+                       "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
+                                     "rule": c.tolerance.describe()},
+                       "product": c.product, "how": how, "note": c.note,
+                       "command": f"snakemake --cores 2 results/figures/{c.product}.json",
+                       "verdict": v, "reason": reason})
+    counts = {k: sum(c["verdict"] == k for c in claims)
+              for k in ("agrees", "disagrees", "not measured")}
+    return {"claims": claims, "counts": counts, "products": product_jsons}
+
+
+from .claims import CLAIMS  # noqa: E402
+from .render import to_html, to_markdown  # noqa: E402
+
+__all__ = ["CLAIMS", "Claim", "Tolerance", "build_report", "to_html", "to_markdown", "verdict"]

@@ -1,0 +1,235 @@
+"""The paper's quantitative claims, each with how it is measured from the product JSONs."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import networks
+from . import Claim, Tolerance
+
+
+def _get(products: dict, name: str) -> dict:
+    if name not in products:
+        raise KeyError(name)
+    return products[name]
+
+
+def _rows(p, name, key="networks"):
+    return _get(p, name)[key]
+
+
+def _f_regular(p):
+    rows = [r for r in _rows(p, "shapes") if networks.family(r["network"]) == "regular"]
+    bad = [3 * r["V"] - 6 - r["E"] for r in rows]
+    vt = [r["V"] - 10 * (r["network"]["p"] ** 2 + r["network"]["p"] * r["network"]["q"]
+                         + r["network"]["q"] ** 2) - 2 for r in rows]
+    how = f"max |f| and |V - 10T - 2| over {len(rows)} regular networks"
+    return float(max(abs(b) for b in bad + vt)), 0.0, how
+
+
+def _f_amorphous(p):
+    rows = _get(p, "stress_free_study")["networks"]
+    shapes = [r for r in _rows(p, "shapes") if networks.family(r["network"]) == "amorphous"]
+    vals = [3 * r["V"] - 6 - r["E"] for r in shapes]
+    how = f"{len(shapes)} amorphous networks of shapes ({len(rows)} more in the study)"
+    return float(max(abs(v) for v in vals)), 0.0, how
+
+
+def _stress_free_fraction(p):
+    rows = _get(p, "stress_free_study")["networks"]
+    k = sum(r["stress_free"] for r in rows)
+    sizes = sorted({r["V"] for r in rows})
+    return k / len(rows), None, f"{k} of {len(rows)} amorphous networks (V = {sizes})"
+
+
+def _row(p, name, product="shapes"):
+    for r in _rows(p, product):
+        if r.get("name") == name:
+            return r
+    return None
+
+
+def _shape_value(name, key):
+    def f(p):
+        r = _row(p, name)
+        if r is None:
+            return None, None, f"{name} not in shapes"
+        return r[key], None, name
+    return f
+
+
+def _disclination_curvature(p):
+    r = _row(p, "regular_p7_q0")
+    k = np.array(r["disclination_curvature"])
+    return float(k.mean()), float(k.std()), "mean (std) over the 12 five-fold vertices of (7,0)"
+
+
+def _total_curvature_dev(p):
+    r = _row(p, "regular_p7_q0")
+    return abs(r["total_curvature_over_4pi"] - 1.0), None, "(7,0): |sum K / 4 pi - 1|"
+
+
+def _period(p, pred):
+    t = [r for r in _get(p, "spectra")["table"] if pred(r)]
+    v = np.array([r["period_M"] for r in t])
+    return v
+
+
+def _period_small_gamma(p):
+    v = _period(p, lambda r: r["gamma"] <= 0.01)
+    how = f"median (std) over {len(v)} networks x Gamma <= 0.01"
+    return float(np.median(v)), float(v.std()), how
+
+
+def _period_gamma_ratio(p):
+    hi = _period(p, lambda r: r["gamma"] >= 0.2)
+    lo = _period(p, lambda r: r["gamma"] <= 1e-6)
+    how = "median period at Gamma = 0.2 over Gamma = 1e-6"
+    return float(np.median(hi) / np.median(lo)), None, how
+
+
+def _period_regularity_ratio(p):
+    am = _period(p, lambda r: networks.family(r["network"]) == "amorphous" and r["gamma"] <= 0.01)
+    rg = _period(p, lambda r: networks.family(r["network"]) == "regular" and r["gamma"] <= 0.01)
+    return float(np.median(am) / np.median(rg)), None, "amorphous over regular, Gamma <= 0.01"
+
+
+def _omega_g(p):
+    b = _get(p, "spectra")["breathing"]
+    return (b[0]["omega_g"], None, b[0]["name"]) if b else (None, None, "")
+
+
+def _tau_c(gamma):
+    def f(p):
+        for c in _get(p, "crumpling")["collapse"]:
+            if c["name"] == "regular_p7_q0" and abs(c["gamma"] - gamma) < 1e-9:
+                med = c["median_tau_c"]
+                lo, hi = c["ci_low"], c["ci_high"]
+                u = None if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(
+                    hi)) else (hi - lo) / 4
+                return med, u, (f"(7,0), Kaplan-Meier median of {c['replicas']} replicas, "
+                                f"{c['collapsed']} collapsed within {c['window']:g}")
+        return None, None, "not run"
+    return f
+
+
+def _gamma_c_ratio(p):
+    g = _get(p, "crumpling")["gamma_c"]
+    if "regular" not in g or "amorphous" not in g:
+        return None, None, ""
+    bound = " (amorphous Gamma_c is an upper bound: the ratio is a lower bound)" if g[
+        "amorphous"].get("upper_bound") else ""
+    return g["regular"]["gamma_c"] / g["amorphous"]["gamma_c"], None, (
+        f"Gamma_c regular {g['regular']['gamma_c']:.3g} / amorphous "
+        f"{g['amorphous']['gamma_c']:.3g}{bound}")
+
+
+def _critical_strain(family):
+    def f(p):
+        g = _get(p, "crumpling")["gamma_c"].get(family)
+        if not g:
+            return None, None, ""
+        bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
+        return float(np.sqrt(1 / 6) * g["gamma_c"]), None, (
+            f"sqrt(1/6) Gamma_c, Gamma_c = {g['gamma_c']:.3g}{bound}")
+    return f
+
+
+def _ratio(name, gamma):
+    def f(p):
+        for c in _get(p, "energy_ratio")["cases"]:
+            if c["name"] == name and abs(c["gamma"] - gamma) < 1e-12:
+                return c["late_ratio"], c["late_ratio_err"], f"{name}, Gamma = {gamma:g}"
+        return None, None, ""
+    return f
+
+
+def _strain_law(p):
+    rows = _get(p, "energy_ratio")["strain_law"]
+    v = np.array([r["ratio_to_predicted"] for r in rows if r["gamma"] >= 0.01])
+    return float(v.mean()), float(v.std() / np.sqrt(len(v))), (
+        f"mean measured/predicted over {len(v)} runs with Gamma >= 0.01")
+
+
+def _vp(p):
+    for c in _get(p, "speeds")["cases"]:
+        if networks.family(c["network"]) == "regular" and abs(c["gamma"] - 0.1) < 1e-12:
+            return c["v_p"], None, f"{c['name']}, Gamma = 0.1, v0 units"
+    return None, None, ""
+
+
+def _relax_time(product):
+    def f(p):
+        v = np.array([c["relaxation_time"] for c in _get(p, product)["cases"]])
+        return float(np.median(v)), float(v.std()), f"median (std) over {len(v)} cases"
+    return f
+
+
+def _energy_at_paper_dt(p):
+    wp = _get(p, "work_precision")
+    c = wp["fit"]["error_over_dt2_median"]
+    lo, hi = min(r["dt"] for r in wp["rows"]), max(r["dt"] for r in wp["rows"])
+    return c * 1e-8, None, (f"{c:.3g} dt^2 at dt = 1e-4, extrapolated from dt = {lo:g}-{hi:g} "
+                            f"(slope {wp['slope']:.3f})")
+
+
+CLAIMS = [
+    Claim("V_and_f", "II, III A", "Caspar-Klug networks have V = 10T + 2 and f = 3V - 6 - E = 0",
+          0.0, Tolerance("abs", 0.0), "shapes", _f_regular),
+    Claim("f_amorphous", "III A", "f = 0 for any closed triangulation (amorphous networks)",
+          0.0, Tolerance("abs", 0.0), "shapes", _f_amorphous),
+    Claim("amorphous_stress_free", "III A", "all amorphous networks relax to stress-free "
+          "polyhedra (max|l - l0| ~ 1e-10)", 1.0, Tolerance("abs", 0.0), "stress_free_study",
+          _stress_free_fraction, "fraction of amorphous networks with max strain <= 1e-9"),
+    Claim("max_strain_10_0", "III A", "(10,0) relaxes with max spring deformation ~1e-10 l0",
+          1e-10, Tolerance("max", 9e-10), "shapes", _shape_value("regular_p10_q0", "max_strain")),
+    Claim("max_strain_7_0", "III A", "(7,0) relaxes with max spring deformation ~1e-6 l0 at "
+          "dl_c = 1e-7 and below at 1e-10", 1e-6, Tolerance("max", 0.0), "shapes",
+          _shape_value("regular_p7_q0", "max_strain")),
+    Claim("out_of_plane_7_0", "III A", "the largest deviation of (7,0) from its reference "
+          "triangles is about 10% of l0", 0.10, Tolerance("abs", 0.03), "shapes",
+          _shape_value("regular_p7_q0", "out_of_plane_max")),
+    Claim("disclination_curvature", "III A", "the Gaussian curvature at each disclination of "
+          "(7,0) is very close to pi/3", math.pi / 3, Tolerance("rel", 1e-3), "shapes",
+          _disclination_curvature),
+    Claim("total_curvature", "III A", "the curvature sums to 4 pi within 1.6e-3 %",
+          1.6e-5, Tolerance("max", 0.0), "shapes", _total_curvature_dev),
+    Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
+          "networks", 1.4, Tolerance("abs", 0.1), "spectra", _period_small_gamma),
+    Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
+          Tolerance("abs", 0.1), "spectra", _period_gamma_ratio),
+    Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
+          Tolerance("abs", 0.1), "spectra", _period_regularity_ratio),
+    Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)", 0.86,
+          Tolerance("rel", 0.1), "spectra", _omega_g),
+    Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
+          1500.0, Tolerance("rel", 0.3), "crumpling", _tau_c(0.13)),
+    Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300", 300.0,
+          Tolerance("rel", 0.3), "crumpling", _tau_c(0.16)),
+    Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
+          "amorphous ones", 1.2, Tolerance("abs", 0.1), "crumpling", _gamma_c_ratio),
+    Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
+          0.04, Tolerance("abs", 0.005), "crumpling", _critical_strain("amorphous")),
+    Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
+          0.048, Tolerance("abs", 0.005), "crumpling", _critical_strain("regular")),
+    Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
+          792 / 790, Tolerance("abs", 0.01), "energy_ratio", _ratio("regular_p7_q3", 0.01)),
+    Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
+          1000 / 998, Tolerance("abs", 0.01), "energy_ratio", _ratio("amorphous_n1000_s1", 0.1)),
+    Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
+          Tolerance("abs", 0.05), "energy_ratio", _strain_law,
+          "measured/predicted ratio"),
+    Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", 15.99, Tolerance("rel", 0.05),
+          "speeds", _vp, "the paper states no unit for v_p"),
+    Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
+          "in about one tau0", 1.0, Tolerance("log", 0.3), "speeds", _relax_time("speeds")),
+    Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
+          "tau0", 1.0, Tolerance("log", 0.3), "speeds_gaussian",
+          _relax_time("speeds_gaussian")),
+    Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
+          "(1e-6 %)", 1e-8, Tolerance("log", 1.0), "work_precision", _energy_at_paper_dt),
+]
+
+

@@ -1,0 +1,48 @@
+"""The reproduction report as markdown and html."""
+
+from __future__ import annotations
+
+
+def to_markdown(rep: dict) -> str:
+    lines = ["# Reproduction report", "",
+             "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
+             "topology* beside what this workflow measures. Verdicts are computed from the "
+             "product JSONs with the stated tolerance (springflow/report.py).", "",
+             f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
+             f"not measured: {rep['counts']['not measured']}.", "",
+             "| id | section | claim | paper | measured | uncertainty | product | verdict "
+             "| reason |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+    def fmt(x):
+        return "–" if x is None else f"{x:.4g}"
+
+    def cell(text):
+        return str(text).replace("|", "\\|")
+
+    for c in rep["claims"]:
+        why = c["reason"] or c["how"]
+        note = f"; {c['note']}" if c["note"] else ""
+        lines.append(f"| {c['id']} | {c['section']} | {cell(c['claim'])} | "
+                     f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
+                     f"{fmt(c['uncertainty'])} | {c['product']} | **{c['verdict']}** | "
+                     f"{cell(why + note)} |")
+    return "\n".join(lines) + "\n"
+
+
+def to_html(md_table: str) -> str:
+    import html
+    import re
+
+    rows = [ln for ln in md_table.splitlines() if ln.startswith("|") and "---" not in ln]
+    cells = [[html.escape(c.strip().replace("\\|", "|")).replace("**", "")
+              for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
+    head = "".join(f"<th>{c}</th>" for c in cells[0])
+    body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in cells[1:])
+    intro = "".join(f"<p>{html.escape(ln)}</p>" for ln in md_table.splitlines()[1:6]
+                    if ln and not ln.startswith("|"))
+    return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
+            "</title><style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
+            "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 6px;"
+            "font-size:13px;vertical-align:top}</style></head><body><h1>Reproduction report"
+            f"</h1>{intro}<table><tr>{head}</tr>{body}</table></body></html>\n")

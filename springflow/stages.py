@@ -1,0 +1,256 @@
+"""The workflow's stages as file adapters: build, plan, relax, modes, NVE, numerics.
+
+Each function reads its input files, calls the library rooms (:mod:`springflow.networks`,
+:mod:`springflow.relax`, :mod:`springflow.simulate`, :mod:`springflow.analysis`), and
+writes its outputs atomically. No product is made here (see :mod:`springflow.products`).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import networks
+from .analysis.shape import bond_strain, radius_of_gyration, spring_energy
+from .config import config_hash, error_coefficient
+from .defaults import DEFAULTS, STRESS_FREE_STRAIN, with_scene_defaults
+from .io import write_json
+from .lammps.datafile import read_data, write_data
+from .mesh.io import load_mesh, save_mesh
+from .mesh.topology import topology
+from .records import rel
+
+
+def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str) -> None:
+    """Build network ``spec``; write its LAMMPS data file, mesh and topology JSON."""
+    t0 = time.perf_counter()
+    mesh = networks.build(spec)
+    topo = topology(mesh)
+    write_data(data, mesh.positions, mesh.bonds, title=f"springflow network {name}")
+    save_mesh(mesh, npz)
+    write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
+                      "meta": mesh.meta, "build_seconds": time.perf_counter() - t0})
+
+
+def plan_files(npz: str, out_json: str) -> dict:
+    """omega_max of a network as built (sparse ARPACK), for the timestep of scenes that
+    choose it from their energy budget; the NVE jobs read it."""
+    from .analysis.modes import largest_frequency
+
+    mesh = load_mesh(npz)
+    rec = {"V": mesh.V, "omega_max_built": largest_frequency(mesh.positions, mesh.bonds),
+           "method": "scipy.sparse.linalg.eigsh of the spring Hessian of the built network"}
+    write_json(out_json, rec)
+    return rec
+
+
+def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
+                relaxation: dict, workdir: str, config: dict,
+                executable: str | None = None) -> dict:
+    """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
+
+    Raises
+    ------
+    RuntimeError
+        If dl_c was not reached and ``relaxation['accept_unconverged']`` is false; the
+        message gives the value reached.
+    """
+    from .relax import RelaxStrategy, relax
+
+    mesh = load_mesh(npz)
+    relaxation = {**DEFAULTS["relaxation"], **relaxation}
+    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
+    if "compressions" in opts:
+        opts["compressions"] = tuple(opts["compressions"])
+    strategy = RelaxStrategy(**opts)
+    shutil.rmtree(workdir, ignore_errors=True)
+    t0 = time.perf_counter()
+    res = relax(mesh, strategy, workdir, executable=executable)
+    wall = time.perf_counter() - t0
+    if not res.reached and not relaxation["accept_unconverged"]:
+        raise RuntimeError(
+            f"network {name}: minimization did not reach max|l - l0| < {strategy.dl_c:.1e}; "
+            f"best reached {res.max_dl:.3e} l0 after {len(res.attempts)} attempt(s). "
+            "Raise relaxation.starts/maxiter, or set relaxation.accept_unconverged: true "
+            "to report strained minima")
+    write_data(data_out, res.positions, mesh.bonds, title=f"springflow relaxed {name}")
+    strain = bond_strain(res.positions, mesh.bonds)
+    record = {
+        "network": {"name": name, **spec},
+        "V": mesh.V, "E": mesh.E, "F": mesh.F,
+        "dl_c": strategy.dl_c,
+        "reached_dl_c": res.reached,
+        "max_dl_lammps": res.max_dl,
+        "max_strain": float(np.abs(strain).max()),
+        "residual_energy": spring_energy(res.positions, mesh.bonds),
+        "stress_free": bool(np.abs(strain).max() <= STRESS_FREE_STRAIN),
+        "minimizer": res.minimizer,
+        "iterations": res.iterations,
+        "best_attempt": res.best_attempt,
+        "attempts": res.attempts,
+        "strategy": {**opts, "compressions": list(strategy.compressions)},
+        "provenance": {"config_hash": config_hash(config), "lammps_version": res.lammps_version,
+                       "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
+                       "workdir": str(workdir)},
+    }
+    write_json(info_out, record)
+    return record
+
+
+def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> dict:
+    """Normal modes of a relaxed network: soft-mode counts, lowest and largest frequency."""
+    from .analysis.modes import (
+        breathing_rayleigh_omega,
+        equipartition_ratio,
+        hessian,
+        normal_modes,
+        soft_mode_counts,
+    )
+
+    mesh = load_mesh(npz)
+    x = read_data(data).positions
+    H = hessian(x, mesh.bonds)
+    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H)
+    counts = soft_mode_counts(m.omega2, thresholds)
+    rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
+           "dt_limit_verlet": 2.0 / m.omega_max,
+           "lowest_nonzero_omegas": m.lowest_nonzero(5),
+           "breathing_rayleigh_omega": breathing_rayleigh_omega(x, H),
+           "soft_modes": counts,
+           "predicted_ratio_soft": {t: equipartition_ratio(mesh.V, mesh.E, c)
+                                    for t, c in counts.items()},
+           "predicted_ratio_paper": mesh.V / (mesh.V - 2),
+           "omega2_histogram": np.histogram(np.log10(np.clip(m.omega2, 1e-16, None)),
+                                            bins=np.arange(-16, 1.5, 0.5))[0].tolist(),
+           "omega2": m.omega2.tolist(),
+           "method": "dense scipy.linalg.eigvalsh of the sparse spring Hessian"}
+    write_json(out_json, rec)
+    return rec
+
+
+def scene_timestep(scene: dict, plan_json: str | None, config: dict) -> tuple[float, bool]:
+    """(dt, chosen from the budget?) of a job: the scene's ``dt``, or the largest dt whose
+    predicted energy error is half the scene's ``energy_tolerance`` on the network as built
+    (omega_max from its plan job), rounded to three digits."""
+    from .stability import dt_for_budget
+
+    if "dt" in scene:
+        return float(scene["dt"]), False
+    if plan_json is None:
+        raise ValueError("a scene without dt needs the network's plan (omega_max) file")
+    omega = json.loads(Path(plan_json).read_text())["omega_max_built"]
+    dt = dt_for_budget(scene["energy_tolerance"], omega, error_coefficient(config))
+    return float(f"{dt:.3g}"), True
+
+
+def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
+                    relaxed_data: str, relax_json: str, out_json: str, workdir: str,
+                    config: dict, plan_json: str | None = None,
+                    executable: str | None = None, nprocs: int = 1) -> dict:
+    """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
+
+    ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
+    (see :func:`springflow.scenes.job_params`).
+    """
+    from .analysis.modes import largest_frequency
+    from .dynamics.ensemble import build_ensemble
+    from .scenes import cadence_steps
+    from .simulate import run_nve
+    from .stability import check_dt, dt_limit, predicted_error
+
+    scene = with_scene_defaults(scene)
+    disturbance = scene["disturbance"]
+    relaxed = read_data(relaxed_data)
+    relax_rec = json.loads(Path(relax_json).read_text())
+    dt, from_budget = scene_timestep(scene, plan_json, config)
+    steps = int(round(float(scene["duration"]) / dt))
+    obs = {k: cadence_steps(v, dt) for k, v in (scene.get("observables") or {}).items()}
+    ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
+                         int(scene["replicas"]), int(scene["seed"]),
+                         remove_momentum=bool(scene["remove_momentum"]))
+    label = f"scene {scene_name}, network {network}, {case}"
+    omega_max = largest_frequency(relaxed.positions, relaxed.bonds, relaxed.k0[0],
+                                  relaxed.l0[0])
+    c = error_coefficient(config)
+    check_dt(dt, omega_max, float(scene["energy_tolerance"]), c, where=label)
+    R = radius_of_gyration(relaxed.positions)
+    halt = scene.get("halt_below")
+    halt_rg = float(np.sqrt(halt) * R) if halt else 0.0
+    shutil.rmtree(workdir, ignore_errors=True)
+    thermo = scene.get("thermo_every")
+    res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
+                  velocity_log_per_decade=int(scene["velocity_log_per_decade"]),
+                  halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
+                  energy_tolerance=float(scene["energy_tolerance"]), label=label,
+                  executable=executable, nprocs=nprocs)
+    V = relaxed.positions.shape[0]
+    ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
+           for r in range(ens.replicas)]
+    rec = {
+        "scene": scene_name, "case": case,
+        "network": {"name": network, **spec}, "V": V, "E": int(len(relaxed.bonds)),
+        "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
+        "remove_momentum": bool(scene["remove_momentum"]),
+        "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
+        "R": R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
+        "omega_max": omega_max, "dt_limit": dt_limit(omega_max),
+        "predicted_energy_error": predicted_error(dt, omega_max, c),
+        "dt_from_budget": from_budget,
+        "observables_every_steps": obs,
+        "files": {k: rel(v) for k, v in res.files.items()},
+        "data": rel(res.data), "log": rel(res.log),
+        "max_rel_energy_error": res.max_rel_energy_error,
+        "energy_tolerance": float(scene["energy_tolerance"]),
+        "initial_kinetic_energy": ek0,
+        "residual_energy": relax_rec["residual_energy"],
+        "stress_free": relax_rec["stress_free"],
+        "residual_over_disturbance": relax_rec["residual_energy"] / max(np.mean(ek0), 1e-300),
+        "provenance": {"config_hash": config_hash(config),
+                       "lammps_version": res.lammps_version,
+                       "lammps_command": " ".join(res.command),
+                       "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
+                       "atom_steps_per_second": ens.positions.shape[0] * res.steps
+                       / res.loop_seconds if res.loop_seconds > 0 else None,
+                       "relaxation": rel(relax_json)},
+    }
+    write_json(out_json, rec)
+    return rec
+
+
+def work_precision_files(name: str, spec: dict, data: str, sweep: dict, workdir: str,
+                         out_json: str, executable: str | None = None) -> list[dict]:
+    """The work-precision sweep of one relaxed network (every Gamma x dt), as rows."""
+    from .numerics import work_precision_rows
+
+    d = read_data(data)
+    rows = work_precision_rows(name, spec, d.positions, d.bonds, sweep["gamma"], sweep["dt"],
+                               sweep["duration"], sweep["thermo_every"], workdir,
+                               executable=executable)
+    write_json(out_json, {"rows": rows})
+    return rows
+
+
+def stability_networks(large_p: int) -> dict[str, str]:
+    """{role: canonical name} of the networks the stability experiment runs."""
+    from .numerics import STABILITY_NETWORKS
+
+    specs = {**STABILITY_NETWORKS, "large": {"kind": "regular", "p": large_p, "q": 0}}
+    return {role: networks.canonical_name(s) for role, s in specs.items()}
+
+
+def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_json: str,
+                    config: dict, executable: str | None = None) -> list[dict]:
+    """The stiff and extreme cases of the stability experiment, as rows; ``meshes``
+    {role: mesh.npz} of :func:`stability_networks`."""
+    from .numerics import stability_cases
+
+    rows = stability_cases(workdir, {k: load_mesh(v) for k, v in meshes.items()},
+                           budget=options["energy_budget"],
+                           c=error_coefficient(config), large_p=options["large_p"],
+                           executable=executable)
+    write_json(out_json, {"rows": rows})
+    return rows

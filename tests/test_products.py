@@ -1,0 +1,210 @@
+"""Each product's ``measure`` on small synthetic records with a known answer: no Snakemake,
+no LAMMPS, no files (the runner ``make`` is tested once, writing to a temporary folder)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from springflow import networks
+from springflow.mesh import regular
+from springflow.products import PRODUCTS, make, public
+from springflow.records import Record, Run
+
+
+def _run(network: dict, V: int, E: int, gamma: float, replicas: int, series=None,
+         universes=None, **extra) -> Run:
+    spec = networks.normalize(network)
+    rec = {"network": {"name": networks.canonical_name(spec), **spec}, "V": V, "E": E,
+           "disturbance": {"kind": "uniform", "gamma": gamma}, "replicas": replicas,
+           "dt": 0.01, "duration": 100.0, "max_rel_energy_error": 1e-6, "seeds": [1],
+           "stress_free": True, "residual_energy": 0.0, "residual_over_disturbance": 0.0,
+           "provenance": {"lammps_version": "test", "config_hash": "0"}, "R": 1.0,
+           "files": {}, **extra}
+    return Run(rec, series=series, universes=universes)
+
+
+R73 = {"kind": "regular", "p": 7, "q": 3}
+AM = {"kind": "amorphous", "n": 1000, "seed": 1}
+
+
+def test_registry_matches_modules():
+    assert list(PRODUCTS) == ["shapes", "stress_free_study", "energy_ratio", "spectra",
+                              "crumpling", "speeds", "speeds_gaussian", "work_precision",
+                              "stability"]
+    for name, mod in PRODUCTS.items():
+        assert mod.NAME == name
+        for fn in ("inputs", "options", "measure", "plot"):
+            assert callable(getattr(mod, fn)), (name, fn)
+
+
+def test_shapes_of_the_icosahedron():
+    mesh = regular(1, 0)
+    rec = Record({"network": {"name": "regular_p1_q0", "kind": "regular", "p": 1, "q": 0},
+                  "minimizer": "cg", "iterations": 0, "reached_dl_c": True, "dl_c": 1e-10,
+                  "attempts": [{}], "provenance": {"lammps_version": "x", "config_hash": "0"}},
+                 "results/relaxed/regular_p1_q0/relax.json")
+
+    class Data:
+        positions = mesh.positions
+
+    out = PRODUCTS["shapes"].measure({"relax": [rec], "mesh": [mesh], "data": [Data]}, {})
+    row = out["networks"][0]
+    assert (row["V"], row["E"], row["F"]) == (12, 30, 20)
+    assert row["coordination_histogram"] == {"5": 12}
+    # each vertex of the icosahedron has the angle deficit 2 pi - 5 pi/3 = pi/3
+    np.testing.assert_allclose(row["disclination_curvature"], np.pi / 3, rtol=1e-12)
+    assert row["total_curvature_over_4pi"] == pytest.approx(1.0, abs=1e-12)
+    assert row["max_strain"] < 1e-12 and row["stress_free"]
+    assert row["out_of_plane_max"] == pytest.approx(0.0, abs=1e-12)
+    assert row["minimized_data"] == "results/relaxed/regular_p1_q0/minimized.data"
+
+
+def test_stress_free_study_fractions():
+    def rec(V, seed, free):
+        return Record({"network": {"name": f"amorphous_n{V}_s{seed}", "kind": "amorphous",
+                                   "n": V, "seed": seed}, "V": V,
+                       "max_strain": 1e-12 if free else 1e-2, "residual_energy": 0.0,
+                       "stress_free": free, "best_attempt": 0, "attempts": [{"max_dl": 0.1}],
+                       "strategy": {}})
+
+    relax = [rec(50, 1, True), rec(50, 2, True), rec(50, 3, False), rec(100, 1, False)]
+    topo = [{"topology": {"coordination_histogram": {"5": 12, "6": 38}}}] * 3 + \
+        [{"topology": {"coordination_histogram": {"5": 14, "6": 84, "7": 2}}}]
+    out = PRODUCTS["stress_free_study"].measure({"relax": relax, "topo": topo}, {})
+    by_V = {b["V"]: b for b in out["by_V"]}
+    assert by_V[50]["fraction"] == pytest.approx(2 / 3) and by_V[50]["networks"] == 3
+    assert by_V[100]["fraction"] == 0.0
+    assert by_V[50]["ci95_low"] < 2 / 3 < by_V[50]["ci95_high"]
+    by_n7 = {tuple(b["n7_range"]): b for b in out["by_n7"]}
+    assert by_n7[(0, 0)]["stress_free"] == 2 and by_n7[(1, 4)]["networks"] == 1
+
+
+def test_energy_ratio_of_a_known_series():
+    t = np.arange(0, 100, 0.1)
+    rng = np.random.default_rng(1)
+    ep = 0.5 + 0.01 * rng.standard_normal((len(t), 4))
+    ek = 1.25 * ep  # E_K/E_P = 1.25 exactly, sample by sample
+    V, E = 792, 2370
+    run = _run(R73, V, E, 0.1, 4, series={"energies": (t, ek, ep)})
+    w2 = np.concatenate([np.zeros(6), np.linspace(0.01, 12, 3 * V - 6)])
+    modes = Record({"predicted_ratio_soft": {"1e-06": V / (V - 2)}, "soft_modes": {"1e-06": 0},
+                    "omega2": w2.tolist()}, "results/modes/regular_p7_q3/modes.json")
+    out = PRODUCTS["energy_ratio"].measure({"series": [run], "strain": [run],
+                                            "modes": [modes]},
+                                           {"late_time": 50.0, "blocks": 5})
+    case = out["cases"][0]
+    assert case["late_ratio"] == pytest.approx(1.25, rel=1e-12)
+    assert case["late_ratio_err"] == pytest.approx(0.0, abs=1e-12)
+    assert case["predicted_ratio"] == V / (V - 2)
+    law = out["strain_law"][0]
+    late = ep[t >= 50.0]
+    assert law["mean_sq_strain"] == pytest.approx(2 * late.mean() / E, rel=1e-12)
+    assert law["predicted"] == pytest.approx(V / (2 * E) * 0.01)
+    assert "_series" not in public(out) and "modes" in public(out)
+
+
+def test_spectra_of_a_known_tone():
+    t = np.arange(0, 2000, 0.05)
+    w, wg = 4.5, 0.86
+    ek = 1.0 + 0.5 * np.cos(w * t) + 0.2 * np.cos(1.3 * t)
+    rg = 1.0 + 0.01 * np.cos(wg * t)
+    main = _run(R73, 792, 2370, 0.01, 1, series={"energies": (t, ek[:, None], ek[:, None])})
+    breathe = _run(R73, 792, 2370, 0.01, 1, series={"rg": (t, rg[:, None])})
+    breathe["disturbance"] = {"kind": "breathing", "amplitude": 0.01}
+    out = PRODUCTS["spectra"].measure(
+        {"main": [main], "table": [main], "breathing": [breathe], "modes": []},
+        {"fraction": 0.01, "windows": [1000.0, 2000.0], "dominant": 3})
+    tol = 2 * np.pi / 1000
+    assert out["cases"][0]["omega_M"] == pytest.approx(w, abs=tol)
+    assert out["table"][0]["period_M"] == pytest.approx(2 * np.pi / w, rel=0.01)
+    assert out["breathing"][0]["omega_g"] == pytest.approx(wg, abs=tol)
+    assert "_t" not in out["breathing"][0]
+
+
+def test_crumpling_collapse_times_and_gamma_c():
+    t = np.arange(0, 100.0, 1.0)
+
+    def y(times):
+        # R_g^2/R^2 = 1 until each replica's collapse time, then 0.1; inf: never
+        return np.stack([np.where(t < tc, 1.0, 0.1) for tc in times], axis=1)
+
+    runs = []
+    for g, times in ((0.1, [np.inf, np.inf, np.inf, 50.0]), (0.2, [10.0, 20.0, 30.0, np.inf])):
+        for spec in (R73, AM):
+            r = _run(spec, 792, 2370, g, 4, series={"rg": (t, np.sqrt(y(times)))})
+            r["duration"] = 99.0
+            runs.append(r)
+    out = PRODUCTS["crumpling"].measure(
+        {"runs": runs}, {"threshold": 0.5, "series_network": "regular_p7_q3",
+                         "snapshot_gamma": None})
+    c = next(c for c in out["collapse"] if c["gamma"] == 0.2 and c["family"] == "regular")
+    assert c["tau_c"][:3] == [10.0, 20.0, 30.0] and c["censored"] == [False] * 3 + [True]
+    assert c["collapsed"] == 3 and c["median_tau_c"] == 20.0
+    # a quarter collapse at 0.1, three quarters at 0.2: half at 0.15 by interpolation
+    assert out["gamma_c"]["regular"]["gamma_c"] == pytest.approx(0.15)
+    assert set(out["gamma_c"]) == {"regular", "amorphous"}
+    assert out["snapshot_times"] == []
+
+
+def _speed_universe(vp_of_frame, n=4000, seed=0):
+    import MDAnalysis as mda
+    from MDAnalysis.coordinates.memory import MemoryReader
+
+    rng = np.random.default_rng(seed)
+    vel = np.stack([rng.standard_normal((n, 3)) * vp / np.sqrt(2) for vp in vp_of_frame])
+    u = mda.Universe.empty(n, trajectory=True, velocities=True)
+    u.load_new(np.zeros_like(vel, dtype=np.float32), format=MemoryReader,
+               velocities=vel.astype(np.float32), dt=0.5)
+    return u
+
+
+def test_speeds_recover_the_most_probable_speed():
+    vp = 0.3
+    u = _speed_universe([vp] * 12)
+    run = _run(R73, 1000, 2994, 0.1, 4, universes={"velocities": u})
+    out = PRODUCTS["speeds"].measure({"runs": [run]}, {})
+    case = out["cases"][0]
+    assert case["v_p"] == pytest.approx(vp, rel=0.03)
+    assert case["v_p_equipartition"] == pytest.approx(vp, rel=0.03)
+    # equilibrium from the start: delta_f stays at its noise level
+    assert case["delta_f_initial"] < 0.05
+
+
+def test_speeds_gaussian_is_its_own_product():
+    u = _speed_universe([0.2] * 8)
+    run = _run(R73, 1000, 2994, 0.1, 4, universes={"velocities": u})
+    run["disturbance"] = {"kind": "gaussian", "mu": 0.1, "sigma": 0.01}
+    out = PRODUCTS["speeds_gaussian"].measure({"runs": [run]}, {})
+    assert out["product"] == "speeds_gaussian"
+    assert {"mu", "sigma"} <= set(out["cases"][0]) and "gamma" not in out["cases"][0]
+
+
+def test_work_precision_slope_of_a_known_error_law():
+    rows = [{"name": "r", "gamma": 0.1, "dt": dt, "outcome": "ok",
+             "max_rel_energy_error": 0.5 * dt**2} for dt in (0.005, 0.01, 0.02, 0.04)]
+    rows.append({"name": "r", "gamma": 0.1, "dt": 0.5, "outcome": "refused or blew up",
+                 "max_rel_energy_error": None})
+    out = PRODUCTS["work_precision"].measure({"rows": [Record({"rows": rows})]}, {})
+    assert out["slope"] == pytest.approx(2.0, abs=1e-9)
+    assert out["fit"]["prefactor"] == pytest.approx(0.5, rel=1e-9)
+    assert out["fit"]["points"] == 4
+
+
+def test_stability_keeps_every_row():
+    rows = [{"case": "a", "outcome": "ok"}, {"case": "b", "outcome": "refused"}]
+    out = PRODUCTS["stability"].measure({"rows": [Record({"rows": rows})]}, {})
+    assert out["rows"] == rows
+
+
+def test_make_writes_figure_and_json_without_private_keys(tmp_path, monkeypatch):
+    rows = [{"name": "r", "gamma": 0.1, "dt": dt, "outcome": "ok", "network": {},
+             "max_rel_energy_error": 0.5 * dt**2, "loop_seconds": 1.0, "V": 12,
+             "atom_steps_per_second": 1e7} for dt in (0.01, 0.02)]
+    (tmp_path / "rows.json").write_text(json.dumps({"rows": rows}))
+    monkeypatch.chdir(tmp_path)
+    out = make(PRODUCTS["work_precision"], {"rows": ["rows.json"]}, {}, "wp.png", "wp.pdf",
+               "wp.json")
+    assert (tmp_path / "wp.png").stat().st_size > 0 and (tmp_path / "wp.pdf").stat().st_size
+    assert json.loads((tmp_path / "wp.json").read_text()) == out
+    assert out["runs"] == ["rows.json"]

@@ -1,0 +1,44 @@
+# Numerical experiments behind the 'work_precision' and 'stability' products (LAMMPS runs).
+
+from springflow.stages import stability_networks
+
+
+rule work_precision_network:
+    input:
+        data=f"{layout.RELAXED}/minimized.data",
+    output:
+        rows=layout.WORK_PRECISION_ROWS,
+    params:
+        spec=lambda w: network_spec(w.network),
+        sweep=section("work_precision", config),
+        workdir=lambda w: f"results/work_precision/{w.network}/lammps",
+        executable=LAMMPS["executable"],
+    log:
+        "logs/work_precision/{network}.log",
+    benchmark:
+        "results/benchmarks/work_precision/{network}.tsv"
+    script:
+        "../scripts/work_precision_network.py"
+
+
+def stability_meshes():
+    roles = stability_networks(section("stability", config)["large_p"])
+    return {role: f"{layout.MESH.format(network=n)}/mesh.npz" for role, n in roles.items()}
+
+
+rule stability_cases:
+    input:
+        **stability_meshes(),
+    output:
+        rows=layout.STABILITY_ROWS,
+    params:
+        options=section("stability", config),
+        meshes=stability_meshes(),
+        workdir="results/stability/lammps",
+        executable=LAMMPS["executable"],
+    log:
+        "logs/stability_cases.log",
+    benchmark:
+        "results/benchmarks/stability.tsv"
+    script:
+        "../scripts/stability_cases.py"
