@@ -34,6 +34,7 @@ def test_registry_matches_modules():
                               "stability"]
     for name, mod in PRODUCTS.items():
         assert mod.NAME == name
+        assert mod.CATEGORY and mod.CAPTION, name
         for fn in ("inputs", "options", "measure", "plot"):
             assert callable(getattr(mod, fn)), (name, fn)
 

@@ -276,3 +276,15 @@ def test_workflow_share_accounts_for_every_job_and_lammps_run(small_run, root, c
     ws.main([str(results), str(time_txt), str(log)])
     out = capsys.readouterr().out
     assert "| nve |" in out and "**total**" in out
+
+
+def test_snakemake_report_gives_each_product_its_own_caption(small_run, root):
+    """Every product's figure is in the Snakemake report with its own module's caption."""
+    from springflow.products import PRODUCTS
+
+    proc = snakemake(small_run, root, "--report", "report.html")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    html = (small_run / "report.html").read_text()
+    for name, mod in PRODUCTS.items():
+        assert f"{name}.png" in html, name
+        assert mod.CAPTION.split("(")[0].strip()[:40] in html, name

@@ -1,8 +1,9 @@
 """The products: one module each, one registry, one runner (:mod:`.base`).
 
 The registry :data:`PRODUCTS` drives the workflow's product rules and its ``all`` target,
-the reproduction report's list of products and the Snakemake report's captions
-(``workflow/report/<name>.rst``). To add a product, see docs/architecture.md.
+the reproduction report's list of products and the Snakemake report's captions (each
+module's ``CAPTION``, rendered by ``workflow/report/product.rst``). To add a product, see
+docs/architecture.md.
 """
 
 from __future__ import annotations

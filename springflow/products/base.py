@@ -2,8 +2,9 @@
 
 A product is a module of :mod:`springflow.products` with
 
-- ``NAME``, ``CATEGORY`` (its section of the Snakemake report) and ``CONFIG`` (the config
-  section that enables it; default ``NAME``);
+- ``NAME``, ``CATEGORY`` (its section of the Snakemake report), ``CAPTION`` (its caption
+  there) and optionally ``CONFIG`` (the config section that enables it; default ``NAME``)
+  or ``enabled(config)``;
 - ``inputs(config) -> {group: [paths]}``: the stage outputs it reads (paths from
   :mod:`springflow.layout`);
 - ``options(config) -> dict``: the plain parameters it needs (defaults filled in);

@@ -10,6 +10,9 @@ from ..records import net_spec, provenance
 
 NAME = "crumpling"
 CATEGORY = "Dynamics"
+CAPTION = ('Crumpling transition (paper Fig. 3): R_g^2/R^2 against time, the shape before and '
+           'after, Kaplan-Meier median collapse times with 95% intervals against Gamma.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"tau_c_7_0": {"0.13": 1500, "0.16": 300}, "gamma_c_regular_over_amorphous": 1.2}
 GAMMA_MATCH = 1e-12
 """Two Gammas closer than this are the same (snapshot selection)."""

@@ -13,6 +13,10 @@ from ..records import net_spec, network_of
 
 NAME = "energy_ratio"
 CATEGORY = "Dynamics"
+CAPTION = ('E_K/E_P against time (replica means) with the references 1, V/(V-2) and the soft- '
+           'mode prediction; late-time mean squared bond strain against Gamma with (V/2E) '
+           'Gamma^2 (paper Fig. 4).')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"late_ratio": "V/(V - 2)", "strain_law": "(V/2E) Gamma^2"}
 NOTES = ("late_ratio = <E_K>/<E_P> over t >= late_time, error from block averages "
          "(blocks per replica x replicas). predicted_ratio = V/(V-2) (paper); "

@@ -20,6 +20,10 @@ from ..records import net_spec
 
 NAME = "shapes"
 CATEGORY = "Geometry"
+CAPTION = ('Relaxed lowest-energy shapes (paper Fig. 1): five-fold disclinations red, seven-fold '
+           'blue; faces of regular networks coloured by their distance (l0) from the icosahedral '
+           'reference triangle. Numbers in shapes.json.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"max_strain_10_0": 1e-10, "max_strain_7_0": 1e-6, "out_of_plane_7_0": 0.10,
          "disclination_curvature": "pi/3", "total_curvature_deviation": 1.6e-5}
 DEFINITION = ("max_strain = max|l - l0|/l0 of the relaxed network; total_curvature = sum "

@@ -12,6 +12,10 @@ from ..records import net_spec, network_of, provenance
 
 NAME = "spectra"
 CATEGORY = "Dynamics"
+CAPTION = ('Kinetic-energy spectra (paper Fig. 2): E_K(t), its Fourier amplitude with the '
+           'dominant early frequencies and omega_M, separations T_i of adjacent maxima; the '
+           'period of omega_M over networks and Gamma; the breathing mode.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"period_M": "1.4 +- 0.1", "omega_g_7_0": 0.86}
 MAIN_WINDOW = 1000.0
 """E_K spectrum shown in the main panels: [0, MAIN_WINDOW] (tau0)."""

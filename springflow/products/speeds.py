@@ -9,6 +9,9 @@ from ..records import net_spec, provenance
 
 NAME = "speeds"
 CATEGORY = "Dynamics"
+CAPTION = ('Speed distributions and their relaxation to Maxwell-Boltzmann from uniform starts '
+           '(paper Fig. 5).')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 DISTURBANCE = "uniform"
 PAPER = {"v_p": "15.99 (10,0) and 15.96 (amorphous) at Gamma = 0.1, units not stated",
          "relaxation_time": "about 1 tau0"}

@@ -7,6 +7,9 @@ from . import speeds
 
 NAME = "speeds_gaussian"
 CATEGORY = "Dynamics"
+CAPTION = ('Relaxation of the speed distribution from isotropic Gaussian-speed starts (paper '
+           'Fig. 6).')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 DISTURBANCE = "gaussian"
 PAPER = speeds.PAPER
 DEFINITION = speeds.DEFINITION

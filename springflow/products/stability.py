@@ -8,6 +8,9 @@ from .. import layout
 
 NAME = "stability"
 CATEGORY = "Numerics"
+CAPTION = ('Stiff and extreme cases: dt against the velocity-Verlet limit 2/omega_max, outcome '
+           'and energy error.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER: dict = {}
 
 

@@ -11,6 +11,10 @@ from ..records import net_spec
 
 NAME = "stress_free_study"
 CATEGORY = "Geometry"
+CAPTION = ('Fraction of amorphous networks that relax stress-free (max strain <= 1e-9) against V '
+           'and against the number of seven-fold vertices, with 95% Wilson intervals; residual '
+           'strain of every network before and after multi-start.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"stress_free_fraction": 1.0}
 DEFINITION = f"stress-free: max|l - l0|/l0 <= {STRESS_FREE_STRAIN:g} after relaxation"
 

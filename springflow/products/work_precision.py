@@ -9,6 +9,9 @@ from ..analysis.precision import fit_slope
 
 NAME = "work_precision"
 CATEGORY = "Numerics"
+CAPTION = ('Maximum relative energy error against timestep (dt^2 reference) and against LAMMPS '
+           'loop time.')
+"""Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"energy_error_at_dt_1e-4": 1e-8}
 DEFINITION = ("max relative energy error over a fixed physical time against dt and against "
               "the LAMMPS loop time")
