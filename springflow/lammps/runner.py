@@ -60,16 +60,26 @@ def wheel_binary() -> tuple[str, str] | None:
     return str(binary), str(Path(libs[0].locate()).parent.resolve())
 
 
-def lammps_env(cmd: list[str]) -> dict[str, str] | None:
+PMI_PREFIXES = ("PMI_", "PMIX_", "PMI2_")
+"""Variables a process manager sets for the ranks it starts (srun's PMI plugins, hydra)."""
+
+
+def lammps_env(cmd: list[str], single_rank: bool = False) -> dict[str, str] | None:
     """Environment for running ``cmd``: with MPICH's library directory on
     ``LD_LIBRARY_PATH`` when ``cmd`` starts the wheel's binary (directly or under an MPI
-    launcher), else None (inherit)."""
+    launcher); for a single rank started without a launcher, without the PMI variables of
+    an enclosing job step (inside ``srun`` with a PMI plugin, MPICH would try to join that
+    step and fail in ``PMI_Init``). None: inherit the environment as it is."""
     wheel = wheel_binary()
-    if wheel is None or wheel[0] not in cmd:
+    pmi = single_rank and any(k.startswith(PMI_PREFIXES) for k in os.environ)
+    if (wheel is None or wheel[0] not in cmd) and not pmi:
         return None
     env = dict(os.environ)
-    env["LD_LIBRARY_PATH"] = os.pathsep.join(
-        p for p in (env.get("LD_LIBRARY_PATH", ""), wheel[1]) if p)
+    if pmi:
+        env = {k: v for k, v in env.items() if not k.startswith(PMI_PREFIXES)}
+    if wheel is not None and wheel[0] in cmd:
+        env["LD_LIBRARY_PATH"] = os.pathsep.join(
+            p for p in (env.get("LD_LIBRARY_PATH", ""), wheel[1]) if p)
     return env
 
 
@@ -198,7 +208,8 @@ def run_lammps(
     t0 = time.perf_counter()
     try:
         proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                              stdin=subprocess.DEVNULL, env=lammps_env(cmd))
+                              stdin=subprocess.DEVNULL,
+                              env=lammps_env(cmd, single_rank=nprocs == 1))
     except subprocess.TimeoutExpired as exc:
         raise LammpsError(f"LAMMPS run of {script.name} killed after {timeout} s timeout",
                           log) from exc

@@ -17,6 +17,11 @@ def nve_minutes(w):
     return estimated_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
 
 
+# On SLURM, a job that starts its own MPI ranks (srun inside the allocation) carries the
+# `mpi` resource, so that the executor does not wrap the job itself in a one-task srun.
+NVE_MPI = {"mpi": "srun"} if LAMMPS["nprocs"] > 1 else {}
+
+
 wildcard_constraints:
     scene="|".join(config.get("scenes", {}) or ["__none__"]),
 
@@ -37,6 +42,7 @@ rule nve:
         mem_mb=lambda w: 500 + networks.size(network_spec(w.network))
         * config["scenes"][w.scene]["replicas"] // 50,
         runtime=nve_minutes,
+        **NVE_MPI,
     log:
         "logs/nve/{scene}/{network}/{case}.log",
     benchmark:
