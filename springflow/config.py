@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from pathlib import Path
 
 import numpy as np
 
@@ -111,11 +112,106 @@ def check_duplicate_keys(paths) -> None:
 
 
 def _resolve_all(key: str, names, config: dict) -> None:
+    """Every name resolves, and no two name one network (an alias and its canonical name,
+    two spellings of one canonical name)."""
+    seen: dict[str, str] = {}
     for name in names:
         try:
-            networks.resolve(name, config)
+            canon = networks.canonical(name, config)
         except networks.NetworkError as exc:
             raise ValueError(f"{key}: {exc}") from None
+        if canon in seen:
+            raise ValueError(f"{key}: {seen[canon]!r} and {name!r} are one network ({canon}); "
+                             "list it once")
+        seen[canon] = name
+
+
+def check_path(path: Path) -> None:
+    """Refuse a working directory whose path holds white space: the LAMMPS input scripts
+    name files by path, and LAMMPS splits input lines at spaces."""
+    if any(c.isspace() for c in str(path.resolve())):
+        raise ValueError(f"the working directory {str(path.resolve())!r} contains white "
+                         "space: LAMMPS splits its input lines at spaces and could not read "
+                         "the files of the runs; move the project or run it from a path "
+                         "without spaces (snakemake --directory)")
+
+
+def check_finite(config, where: str = "") -> None:
+    """Refuse NaN and infinities anywhere in the config (JSON-schema comparisons with NaN
+    are all false, so the schema's ranges let them through), naming the key."""
+    if isinstance(config, dict):
+        for k, v in config.items():
+            check_finite(v, f"{where}.{k}" if where else str(k))
+    elif isinstance(config, list):
+        for i, v in enumerate(config):
+            check_finite(v, f"{where}[{i}]")
+    elif isinstance(config, float) and not np.isfinite(config):
+        raise ValueError(f"{where} = {config!r}: numbers in the config must be finite")
+
+
+def _multiple(value: float, dt: float) -> bool:
+    n = value / dt
+    return abs(n - round(n)) <= 1e-9 * max(1.0, abs(n))
+
+
+def check_scene_times(sname: str, sc: dict, dt: float) -> None:
+    """dt below the duration; the duration and every output cadence whole multiples of dt;
+    no cadence longer than the duration."""
+    if dt >= sc["duration"]:
+        raise ValueError(f"scenes.{sname}: dt = {dt} must be smaller than duration "
+                         f"= {sc['duration']}")
+    if not _multiple(sc["duration"], dt):
+        raise ValueError(f"scenes.{sname}.duration = {sc['duration']} is not a whole number "
+                         f"of steps of dt = {dt} (it would be rounded)")
+    for obs, every in (sc.get("observables") or {}).items():
+        if every < dt:
+            raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter "
+                             f"than dt = {dt}")
+        if not _multiple(every, dt):
+            raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is not a whole "
+                             f"number of steps of dt = {dt} (it would be rounded)")
+        if every > sc["duration"]:
+            raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is longer than "
+                             f"the duration {sc['duration']}: no sample after the first")
+
+
+def check_limits(config: dict) -> None:
+    """Refuse a network or a job whose estimated size, memory, LAMMPS time or output exceeds
+    ``limits:`` (:mod:`springflow.costs`), with the estimate and the key that raises it."""
+    from . import costs
+
+    lim = section("limits", config)
+    names = set(config.get("shapes", {}).get("networks", []))
+    names |= {n for sc in (config.get("scenes") or {}).values() for n in sc["networks"]}
+    names |= set((config.get("work_precision") or {}).get("networks", []))
+    names |= set(study_networks(config))
+    for name in sorted(names):
+        V = networks.size(networks.resolve(name, config))
+        if V > lim["max_particles"]:
+            raise ValueError(
+                f"network {name}: V = {V} particles is over limits.max_particles = "
+                f"{lim['max_particles']} (building it needs about "
+                f"{costs.build_memory_mb(V) / 1000:.1f} GB); raise limits.max_particles if "
+                "the machine can take it")
+    for sname, sc in (config.get("scenes") or {}).items():
+        for name in sc["networks"]:
+            V, R = networks.size(networks.resolve(name, config)), sc["replicas"]
+            dt = estimated_dt(config, sname, name)
+            steps = int(round(sc["duration"] / dt))
+            mem = costs.nve_memory_mb(V, R)
+            hours = V * R * steps / costs.CONSERVATIVE_RATE / 3600
+            out = costs.nve_output_bytes(V, R, sc["duration"], dt, sc.get("observables"),
+                                         sc.get("velocity_log_per_decade", 0))
+            where = f"scenes.{sname} on {name}"
+            for est, key, unit, text in (
+                    (mem, "max_job_memory_mb", "MB", "memory"),
+                    (hours, "max_job_hours", "h", "LAMMPS time (at 1e7 atom-steps/s)"),
+                    (out / 1e9, "max_output_gb", "GB", "output")):
+                if est > lim[key]:
+                    raise ValueError(f"{where}: estimated {text} {est:.3g} {unit} per job is "
+                                     f"over limits.{key} = {lim[key]}; lower replicas, "
+                                     "duration or the observables' cadence, or raise "
+                                     f"limits.{key}")
 
 
 def _need_scenes(config, product, key, names, kinds, observable):
@@ -140,6 +236,8 @@ def check_config(config: dict) -> None:
     """
     from .stability import DtRefused
 
+    check_finite(config)
+    check_path(Path.cwd())
     for name, spec in (config.get("networks") or {}).items():
         try:
             networks.normalize(dict(spec), where=f"networks.{name}")
@@ -154,15 +252,14 @@ def check_config(config: dict) -> None:
                 check_scene_dt(config, sname, name)
             except DtRefused as exc:
                 raise ValueError(str(exc)) from None
+        try:
+            from .scenes import scene_cases
+
+            scene_cases(sc)
+        except ValueError as exc:
+            raise ValueError(f"scenes.{sname}.disturbance: {exc}") from None
         if "dt" in sc:
-            dt = float(sc["dt"])
-            if dt >= sc["duration"]:
-                raise ValueError(f"scenes.{sname}: dt = {dt} must be smaller than duration "
-                                 f"= {sc['duration']}")
-            for obs, every in (sc.get("observables") or {}).items():
-                if every < dt:
-                    raise ValueError(f"scenes.{sname}.observables.{obs} = {every} is shorter "
-                                     f"than dt = {dt}")
+            check_scene_times(sname, sc, float(sc["dt"]))
     if sp := config.get("spectra"):
         _need_scenes(config, "spectra", "main_scene", [sp["main_scene"]], ["uniform"],
                      "energies")
@@ -194,3 +291,4 @@ def check_config(config: dict) -> None:
                            ("strain_scenes", er["strain_scenes"])):
             # plotted against Gamma: uniform disturbances only
             _need_scenes(config, "energy_ratio", key, names, ["uniform"], "energies")
+    check_limits(config)

@@ -14,7 +14,9 @@ STRESS_FREE_STRAIN = 1e-9
 """A relaxed network is called stress-free when max|l - l0|/l0 <= this (l0)."""
 
 DEFAULTS: dict[str, dict] = {
-    "lammps": {"executable": None, "nprocs": 1},
+    "lammps": {"executable": None, "nprocs": 1, "timeout_factor": 10.0, "timeout_floor_s": 600.0},
+    "limits": {"max_particles": 2_000_000, "max_job_memory_mb": 20000, "max_job_hours": 48.0,
+               "max_output_gb": 5.0},
     "relaxation": {
         "dl_c": 1.0e-10, "minimizer": "cg", "polish": "fire", "maxiter": 100000,
         "starts": 0, "compressions": [0.95, 0.9, 0.85], "jitter": 0.05, "anneal_steps": 0,

@@ -15,13 +15,18 @@ from pathlib import Path
 def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; move it into place only on success."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+    except OSError as exc:
+        raise OSError(exc.errno, f"could not write {path}: {exc.strerror}") from exc
     tmp = Path(tmp)
     try:
         yield tmp
         os.replace(tmp, path)
+    except OSError as exc:
+        raise OSError(exc.errno, f"could not write {path}: {exc.strerror}") from exc
     finally:
         tmp.unlink(missing_ok=True)
 
@@ -59,3 +64,41 @@ def _default(o):
     if isinstance(o, Path):
         return str(o)
     raise TypeError(f"not JSON serializable: {type(o).__name__}")
+
+
+def sha256(path: str | os.PathLike) -> str:
+    """SHA-256 of a file's bytes (hex)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+class CorruptFile(ValueError):
+    """A file whose bytes differ from the checksum its writer recorded."""
+
+
+def verify(path: str | os.PathLike, record: dict, record_name: str = "its record") -> None:
+    """Check ``path`` against the checksum its writer recorded in ``record['checksums']``
+    (keyed by file name). Records without checksums are not checked.
+
+    Raises
+    ------
+    CorruptFile
+        Naming the file, both checksums, the record and how to make it again.
+    """
+    sums = record.get("checksums")
+    if sums is None:
+        return
+    name = Path(path).name
+    if name not in sums:
+        raise CorruptFile(f"{path}: {record_name} records no checksum for it")
+    actual = sha256(path)
+    if actual != sums[name]:
+        raise CorruptFile(f"{path} was changed after it was written (sha256 {actual[:16]}..., "
+                          f"{record_name} recorded {sums[name][:16]}...): it is truncated or "
+                          "corrupt. Delete it and the record beside it; Snakemake then "
+                          "makes both again")

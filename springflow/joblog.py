@@ -1,15 +1,54 @@
-"""Send a workflow job's stdout, stderr and logging to its Snakemake log file.
+"""A workflow job's log and lifetime: stdout, stderr and logging go to its Snakemake log;
+the job ends when Snakemake does.
 
 Kept free of heavy imports so that a script can call it first, before anything that
 could fail, and every message of the job ends up in its log.
 """
 
 import logging
+import os
+import signal
 import sys
 
 
+def _end_with_parent() -> None:
+    """SIGTERM this process when the thread that started it (a Snakemake job thread) ends,
+    Snakemake killed included; SIGTERM raises SystemExit, so cleanup runs and LAMMPS,
+    started with its own parent-death signal, ends too."""
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    if os.getppid() == 1:  # the parent died before the signal was armed
+        raise SystemExit("the Snakemake process that started this job has ended")
+
+
+def _terminate(signum, frame):
+    raise SystemExit(f"job ended by signal {signum} (Snakemake ended or the job was killed)")
+
+
 def log_to(path: str) -> None:
-    """Redirect this process's stdout, stderr and the logging module to ``path``."""
+    """Redirect this process's stdout, stderr and the logging module to ``path``; end the
+    job with Snakemake. A failure is also copied to the original stderr, so that it is
+    seen when the log cannot be written (a full disk)."""
+    original = sys.stderr
     fh = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the job
     sys.stdout = sys.stderr = fh
     logging.basicConfig(stream=fh, level=logging.INFO)
+    signal.signal(signal.SIGTERM, _terminate)
+    _end_with_parent()
+    previous = sys.excepthook
+
+    def hook(kind, value, tb):
+        try:
+            previous(kind, value, tb)
+            fh.flush()
+        except OSError:
+            pass
+        import traceback
+
+        original.write("".join(traceback.format_exception(kind, value, tb)))
+        original.flush()
+
+    sys.excepthook = hook

@@ -51,10 +51,17 @@ class Run(Record):
         self._series = dict(series or {})
         self._universes = dict(universes or {})
 
+    def _checked(self, path: str) -> str:
+        """``path``, after checking it against the checksum the NVE job recorded."""
+        from .io import verify
+
+        verify(path, self, self.path or "run.json")
+        return path
+
     def _vector(self, key: str):
         from .lammps.outputs import read_ave_time_vector
 
-        steps, v = read_ave_time_vector(self["files"][key])
+        steps, v = read_ave_time_vector(self._checked(self["files"][key]))
         return steps * self["dt"], v
 
     def energies(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -86,7 +93,8 @@ class Run(Record):
         if kind not in self._universes:
             from .trajectory import open_universe
 
-            self._universes[kind] = open_universe(self["data"], self["files"][kind],
+            self._universes[kind] = open_universe(self._checked(self["data"]),
+                                                  self._checked(self["files"][kind]),
                                                   self["dt"])
         return self._universes[kind]
 

@@ -26,12 +26,15 @@ from pathlib import Path
 
 import numpy as np
 
+from . import costs
 from .defaults import DEFAULTS
 from .lammps.datafile import read_data, write_data
 from .lammps.log import halt_fired, stopping_criteria, thermo_blocks
 from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 from .mesh.base import Mesh
 
+_D = DEFAULTS["relaxation"]
+_L = DEFAULTS["lammps"]
 MINIMIZERS = ("sd", "cg", "fire", "quickmin", "hftn")
 
 
@@ -76,12 +79,16 @@ def minimize(
     anneal_T: float = 1e-3,
     seed: int = 1,
     executable: str | None = None,
+    timeout_factor: float = _L["timeout_factor"],
+    timeout_floor_s: float = _L["timeout_floor_s"],
 ) -> MinimizeResult:
     """Minimize the spring energy with LAMMPS until max|l - l0| < ``dl_c`` or ``maxiter``.
 
     Springs have k0 = 1 and l0 = 1 (the units). Files ``<tag>.data``, ``<tag>.out.data``
     and ``<tag>.log`` are written in ``workdir``. The result reports what was reached;
-    it does not raise when dl_c was missed (see :func:`relax`).
+    it does not raise when dl_c was missed (see :func:`relax`). The run is killed after
+    :func:`springflow.costs.lammps_timeout` of its largest possible work (``maxiter``
+    iterations of 10 force evaluations, plus the annealing).
     """
     if style not in MINIMIZERS:
         raise ValueError(f"minimizer must be one of {MINIMIZERS}, got {style!r}")
@@ -98,7 +105,10 @@ def minimize(
         "dl_c": f"{dl_c:.6e}", "kmin": 0.5, "maxiter": maxiter, "maxeval": 10 * maxiter,
         "comm_cutoff": ghost_cutoff(positions, bonds),
         "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
-    }, workdir / f"{tag}.log", cwd=workdir, executable=executable)
+    }, workdir / f"{tag}.log", cwd=workdir, executable=executable,
+        timeout=costs.lammps_timeout(costs.minimize_atom_steps(len(positions), maxiter,
+                                                               anneal_steps),
+                                     timeout_factor, timeout_floor_s))
     last = thermo_blocks(run.log_text)[-1]
     data = read_data(data_out)
     reached = halt_fired(run.log_text) or (
@@ -115,9 +125,6 @@ def minimize(
         lammps_version=run.version,
         wall_seconds=run.wall_seconds,
     )
-
-
-_D = DEFAULTS["relaxation"]
 
 
 @dataclass(frozen=True)
@@ -189,15 +196,15 @@ class RelaxResult:
 
 
 def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Path, tag: str,
-             anneal_steps: int, seed: int, executable: str | None) -> tuple[MinimizeResult, dict]:
+             anneal_steps: int, seed: int, run_opts: dict) -> tuple[MinimizeResult, dict]:
     res = minimize(start, bonds, dl_c=s.dl_c, style=s.minimizer, maxiter=s.maxiter,
                    workdir=workdir, tag=tag, anneal_steps=anneal_steps,
-                   anneal_T=s.anneal_T, seed=seed, executable=executable)
+                   anneal_T=s.anneal_T, seed=seed, **run_opts)
     iters, styles = res.iterations, [res.style]
     if res.max_dl >= s.dl_c and s.polish and res.max_dl < 1e-6:
         # stalled close to a stress-free state: polish; a strained minimum is left alone
         pol = minimize(res.positions, bonds, dl_c=s.dl_c, style=s.polish, maxiter=s.maxiter,
-                       workdir=workdir, tag=f"{tag}.polish", executable=executable)
+                       workdir=workdir, tag=f"{tag}.polish", **run_opts)
         iters += pol.iterations
         styles.append(pol.style)
         if pol.max_dl <= res.max_dl:
@@ -212,6 +219,8 @@ def relax(
     strategy: RelaxStrategy | None = None,
     workdir: str | os.PathLike | None = None,
     executable: str | None = None,
+    timeout_factor: float = _L["timeout_factor"],
+    timeout_floor_s: float = _L["timeout_floor_s"],
 ) -> RelaxResult:
     """Relax ``mesh`` towards its lowest-energy (stress-free if possible) shape.
 
@@ -230,7 +239,7 @@ def relax(
     s = strategy or RelaxStrategy()
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix="springflow-relax-") as tmp:
-            return relax(mesh, s, tmp, executable)
+            return relax(mesh, s, tmp, executable, timeout_factor, timeout_floor_s)
     workdir = Path(workdir)
     rng = np.random.default_rng(s.seed)
     best, record, version = None, [], ""
@@ -245,7 +254,9 @@ def relax(
             steps = s.anneal_steps
         try:
             res, info = _attempt(start, mesh.bonds, s, workdir, f"attempt{k}", steps,
-                                 int(rng.integers(1, 900_000_000)), executable)
+                                 int(rng.integers(1, 900_000_000)),
+                                 {"executable": executable, "timeout_factor": timeout_factor,
+                                  "timeout_floor_s": timeout_floor_s})
         except LammpsError as exc:
             if k == 0:
                 raise

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 
 def _fmt(x: float) -> str:
-    return f"{float(x):g}"
+    """A value in a case label: 12 significant digits (labels of values closer than that
+    would collide and are refused by :func:`scene_cases`)."""
+    return f"{float(x):.12g}"
 
 
 def scene_cases(scene: dict) -> dict[str, dict]:
@@ -17,15 +19,26 @@ def scene_cases(scene: dict) -> dict[str, dict]:
     d = scene["disturbance"]
     kind = d["kind"]
     if kind == "uniform":
-        return {f"gamma{_fmt(g)}": {"kind": "uniform", "gamma": float(g)} for g in d["gamma"]}
-    if kind == "gaussian":
-        return {f"mu{_fmt(mu)}_sigma{_fmt(r * mu)}": {"kind": "gaussian", "mu": float(mu),
-                                                      "sigma": float(r * mu)}
-                for mu in d["mu"] for r in d["sigma_over_mu"]}
-    if kind == "breathing":
-        return {f"breathe{_fmt(a)}": {"kind": "breathing", "amplitude": float(a)}
-                for a in d["amplitude"]}
-    raise ValueError(f"disturbance kind must be uniform, gaussian or breathing, got {kind!r}")
+        cases = [(f"gamma{_fmt(g)}", {"kind": "uniform", "gamma": float(g)})
+                 for g in d["gamma"]]
+    elif kind == "gaussian":
+        cases = [(f"mu{_fmt(mu)}_sigma{_fmt(r * mu)}",
+                  {"kind": "gaussian", "mu": float(mu), "sigma": float(r * mu)})
+                 for mu in d["mu"] for r in d["sigma_over_mu"]]
+    elif kind == "breathing":
+        cases = [(f"breathe{_fmt(a)}", {"kind": "breathing", "amplitude": float(a)})
+                 for a in d["amplitude"]]
+    else:
+        raise ValueError(f"disturbance kind must be uniform, gaussian or breathing, "
+                         f"got {kind!r}")
+    out: dict[str, dict] = {}
+    for label, spec in cases:
+        if label in out:
+            raise ValueError(f"disturbance values {out[label]} and {spec} share the case "
+                             f"label {label!r} (they agree to 12 significant digits): "
+                             "give values that differ, or one of them")
+        out[label] = spec
+    return out
 
 
 def scene_jobs(config: dict) -> list[tuple[str, str, str]]:
@@ -56,6 +69,7 @@ def job_params(scene: dict, case: str) -> dict:
 
 def estimated_minutes(V: int, replicas: int, steps: int,
                       atom_steps_per_second: float = 1.0e7) -> int:
-    """Cluster runtime request for an NVE job: its atom-steps at a conservative rate
-    (benchmarks measure 2-3e7 per core) plus start-up, in whole minutes (at least 2)."""
-    return int(max(2, 1 + 2 * V * replicas * steps / atom_steps_per_second / 60))
+    """Cluster runtime request of an NVE job (:func:`springflow.costs.nve_minutes`)."""
+    from .costs import nve_minutes
+
+    return nve_minutes(V, replicas, steps, atom_steps_per_second)

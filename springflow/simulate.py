@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from .analysis.energy import relative_energy_error
+from .costs import lammps_timeout
+from .defaults import DEFAULTS
 from .dynamics.ensemble import Ensemble
 from .lammps.datafile import write_data
 from .lammps.log import halt_fired, thermo_blocks
@@ -75,6 +77,24 @@ def _loop_time(log_text: str) -> float:
     return float("nan")
 
 
+def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
+              label: str = "") -> bool:
+    """Whether a run was stopped by its ``fix halt``; a run that ended early otherwise, or
+    halted without being asked to, is an error.
+
+    Raises
+    ------
+    LammpsError
+    """
+    fired = halt_fired(log_text)
+    if fired and not halt_asked:
+        raise LammpsError(f"NVE run {label}: fix halt fired although the run set no halt")
+    if last_step < steps and not fired:
+        raise LammpsError(f"NVE run {label}: the log ends at step {last_step} of {steps} "
+                          "without fix halt (LAMMPS stopped early or its log is cut)")
+    return fired
+
+
 def run_nve(
     ensemble: Ensemble,
     *,
@@ -89,6 +109,8 @@ def run_nve(
     label: str = "",
     executable: str | None = None,
     nprocs: int = 1,
+    timeout_factor: float = DEFAULTS["lammps"]["timeout_factor"],
+    timeout_floor_s: float = DEFAULTS["lammps"]["timeout_floor_s"],
     k0: float | np.ndarray = 1.0,
     l0: float | np.ndarray = 1.0,
     bond_types: np.ndarray | None = None,
@@ -142,7 +164,9 @@ def run_nve(
         "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
     }
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
-                     executable=executable, nprocs=nprocs)
+                     executable=executable, nprocs=nprocs,
+                     timeout=lammps_timeout(len(ensemble.positions) * steps, timeout_factor,
+                                            timeout_floor_s))
     try:
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:
@@ -162,8 +186,7 @@ def run_nve(
         _, ev = read_ave_time_vector(files["energies"])
         Er = ev[:, :, 0] + ev[:, :, 1]
         err = max(err, relative_energy_error(Er))
-    halted = halt_fired(run.log_text) or (
-        int(th["Step"][-1]) < steps)
+    halted = check_end(run.log_text, int(th["Step"][-1]), steps, halt_rg > 0, label)
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,

@@ -17,8 +17,8 @@ import numpy as np
 from . import networks
 from .analysis.shape import bond_strain, radius_of_gyration, spring_energy
 from .config import config_hash, error_coefficient
-from .defaults import DEFAULTS, STRESS_FREE_STRAIN, with_scene_defaults
-from .io import write_json
+from .defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
+from .io import sha256, verify, write_json
 from .lammps.datafile import read_data, write_data
 from .mesh.io import load_mesh, save_mesh
 from .mesh.topology import topology
@@ -33,23 +33,37 @@ def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str) -> N
     write_data(data, mesh.positions, mesh.bonds, title=f"springflow network {name}")
     save_mesh(mesh, npz)
     write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
-                      "meta": mesh.meta, "build_seconds": time.perf_counter() - t0})
+                      "meta": mesh.meta, "build_seconds": time.perf_counter() - t0,
+                      "checksums": {Path(p).name: sha256(p) for p in (data, npz)}})
 
 
-def plan_files(npz: str, out_json: str) -> dict:
+def load_built(npz: str, topology_json: str):
+    """The built mesh, checked against the checksum its build job recorded."""
+    verify(npz, json.loads(Path(topology_json).read_text()), topology_json)
+    return load_mesh(npz)
+
+
+def read_relaxed(data: str, relax_json: str) -> tuple:
+    """(relaxed data file, relax record), the file checked against its recorded checksum."""
+    rec = json.loads(Path(relax_json).read_text())
+    verify(data, rec, relax_json)
+    return read_data(data), rec
+
+
+def plan_files(npz: str, topology_json: str, out_json: str) -> dict:
     """omega_max of a network as built (sparse ARPACK), for the timestep of scenes that
     choose it from their energy budget; the NVE jobs read it."""
     from .analysis.modes import largest_frequency
 
-    mesh = load_mesh(npz)
+    mesh = load_built(npz, topology_json)
     rec = {"V": mesh.V, "omega_max_built": largest_frequency(mesh.positions, mesh.bonds),
            "method": "scipy.sparse.linalg.eigsh of the spring Hessian of the built network"}
     write_json(out_json, rec)
     return rec
 
 
-def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
-                relaxation: dict, workdir: str, config: dict,
+def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: str,
+                info_out: str, relaxation: dict, workdir: str, config: dict,
                 executable: str | None = None) -> dict:
     """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
 
@@ -61,7 +75,7 @@ def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
     """
     from .relax import RelaxStrategy, relax
 
-    mesh = load_mesh(npz)
+    mesh = load_built(npz, topology_json)
     relaxation = {**DEFAULTS["relaxation"], **relaxation}
     opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
     if "compressions" in opts:
@@ -69,7 +83,9 @@ def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
     strategy = RelaxStrategy(**opts)
     shutil.rmtree(workdir, ignore_errors=True)
     t0 = time.perf_counter()
-    res = relax(mesh, strategy, workdir, executable=executable)
+    lmp = section("lammps", config)
+    res = relax(mesh, strategy, workdir, executable=executable,
+                timeout_factor=lmp["timeout_factor"], timeout_floor_s=lmp["timeout_floor_s"])
     wall = time.perf_counter() - t0
     if not res.reached and not relaxation["accept_unconverged"]:
         raise RuntimeError(
@@ -93,6 +109,7 @@ def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
         "best_attempt": res.best_attempt,
         "attempts": res.attempts,
         "strategy": {**opts, "compressions": list(strategy.compressions)},
+        "checksums": {Path(data_out).name: sha256(data_out)},
         "provenance": {"config_hash": config_hash(config), "lammps_version": res.lammps_version,
                        "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
                        "workdir": str(workdir)},
@@ -101,7 +118,8 @@ def relax_files(name: str, spec: dict, npz: str, data_out: str, info_out: str,
     return record
 
 
-def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> dict:
+def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_json: str,
+                thresholds: list[float]) -> dict:
     """Normal modes of a relaxed network: soft-mode counts, lowest and largest frequency."""
     from .analysis.modes import (
         breathing_rayleigh_omega,
@@ -111,8 +129,8 @@ def modes_files(npz: str, data: str, out_json: str, thresholds: list[float]) -> 
         soft_mode_counts,
     )
 
-    mesh = load_mesh(npz)
-    x = read_data(data).positions
+    mesh = load_built(npz, topology_json)
+    x = read_relaxed(data, relax_json)[0].positions
     H = hessian(x, mesh.bonds)
     m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H)
     counts = soft_mode_counts(m.omega2, thresholds)
@@ -164,8 +182,10 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
 
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
-    relaxed = read_data(relaxed_data)
-    relax_rec = json.loads(Path(relax_json).read_text())
+    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json)
+    # the start as LAMMPS will read it, measured here (never copied from relax.json)
+    start_strain = float(np.abs(bond_strain(relaxed.positions, relaxed.bonds)).max())
+    start_energy = spring_energy(relaxed.positions, relaxed.bonds)
     dt, from_budget = scene_timestep(scene, plan_json, config)
     steps = int(round(float(scene["duration"]) / dt))
     obs = {k: cadence_steps(v, dt) for k, v in (scene.get("observables") or {}).items()}
@@ -186,7 +206,9 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                   velocity_log_per_decade=int(scene["velocity_log_per_decade"]),
                   halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
-                  executable=executable, nprocs=nprocs)
+                  executable=executable, nprocs=nprocs,
+                  timeout_factor=section("lammps", config)["timeout_factor"],
+                  timeout_floor_s=section("lammps", config)["timeout_floor_s"])
     V = relaxed.positions.shape[0]
     ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
            for r in range(ens.replicas)]
@@ -206,9 +228,11 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "max_rel_energy_error": res.max_rel_energy_error,
         "energy_tolerance": float(scene["energy_tolerance"]),
         "initial_kinetic_energy": ek0,
-        "residual_energy": relax_rec["residual_energy"],
-        "stress_free": relax_rec["stress_free"],
-        "residual_over_disturbance": relax_rec["residual_energy"] / max(np.mean(ek0), 1e-300),
+        "residual_energy": start_energy,
+        "max_strain": start_strain,
+        "stress_free": bool(start_strain <= STRESS_FREE_STRAIN),
+        "residual_over_disturbance": start_energy / max(np.mean(ek0), 1e-300),
+        "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
         "provenance": {"config_hash": config_hash(config),
                        "lammps_version": res.lammps_version,
                        "lammps_command": " ".join(res.command),
@@ -221,12 +245,13 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     return rec
 
 
-def work_precision_files(name: str, spec: dict, data: str, sweep: dict, workdir: str,
-                         out_json: str, executable: str | None = None) -> list[dict]:
+def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,
+                         workdir: str, out_json: str,
+                         executable: str | None = None) -> list[dict]:
     """The work-precision sweep of one relaxed network (every Gamma x dt), as rows."""
     from .numerics import work_precision_rows
 
-    d = read_data(data)
+    d = read_relaxed(data, relax_json)[0]
     rows = work_precision_rows(name, spec, d.positions, d.bonds, sweep["gamma"], sweep["dt"],
                                sweep["duration"], sweep["thermo_every"], workdir,
                                executable=executable)
@@ -245,10 +270,12 @@ def stability_networks(large_p: int) -> dict[str, str]:
 def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_json: str,
                     config: dict, executable: str | None = None) -> list[dict]:
     """The stiff and extreme cases of the stability experiment, as rows; ``meshes``
-    {role: mesh.npz} of :func:`stability_networks`."""
+    {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)."""
     from .numerics import stability_cases
 
-    rows = stability_cases(workdir, {k: load_mesh(v) for k, v in meshes.items()},
+    built = {k: load_built(v, str(Path(v).with_name("topology.json")))
+             for k, v in meshes.items()}
+    rows = stability_cases(workdir, built,
                            budget=options["energy_budget"],
                            c=error_coefficient(config), large_p=options["large_p"],
                            executable=executable)

@@ -24,6 +24,8 @@ HUGE = {
                      "observables": {"energies": 0.1}}},
     "energy_ratio": {"series_scene": "s", "strain_scenes": ["s"], "late_time": 0.5,
                      "blocks": 2},
+    # over the default limits (that refusal is tested in test_config_matrix); raised here
+    "limits": {"max_particles": 100_000_000, "max_job_memory_mb": 10_000_000},
 }
 
 

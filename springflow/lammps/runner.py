@@ -199,6 +199,11 @@ def run_lammps(
     log = Path(log).resolve()
     log.parent.mkdir(parents=True, exist_ok=True)
     variables = {"inputs": str(INPUTS_DIR), **variables}
+    for k, v in variables.items():
+        if any(c.isspace() for c in str(v)):
+            raise ValueError(f"LAMMPS variable {k} = {str(v)!r} contains white space: LAMMPS "
+                             "splits its input lines at spaces, so file paths must have none "
+                             "(move the project or results to a path without spaces)")
     cmd = find_lmp(executable)
     if nprocs > 1:
         cmd = [*mpi_launcher(nprocs), *cmd]
@@ -206,13 +211,23 @@ def run_lammps(
     for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]
     t0 = time.perf_counter()
+    # its own process group (a timeout ends the launcher and its ranks together), and a
+    # parent-death signal: if this process dies (its job killed), LAMMPS dies with it
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, stdin=subprocess.DEVNULL, start_new_session=True,
+                            preexec_fn=die_with_parent,
+                            env=lammps_env(cmd, single_rank=nprocs == 1))
     try:
-        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                              stdin=subprocess.DEVNULL,
-                              env=lammps_env(cmd, single_rank=nprocs == 1))
+        stdout, stderr = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired as exc:
-        raise LammpsError(f"LAMMPS run of {script.name} killed after {timeout} s timeout",
-                          log) from exc
+        _kill_group(proc)
+        raise LammpsError(f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
+                          "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s "
+                          "if the machine is busy)", log) from exc
+    except BaseException:
+        _kill_group(proc)
+        raise
+    proc = subprocess.CompletedProcess(cmd, proc.returncode, stdout, stderr)
     wall = time.perf_counter() - t0
     text = log.read_text(errors="replace") if log.is_file() else ""
     err = _error_line(text, proc.stdout, proc.stderr)
@@ -232,6 +247,26 @@ def run_lammps(
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
     warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
     return LammpsRun(cmd, log, text, wall, warnings)
+
+
+def die_with_parent() -> None:
+    """In a child before exec: ask the kernel to SIGKILL it when its parent thread ends
+    (Linux ``prctl(PR_SET_PDEATHSIG)``; elsewhere nothing)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG = 1
+
+
+def _kill_group(proc: subprocess.Popen) -> None:
+    import signal
+
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait()
 
 
 def ghost_cutoff(positions: np.ndarray, bonds: np.ndarray) -> str:

@@ -54,7 +54,9 @@ rule nve:
 rule modes:
     input:
         mesh=f"{layout.MESH}/mesh.npz",
+        topology=f"{layout.MESH}/topology.json",
         data=f"{layout.RELAXED}/minimized.data",
+        relax=f"{layout.RELAXED}/relax.json",
     output:
         json=layout.MODES,
     params:

@@ -18,6 +18,7 @@ rule build_mesh:
 rule plan:
     input:
         mesh=f"{layout.MESH}/mesh.npz",
+        topology=f"{layout.MESH}/topology.json",
     output:
         json=layout.PLAN,
     log:

@@ -4,6 +4,7 @@
 rule minimize:
     input:
         mesh=f"{layout.MESH}/mesh.npz",
+        topology=f"{layout.MESH}/topology.json",
     output:
         data=f"{layout.RELAXED}/minimized.data",
         info=f"{layout.RELAXED}/relax.json",

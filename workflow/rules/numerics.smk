@@ -6,6 +6,7 @@ from springflow.stages import stability_networks
 rule work_precision_network:
     input:
         data=f"{layout.RELAXED}/minimized.data",
+        relax=f"{layout.RELAXED}/relax.json",
     output:
         rows=layout.WORK_PRECISION_ROWS,
     params:
@@ -26,9 +27,15 @@ def stability_meshes():
     return {role: f"{layout.MESH.format(network=n)}/mesh.npz" for role, n in roles.items()}
 
 
+def stability_topologies():
+    roles = stability_networks(section("stability", config)["large_p"])
+    return [f"{layout.MESH.format(network=n)}/topology.json" for n in roles.values()]
+
+
 rule stability_cases:
     input:
         **stability_meshes(),
+        topologies=stability_topologies(),
     output:
         rows=layout.STABILITY_ROWS,
     params:

@@ -15,7 +15,18 @@ properties:
       nprocs:
         type: integer
         minimum: 1
+        maximum: 1024
         default: 1
+      timeout_factor:
+        type: number
+        minimum: 1
+        default: 10.0
+        description: a LAMMPS run is killed after this many times its predicted time
+      timeout_floor_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 600.0
+        description: the shortest timeout of any LAMMPS run, s (start-up, busy machines)
   networks:
     type: object
     description: named networks; a name is referenced by products and scenes
@@ -162,6 +173,7 @@ properties:
                   amplitude:
                     type: array
                     minItems: 1
+                    uniqueItems: true
                     items: {type: number, exclusiveMinimum: 0}
         replicas: {type: integer, minimum: 1, maximum: 10000}
         seed: {type: integer, minimum: 0, default: 1}
@@ -190,6 +202,21 @@ properties:
             rg: {type: number, exclusiveMinimum: 0}
             velocities: {type: number, exclusiveMinimum: 0}
             frames: {type: number, exclusiveMinimum: 0}
+  limits:
+    type: object
+    additionalProperties: false
+    description: >-
+      what a job may cost, estimated before any job runs; a config over a limit is refused
+      with the estimate and the key that raises it (defaults fit a 2-core, 24 GB machine)
+    properties:
+      max_particles:
+        {type: integer, minimum: 4, default: 2000000, description: particles of one network}
+      max_job_memory_mb:
+        {type: integer, minimum: 100, default: 20000, description: estimated memory of one job}
+      max_job_hours:
+        {type: number, exclusiveMinimum: 0, default: 48.0, description: estimated LAMMPS time of one job}
+      max_output_gb:
+        {type: number, exclusiveMinimum: 0, default: 5.0, description: estimated output of one job}
   integrator:
     type: object
     additionalProperties: false
@@ -206,6 +233,7 @@ properties:
       soft_thresholds:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [1.0e-6, 1.0e-4]
   energy_ratio:
@@ -217,6 +245,7 @@ properties:
       strain_scenes:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: string}
         description: scenes whose runs make the bond-strain law
       late_time: {type: number, minimum: 0, default: 50.0}
@@ -233,6 +262,7 @@ properties:
       windows:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [1000, 2000, 5000]
   crumpling:
@@ -243,6 +273,7 @@ properties:
       scenes:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: string}
       threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       series_network: {type: string}
@@ -268,9 +299,17 @@ properties:
     additionalProperties: false
     required: [networks, gamma, dt, duration]
     properties:
-      networks: {type: array, minItems: 1, items: {type: string}}
-      gamma: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
-      dt: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}}
+      networks: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
+      gamma:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      dt:
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
       duration: {type: number, exclusiveMinimum: 0}
       thermo_every: {type: number, exclusiveMinimum: 0, default: 0.02}
   stability:

@@ -6,4 +6,5 @@ log_to(snakemake.log[0])  # noqa: F821
 from springflow.stages import modes_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
-modes_files(sm.input.mesh, sm.input.data, sm.output.json, sm.params.thresholds)
+modes_files(sm.input.mesh, sm.input.topology, sm.input.data, sm.input.relax, sm.output.json,
+            sm.params.thresholds)

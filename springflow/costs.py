@@ -1,0 +1,67 @@
+"""What a job will cost, estimated before any job runs: memory, LAMMPS time, output size.
+
+Used for the cluster's resource requests (``workflow/rules/dynamics.smk``) and for the
+configuration's limits (``limits:``, :func:`springflow.config.check_limits`). Conservative
+on purpose: a request or a refusal should err towards the larger number.
+"""
+
+from __future__ import annotations
+
+import math
+
+CONSERVATIVE_RATE = 1.0e7
+"""Atom-steps per second per core assumed for estimates (benchmarks measure 2-4.5e7)."""
+
+BYTES_PER_ATOM_FRAME = 60
+"""Bytes of one atom in a text dump row (``id mol type x y z`` or velocities)."""
+
+BYTES_PER_REPLICA_ROW = 50
+"""Bytes of one replica's row in a ``fix ave/time`` vector output."""
+
+BUILD_BYTES_PER_PARTICLE = 2000
+"""Peak memory of building a network, per particle (measured: 5.4 GB for V = 4e6 is 1350)."""
+
+
+def nve_memory_mb(V: int, replicas: int) -> int:
+    """Memory request of an NVE job, MB: Python and LAMMPS start-up plus the ensemble."""
+    return 500 + V * replicas // 50
+
+
+def nve_minutes(V: int, replicas: int, steps: int,
+                atom_steps_per_second: float = CONSERVATIVE_RATE) -> int:
+    """Runtime request of an NVE job: its atom-steps at a conservative rate, doubled, plus a
+    minute of start-up, in whole minutes (at least 2)."""
+    return int(max(2, 1 + 2 * V * replicas * steps / atom_steps_per_second / 60))
+
+
+def build_memory_mb(V: int) -> int:
+    """Peak memory of building (and relaxing) a network of V particles, MB."""
+    return 300 + V * BUILD_BYTES_PER_PARTICLE // 1_000_000
+
+
+def nve_output_bytes(V: int, replicas: int, duration: float, dt: float,
+                     observables: dict, velocity_log_per_decade: int = 0) -> int:
+    """Bytes an NVE job writes: each observable's frames times its row size."""
+    steps = max(1, int(round(duration / dt)))
+    total = 0
+    for name, every in (observables or {}).items():
+        frames = duration / every + 1
+        if name == "velocities" and velocity_log_per_decade:
+            frames = velocity_log_per_decade * (math.log10(steps) + 1) + 1
+        if name in ("energies", "rg"):
+            total += frames * replicas * BYTES_PER_REPLICA_ROW
+        else:
+            total += frames * V * replicas * BYTES_PER_ATOM_FRAME
+    return int(total)
+
+
+def lammps_timeout(atom_steps: float, factor: float, floor_s: float) -> float:
+    """Seconds a LAMMPS run may take before it is killed: ``factor`` times its predicted
+    time at :data:`CONSERVATIVE_RATE`, at least ``floor_s`` (busy machines, start-up)."""
+    return max(float(floor_s), float(factor) * atom_steps / CONSERVATIVE_RATE)
+
+
+def minimize_atom_steps(V: int, maxiter: int, anneal_steps: int = 0) -> float:
+    """Upper bound of a minimization's work in atom-steps: LAMMPS allows 10 force
+    evaluations per iteration (maxeval = 10 maxiter), plus the annealing steps."""
+    return float(V) * (10 * maxiter + anneal_steps)
