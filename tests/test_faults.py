@@ -112,9 +112,11 @@ def test_a_run_that_ends_early_without_halt_is_an_error():
     log = "Step Time TotEng\n0 0 1\n500 5 1\nLoop time of 1 on 1 procs\n"
     with pytest.raises(LammpsError, match="ends at step 500 of 1000 without fix halt"):
         check_end(log, 500, 1000, halt_asked=True)
+    halted = log + "Fix halt condition for fix-id collapsed met on step 500 with value 3.08\n"
     with pytest.raises(LammpsError, match="fix halt fired although the run set no halt"):
-        check_end(log + "Fix halt condition met on step 500\n", 500, 1000, halt_asked=False)
-    assert check_end(log + "Fix halt condition met on step 500\n", 500, 1000, halt_asked=True)
+        check_end(halted, 500, 1000, halt_asked=False)
+    assert check_end(halted, 500, 1000, halt_asked=True)
+    assert check_end(log + "Fix halt condition met on step 500\n", 500, 1000, True)
     assert not check_end(log, 1000, 1000, halt_asked=False)
 
 
@@ -198,3 +200,17 @@ def test_write_failure_names_the_path_and_the_os_error(tmp_path, monkeypatch):
         write_json(target, {"x": 1})
     assert not target.exists()
     assert not list(target.parent.glob("*.tmp"))
+
+
+@pytest.mark.lammps
+def test_a_real_fix_halt_is_recognised(tmp_path):
+    """A run whose fix halt fires (every replica below halt_rg at once) ends early,
+    halted, and LAMMPS's own message is what tells it."""
+    m = regular(2, 0)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.1}, 2, 1)
+    res = run_nve(ens, dt=0.01, steps=2000, workdir=tmp_path, observables={"rg": 10},
+                  halt_rg=100.0)
+    assert res.halted and res.steps < 2000
+    from springflow.lammps.log import halt_fired
+
+    assert halt_fired((tmp_path / "nve.log").read_text())

@@ -56,6 +56,11 @@ def stopping_criteria(log_text: str) -> list[str]:
     return re.findall(r"Stopping criterion = (.+)", log_text)
 
 
+HALT = re.compile(r"^Fix halt condition (?:for fix-id \S+ )?met", re.M | re.I)
+"""What LAMMPS prints when a ``fix halt`` stops a run ("Fix halt condition for fix-id
+collapsed met on step 8200 with value ..."; older versions: "Fix halt condition met")."""
+
+
 def halt_fired(log_text: str) -> bool:
-    """Whether a ``fix halt`` stopped the run (LAMMPS prints "Fix halt condition met")."""
-    return "fix halt condition met" in log_text.lower()
+    """Whether a ``fix halt`` stopped the run."""
+    return HALT.search(log_text) is not None
