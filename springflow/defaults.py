@@ -14,7 +14,8 @@ STRESS_FREE_STRAIN = 1e-9
 """A relaxed network is called stress-free when max|l - l0|/l0 <= this (l0)."""
 
 DEFAULTS: dict[str, dict] = {
-    "lammps": {"executable": None, "nprocs": 1, "timeout_factor": 10.0, "timeout_floor_s": 600.0},
+    "lammps": {"executable": None, "nprocs": 1, "timeout_factor": 10.0, "timeout_floor_s": 600.0,
+               "progress_s": 10.0},
     "limits": {"max_particles": 2_000_000, "max_job_memory_mb": 20000, "max_job_hours": 48.0,
                "max_output_gb": 5.0},
     "relaxation": {

@@ -77,6 +77,40 @@ def _loop_time(log_text: str) -> float:
     return float("nan")
 
 
+class ProgressReporter:
+    """Prints a line of progress (step, time, percent, energy error so far) from the
+    latest thermo row of a running NVE log, to stdout (a workflow job's log)."""
+
+    def __init__(self, steps: int, label: str = ""):
+        self.steps, self.label, self.last = steps, label, -1
+
+    def __call__(self, log_text: str) -> None:
+        lines = log_text.splitlines()
+        head = max((i for i, ln in enumerate(lines) if ln.split()[:2] == ["Step", "Time"]),
+                   default=None)
+        if head is None:
+            return
+        cols = lines[head].split()
+        rows = []
+        for ln in lines[head + 1:]:
+            parts = ln.split()
+            if len(parts) != len(cols):
+                break
+            try:
+                rows.append([float(v) for v in parts])
+            except ValueError:
+                break
+        if not rows or "TotEng" not in cols or int(rows[-1][0]) == self.last:
+            return
+        step, t = int(rows[-1][0]), rows[-1][1]
+        E = [r[cols.index("TotEng")] for r in rows]
+        err = max(abs(e - E[0]) for e in E) / abs(E[0]) if E[0] else float("nan")
+        self.last = step
+        print(f"progress {self.label}: step {step} of {self.steps} "
+              f"({100.0 * step / self.steps:.1f}%), t = {t:g} tau0, energy error so far "
+              f"{err:.2e}", flush=True)
+
+
 def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
               label: str = "") -> bool:
     """Whether a run was stopped by its ``fix halt``; a run that ended early otherwise, or
@@ -111,6 +145,7 @@ def run_nve(
     nprocs: int = 1,
     timeout_factor: float = DEFAULTS["lammps"]["timeout_factor"],
     timeout_floor_s: float = DEFAULTS["lammps"]["timeout_floor_s"],
+    progress_s: float | None = DEFAULTS["lammps"]["progress_s"],
     k0: float | np.ndarray = 1.0,
     l0: float | np.ndarray = 1.0,
     bond_types: np.ndarray | None = None,
@@ -166,7 +201,9 @@ def run_nve(
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
                      executable=executable, nprocs=nprocs,
                      timeout=lammps_timeout(len(ensemble.positions) * steps, timeout_factor,
-                                            timeout_floor_s))
+                                            timeout_floor_s),
+                     on_progress=None if not progress_s else ProgressReporter(steps, label),
+                     progress_s=progress_s or 10.0)
     try:
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:

@@ -16,12 +16,13 @@ import numpy as np
 
 from . import networks
 from .analysis.shape import bond_strain, radius_of_gyration, spring_energy
-from .config import config_hash, error_coefficient
+from .config import error_coefficient
 from .defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
 from .io import sha256, verify, write_json
 from .lammps.datafile import read_data, write_data
 from .mesh.io import load_mesh, save_mesh
 from .mesh.topology import topology
+from .provenance import keep_config, provenance
 from .records import rel
 
 
@@ -110,10 +111,11 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
         "attempts": res.attempts,
         "strategy": {**opts, "compressions": list(strategy.compressions)},
         "checksums": {Path(data_out).name: sha256(data_out)},
-        "provenance": {"config_hash": config_hash(config), "lammps_version": res.lammps_version,
+        "provenance": {**provenance(config, res.lammps_version),
                        "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
                        "workdir": str(workdir)},
     }
+    keep_config(config)
     write_json(info_out, record)
     return record
 
@@ -208,7 +210,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
                   executable=executable, nprocs=nprocs,
                   timeout_factor=section("lammps", config)["timeout_factor"],
-                  timeout_floor_s=section("lammps", config)["timeout_floor_s"])
+                  timeout_floor_s=section("lammps", config)["timeout_floor_s"],
+                  progress_s=section("lammps", config)["progress_s"])
     V = relaxed.positions.shape[0]
     ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
            for r in range(ens.replicas)]
@@ -233,8 +236,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "stress_free": bool(start_strain <= STRESS_FREE_STRAIN),
         "residual_over_disturbance": start_energy / max(np.mean(ek0), 1e-300),
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
-        "provenance": {"config_hash": config_hash(config),
-                       "lammps_version": res.lammps_version,
+        "provenance": {**provenance(config, res.lammps_version),
                        "lammps_command": " ".join(res.command),
                        "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
                        "atom_steps_per_second": ens.positions.shape[0] * res.steps
@@ -242,6 +244,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                        "relaxation": rel(relax_json)},
     }
     write_json(out_json, rec)
+    keep_config(config)
     return rec
 
 

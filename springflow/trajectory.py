@@ -73,3 +73,59 @@ def iter_velocities(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndar
 def iter_positions(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndarray]]:
     """Stream (time, molecule ids, positions) of a dump frame by frame."""
     return frames(open_universe(data, dump, dt), "positions")
+
+
+def export_extxyz(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
+                  out: str | os.PathLike, replica: int | None = None) -> int:
+    """Write the frames of a dump as extended XYZ (ASE), one replica or all of them.
+
+    Positions as in the dump (l0), each frame's ``time`` (tau0) and ``replica`` in its info,
+    velocities (l0/tau0) where the dump has them, the molecule id (replica + 1) as an array.
+    Opens in OVITO, VMD, ASE and most viewers. Returns the number of frames written.
+    """
+    from ase import Atoms
+    from ase.io import write
+
+    u = open_universe(data, dump, dt)
+    sel = u.atoms if replica is None else u.select_atoms(f"resid {int(replica) + 1}")
+    if len(sel) == 0:
+        raise ValueError(f"replica {replica} is not in {dump} "
+                         f"(replicas 0..{int(u.atoms.resids.max()) - 1})")
+    frames_out = []
+    for ts in u.trajectory:
+        atoms = Atoms(symbols=["X"] * len(sel), positions=sel.positions.astype(float),
+                      cell=ts.dimensions[:3], pbc=False)
+        atoms.info["time"] = float(ts.time)
+        if replica is not None:
+            atoms.info["replica"] = int(replica)
+        atoms.arrays["molecule"] = sel.resids.astype(int)
+        if ts.has_velocities:
+            atoms.set_velocities(sel.velocities.astype(float))
+        frames_out.append(atoms)
+    from .io import atomic_path
+
+    with atomic_path(out) as tmp:
+        write(str(tmp), frames_out, format="extxyz")
+    return len(frames_out)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m springflow.trajectory RUN_JSON DUMP OUT.xyz [--replica R]``: export a run's
+    ``frames`` or ``velocities`` dump as extended XYZ."""
+    import argparse
+    import json
+
+    ap = argparse.ArgumentParser(description=export_extxyz.__doc__.splitlines()[0])
+    ap.add_argument("run", help="the run's run.json")
+    ap.add_argument("dump", choices=["frames", "velocities"])
+    ap.add_argument("out")
+    ap.add_argument("--replica", type=int, default=None, help="one replica (0-based) alone")
+    args = ap.parse_args(argv)
+    rec = json.loads(open(args.run).read())
+    n = export_extxyz(rec["data"], rec["files"][args.dump], rec["dt"], args.out, args.replica)
+    print(f"wrote {n} frames to {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -214,3 +214,20 @@ def test_a_real_fix_halt_is_recognised(tmp_path):
     from springflow.lammps.log import halt_fired
 
     assert halt_fired((tmp_path / "nve.log").read_text())
+
+
+@pytest.mark.lammps
+def test_a_running_job_writes_increasing_progress_lines(tmp_path, capsys):
+    """While LAMMPS runs, the job's log (stdout) gets progress lines: step, percent, energy
+    error so far, in increasing steps, before the run ends."""
+    import re
+
+    m = regular(4, 0)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.05}, 200, 1)
+    run_nve(ens, dt=0.01, steps=8000, workdir=tmp_path, progress_every=100,
+            progress_s=0.3, label="test")
+    out = capsys.readouterr().out
+    steps = [int(s) for s in re.findall(r"progress test: step (\d+) of 8000 \(", out)]
+    assert len(steps) >= 3, out
+    assert steps == sorted(steps) and len(set(steps)) == len(steps)
+    assert "energy error so far" in out

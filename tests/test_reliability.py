@@ -60,7 +60,8 @@ def test_same_seed_same_numbers_different_seed_different(tmp_path):
 def _numbers(d):
     """A product JSON without run-time measurements and paths (which differ between runs)."""
     volatile = {"wall_seconds", "loop_seconds", "atom_steps_per_second", "workdir", "runs",
-                "run", "log", "data", "lammps_command", "minimized_data", "files"}
+                "run", "log", "data", "lammps_command", "minimized_data", "files",
+                "provenance"}
     if isinstance(d, dict):
         return {k: _numbers(v) for k, v in d.items() if k not in volatile}
     if isinstance(d, list):

@@ -288,3 +288,36 @@ def test_snakemake_report_gives_each_product_its_own_caption(small_run, root):
     for name, mod in PRODUCTS.items():
         assert f"{name}.png" in html, name
         assert mod.CAPTION.split("(")[0].strip()[:40] in html, name
+
+
+PROVENANCE = {"springflow_version", "commit", "dirty", "config_hash", "config_file",
+              "lammps_version", "date"}
+
+
+def test_provenance_everywhere_and_the_config_kept(small_run):
+    """One provenance block in every run record, relaxation record, product JSON and the
+    report; the merged config behind its hash kept under results/configs/; files honour
+    the umask."""
+    import os
+    import stat
+
+    results = small_run / "results"
+    paths = [*results.glob("*/*/*/run.json"), *results.glob("relaxed/*/relax.json"),
+             *results.glob("figures/*.json"), results / "report/reproduction.json"]
+    hashes = set()
+    for p in paths:
+        prov = json.loads(p.read_text())["provenance"]
+        assert PROVENANCE <= set(prov), p
+        assert prov["config_file"] and prov["config_file"][0].endswith("config.yaml"), p
+        hashes.add(prov["config_hash"])
+    assert len(hashes) == 1
+    kept = results / "configs" / f"{hashes.pop()}.yaml"
+    from springflow.config import config_hash
+
+    assert config_hash(yaml.safe_load(kept.read_text())) == kept.stem
+    mask = os.umask(0)
+    os.umask(mask)
+    for p in [*paths[:3], kept, results / "figures/shapes.png"]:
+        assert stat.S_IMODE(p.stat().st_mode) == 0o666 & ~mask, p
+    md = (results / "report/reproduction.md").read_text()
+    assert "Provenance: springflow" in md

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -170,6 +171,8 @@ def run_lammps(
     executable: str | os.PathLike | None = None,
     nprocs: int = 1,
     timeout: float | None = None,
+    on_progress: Callable[[str], None] | None = None,
+    progress_s: float = 10.0,
 ) -> LammpsRun:
     """Run a LAMMPS input script as a subprocess and keep its log.
 
@@ -183,6 +186,7 @@ def run_lammps(
     executable : LAMMPS binary (see :func:`find_lmp`).
     nprocs : MPI ranks; > 1 runs under ``mpiexec -np``.
     timeout : seconds before the run is killed and reported as failed.
+    on_progress : called with the log's text every ``progress_s`` seconds while LAMMPS runs.
 
     Raises
     ------
@@ -217,13 +221,25 @@ def run_lammps(
                             text=True, stdin=subprocess.DEVNULL, start_new_session=True,
                             preexec_fn=die_with_parent,
                             env=lammps_env(cmd, single_rank=nprocs == 1))
+    deadline = None if timeout is None else time.monotonic() + timeout
     try:
-        stdout, stderr = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired as exc:
-        _kill_group(proc)
-        raise LammpsError(f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
-                          "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s "
-                          "if the machine is busy)", log) from exc
+        while True:
+            wait = None if on_progress is None else progress_s
+            if deadline is not None:
+                left = max(0.0, deadline - time.monotonic())
+                wait = left if wait is None else min(wait, left)
+            try:
+                stdout, stderr = proc.communicate(timeout=wait)
+                break
+            except subprocess.TimeoutExpired as exc:
+                if deadline is not None and time.monotonic() >= deadline:
+                    _kill_group(proc)
+                    raise LammpsError(
+                        f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
+                        "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s if "
+                        "the machine is busy)", log) from exc
+                if on_progress is not None and log.is_file():
+                    on_progress(log.read_text(errors="replace"))
     except BaseException:
         _kill_group(proc)
         raise

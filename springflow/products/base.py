@@ -36,13 +36,18 @@ def public(result: dict) -> dict:
 
 
 def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: str,
-         pdf: str, out_json: str) -> dict:
+         pdf: str, out_json: str, config: dict | None = None) -> dict:
     """Read the records, measure, plot, and write ``png``, ``pdf`` and ``out_json``
-    (each atomically). Returns the JSON part of the result."""
+    (each atomically, the JSON with the provenance block of ``config``). Returns the JSON
+    part of the result."""
     from ..plotting import save_figure
+    from ..provenance import keep_config, lammps_versions, provenance
 
-    result = product.measure(rec.load_all(inputs), options)
+    records = rec.load_all(inputs)
+    result = product.measure(records, options)
     save_figure(product.plot(result), png, pdf)
-    data = public(result)
+    data = {**public(result), "provenance": provenance(config, lammps_versions(records))}
+    if config is not None:
+        keep_config(config)
     write_json(out_json, data)
     return data

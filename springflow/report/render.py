@@ -3,13 +3,24 @@
 from __future__ import annotations
 
 
+def _provenance_line(p: dict | None) -> list[str]:
+    if not p:
+        return []
+    dirty = " with uncommitted changes" if p.get("dirty") else ""
+    files = ", ".join(p.get("config_file") or []) or "config"
+    return [f"Provenance: springflow {p.get('springflow_version')}, commit "
+            f"{(p.get('commit') or 'unknown')[:12]}{dirty}; {files} (hash "
+            f"{p.get('config_hash')}); LAMMPS {p.get('lammps_version')}; {p.get('date')}.", ""]
+
+
 def to_markdown(rep: dict) -> str:
     lines = ["# Reproduction report", "",
              "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
              "topology* beside what this workflow measures. Verdicts are computed from the "
-             "product JSONs with the stated tolerance (springflow/report.py).", "",
+             "product JSONs with the stated tolerance (springflow/report/).", "",
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
              f"not measured: {rep['counts']['not measured']}.", "",
+             *_provenance_line(rep.get("provenance")),
              "| id | section | claim | paper | measured | uncertainty | product | verdict "
              "| reason |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]

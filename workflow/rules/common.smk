@@ -2,6 +2,8 @@
 # Parsing builds nothing: names resolve through springflow.networks, dt is checked against
 # cheap bounds (springflow.config.check_scene_dt).
 
+import os
+
 import springflow.config as sfc
 from springflow import layout, networks
 from springflow.defaults import section
@@ -12,6 +14,9 @@ sfc.check_duplicate_keys(workflow.configfiles)
 sfc.check_config(config)
 
 LAMMPS = section("lammps", config)
+
+# the jobs record which config files they ran with (springflow.provenance)
+os.environ["SPRINGFLOW_CONFIG_FILES"] = os.pathsep.join(str(f) for f in workflow.configfiles)
 
 
 wildcard_constraints:

@@ -27,6 +27,11 @@ properties:
         exclusiveMinimum: 0
         default: 600.0
         description: the shortest timeout of any LAMMPS run, s (start-up, busy machines)
+      progress_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 10.0
+        description: an NVE job writes a progress line to its log this often, s
   networks:
     type: object
     description: named networks; a name is referenced by products and scenes
