@@ -25,3 +25,19 @@ def test_at_least_fifteen_claims_from_all_sections():
     assert len(CLAIMS) >= 15
     assert {"II", "III A", "III B", "III C", "III D", "Appendix"} <= {
         s.strip() for c in CLAIMS for s in c.section.split(",")}
+
+
+def test_markdown_and_html_carry_units_commands_and_rendered_emphasis():
+    from springflow.report import build_report, to_html, to_markdown
+
+    rep = build_report({})
+    rep["provenance"] = {"springflow_version": "0.1.0", "commit": "abc", "dirty": False,
+                         "config_hash": "h", "config_file": ["config.yaml"],
+                         "lammps_version": "22 Jul 2025", "date": "2026-12-14T00:00:00+00:00"}
+    md = to_markdown(rep)
+    assert "| unit |" in md and "`snakemake --cores 2 results/figures/shapes.json`" in md
+    assert "| tau0 |" in md and "Provenance: springflow 0.1.0, commit abc" in md
+    html = to_html(md)
+    assert "<em>Geometry and dynamics of spring networks of spherical topology</em>" in html
+    assert "<strong>not measured</strong>" in html and "**" not in html
+    assert "<code>snakemake --cores 2 results/figures/shapes.json</code>" in html

@@ -288,6 +288,8 @@ def test_snakemake_report_gives_each_product_its_own_caption(small_run, root):
     for name, mod in PRODUCTS.items():
         assert f"{name}.png" in html, name
         assert mod.CAPTION.split("(")[0].strip()[:40] in html, name
+    assert "reproduction.html" in html and "every quantitative claim of the paper" in html
+    assert "arXiv:2508.18184" in html  # the workflow description
 
 
 PROVENANCE = {"springflow_version", "commit", "dirty", "config_hash", "config_file",

@@ -85,7 +85,8 @@ def build_report(product_jsons: dict[str, str]) -> dict:
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
-                       "product": c.product, "how": how, "note": c.note,
+                       "unit": UNITS[c.id], "product": c.product, "how": how,
+                       "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
                        "verdict": v, "reason": reason})
     counts = {k: sum(c["verdict"] == k for c in claims)
@@ -93,7 +94,7 @@ def build_report(product_jsons: dict[str, str]) -> dict:
     return {"claims": claims, "counts": counts, "products": product_jsons}
 
 
-from .claims import CLAIMS  # noqa: E402
+from .claims import CLAIMS, UNITS  # noqa: E402
 from .render import to_html, to_markdown  # noqa: E402
 
 __all__ = ["CLAIMS", "Claim", "Tolerance", "build_report", "to_html", "to_markdown", "verdict"]

@@ -233,3 +233,18 @@ CLAIMS = [
 ]
 
 
+
+
+UNITS = {
+    "V_and_f": "count", "f_amorphous": "count", "amorphous_stress_free": "fraction",
+    "max_strain_10_0": "l0", "max_strain_7_0": "l0", "out_of_plane_7_0": "l0",
+    "disclination_curvature": "rad", "total_curvature": "1 (relative)",
+    "period_M": "tau0", "omega_M_gamma": "1 (ratio)", "omega_M_regularity": "1 (ratio)",
+    "omega_g": "1/tau0", "tau_c_013": "tau0", "tau_c_016": "tau0",
+    "gamma_c_ratio": "1 (ratio)", "critical_strain_amorphous": "1 (strain)",
+    "critical_strain_regular": "1 (strain)", "ek_ep_regular": "1 (ratio)",
+    "ek_ep_amorphous": "1 (ratio)", "strain_law": "1 (ratio)", "v_p": "v0 = l0/tau0",
+    "relaxation_uniform": "tau0", "relaxation_gaussian": "tau0",
+    "energy_conservation": "1 (relative)",
+}
+"""The unit of each claim's paper value and measurement (l0, tau0 = sqrt(m/k0), v0 = l0/tau0)."""

@@ -21,9 +21,9 @@ def to_markdown(rep: dict) -> str:
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
              f"not measured: {rep['counts']['not measured']}.", "",
              *_provenance_line(rep.get("provenance")),
-             "| id | section | claim | paper | measured | uncertainty | product | verdict "
-             "| reason |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| id | section | claim | paper | measured | uncertainty | unit | verdict "
+             "| reason | command |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
     def fmt(x):
         return "–" if x is None else f"{x:.4g}"
@@ -36,8 +36,8 @@ def to_markdown(rep: dict) -> str:
         note = f"; {c['note']}" if c["note"] else ""
         lines.append(f"| {c['id']} | {c['section']} | {cell(c['claim'])} | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
-                     f"{fmt(c['uncertainty'])} | {c['product']} | **{c['verdict']}** | "
-                     f"{cell(why + note)} |")
+                     f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
+                     f"{cell(why + note)} | `{c['command']}` |")
     return "\n".join(lines) + "\n"
 
 
@@ -45,13 +45,22 @@ def to_html(md_table: str) -> str:
     import html
     import re
 
+    def inline(text: str) -> str:
+        """The markdown the report uses, as html: **strong**, *emphasis*, `code`."""
+        t = html.escape(text)
+        t = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", t)
+        t = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", t)
+        return re.sub(r"`(.+?)`", r"<code>\1</code>", t)
+
     rows = [ln for ln in md_table.splitlines() if ln.startswith("|") and "---" not in ln]
-    cells = [[html.escape(c.strip().replace("\\|", "|")).replace("**", "")
+    cells = [[inline(c.strip().replace("\\|", "|"))
               for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
     head = "".join(f"<th>{c}</th>" for c in cells[0])
     body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in cells[1:])
-    intro = "".join(f"<p>{html.escape(ln)}</p>" for ln in md_table.splitlines()[1:6]
-                    if ln and not ln.startswith("|"))
+    lines = md_table.splitlines()
+    first_row = next(i for i, ln in enumerate(lines) if ln.startswith("|"))
+    intro = "".join(f"<p>{inline(ln)}</p>" for ln in lines[1:first_row]
+                    if ln and not ln.startswith("#"))
     return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
             "</title><style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
             "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 6px;"

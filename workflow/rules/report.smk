@@ -6,7 +6,8 @@ rule reproduction_report:
         [p for p in all_products() if p.endswith(".json")],
     output:
         md=layout.REPORT.format(ext="md"),
-        html=layout.REPORT.format(ext="html"),
+        html=report(layout.REPORT.format(ext="html"), caption="../report/reproduction.rst",
+                    category="Reproduction report"),
         json=layout.REPORT.format(ext="json"),
     log:
         "logs/reproduction_report.log",
