@@ -323,3 +323,43 @@ def test_provenance_everywhere_and_the_config_kept(small_run):
         assert stat.S_IMODE(p.stat().st_mode) == 0o666 & ~mask, p
     md = (results / "report/reproduction.md").read_text()
     assert "Provenance: springflow" in md
+
+
+def test_results_page_is_written_from_the_products(small_run, tmp_path):
+    from springflow.products import PRODUCTS
+    from springflow.results_page import main
+
+    out = tmp_path / "results.md"
+    assert main([str(small_run), "--out", str(out)]) == 0
+    text = out.read_text()
+    rep = json.loads((small_run / "results/report/reproduction.json").read_text())
+    assert f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}" in text
+    for c in rep["claims"]:
+        assert f"| {c['id']}: " in text
+    for name in PRODUCTS:
+        assert f"(`{name}`)" in text, name
+    assert "## Provenance" in text and rep["provenance"]["config_hash"] in text
+
+
+def test_readme_quick_start_commands_work_and_name_real_paths(tmp_path, root):
+    """The README's quick start: its install line pins with constraints.txt, its run command
+    is `snakemake --cores 2`; that command (as a dry run, then one small target) works on a
+    tiny config, and the product paths the README names are where the run puts them."""
+    readme = (root / "README.md").read_text()
+    block = readme.split("## Set up and run", 1)[1].split("```bash", 1)[1].split("```", 1)[0]
+    commands = [ln.split("#")[0].strip() for ln in block.strip().splitlines()]
+    assert commands[0] == 'python -m pip install -c constraints.txt -e ".[test]"'
+    assert commands[1] == "snakemake --cores 2"
+    assert (root / "constraints.txt").is_file()
+    tiny = {"networks": {"ico": {"kind": "regular", "p": 1, "q": 0}},
+            "relaxation": {"dl_c": 1e-10}, "shapes": {"networks": ["ico"]}}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(tiny))
+    args = commands[1].split()[1:]
+    proc = snakemake(tmp_path, root, *[a for a in args if a not in ("--cores", "2")], "-n")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    proc = snakemake(tmp_path, root, "results/figures/shapes.json")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    # "Every product is `results/figures/<product>.png` and `.pdf` with a sibling `.json`"
+    assert "`results/figures/<product>.png`" in readme
+    for ext in ("png", "pdf", "json"):
+        assert (tmp_path / f"results/figures/shapes.{ext}").is_file(), ext
