@@ -199,7 +199,7 @@ def test_stability_keeps_every_row():
 
 
 def test_make_writes_figure_and_json_without_private_keys(tmp_path, monkeypatch):
-    rows = [{"name": "r", "gamma": 0.1, "dt": dt, "outcome": "ok", "network": {},
+    rows = [{"name": "r", "gamma": 0.1, "dt": dt, "outcome": "ok", "network": R73,
              "max_rel_energy_error": 0.5 * dt**2, "loop_seconds": 1.0, "V": 12,
              "atom_steps_per_second": 1e7} for dt in (0.01, 0.02)]
     (tmp_path / "rows.json").write_text(json.dumps({"rows": rows}))

@@ -9,6 +9,11 @@ from .. import networks
 from . import STYLE
 
 
+def _with_size(net: dict, V: int) -> str:
+    text = networks.label(net)
+    return text if "V =" in text else f"{text}, V = {V}"
+
+
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
@@ -26,7 +31,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
     if snapshots:
         for ts, _ in snapshots:
             ax.axvline(ts, color="0.5", lw=0.5, ls=":")
-    name = series[0][0]["network"]["name"] if series else ""
+    name = networks.label(series[0][0]["network"]) if series else ""
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g^2/R^2$",
            title=f"{name}: replica 0 bold, others thin (dotted: snapshot times)")
     ax.legend(fontsize=6, ncol=2)
@@ -55,7 +60,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
             ok = ~np.isnan(med)
             ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
                         fmt="o-", ms=3, capsize=2, color=f"C{j}",
-                        label=f"{name} (V = {sel[0]['V']})")
+                        label=_with_size(sel[0]["network"], sel[0]["V"]))
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")

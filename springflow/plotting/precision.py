@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .. import networks
 from . import STYLE
 
 
@@ -20,7 +21,7 @@ def plot_work_precision(rows, fit):
                      key=lambda r: r["dt"])
         col = f"C{names.index(name)}"
         mk = "osD^v"[gammas.index(g) % 5]
-        lab = f"{name}, Γ = {g:g}"
+        lab = f"{networks.label(sel[0]['network'])}, Γ = {g:g}"
         err = [max(r["max_rel_energy_error"], 1e-17) for r in sel]
         axes[0].plot([r["dt"] for r in sel], err, marker=mk, color=col, lw=0.8, ms=3, label=lab)
         axes[1].plot([r["loop_seconds"] for r in sel], err, marker=mk, color=col, lw=0.8, ms=3)

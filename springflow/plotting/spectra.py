@@ -61,7 +61,8 @@ def plot_spectra(panels, table, breathing):
     ax.legend(fontsize=6)
     ax = last[1]
     for b in breathing:
-        ax.plot(b["t"], b["rg"], lw=0.7, label=f"{b['name']}: ω_g = {b['omega_g']:.3f}")
+        ax.plot(b["t"], b["rg"], lw=0.7,
+                label=f"{networks.label(b['network'])}: ω_g = {b['omega_g']:.3f}")
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g$ ($\ell_0$)", title="breathing mode")
     ax.legend(fontsize=6)
     ax = last[2]
@@ -73,7 +74,8 @@ def plot_spectra(panels, table, breathing):
             ax.plot(k, b["hessian_breathing_rayleigh"], "s", mfc="none", color="k",
                     label="Rayleigh quotient of radial mode" if k == 0 else None)
     ax.set(yscale="log", ylabel=r"$\omega$ ($\tau_0^{-1}$)", xticks=range(len(breathing)),
-           xticklabels=[b["name"] for b in breathing], title="breathing vs normal modes")
+           xticklabels=[networks.label(b["network"]) for b in breathing],
+           title="breathing vs normal modes")
     ax.legend(fontsize=6)
     last[3].axis("off")
     return fig
