@@ -363,3 +363,61 @@ def test_readme_quick_start_commands_work_and_name_real_paths(tmp_path, root):
     assert "`results/figures/<product>.png`" in readme
     for ext in ("png", "pdf", "json"):
         assert (tmp_path / f"results/figures/shapes.{ext}").is_file(), ext
+
+
+def _drawn_texts(fig):
+    """(where, text, window extent) of every text a figure draws: tick labels in view,
+    axis labels, offsets, titles, legend entries, annotations, figure texts."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    items = []
+
+    def add(t, where):
+        if t is not None and t.get_visible() and t.get_text().strip():
+            bb = t.get_window_extent(renderer)
+            if bb.width > 0 and bb.height > 0:
+                items.append((where, t.get_text(), bb))
+
+    for k, ax in enumerate(fig.axes):
+        if not ax.get_visible():
+            continue
+        if ax.axison and ax.name != "3d":
+            for axis in (ax.xaxis, ax.yaxis):
+                for tick in axis._update_ticks():  # the ticks drawn (inside the view)
+                    add(tick.label1, f"axes {k} tick")
+                    add(tick.label2, f"axes {k} tick")
+                add(axis.label, f"axes {k} label")
+                add(axis.get_offset_text(), f"axes {k} offset")
+        for t in (ax.title, ax._left_title, ax._right_title):
+            add(t, f"axes {k} title")
+        if ax.get_legend() is not None:
+            for t in ax.get_legend().get_texts():
+                add(t, f"axes {k} legend")
+        for t in ax.texts:
+            add(t, f"axes {k} text")
+    for t in fig.texts:
+        add(t, "figure")
+    return items
+
+
+def test_no_figure_has_overlapping_text(small_run, monkeypatch):
+    """Each product's figure, rendered from this run's records, draws no two texts on top
+    of each other (matplotlib's own text extents, at least half a pixel each way)."""
+    import itertools
+
+    from springflow import records
+    from springflow.products import PRODUCTS, enabled
+
+    monkeypatch.chdir(small_run)
+    cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+    problems = []
+    for name, mod in PRODUCTS.items():
+        if not enabled(mod, cfg):
+            continue
+        fig = mod.plot(mod.measure(records.load_all(mod.inputs(cfg)), mod.options(cfg)))
+        for (wa, ta, ba), (wb, tb, bb) in itertools.combinations(_drawn_texts(fig), 2):
+            w = min(ba.x1, bb.x1) - max(ba.x0, bb.x0)
+            h = min(ba.y1, bb.y1) - max(ba.y0, bb.y0)
+            if w > 0.5 and h > 0.5:
+                problems.append(f"{name}: {wa} {ta!r} overlaps {wb} {tb!r}")
+    assert not problems, "\n".join(problems)

@@ -26,3 +26,18 @@ def save_figure(fig, png: str, pdf: str) -> None:
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=Path(path).suffix[1:], dpi=150, bbox_inches="tight")
     plt.close(fig)
+
+
+def readable_log_axis(axis) -> None:
+    """Label a log axis without collisions: decades where it spans two or more, else 1, 2,
+    5 per decade; no minor labels (matplotlib labels every minor tick on a short log axis,
+    and "2x10^0 3x10^0 ..." run into each other)."""
+    import numpy as np
+    from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullFormatter
+
+    lo, hi = sorted(abs(v) for v in axis.get_view_interval())
+    decades = np.log10(hi / lo) if lo > 0 else 3.0
+    subs = (1.0,) if decades >= 2 else (1.0, 2.0, 5.0)
+    axis.set_major_locator(LogLocator(base=10, subs=subs))
+    axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
+    axis.set_minor_formatter(NullFormatter())

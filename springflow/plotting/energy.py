@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE
+from . import STYLE, readable_log_axis
 
 
 def _label(net: dict, V: int) -> str:
@@ -65,5 +65,7 @@ def plot_energy_ratio(series, cases, strain, late_time: float):
     ax.set(xscale="log", yscale="log", xlabel=r"disturbance $\Gamma$",
            ylabel=r"late-time $\langle\Delta\ell^2\rangle/\ell_0^2$",
            title="bond-strain law")
+    readable_log_axis(ax.xaxis)
+    readable_log_axis(ax.yaxis)
     ax.legend(fontsize=6.5)
     return fig

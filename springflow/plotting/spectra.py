@@ -9,6 +9,16 @@ from .. import networks
 from . import STYLE
 
 
+def _plain_log_ticks(axis) -> None:
+    """A log axis spanning less than a decade or two: labels 0.5, 1, 2, 5 ... in plain
+    numbers, no minor labels (matplotlib's 2x10^0 3x10^0 ... collide)."""
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
+
+    axis.set_major_locator(FixedLocator([0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100]))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def plot_spectra(panels, table, breathing):
     """Rows: one per main case (E_K(t), spectrum with dominant early frequencies and
     omega_M, T_i series, T_i histogram); last row: period of omega_M over networks and
@@ -19,7 +29,7 @@ def plot_spectra(panels, table, breathing):
     axes = np.atleast_2d(axes)
     for row, (run, t, ek, spec, dom, wM, tmax, T) in zip(axes, panels, strict=False):
         g = run["disturbance"]["gamma"]
-        lab = rf"$\Gamma$ = {g:g}, ({run['network'].get('p')},{run['network'].get('q')})"
+        lab = rf"$\Gamma$ = {g:g}, {networks.label(run['network'])}"
         ax = row[0]
         sel = t <= 200
         ax.plot(t[sel], ek[sel], lw=0.5)
@@ -33,17 +43,20 @@ def plot_spectra(panels, table, breathing):
         amp_d = np.interp(dom, spec.omega, spec.amplitude)
         ax.plot(dom, amp_d, "o", color="g", ms=3, label=r"dominant, $t\in[0,200]$")
         ax.axvline(wM, color="r", lw=0.8, label=rf"$\omega_M$ = {wM:.2f} (period {2*np.pi/wM:.2f})")
-        ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel="|FT E_K|", xlim=(0, 1.5 * wM))
+        ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel=r"$|\mathrm{FT}\,E_K|$ ($k_0\ell_0^2$)",
+               xlim=(0, 1.5 * wM))
         ax.legend(fontsize=6)
         ax = row[2]
         ax.plot(tmax, T, ".", ms=1.5)
         ax.axhline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
         ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$T_i$ ($\tau_0$)", yscale="log")
+        _plain_log_ticks(ax.yaxis)
         ax.legend(fontsize=6)
         ax = row[3]
         ax.hist(T, bins=np.logspace(np.log10(max(T.min(), 1e-3)), np.log10(T.max()), 60))
         ax.axvline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
         ax.set(xscale="log", xlabel=r"$T_i$ ($\tau_0$)", ylabel="count")
+        _plain_log_ticks(ax.xaxis)
         ax.legend(fontsize=6)
     last = axes[-1]
     ax = last[0]
@@ -55,7 +68,7 @@ def plot_spectra(panels, table, breathing):
         ax.plot(xs, [r["period_M"] for r in rows], "o", ms=4, label=rf"$\Gamma$ = {g:g}")
     ax.set_xticks(range(len(names)))
     labels = {r["name"]: networks.label(r["network"]) for r in table}
-    ax.set_xticklabels([labels[n] for n in names], rotation=60, fontsize=6)
+    ax.set_xticklabels([labels[n] for n in names], rotation=90, fontsize=6)
     ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
     ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")
     ax.legend(fontsize=6)

@@ -25,7 +25,7 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
             ax.annotate(f"{g['stress_free']}/{g['networks']}", (g[key], g["fraction"]),
                         textcoords="offset points", xytext=(4, 4), fontsize=7)
         ax.set(xlabel=xlabel, ylabel="fraction stress-free", ylim=(-0.05, 1.1))
-        ax.legend(loc="upper right")
+        ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
     ax = axes[2]
     n7 = np.array([r["n7"] for r in rows])
     s = np.array([max(r["max_strain"], 1e-16) for r in rows])
