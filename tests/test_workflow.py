@@ -407,6 +407,7 @@ def test_no_figure_has_overlapping_text(small_run, monkeypatch):
 
     from springflow import records
     from springflow.products import PRODUCTS, enabled
+    from springflow.products.base import figure
 
     monkeypatch.chdir(small_run)
     cfg = yaml.safe_load((small_run / "config.yaml").read_text())
@@ -414,7 +415,9 @@ def test_no_figure_has_overlapping_text(small_run, monkeypatch):
     for name, mod in PRODUCTS.items():
         if not enabled(mod, cfg):
             continue
-        fig = mod.plot(mod.measure(records.load_all(mod.inputs(cfg)), mod.options(cfg)))
+        fig = figure(mod, mod.measure(records.load_all(mod.inputs(cfg)), mod.options(cfg)))
+        letters = [ax.get_title(loc="left") for ax in fig.axes if ax.get_title(loc="left")]
+        assert letters and letters[0] == "(a)", name
         for (wa, ta, ba), (wb, tb, bb) in itertools.combinations(_drawn_texts(fig), 2):
             w = min(ba.x1, bb.x1) - max(ba.x0, bb.x0)
             h = min(ba.y1, bb.y1) - max(ba.y0, bb.y0)

@@ -41,3 +41,29 @@ def readable_log_axis(axis) -> None:
     axis.set_major_locator(LogLocator(base=10, subs=subs))
     axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
     axis.set_minor_formatter(NullFormatter())
+
+
+def panel_letters(fig) -> None:
+    """Letter the panels (a), (b), ... in reading order, in each panel's left title slot;
+    colorbars, insets and hidden axes are not panels. Removes axes left empty."""
+    panels = []
+    for ax in list(fig.axes):
+        if getattr(ax, "_colorbar", None) is not None or not ax.get_visible():
+            continue
+        if ax.name != "3d" and not (ax.lines or ax.collections or ax.patches or ax.images
+                                    or ax.texts or ax.containers):
+            ax.remove()  # an empty panel
+            continue
+        panels.append(ax)
+    pos = [(ax.get_position().y1, ax.get_position().x0) for ax in panels]
+    order = sorted(range(len(panels)), key=lambda i: (-round(pos[i][0], 2), pos[i][1]))
+    for k, i in enumerate(order):
+        panels[i].set_title(f"({chr(ord('a') + k)})", loc="left", fontweight="bold")
+
+
+def network_title(net: dict, V: int) -> str:
+    """A network's label with its size: "(7,0), V = 492", "amorphous, V = 1002"."""
+    from ..networks import label
+
+    text = label(net)
+    return text if "V =" in text else f"{text}, V = {V}"

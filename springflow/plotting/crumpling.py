@@ -6,12 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE
-
-
-def _with_size(net: dict, V: int) -> str:
-    text = networks.label(net)
-    return text if "V =" in text else f"{text}, V = {V}"
+from . import STYLE, network_title
 
 
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
@@ -60,7 +55,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
             ok = ~np.isnan(med)
             ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
                         fmt="o-", ms=3, capsize=2, color=f"C{j}",
-                        label=_with_size(sel[0]["network"], sel[0]["V"]))
+                        label=network_title(sel[0]["network"], sel[0]["V"]))
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")

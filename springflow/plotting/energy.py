@@ -5,13 +5,11 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import networks
-from . import STYLE, readable_log_axis
+from . import STYLE, network_title, readable_log_axis
 
 
 def _label(net: dict, V: int) -> str:
-    text = networks.label(net)
-    return text if "V =" in text else f"{text}, V = {V}"
+    return network_title(net, V)
 
 
 def plot_energy_ratio(series, cases, strain, late_time: float):
@@ -41,14 +39,15 @@ def plot_energy_ratio(series, cases, strain, late_time: float):
                 ax.axhline(pred, color="0.4", ls=":", lw=0.9 + 0.3 * k,
                            label=f"soft modes (ω² < {thr}) quartic")
         ax.axvspan(late_time, t[-1], color="0.9", zorder=0)
-        for c in cases:
-            if c["name"] == name:
-                ax.errorbar(t[-1] * 1.15, c["late_ratio"], yerr=c["late_ratio_err"], fmt="o",
-                            ms=3, capsize=2, clip_on=False,
-                            color=colours(gammas.index(c["gamma"]) / max(1, len(gammas) - 1)
-                                          * 0.85))
+        own = [c for c in cases if c["name"] == name]
+        for j, c in enumerate(own):
+            ax.errorbar(t[-1] * 1.15, c["late_ratio"], yerr=c["late_ratio_err"], fmt="o",
+                        ms=3, capsize=2, clip_on=False,
+                        label="late mean (shaded window)" if j == 0 else None,
+                        color=colours(gammas.index(c["gamma"]) / max(1, len(gammas) - 1)
+                                      * 0.85))
         ax.set(xscale="log", xlabel=r"time $t$ ($\tau_0$)", ylabel=r"$E_K/E_P$",
-               title=_label(case["network"], V) + " (late means: dots)", ylim=(0.8, 1.3))
+               title=_label(case["network"], V), ylim=(0.8, 1.3))
         ax.legend(fontsize=6, loc="lower right", ncol=2, framealpha=0.9)
     ax = axes[-1]
     snames = list(dict.fromkeys(s["name"] for s in strain))

@@ -11,16 +11,16 @@ from .. import networks
 from ..analysis.shape import out_of_plane
 from ..mesh.base import Mesh
 from ..mesh.topology import coordination
-from . import STYLE
+from . import STYLE, network_title
 
 DEFECT_COLOURS = {4: "#2ca02c", 5: "#d62728", 7: "#1f77b4", 8: "#17becf"}
 DEFECT_LABELS = {4: "4-fold", 5: "5-fold", 7: "7-fold", 8: "8-fold"}
 
 
 def _title(row: dict) -> str:
-    head = networks.label(row["network"])
     state = "stress-free" if row["stress_free"] else "strained"
-    return (f"{head}, V = {row['V']}\nmax|l-l0|/l0 = {row['max_strain']:.1e} ({state})")
+    return (f"{network_title(row['network'], row['V'])}\n"
+            rf"max$|\ell-\ell_0|/\ell_0$ = {row['max_strain']:.1e} ({state})")
 
 
 def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):

@@ -35,6 +35,15 @@ def public(result: dict) -> dict:
     return {k: v for k, v in result.items() if not k.startswith("_")}
 
 
+def figure(product: ModuleType, result: dict):
+    """The product's figure, its panels lettered (a), (b), ... and empty panels removed."""
+    from ..plotting import panel_letters
+
+    fig = product.plot(result)
+    panel_letters(fig)
+    return fig
+
+
 def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: str,
          pdf: str, out_json: str, config: dict | None = None) -> dict:
     """Read the records, measure, plot, and write ``png``, ``pdf`` and ``out_json``
@@ -45,7 +54,7 @@ def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: 
 
     records = rec.load_all(inputs)
     result = product.measure(records, options)
-    save_figure(product.plot(result), png, pdf)
+    save_figure(figure(product, result), png, pdf)
     data = {**public(result), "provenance": provenance(config, lammps_versions(records))}
     if config is not None:
         keep_config(config)
