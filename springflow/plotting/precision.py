@@ -47,17 +47,22 @@ def plot_stability(rows):
     y = np.arange(len(rows))[::-1]
     for yi, r in zip(y, rows, strict=True):
         ratio = r["dt"] / r["dt_limit"]
-        ax.barh(yi, ratio, color=OUTCOME_COLOURS.get(r["outcome"], "0.5"))
+        # a point (not a bar from an arbitrary origin on the log axis) at dt/limit
+        ax.plot([ratio], [yi], "o", ms=6, color=OUTCOME_COLOURS.get(r["outcome"], "0.5"))
         err = r.get("max_rel_energy_error")
         txt = r["outcome"] + (f", error {err:.1e}" if err is not None else "")
-        ax.text(max(ratio, 1e-3) * 1.1, yi, txt, va="center", fontsize=6.5)
+        ax.text(ratio * 1.3, yi, txt, va="center", fontsize=6.5)
     ax.axvline(1.0, color="k", lw=0.8, ls="--")
     ax.set_yticks(y)
     ax.set_yticklabels([r["case"] for r in rows], fontsize=6.5)
-    ax.set(xscale="log", xlabel=r"dt / (2/$\omega_{max}$)", xlim=(1e-3, 30),
+    ratios = [r["dt"] / r["dt_limit"] for r in rows]
+    ax.grid(axis="y", color="0.92", lw=0.6)
+    ax.set(xscale="log", xlabel=r"dt / (2/$\omega_{max}$) (the limit is 1)",
+           xlim=(0.5 * min(ratios), 30),
            title="stiff and extreme cases: dt against the velocity-Verlet limit (dashed)")
     from matplotlib.patches import Patch
 
-    ax.legend(handles=[Patch(color=c, label=k) for k, c in OUTCOME_COLOURS.items()],
+    ax.legend(handles=[Patch(color=c, label=k) for k, c in OUTCOME_COLOURS.items()
+                       if any(r["outcome"] == k for r in rows)],
               fontsize=7, loc="lower right")
     return fig

@@ -34,14 +34,15 @@ def plot_speeds(results, kind):
         if k == 0:
             ax0.step(r["centres"], r["f_first"], where="mid",
                      label=f"{networks.label(run['network'])}, t = 0")
-            ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel="f(v)", title=f"initial, {pick}")
+            ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
+                    title=f"initial\n{pick}")
             ax0.legend(fontsize=6)
         ax = axes[1 + k]
         ax.step(r["centres"], r["f_last"], where="mid",
                 label=f"t = {r['times'][-1]:.0f} (last 5 frames)")
         ax.plot(r["centres"], r["f0"], "r--", label=f"MB fit, $v_p$ = {r['v_p']:.4f}")
-        ax.set(xlabel=r"speed $v$ ($v_0$)", ylabel="f(v)",
-               title=f"{networks.label(run['network'])}, {pick}")
+        ax.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
+               title=f"{networks.label(run['network'])}\n{pick}")
         ax.legend(fontsize=6)
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
