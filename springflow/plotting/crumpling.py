@@ -9,7 +9,7 @@ from .. import networks
 from . import STYLE, network_title
 
 
-def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
+def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
     gs = fig.add_gridspec(2, 4)
@@ -30,10 +30,21 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run):
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g^2/R^2$",
            title=f"{name}: replica 0 bold, others thin (dotted: snapshot times)")
     ax.legend(fontsize=6, ncol=2)
+    from matplotlib import colors
+
+    from .shapes import draw_surface
+
+    elev, azim = np.radians(20.0), np.radians(35.0)
+    eye = np.array([np.cos(elev) * np.cos(azim), np.cos(elev) * np.sin(azim), np.sin(elev)])
     for k, (ts, x) in enumerate(snapshots[:2]):
         a3 = fig.add_subplot(gs[0, 2 + k], projection="3d")
         x = x - x.mean(axis=0)
-        a3.scatter(*x.T, s=1.5, c=x[:, 2], cmap="viridis")
+        if triangles is not None:  # the triangulated surface, shaded (one colour)
+            draw_surface(a3, x, triangles, np.tile(colors.to_rgba("C0"), (len(triangles), 1)),
+                         eye, cull=False)
+        else:
+            a3.scatter(*x.T, s=1.5, color="C0")
+        a3.view_init(20.0, 35.0)
         r = np.abs(x).max()
         a3.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
         a3.set_box_aspect((1, 1, 1))

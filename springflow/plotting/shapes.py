@@ -23,6 +23,20 @@ def _title(row: dict) -> str:
             rf"max$|\ell-\ell_0|/\ell_0$ = {row['max_strain']:.1e} ({state})")
 
 
+def draw_surface(ax, x: np.ndarray, tri: np.ndarray, face_c: np.ndarray, eye: np.ndarray,
+                 cull: bool = True) -> None:
+    """Triangles ``tri`` of positions ``x`` (l0) on a 3D axes, lightly shaded towards the
+    viewing direction ``eye`` so the surface reads as a solid; ``cull`` hides the faces
+    turned away (right for a convex polyhedron, wrong for a crumpled one)."""
+    nrm = np.cross(x[tri[:, 1]] - x[tri[:, 0]], x[tri[:, 2]] - x[tri[:, 0]])
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    face_c = np.array(face_c, float)
+    face_c[:, :3] *= (0.6 + 0.4 * np.abs(nrm @ eye))[:, None]
+    visible = nrm @ eye > -0.05 if cull else np.ones(len(tri), bool)
+    ax.add_collection3d(Poly3DCollection(x[tri[visible]], facecolors=face_c[visible],
+                                         edgecolors=(0, 0, 0, 0.3), linewidths=0.2))
+
+
 def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
     """One 3D panel per relaxed network.
 
@@ -48,15 +62,7 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
             face_c = cmap(norm(d[tri].mean(axis=1)))
         else:
             face_c = np.tile(colors.to_rgba("0.85"), (len(tri), 1))
-        # light shading so the polyhedron reads as a solid
-        nrm = np.cross(x[tri[:, 1]] - x[tri[:, 0]], x[tri[:, 2]] - x[tri[:, 0]])
-        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
-        shade = 0.6 + 0.4 * np.clip(nrm @ eye, 0, 1)
-        face_c[:, :3] *= shade[:, None]
-        visible = nrm @ eye > -0.05
-        poly = Poly3DCollection(x[tri[visible]], facecolors=face_c[visible],
-                                edgecolors=(0, 0, 0, 0.35), linewidths=0.25)
-        ax.add_collection3d(poly)
+        draw_surface(ax, x, tri, face_c, eye)
         outward = x / np.linalg.norm(x, axis=1, keepdims=True)
         front = outward @ eye > 0.1
         for zz, col in DEFECT_COLOURS.items():

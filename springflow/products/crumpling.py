@@ -29,7 +29,9 @@ def definition(threshold: float) -> str:
 
 
 def inputs(config: dict) -> dict[str, list[str]]:
-    return {"runs": layout.runs_of(config, config["crumpling"]["scenes"])}
+    series = networks.canonical(config["crumpling"]["series_network"], config)
+    return {"runs": layout.runs_of(config, config["crumpling"]["scenes"]),
+            "mesh": layout.mesh_files([series], "mesh.npz")}
 
 
 def options(config: dict) -> dict:
@@ -87,11 +89,12 @@ def measure(records: dict, options: dict) -> dict:
             "gamma_c": gamma_c, "definition": definition(threshold),
             "snapshot_times": [t for t, _ in snapshots], "paper": PAPER,
             "runs": provenance(runs),
-            "_series": series, "_snapshots": snapshots, "_snap_run": snap_run}
+            "_series": series, "_snapshots": snapshots, "_snap_run": snap_run,
+            "_triangles": records["mesh"][0].triangles if records.get("mesh") else None}
 
 
 def plot(result: dict):
     from ..plotting.crumpling import plot_crumpling
 
     return plot_crumpling(result["_series"], result["collapse"], result["_snapshots"],
-                          result["threshold"], result["_snap_run"])
+                          result["threshold"], result["_snap_run"], result.get("_triangles"))
