@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 from .. import networks
 from . import STYLE
@@ -37,13 +38,21 @@ def plot_speeds(results, kind):
             ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
                     title=f"initial\n{pick}")
             ax0.legend(fontsize=6)
+        # every disturbance of this network, in units of its fitted v_p: all fall on one
+        # Maxwell-Boltzmann curve if each has relaxed to one
         ax = axes[1 + k]
-        ax.step(r["centres"], r["f_last"], where="mid",
-                label=f"t = {r['times'][-1]:.0f} (last 5 frames)")
-        ax.plot(r["centres"], r["f0"], "r--", label=f"MB fit, $v_p$ = {r['v_p']:.4f}")
-        ax.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
-               title=f"{networks.label(run['network'])}\n{pick}")
-        ax.legend(fontsize=6)
+        own = sorted(((rn, rr) for rn, rr in results if rn["network"]["name"] == name),
+                     key=lambda s: _case(s[0]))
+        for j, (rn, rr) in enumerate(own):
+            ax.step(rr["centres"] / rr["v_p"], rr["f_last"] * rr["v_p"], where="mid",
+                    lw=0.9, color=f"C{j % 10}",
+                    label=rf"{_case(rn)}, $v_p$ = {rr['v_p']:.3g} $v_0$")
+        u = np.linspace(0, 3.2, 200)
+        ax.plot(u, 4 / np.sqrt(np.pi) * u * u * np.exp(-u * u), "k--", lw=0.9,
+                label="Maxwell-Boltzmann")
+        ax.set(xlabel=r"$v/v_p$", ylabel=r"$v_p\,f(v)$",
+               title=f"{networks.label(run['network'])}\nlate, every disturbance")
+        ax.legend(fontsize=5.5)
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
     for run, r in results:

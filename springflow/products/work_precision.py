@@ -10,7 +10,10 @@ from ..analysis.precision import fit_slope
 NAME = "work_precision"
 CATEGORY = "Numerics"
 CAPTION = ('Maximum relative energy error against timestep (dt^2 reference) and against LAMMPS '
-           'loop time.')
+           'loop time. The error is relative to the total energy, which for an amorphous '
+           '(strained) network includes the energy stored in its relaxed minimum: at Gamma = '
+           '1e-6 that stored energy is far larger than the disturbance, so those curves lie '
+           'orders of magnitude lower (measuring above the minimum is an open issue).')
 """Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"energy_error_at_dt_1e-4": 1e-8}
 DEFINITION = ("max relative energy error over a fixed physical time against dt and against "
