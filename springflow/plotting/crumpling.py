@@ -70,7 +70,8 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")
-        ax.set(yscale="log", xlabel=r"$\Gamma$", ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI",
+        ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0$)",
+               ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI",
                title=f"{fam} networks (open triangles: no median within the window)")
         ax.legend(fontsize=6)
     return fig

@@ -61,7 +61,7 @@ def plot_energy_ratio(series, cases, strain, late_time: float):
                     label=_label(rows[0]["network"], rows[0]["V"]))
         pred = np.array([s["predicted"] for s in rows])
         ax.plot(g, pred, "-", lw=0.8, color=f"C{k}", label=f"(V/2E) Γ², V = {rows[0]['V']}")
-    ax.set(xscale="log", yscale="log", xlabel=r"disturbance $\Gamma$",
+    ax.set(xscale="log", yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0 = \ell_0/\tau_0$)",
            ylabel=r"late-time $\langle\Delta\ell^2\rangle/\ell_0^2$",
            title="bond-strain law")
     readable_log_axis(ax.xaxis)
