@@ -204,12 +204,6 @@ def family(spec: dict) -> str:
     return kind_of(spec).family
 
 
-def is_family(spec: dict, fam: str) -> bool:
-    if fam not in FAMILIES:
-        raise NetworkError(f"family must be one of {FAMILIES}, got {fam!r}")
-    return family(spec) == fam
-
-
 def icosahedral(spec: dict) -> bool:
     """Whether the network has icosahedral reference triangles (see :class:`NetworkKind`)."""
     return kind_of(spec).icosahedral

@@ -65,11 +65,3 @@ def job_params(scene: dict, case: str) -> dict:
     out = {k: v for k, v in scene.items() if k not in ("disturbance", "networks")}
     out["disturbance"] = scene_cases(scene)[case]
     return out
-
-
-def estimated_minutes(V: int, replicas: int, steps: int,
-                      atom_steps_per_second: float = 1.0e7) -> int:
-    """Cluster runtime request of an NVE job (:func:`springflow.costs.nve_minutes`)."""
-    from .costs import nve_minutes
-
-    return nve_minutes(V, replicas, steps, atom_steps_per_second)

@@ -184,7 +184,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
 
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
-    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json)
+    relaxed = read_relaxed(relaxed_data, relax_json)[0]
     # the start as LAMMPS will read it, measured here (never copied from relax.json)
     start_strain = float(np.abs(bond_strain(relaxed.positions, relaxed.bonds)).max())
     start_energy = spring_energy(relaxed.positions, relaxed.bonds)
@@ -209,9 +209,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                   halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
                   executable=executable, nprocs=nprocs,
-                  timeout_factor=section("lammps", config)["timeout_factor"],
-                  timeout_floor_s=section("lammps", config)["timeout_floor_s"],
-                  progress_s=section("lammps", config)["progress_s"])
+                  **{k: section("lammps", config)[k]
+                     for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
     V = relaxed.positions.shape[0]
     ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
            for r in range(ens.replicas)]

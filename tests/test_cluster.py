@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from springflow.costs import nve_minutes as estimated_minutes
 from springflow.lammps.runner import mpi_launcher
 from springflow.networks import size as network_size
-from springflow.scenes import estimated_minutes
 
 pytestmark = pytest.mark.workflow
 

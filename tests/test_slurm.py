@@ -20,8 +20,9 @@ import yaml
 
 from springflow import networks
 from springflow.compare import compare
+from springflow.costs import nve_memory_mb
+from springflow.costs import nve_minutes as estimated_minutes
 from springflow.lammps.outputs import read_ave_time_vector
-from springflow.scenes import estimated_minutes
 
 pytestmark = [pytest.mark.slurm, pytest.mark.workflow, pytest.mark.lammps]
 
@@ -126,7 +127,7 @@ def test_profile_run_submits_every_job_and_matches_a_local_run(tmp_path, root, s
                j["comment"])
     V = networks.size(networks.resolve("r20", SMALL))
     assert nve["cpus"] == "1"
-    assert nve["mem"] in (f"{500 + V * 2 // 50}M", f"{500 + 72 * 2 // 50}M")
+    assert nve["mem"] in (f"{nve_memory_mb(V, 2)}M", f"{nve_memory_mb(72, 2)}M")
     assert nve["limit"] == f"{estimated_minutes(V, 2, 1000)}:00"
     lines, same = compare(local, cluster)
     assert same, "\n".join(lines)

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE
+from . import STYLE, readable_log_axis
 
 
 def plot_work_precision(rows, fit):
@@ -35,6 +35,11 @@ def plot_work_precision(rows, fit):
     axes[0].legend(fontsize=5.5, ncol=2)
     axes[1].set(xscale="log", yscale="log", xlabel="LAMMPS loop time (s)",
                 ylabel=r"max$|E(t)-E_0|/E_0$", title="error against run time (same runs)")
+    # the loop times (and so this axis's span) vary from run to run: labels that cannot
+    # collide whatever the span
+    for ax in axes:
+        readable_log_axis(ax.xaxis)
+        readable_log_axis(ax.yaxis)
     return fig
 
 

@@ -43,14 +43,15 @@ def speed_case(run, r: dict) -> dict:
     return case
 
 
-def measure(records: dict, options: dict, name: str = NAME) -> dict:
+def measure(records: dict, options: dict, name: str = NAME,
+            disturbance: str = DISTURBANCE) -> dict:
     from ..analysis.speed_relaxation import speed_relaxation
 
     runs = records["runs"]
     results = [(run, speed_relaxation(run.universe("velocities"))) for run in runs]
     return {"product": name, "cases": [speed_case(run, r) for run, r in results],
             "definition": DEFINITION, "paper": PAPER, "runs": provenance(runs),
-            "_results": results, "_disturbance": DISTURBANCE if name == NAME else "gaussian"}
+            "_results": results, "_disturbance": disturbance}
 
 
 def plot(result: dict):

@@ -24,7 +24,7 @@ def options(config: dict) -> dict:
 
 
 def measure(records: dict, options: dict) -> dict:
-    return speeds.measure(records, options, NAME)
+    return speeds.measure(records, options, NAME, DISTURBANCE)
 
 
 plot = speeds.plot

@@ -68,10 +68,16 @@ class Claim:
     note: str = ""
 
 
-def build_report(product_jsons: dict[str, str]) -> dict:
-    """Evaluate every claim against the product JSONs {product name: path}."""
-    products = {k: json.loads(Path(v).read_text()) for k, v in product_jsons.items()
-                if Path(v).is_file()}
+def _load(product_jsons: dict[str, str]) -> dict:
+    return {k: json.loads(Path(v).read_text()) for k, v in product_jsons.items()
+            if Path(v).is_file()}
+
+
+def build_report(product_jsons: dict[str, str], products: dict | None = None) -> dict:
+    """Evaluate every claim against the product JSONs {product name: path} (``products``:
+    the same, already read)."""
+    if products is None:
+        products = _load(product_jsons)
     claims = []
     for c in CLAIMS:
         try:
@@ -97,4 +103,29 @@ def build_report(product_jsons: dict[str, str]) -> dict:
 from .claims import CLAIMS, UNITS  # noqa: E402
 from .render import to_html, to_markdown  # noqa: E402
 
-__all__ = ["CLAIMS", "Claim", "Tolerance", "build_report", "to_html", "to_markdown", "verdict"]
+__all__ = ["CLAIMS", "Claim", "Tolerance", "build_report", "to_html", "to_markdown", "verdict",
+           "write_report"]
+
+
+def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: str,
+                 config: dict | None = None) -> dict:
+    """Build the report from the product JSONs (each read once), add the provenance block
+    (the LAMMPS versions behind the products), and write it as md, html and json, each
+    atomically."""
+    from ..io import atomic_path, write_json
+    from ..provenance import provenance
+
+    products = _load(product_jsons)
+    rep = build_report(product_jsons, products)
+    versions = set()
+    for p in products.values():
+        v = (p.get("provenance") or {}).get("lammps_version")
+        versions.update([v] if isinstance(v, str) else v or [])
+    rep["provenance"] = provenance(config, (versions.pop() if len(versions) == 1
+                                            else sorted(versions) or None))
+    text = to_markdown(rep)
+    for path, content in ((md, text), (html, to_html(text))):
+        with atomic_path(path) as tmp:
+            tmp.write_text(content)
+    write_json(out_json, rep)
+    return rep

@@ -8,7 +8,8 @@ import springflow.config as sfc
 from springflow import layout, networks
 from springflow.defaults import section
 from springflow.products import PRODUCTS, enabled_products
-from springflow.scenes import estimated_minutes, job_params, scene_cases
+from springflow import costs
+from springflow.scenes import job_params, scene_cases
 
 sfc.check_duplicate_keys(workflow.configfiles)
 sfc.check_config(config)

@@ -14,7 +14,7 @@ def nve_inputs(w):
 def nve_minutes(w):
     sc = config["scenes"][w.scene]
     steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
-    return estimated_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
+    return costs.nve_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
 
 
 # On SLURM, a job that starts its own MPI ranks (srun inside the allocation) carries the
@@ -39,8 +39,8 @@ rule nve:
         nprocs=LAMMPS["nprocs"],
     resources:
         tasks=LAMMPS["nprocs"],
-        mem_mb=lambda w: 500 + networks.size(network_spec(w.network))
-        * config["scenes"][w.scene]["replicas"] // 50,
+        mem_mb=lambda w: costs.nve_memory_mb(networks.size(network_spec(w.network)),
+                                             config["scenes"][w.scene]["replicas"]),
         runtime=nve_minutes,
         **NVE_MPI,
     log:
