@@ -25,7 +25,8 @@ DEFAULTS: dict[str, dict] = {
         "multistart_max_V": None, "accept_unconverged": False,
     },
     # every scene (under scenes.<name>)
-    "scene": {"seed": 1, "remove_momentum": False, "velocity_log_per_decade": 0},
+    "scene": {"seed": 1, "remove_momentum": False, "velocity_log_per_decade": 0,
+              "residual_fraction": 1.0e-3},
     "integrator": {"error_coefficient": 0.08},
     "modes": {"soft_thresholds": [1.0e-6, 1.0e-4]},
     "energy_ratio": {"late_time": 50.0, "blocks": 10},

@@ -17,7 +17,6 @@ from .simulate import EnergyConservationError, run_nve
 from .stability import (
     DtRefused,
     check_dt,
-    check_residual,
     dt_for_budget,
     dt_limit,
     predicted_error,
@@ -30,6 +29,7 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
     """Max relative energy error and LAMMPS loop time for every (Gamma, dt)."""
     rows = []
     omega = largest_frequency(positions, bonds)
+    e_min = spring_energy(positions, bonds)
     for g in gammas:
         ens = build_ensemble(positions, bonds, {"kind": "uniform", "gamma": g}, 1, 1)
         for dt in dts:
@@ -42,7 +42,8 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
                 check_dt(dt, omega, None)
                 res = run_nve(ens, dt=dt, steps=steps, workdir=wd,
                               progress_every=max(1, int(round(thermo_every / dt))),
-                              label=f"work-precision {name}", executable=executable)
+                              label=f"work-precision {name}", executable=executable,
+                              minimum_energy=e_min)
                 row.update(max_rel_energy_error=res.max_rel_energy_error,
                            loop_seconds=res.loop_seconds,
                            atom_steps_per_second=len(positions) * steps / res.loop_seconds,
@@ -89,8 +90,10 @@ def stability_cases(workdir: str, meshes: dict, budget: float = 1e-4, c: float =
     relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31").positions
     rows = []
 
+    # every start is a relaxed regular network or a deformation of one; regular networks
+    # relax stress-free, so their minimum energy is 0 (measured where relaxed)
     def nve(tag, x, bonds, dt, gamma=0.1, k0=1.0, types=None, duration=5.0, force=False,
-            tol=budget):
+            tol=budget, minimum_energy=0.0, releasable=None):
         kb = k0 if types is None else np.asarray(k0)[types - 1]
         omega = largest_frequency(x, bonds, kb)
         if not force:
@@ -99,7 +102,8 @@ def stability_cases(workdir: str, meshes: dict, budget: float = 1e-4, c: float =
         steps = max(1, int(round(duration / dt)))
         res = run_nve(ens, dt=dt, steps=steps, workdir=work / tag, energy_tolerance=tol,
                       progress_every=max(1, steps // 400), label=tag, k0=k0,
-                      bond_types=types, executable=executable)
+                      bond_types=types, executable=executable,
+                      minimum_energy=minimum_energy, releasable_energy=releasable)
         return {"max_rel_energy_error": res.max_rel_energy_error, "steps": steps}
 
     def row(case, network, k0, gamma, dt, omega):
@@ -152,12 +156,17 @@ def stability_cases(workdir: str, meshes: dict, budget: float = 1e-4, c: float =
     dts = float(f"{dt_for_budget(budget, oms, c):.3g}")
     rows.append(_case(row("strongly prestressed start (compressed to 0.7)", net31, 1.0, 0.1,
                           dts, oms), lambda: nve("squeezed", squeezed, base.bonds, dts)))
-    # tiny Gamma on a network relaxed only to dl_c = 1e-3: residual stress dominates
-    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose").positions
-    res_e = spring_energy(loose, base.bonds)
+    # tiny Gamma on a network relaxed only to dl_c = 1e-3: the unfinished relaxation
+    # would release more energy than the disturbance brings
+    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose",
+                  on_unreached="ignore")
+    res_e = spring_energy(loose.positions, base.bonds)
     dist_e = 0.5 * base.V * 1e-12
     r = row("Gamma=1e-6 on a network relaxed to dl_c=1e-3", net31, 1.0, 1e-6, dt1, om1)
-    r["residual_over_disturbance"] = res_e / dist_e
-    rows.append(_case(r, lambda: (check_residual(res_e, dist_e, where="tiny Gamma"),
-                                  nve("loose", loose, base.bonds, dt1, gamma=1e-6))[1]))
+    r.update(residual_over_disturbance=res_e / dist_e,
+             releasable_over_disturbance=loose.releasable_energy / dist_e,
+             residual_force_max=loose.residual_force_max)
+    rows.append(_case(r, lambda: nve("loose", loose.positions, base.bonds, dt1, gamma=1e-6,
+                                     minimum_energy=res_e,
+                                     releasable=loose.releasable_energy)))
     return rows

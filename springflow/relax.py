@@ -21,12 +21,14 @@ from __future__ import annotations
 
 import os
 import tempfile
+import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import costs
+from .analysis.shape import residual_force_max, spring_energy
 from .defaults import DEFAULTS
 from .lammps.datafile import read_data, write_data
 from .lammps.log import halt_fired, stopping_criteria, thermo_blocks
@@ -175,9 +177,35 @@ class RelaxStrategy:
             raise ValueError(f"compressions must be factors in (0, 1.5], got {self.compressions}")
 
 
+FORCE_FREE_RELEASE = 1e-9
+"""A relaxation is force-free (finished) when a further minimization releases at most
+this fraction of its stored spring energy."""
+
+
+class RelaxationWarning(UserWarning):
+    """:func:`relax` ended without max|l - l0| < dl_c (a strained or unfinished minimum)."""
+
+
+class RelaxationError(RuntimeError):
+    """:func:`relax` ended without max|l - l0| < dl_c and was asked to raise."""
+
+
 @dataclass
 class RelaxResult:
-    """Outcome of :func:`relax`: the best attempt and the record of all of them."""
+    """Outcome of :func:`relax`: the best attempt and the record of all of them.
+
+    Attributes
+    ----------
+    reached : max|l - l0| < dl_c (stress-free to dl_c)
+    residual_force_max : largest |F| of the kept positions (k0 l0), measured in numpy
+    releasable_energy : spring energy a further minimization to dl_c/10 released from
+        the kept positions (k0 l0^2); what a run could still gain from an unfinished
+        relaxation. None if the probe was not run.
+    force_free : a minimum, stress-free or strained: the probe released at most
+        :data:`FORCE_FREE_RELEASE` of the stored energy (without a probe: residual force
+        below k0 dl_c). LAMMPS's line searches stop at residual forces ~1e-9 k0 l0 on
+        strained minima, where a further minimization releases ~1e-16 k0 l0^2.
+    """
 
     positions: np.ndarray
     max_dl: float
@@ -188,6 +216,9 @@ class RelaxResult:
     best_attempt: int
     attempts: list[dict] = field(default_factory=list)
     lammps_version: str = ""
+    residual_force_max: float = float("nan")
+    releasable_energy: float | None = None
+    force_free: bool = False
 
     def summary(self) -> dict:
         d = asdict(self)
@@ -200,18 +231,19 @@ def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Pa
     res = minimize(start, bonds, dl_c=s.dl_c, style=s.minimizer, maxiter=s.maxiter,
                    workdir=workdir, tag=tag, anneal_steps=anneal_steps,
                    anneal_T=s.anneal_T, seed=seed, **run_opts)
-    iters, styles = res.iterations, [res.style]
+    iters, styles, wall = res.iterations, [res.style], res.wall_seconds
     if res.max_dl >= s.dl_c and s.polish and res.max_dl < 1e-6:
         # stalled close to a stress-free state: polish; a strained minimum is left alone
         pol = minimize(res.positions, bonds, dl_c=s.dl_c, style=s.polish, maxiter=s.maxiter,
                        workdir=workdir, tag=f"{tag}.polish", **run_opts)
         iters += pol.iterations
+        wall += pol.wall_seconds
         styles.append(pol.style)
         if pol.max_dl <= res.max_dl:
             res = pol
     return res, {"tag": tag, "minimizer": "+".join(styles), "max_dl": res.max_dl,
                  "energy": res.energy, "iterations": iters, "stop": res.stop,
-                 "anneal_steps": anneal_steps}
+                 "anneal_steps": anneal_steps, "wall_seconds": wall}
 
 
 def relax(
@@ -221,6 +253,8 @@ def relax(
     executable: str | None = None,
     timeout_factor: float = _L["timeout_factor"],
     timeout_floor_s: float = _L["timeout_floor_s"],
+    probe: bool = True,
+    on_unreached: str = "warn",
 ) -> RelaxResult:
     """Relax ``mesh`` towards its lowest-energy (stress-free if possible) shape.
 
@@ -233,13 +267,20 @@ def relax(
 
     Returns
     -------
-    RelaxResult. ``reached`` tells whether max|l - l0| < dl_c; it is not an error to
-    miss it here -- the caller decides (see ``accept_unconverged`` in the workflow).
+    RelaxResult. ``reached`` tells whether max|l - l0| < dl_c. When it is not,
+    ``on_unreached`` decides: ``"warn"`` (a :class:`RelaxationWarning` that tells a
+    force-free strained minimum, a valid start, from an unfinished relaxation),
+    ``"raise"`` (:class:`RelaxationError`) or ``"ignore"``.
+    probe : run a further minimization to dl_c/10 from the kept positions and record the
+        energy it released (``releasable_energy``); the kept positions are unchanged.
     """
+    if on_unreached not in ("warn", "raise", "ignore"):
+        raise ValueError(f"on_unreached must be warn, raise or ignore, got {on_unreached!r}")
     s = strategy or RelaxStrategy()
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix="springflow-relax-") as tmp:
-            return relax(mesh, s, tmp, executable, timeout_factor, timeout_floor_s)
+            return relax(mesh, s, tmp, executable, timeout_factor, timeout_floor_s, probe,
+                         on_unreached)
     workdir = Path(workdir)
     rng = np.random.default_rng(s.seed)
     best, record, version = None, [], ""
@@ -270,7 +311,39 @@ def relax(
         if best[0].max_dl < max(s.dl_c, s.restart_above):
             break
     res, info, k = best
-    return RelaxResult(
+    run_opts = {"executable": executable, "timeout_factor": timeout_factor,
+                "timeout_floor_s": timeout_floor_s}
+    fmax = residual_force_max(res.positions, mesh.bonds)
+    releasable = None
+    if probe:
+        pr = minimize(res.positions, mesh.bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
+                      maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
+        releasable = (spring_energy(res.positions, mesh.bonds)
+                      - spring_energy(pr.positions, mesh.bonds))
+        record.append({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,
+                       "energy": pr.energy, "iterations": pr.iterations, "stop": pr.stop,
+                       "start": f"attempt{k} (kept), to dl_c/10",
+                       "released_energy": releasable, "wall_seconds": pr.wall_seconds})
+    out = RelaxResult(
         positions=res.positions, max_dl=res.max_dl, energy=res.energy,
-        iterations=sum(a.get("iterations", 0) for a in record), minimizer=info["minimizer"],
-        reached=res.max_dl < s.dl_c, best_attempt=k, attempts=record, lammps_version=version)
+        iterations=sum(a.get("iterations", 0) for a in record if a.get("tag") != "probe"),
+        minimizer=info["minimizer"], reached=res.max_dl < s.dl_c, best_attempt=k,
+        attempts=record, lammps_version=version, residual_force_max=fmax,
+        releasable_energy=releasable,
+        force_free=fmax < s.dl_c if releasable is None
+        else releasable <= FORCE_FREE_RELEASE * max(res.energy, 1e-300))
+    if not out.reached and on_unreached != "ignore":
+        what = (f"a force-free strained minimum (a further minimization released "
+                f"{releasable if releasable is not None else 0.0:.2e} k0 l0^2, largest residual "
+                f"force {fmax:.2e} k0 l0): a valid start whose stored energy {out.energy:.3e} "
+                "k0 l0^2 is reported"
+                if out.force_free else
+                f"an unfinished relaxation (largest residual force {fmax:.2e} k0 l0, "
+                f"releasable energy {releasable if releasable is not None else float('nan'):.2e}"
+                " k0 l0^2): raise maxiter or starts")
+        msg = (f"relax: max|l - l0| = {out.max_dl:.3e} l0 did not reach dl_c = {s.dl_c:.1e} "
+               f"(V = {mesh.V}, {len(record)} LAMMPS runs); this is {what}")
+        if on_unreached == "raise":
+            raise RelaxationError(msg)
+        warnings.warn(msg, RelaxationWarning, stacklevel=2)
+    return out

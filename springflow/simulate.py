@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .analysis.energy import relative_energy_error
+from .analysis.shape import bond_strain
 from .costs import lammps_timeout
 from .defaults import DEFAULTS
 from .dynamics.ensemble import Ensemble
@@ -30,6 +31,7 @@ from .lammps.datafile import write_data
 from .lammps.log import halt_fired, thermo_blocks
 from .lammps.outputs import read_ave_time_vector
 from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
+from .stability import check_residual
 
 OBSERVABLES = ("energies", "rg", "velocities", "frames")
 
@@ -49,8 +51,10 @@ class NVEResult:
     Attributes
     ----------
     times : (T,) thermo times, tau0; etotal : (T,) total energy, k0 l0^2
-    max_rel_energy_error : max |E(t) - E0| / E0 over the thermo rows (and, with
-        ``energies``, over every replica's own energy series)
+    max_rel_energy_error : max |E(t) - E0| / (E0 - E_min) over the thermo rows (and,
+        with ``energies``, over every replica's own energy series), E_min the energy of
+        the relaxed minimum (``minimum_energy`` per replica)
+    disturbance_energy : (R,) each replica's start energy above E_min, k0 l0^2
     files : observable name -> output path
     data : the ensemble's data file; log : the LAMMPS log
     """
@@ -67,6 +71,7 @@ class NVEResult:
     loop_seconds: float
     steps: int
     halted: bool = False
+    disturbance_energy: np.ndarray | None = None
     extra: dict = field(default_factory=dict)
 
 
@@ -81,8 +86,9 @@ class ProgressReporter:
     """Prints a line of progress (step, time, percent, energy error so far) from the
     latest thermo row of a running NVE log, to stdout (a workflow job's log)."""
 
-    def __init__(self, steps: int, label: str = ""):
+    def __init__(self, steps: int, label: str = "", minimum_energy: float = 0.0):
         self.steps, self.label, self.last = steps, label, -1
+        self.minimum_energy = minimum_energy
 
     def __call__(self, log_text: str) -> None:
         lines = log_text.splitlines()
@@ -104,7 +110,8 @@ class ProgressReporter:
             return
         step, t = int(rows[-1][0]), rows[-1][1]
         E = [r[cols.index("TotEng")] for r in rows]
-        err = max(abs(e - E[0]) for e in E) / abs(E[0]) if E[0] else float("nan")
+        above = E[0] - self.minimum_energy
+        err = max(abs(e - E[0]) for e in E) / abs(above) if above else float("nan")
         self.last = step
         print(f"progress {self.label}: step {step} of {self.steps} "
               f"({100.0 * step / self.steps:.1f}%), t = {t:g} tau0, energy error so far "
@@ -129,6 +136,25 @@ def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
     return fired
 
 
+def disturbance_energies(ensemble: Ensemble, minimum_energy: float = 0.0,
+                         k0: float | np.ndarray = 1.0, l0: float | np.ndarray = 1.0,
+                         bond_types: np.ndarray | None = None) -> np.ndarray:
+    """(R,) each replica's start energy above its relaxed minimum, k0 l0^2: kinetic
+    energy plus spring energy minus ``minimum_energy``."""
+    R = ensemble.replicas
+    mol = np.asarray(ensemble.molecules) - 1
+    ke = np.bincount(mol, 0.5 * np.sum(np.asarray(ensemble.velocities) ** 2, axis=1),
+                     minlength=R)
+    b = np.asarray(ensemble.bonds)
+    t = np.zeros(len(b), int) if bond_types is None else np.asarray(bond_types) - 1
+    k, r0 = np.atleast_1d(np.asarray(k0, float)), np.atleast_1d(np.asarray(l0, float))
+    kb = k[t] if k.size > 1 else np.full(len(b), k[0])
+    lb = r0[t] if r0.size > 1 else np.full(len(b), r0[0])
+    dl = bond_strain(ensemble.positions, b, lb) * lb
+    pe = np.bincount(mol[b[:, 0]], 0.5 * kb * dl * dl, minlength=R)
+    return ke + pe - float(minimum_energy)
+
+
 def run_nve(
     ensemble: Ensemble,
     *,
@@ -149,6 +175,9 @@ def run_nve(
     k0: float | np.ndarray = 1.0,
     l0: float | np.ndarray = 1.0,
     bond_types: np.ndarray | None = None,
+    minimum_energy: float = 0.0,
+    releasable_energy: float | None = None,
+    residual_fraction: float = DEFAULTS["scene"]["residual_fraction"],
 ) -> NVEResult:
     """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
 
@@ -165,6 +194,13 @@ def run_nve(
         error exceeds it (message names ``label``, dt and the error)
     k0, l0, bond_types : spring stiffness and rest length per bond type (heterogeneous
         springs), as in :func:`springflow.lammps.datafile.write_data`
+    minimum_energy : spring energy of the relaxed minimum each replica started from
+        (k0 l0^2; zero for a stress-free network): energy errors are relative to the
+        energy above it
+    releasable_energy : what a further minimization of that minimum released
+        (:attr:`springflow.relax.RelaxResult.releasable_energy`); given, the run is
+        refused (:class:`springflow.stability.StartRefused`) when it exceeds
+        ``residual_fraction`` of the smallest replica's disturbance energy
 
     Raises
     ------
@@ -182,6 +218,9 @@ def run_nve(
         if not isinstance(v, int) or v < 1:
             raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
                              f"got {v!r}")
+    dist = disturbance_energies(ensemble, minimum_energy, k0, l0, bond_types)
+    if releasable_energy is not None:
+        check_residual(releasable_energy, float(dist.min()), residual_fraction, where=label)
     workdir = Path(workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
@@ -202,7 +241,8 @@ def run_nve(
                      executable=executable, nprocs=nprocs,
                      timeout=lammps_timeout(len(ensemble.positions) * steps, timeout_factor,
                                             timeout_floor_s),
-                     on_progress=None if not progress_s else ProgressReporter(steps, label),
+                     on_progress=None if not progress_s else ProgressReporter(
+                         steps, label, ensemble.replicas * minimum_energy),
                      progress_s=progress_s or 10.0)
     try:
         blocks = thermo_blocks(run.log_text)
@@ -210,7 +250,8 @@ def run_nve(
         raise LammpsError(f"NVE run {label}: {exc} (the integration blew up)", run.log) from exc
     th = blocks[-1]
     E = th["TotEng"]
-    err = relative_energy_error(E) if E[0] != 0 else float("nan")
+    e_min_total = ensemble.replicas * minimum_energy
+    err = relative_energy_error(E, e_min_total) if E[0] != e_min_total else float("nan")
     files = {}
     names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
              "frames": "frames.dump"}
@@ -222,13 +263,13 @@ def run_nve(
     if "energies" in files:
         _, ev = read_ave_time_vector(files["energies"])
         Er = ev[:, :, 0] + ev[:, :, 1]
-        err = max(err, relative_energy_error(Er))
+        err = max(err, relative_energy_error(Er, minimum_energy))
     halted = check_end(run.log_text, int(th["Step"][-1]), steps, halt_rg > 0, label)
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,
                     loop_seconds=_loop_time(run.log_text), steps=int(th["Step"][-1]),
-                    halted=halted)
+                    halted=halted, disturbance_energy=dist)
     if energy_tolerance is not None and not err <= energy_tolerance:
         raise EnergyConservationError(
             f"{label}: relative energy error {err:.3e} exceeds the tolerance "

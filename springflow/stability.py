@@ -64,19 +64,48 @@ def check_dt(dt: float, omega_max: float, budget: float | None,
                             f" meets it (stability limit {lim:.4g} tau0)")
 
 
-def check_residual(residual_energy: float, disturbance_energy: float,
-                   max_fraction: float = 1e-3, where: str = "") -> None:
-    """Refuse a start whose residual spring energy is not far below the disturbance energy.
+class StartRefused(DtRefused):
+    """A start from an unfinished relaxation: a further minimization would release more
+    than the allowed fraction of the disturbance energy."""
+
+
+def check_residual(releasable_energy: float, disturbance_energy: float,
+                   max_fraction: float = 1e-3, where: str = "",
+                   residual_force: float | None = None, stored_energy: float | None = None,
+                   ) -> None:
+    """Refuse a start whose relaxation was not finished.
+
+    What a run must be protected from is residual *force*: an unfinished relaxation
+    releases its ``releasable_energy`` (what a further minimization to dl_c/10 released,
+    :func:`springflow.relax.relax`) into the dynamics, where it is indistinguishable from
+    the disturbance. The energy *stored* in a force-free strained minimum is not
+    refused: it is released only if the run leaves the minimum's basin, which the run
+    records (``min_ep_above_minimum``).
+
+    Parameters
+    ----------
+    releasable_energy : k0 l0^2; disturbance_energy : energy of the disturbance above the
+        relaxed minimum (the smallest over replicas), k0 l0^2
+    max_fraction : largest allowed releasable / disturbance
+    residual_force, stored_energy : reported in the message
 
     Raises
     ------
-    DtRefused
-        With the measured ratio and the advice to tighten dl_c.
+    StartRefused
+        Naming both energies and the fix.
     """
-    ratio = residual_energy / disturbance_energy
+    if not (disturbance_energy > 0):
+        return
+    ratio = releasable_energy / disturbance_energy
     if ratio > max_fraction:
         pre = f"{where}: " if where else ""
-        raise DtRefused(f"{pre}the relaxed network's residual energy {residual_energy:.3e} is "
-                        f"{ratio:.2e} of the disturbance energy {disturbance_energy:.3e} (more "
-                        f"than {max_fraction:g}): the signal would be residual stress, not the "
-                        "disturbance. Tighten relaxation.dl_c")
+        extra = "" if residual_force is None else \
+            f" (largest residual force {residual_force:.2e} k0 l0"
+        if stored_energy is not None:
+            extra += f"; stored energy {stored_energy:.3e} k0 l0^2 is not counted"
+        extra += ")" if extra else ""
+        raise StartRefused(
+            f"{pre}the relaxation is unfinished: a further minimization releases "
+            f"{releasable_energy:.3e} k0 l0^2, {ratio:.2e} of the disturbance energy "
+            f"{disturbance_energy:.3e} k0 l0^2 (allowed: {max_fraction:g}){extra}; the signal "
+            "would be the relaxation, not the disturbance. Tighten relaxation.dl_c")

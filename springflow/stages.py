@@ -86,7 +86,8 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
     t0 = time.perf_counter()
     lmp = section("lammps", config)
     res = relax(mesh, strategy, workdir, executable=executable,
-                timeout_factor=lmp["timeout_factor"], timeout_floor_s=lmp["timeout_floor_s"])
+                timeout_factor=lmp["timeout_factor"], timeout_floor_s=lmp["timeout_floor_s"],
+                on_unreached="warn" if relaxation["accept_unconverged"] else "ignore")
     wall = time.perf_counter() - t0
     if not res.reached and not relaxation["accept_unconverged"]:
         raise RuntimeError(
@@ -105,6 +106,9 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
         "max_strain": float(np.abs(strain).max()),
         "residual_energy": spring_energy(res.positions, mesh.bonds),
         "stress_free": bool(np.abs(strain).max() <= STRESS_FREE_STRAIN),
+        "residual_force_max": res.residual_force_max,
+        "force_free": res.force_free,
+        "releasable_energy": res.releasable_energy,
         "minimizer": res.minimizer,
         "iterations": res.iterations,
         "best_attempt": res.best_attempt,
@@ -176,24 +180,31 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
     (see :func:`springflow.scenes.job_params`).
     """
+    from .analysis.energy import protocol, rigid_body_kinetic
     from .analysis.modes import largest_frequency
+    from .analysis.shape import residual_force_max
     from .dynamics.ensemble import build_ensemble
     from .scenes import cadence_steps
-    from .simulate import run_nve
-    from .stability import check_dt, dt_limit, predicted_error
+    from .simulate import disturbance_energies, run_nve
+    from .stability import check_dt, check_residual, dt_limit, predicted_error
 
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
-    relaxed = read_relaxed(relaxed_data, relax_json)[0]
-    # the start as LAMMPS will read it, measured here (never copied from relax.json)
+    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json)
+    # the start as LAMMPS will read it, measured here (never copied from relax.json);
+    # the releasable energy needs a minimization, run once by the relax job on this very
+    # file (read_relaxed checked its checksum)
     start_strain = float(np.abs(bond_strain(relaxed.positions, relaxed.bonds)).max())
     start_energy = spring_energy(relaxed.positions, relaxed.bonds)
+    fmax = residual_force_max(relaxed.positions, relaxed.bonds)
+    releasable = relax_rec.get("releasable_energy")
+    proto = protocol(scene["remove_momentum"])
     dt, from_budget = scene_timestep(scene, plan_json, config)
     steps = int(round(float(scene["duration"]) / dt))
     obs = {k: cadence_steps(v, dt) for k, v in (scene.get("observables") or {}).items()}
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
                          int(scene["replicas"]), int(scene["seed"]),
-                         remove_momentum=bool(scene["remove_momentum"]))
+                         remove_momentum=proto)
     label = f"scene {scene_name}, network {network}, {case}"
     omega_max = largest_frequency(relaxed.positions, relaxed.bonds, relaxed.k0[0],
                                   relaxed.l0[0])
@@ -202,23 +213,33 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     R = radius_of_gyration(relaxed.positions)
     halt = scene.get("halt_below")
     halt_rg = float(np.sqrt(halt) * R) if halt else 0.0
+    V = relaxed.positions.shape[0]
+    if releasable is None:
+        residual = "not checked: the relax record has no releasable_energy"
+    else:  # refuses (StartRefused) before anything is run or written
+        check_residual(releasable, float(disturbance_energies(ens, start_energy).min()),
+                       float(scene["residual_fraction"]), where=f"network {network} ({label})",
+                       residual_force=fmax, stored_energy=start_energy)
+        residual = "ok"
     shutil.rmtree(workdir, ignore_errors=True)
     thermo = scene.get("thermo_every")
     res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
                   velocity_log_per_decade=int(scene["velocity_log_per_decade"]),
                   halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
-                  executable=executable, nprocs=nprocs,
+                  executable=executable, nprocs=nprocs, minimum_energy=start_energy,
                   **{k: section("lammps", config)[k]
                      for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
-    V = relaxed.positions.shape[0]
     ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
            for r in range(ens.replicas)]
+    k_rb = [rigid_body_kinetic(ens.positions[r * V:(r + 1) * V],
+                               ens.velocities[r * V:(r + 1) * V]) for r in range(ens.replicas)]
+    min_above = basin_record(res, start_energy)
     rec = {
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": V, "E": int(len(relaxed.bonds)),
         "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
-        "remove_momentum": bool(scene["remove_momentum"]),
+        "remove_momentum": proto,
         "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
         "R": R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
         "omega_max": omega_max, "dt_limit": dt_limit(omega_max),
@@ -230,10 +251,20 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "max_rel_energy_error": res.max_rel_energy_error,
         "energy_tolerance": float(scene["energy_tolerance"]),
         "initial_kinetic_energy": ek0,
+        "rigid_body_kinetic_energy": [sum(k) for k in k_rb],
+        "rigid_body_kinetic_linear_angular": [list(k) for k in k_rb],
+        "disturbance_energy": res.disturbance_energy.tolist(),
+        "minimum_energy": start_energy,
         "residual_energy": start_energy,
+        "residual_force_max": fmax,
+        "releasable_energy": releasable,
+        "residual_check": residual,
+        **min_above,
         "max_strain": start_strain,
         "stress_free": bool(start_strain <= STRESS_FREE_STRAIN),
         "residual_over_disturbance": start_energy / max(np.mean(ek0), 1e-300),
+        "energy_error_definition": "max|E(t) - E0| / (E0 - E_min), E_min = replicas x "
+                                   "minimum_energy (the relaxed data file's spring energy)",
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
         "provenance": {**provenance(config, res.lammps_version),
                        "lammps_command": " ".join(res.command),
@@ -245,6 +276,31 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     write_json(out_json, rec)
     keep_config(config)
     return rec
+
+
+BASIN_TOLERANCE = 1e-9
+"""E_P - E_min below -BASIN_TOLERANCE x max(E_min, disturbance energy) counts as having
+left the relaxed minimum's basin (rounding of E_P is ~1e-16 of it)."""
+
+
+def basin_record(res, minimum_energy: float) -> dict:
+    """min over t of E_P - E_min per replica (from the per-replica energies, when the run
+    wrote them) and over the ensemble's thermo rows, and whether the run left the basin."""
+    from .analysis.energy import above_minimum
+    from .lammps.log import thermo_blocks
+    from .lammps.outputs import read_ave_time_vector
+
+    R = len(res.disturbance_energy)
+    scale = BASIN_TOLERANCE * max(minimum_energy, float(np.min(res.disturbance_energy)))
+    per = None
+    if "energies" in res.files:
+        _, ev = read_ave_time_vector(res.files["energies"])
+        per = above_minimum(ev[:, :, 1], minimum_energy).min(axis=0).tolist()
+    pe = thermo_blocks(Path(res.log).read_text())[-1]["PotEng"]
+    total = float(np.min(above_minimum(pe, R * minimum_energy)))
+    left = (min(per) < -scale) if per is not None else total < -R * scale
+    return {"min_ep_above_minimum": per, "min_ep_above_minimum_total": total,
+            "left_basin": bool(left)}
 
 
 def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,

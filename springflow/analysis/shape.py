@@ -22,6 +22,26 @@ def spring_energy(positions: np.ndarray, bonds: np.ndarray, k0: float = 1.0,
     return float(0.5 * k0 * np.sum(dl * dl))
 
 
+def spring_forces(positions: np.ndarray, bonds: np.ndarray, k0: float = 1.0,
+                  l0: float = 1.0) -> np.ndarray:
+    """(V, 3) spring force on every particle, -grad sum k0 (l - l0)^2 / 2 (k0 l0)."""
+    x = np.asarray(positions, float)
+    b = np.asarray(bonds)
+    d = x[b[:, 1]] - x[b[:, 0]]
+    ln = np.linalg.norm(d, axis=1)
+    f = (k0 * (ln - l0) / ln)[:, None] * d
+    F = np.zeros_like(x)
+    np.add.at(F, b[:, 0], f)
+    np.add.at(F, b[:, 1], -f)
+    return F
+
+
+def residual_force_max(positions: np.ndarray, bonds: np.ndarray) -> float:
+    """Largest |F| over particles of a network of unit springs (k0 l0): zero at any
+    minimum, stress-free or strained; k0 dl_c is the force of a spring deformed by dl_c."""
+    return float(np.linalg.norm(spring_forces(positions, bonds), axis=1).max())
+
+
 def radius_of_gyration(positions: np.ndarray) -> float:
     """Radius of gyration of equal-mass particles, sqrt(<|x - x_cm|^2>), l0."""
     x = np.asarray(positions, float)

@@ -60,19 +60,23 @@ def gaussian_speed(n: int, mu: float, sigma: float, rng: np.random.Generator) ->
 
 
 def remove_rigid_motion(positions: np.ndarray, velocities: np.ndarray,
-                        masses: np.ndarray | float = 1.0) -> np.ndarray:
-    """Velocities with the total linear and angular momentum removed.
+                        masses: np.ndarray | float = 1.0, angular: bool = True) -> np.ndarray:
+    """Velocities with the total linear (and, with ``angular``, angular) momentum removed.
 
-    Off by default in the workflow, as in the paper: with it the kinetic energy of the
-    centre-of-mass translation and of the rigid rotation (which the springs can never
-    take up) is removed, so E_K/E_P relaxes towards (3V - 6)/E instead of carrying that
-    offset; the total energy is lower than V Gamma^2 / 2 by that amount.
+    Off by default in the workflow, as in the paper. Removing it takes out the kinetic
+    energy of the centre-of-mass translation (and of the rigid rotation), which the
+    springs can never take up: a harmonic network's late E_K/E_P is then V/(V - 2) with
+    only the linear momentum removed and 1 with both, instead of (V + 2)/(V - 2)
+    (:func:`springflow.analysis.energy.equipartition_prediction`). The total energy is
+    lower than V Gamma^2 / 2 by the energy removed.
     """
     x = np.asarray(positions, float)
     v = np.array(velocities, float)
     m = np.broadcast_to(np.asarray(masses, float), (len(x),))
     M = m.sum()
     v -= (m[:, None] * v).sum(axis=0) / M
+    if not angular:
+        return v
     r = x - (m[:, None] * x).sum(axis=0) / M
     L = np.sum(m[:, None] * np.cross(r, v), axis=0)
     inertia = np.einsum("i,ij,ik->jk", m, r, r)

@@ -44,15 +44,20 @@ def disturbance_velocities(n: int, disturbance: dict, rng: np.random.Generator) 
 
 
 def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
-                   replicas: int, seed: int, remove_momentum: bool = False,
+                   replicas: int, seed: int, remove_momentum: bool | str = False,
                    first_replica: int = 0) -> Ensemble:
     """Replicas ``first_replica .. first_replica + replicas - 1`` of a disturbed network.
 
     Replica k's velocities come from :func:`replica_rng` (seed, k) only, so an ensemble and
     the single-replica runs of its members start from identical states.
     A ``breathing`` disturbance displaces every particle radially by ``amplitude`` (l0)
-    with zero velocity instead.
+    with zero velocity instead. ``remove_momentum``: a protocol of
+    :data:`springflow.analysis.energy.PROTOCOLS` (``none``, ``linear``,
+    ``linear+angular``) or a boolean (true: both).
     """
+    from ..analysis.energy import protocol
+
+    proto = protocol(remove_momentum)
     if not isinstance(replicas, int) or replicas < 1:
         raise ValueError(f"replicas must be a positive integer, got {replicas!r}")
     x = np.asarray(positions, float)
@@ -68,8 +73,8 @@ def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
             r = x - c
             xk = x + float(disturbance["amplitude"]) * r / np.linalg.norm(r, axis=1,
                                                                            keepdims=True)
-        if remove_momentum:
-            v = remove_rigid_motion(xk, v)
+        if proto != "none":
+            v = remove_rigid_motion(xk, v, angular=proto == "linear+angular")
         xs.append(xk)
         vs.append(v)
         seeds.append([int(seed), int(k)])

@@ -190,8 +190,24 @@ properties:
         energy_tolerance:
           type: number
           exclusiveMinimum: 0
-          description: a run whose max|E(t) - E0|/E0 exceeds this fails
-        remove_momentum: {type: boolean, default: false}
+          description: a run whose max|E(t) - E0|/(E0 - E_min) exceeds this fails
+        remove_momentum:
+          description: >-
+            momentum removal of each start: none (the paper's protocol), linear (the
+            centre-of-mass velocity), linear+angular (and the rigid rotation); true means
+            linear+angular, false none
+          oneOf:
+            - {type: boolean}
+            - {type: string, enum: [none, linear, "linear+angular"]}
+          default: false
+        residual_fraction:
+          type: number
+          exclusiveMinimum: 0
+          default: 1.0e-3
+          description: >-
+            refuse a job whose relaxed network would still release more than this
+            fraction of the disturbance energy in a further minimization (an unfinished
+            relaxation); the stored energy of a force-free strained minimum is not counted
         velocity_log_per_decade: {type: integer, minimum: 0, default: 0}
         halt_below:
           type: number
