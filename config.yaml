@@ -41,20 +41,51 @@ shapes:
 stress_free_study:
   sizes: [50, 100, 200, 400]
   seeds: [1, 2, 3, 4, 5, 6]
+  methods:                  # other ways of finding stress-free networks (stress_free_study.methods)
+    long_anneal: {starts: 24, anneal_steps: 20000, anneal_T: 0.03}
+    defect_selected: {pool: 24}   # build 24 more seeds, relax the fewest-defect ones first
+  method_sizes: [200]       # config.paper.yaml runs more sizes with a larger budget
+  cpu_budget_s: 30.0        # per (method, V)
+
+# Networks of kind stressfree (e.g. stressfree_n200) are the first seed 1, 2, ... whose
+# amorphous network relaxes stress-free with the relaxation above, within this budget.
+stress_free_search:
+  max_seeds: 24
+  cpu_budget_s: 300.0
 
 # Dynamics scenes (issue: disturbed dynamics). Each (scene, network, disturbance value) is
 # one LAMMPS job integrating `replicas` non-interacting copies in one run. Observables
 # are output cadences in tau0; anything not listed is not computed, stored or dumped.
 scenes:
-  energy_ratio:
-    networks: [regular_7_3, amorphous_V1000]
-    disturbance: {kind: uniform, gamma: [0.01, 0.1, 0.2]}
+  energy_ratio:             # the paper's protocol: no momentum removed. stressfree_n200 and
+                            # amorphous_n200_s1 (a strained minimum) separate prestress
+    networks: [regular_7_3, amorphous_V1000, stressfree_n200, amorphous_n200_s1]
+    disturbance: {kind: uniform, gamma: [1.0e-5, 1.0e-4, 0.01, 0.1, 0.2]}
     replicas: 4
     seed: 1
     duration: 500.0
     dt: 0.01
     energy_tolerance: 1.0e-4
     observables: {energies: 0.1}
+  energy_ratio_nomom:       # the same starts with linear and angular momentum removed
+    networks: [regular_7_3, amorphous_V1000, stressfree_n200]
+    disturbance: {kind: uniform, gamma: [1.0e-5, 1.0e-4, 0.01, 0.1, 0.2]}
+    replicas: 4
+    seed: 1
+    duration: 500.0
+    dt: 0.01
+    energy_tolerance: 1.0e-4
+    remove_momentum: linear+angular
+    observables: {energies: 0.1}
+  energy_ratio_long:        # windows up to ~5 periods of (7,3)'s slowest modes (T ~ 1900)
+    networks: [regular_7_3, stressfree_n200]
+    disturbance: {kind: uniform, gamma: [1.0e-4, 0.01]}
+    replicas: 2
+    seed: 1
+    duration: 10000.0
+    dt: 0.02
+    energy_tolerance: 1.0e-3
+    observables: {energies: 0.5}
   strain_law:               # extra Gamma values for the bond-strain law
     networks: [regular_7_3, amorphous_V1000]
     disturbance: {kind: uniform, gamma: [0.003, 0.03, 0.05, 0.15]}
@@ -76,7 +107,8 @@ scenes:
     observables: {energies: 0.05}
   spectra_table:            # period of omega_M over (7,q), q = 0..7, and amorphous
     networks: [regular_p7_q0, regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4,
-               regular_p7_q5, regular_p7_q6, regular_p7_q7, amorphous_n492_s1]
+               regular_p7_q5, regular_p7_q6, regular_p7_q7, amorphous_n492_s1,
+               stressfree_n200, amorphous_n200_s1]   # the last two: prestress at one V
     disturbance: {kind: uniform, gamma: [1.0e-6, 0.01, 0.2]}
     replicas: 1
     seed: 4
@@ -102,8 +134,9 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0, frames: 50.0}
-  crumpling_amorphous:      # paper Fig. 3(c): same runs, no frames (no snapshot needed)
-    networks: [amorphous_n492_s1]
+  crumpling_amorphous:      # paper Fig. 3(c): same runs, no frames (no snapshot needed);
+                            # the V = 200 pair separates prestress
+    networks: [amorphous_n492_s1, stressfree_n200, amorphous_n200_s1]
     disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
     replicas: 4
     seed: 5
@@ -123,8 +156,8 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0}
-  speeds:                   # paper Fig. 5: uniform starts
-    networks: [regular_10_0, amorphous_n1002_s1]
+  speeds:                   # paper Fig. 5: uniform starts (the V = 200 pair: prestress)
+    networks: [regular_10_0, amorphous_n1002_s1, stressfree_n200, amorphous_n200_s1]
     disturbance: {kind: uniform, gamma: [0.001, 0.01, 0.1, 0.2]}
     replicas: 4
     seed: 6
@@ -151,7 +184,10 @@ modes:
 
 # Product 'energy_ratio' (paper Fig. 4 and the bond-strain law).
 energy_ratio:
-  series_scene: energy_ratio
+  series_scene: energy_ratio          # E_K/E_P(t) panels
+  series_scenes: [energy_ratio, energy_ratio_nomom]   # the Gamma scan, both protocols
+  window_scene: energy_ratio_long     # the window scan
+  windows: [100, 300, 1000, 3000, 9900]
   strain_scenes: [energy_ratio, strain_law]
   late_time: 50.0
   blocks: 10

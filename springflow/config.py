@@ -288,7 +288,10 @@ def check_config(config: dict) -> None:
         _resolve_all("work_precision.networks", wp["networks"], config)
     if er := config.get("energy_ratio"):
         for key, names in (("series_scene", [er["series_scene"]]),
-                           ("strain_scenes", er["strain_scenes"])):
+                           ("strain_scenes", er["strain_scenes"]),
+                           ("series_scenes", er.get("series_scenes") or []),
+                           ("window_scene", [er["window_scene"]] if er.get("window_scene")
+                            else [])):
             # plotted against Gamma: uniform disturbances only
             _need_scenes(config, "energy_ratio", key, names, ["uniform"], "energies")
     check_limits(config)

@@ -12,6 +12,15 @@ from .scenes import scene_cases
 
 MESH = "results/meshes/{network}"
 RELAXED = "results/relaxed/{network}"
+SEARCH = "results/search/{network}/search.json"
+METHOD = "results/stress_free_methods/{method}/n{size}.json"
+
+
+def method_files(config: dict) -> list[str]:
+    """The rows of every (method, V) the stress-free study runs beyond its own networks."""
+    st = config.get("stress_free_study") or {}
+    return [METHOD.format(method=m, size=v) for m in (st.get("methods") or {})
+            for v in st.get("method_sizes") or []]
 PLAN = "results/plan/{network}/omega_max.json"
 MODES = "results/modes/{network}/modes.json"
 RUN = "results/{scene}/{network}/{case}/run.json"

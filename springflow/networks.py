@@ -43,6 +43,13 @@ def _build_amorphous(spec: dict) -> Mesh:
     return amorphous(spec["n"], spec["seed"])
 
 
+def _build_searched(spec: dict) -> Mesh:
+    raise NetworkError(
+        f"a {spec['kind']} network is the result of a seed search (it relaxes LAMMPS "
+        "minimizations): the workflow's stress_free_search job runs it, or call "
+        "springflow.search.find_stress_free and build amorphous(n, seed) with its seed")
+
+
 @dataclass(frozen=True)
 class NetworkKind:
     """One kind of network.
@@ -60,6 +67,8 @@ class NetworkKind:
         a cheap upper bound on omega_max); None if only a build tells
     icosahedral : whether its twelve five-fold vertices span an icosahedron whose faces are
         the reference triangles of the out-of-plane deviation (Caspar--Klug networks)
+    searched : whether the network is found by a seed search (``stressfree``): built from
+        the seed the search job recorded, not from the spec alone
     """
 
     kind: str
@@ -71,6 +80,7 @@ class NetworkKind:
     family: str
     max_coordination: int | None = None
     icosahedral: bool = False
+    searched: bool = False
 
     @property
     def pattern(self) -> re.Pattern:
@@ -94,6 +104,11 @@ KINDS: dict[str, NetworkKind] = {
             kind="amorphous", params={"n": 4, "seed": 0}, prefixes=("n", "s"),
             build=_build_amorphous, size=lambda s: s["n"],
             label=lambda s: f"amorphous, V = {s['n']}", family="amorphous"),
+        NetworkKind(
+            kind="stressfree", params={"n": 4}, prefixes=("n",),
+            build=_build_searched, size=lambda s: s["n"],
+            label=lambda s: f"amorphous, V = {s['n']} (stress-free search)",
+            family="amorphous", searched=True),
     )
 }
 """Every network kind springflow builds, by ``kind``."""
@@ -207,6 +222,11 @@ def family(spec: dict) -> str:
 def icosahedral(spec: dict) -> bool:
     """Whether the network has icosahedral reference triangles (see :class:`NetworkKind`)."""
     return kind_of(spec).icosahedral
+
+
+def searched(spec: dict) -> bool:
+    """Whether the network comes from a seed search (see :class:`NetworkKind`)."""
+    return kind_of(spec).searched
 
 
 def max_coordination(spec: dict) -> int | None:

@@ -26,16 +26,76 @@ from .provenance import keep_config, provenance
 from .records import rel
 
 
-def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str) -> None:
-    """Build network ``spec``; write its LAMMPS data file, mesh and topology JSON."""
+def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str,
+                     search_json: str | None = None) -> None:
+    """Build network ``spec``; write its LAMMPS data file, mesh and topology JSON.
+
+    A searched kind (``stressfree``) is built as the amorphous network of the seed its
+    search job found (``search_json``)."""
     t0 = time.perf_counter()
-    mesh = networks.build(spec)
+    found = None
+    if networks.searched(spec):
+        from .mesh.amorphous import amorphous
+
+        if not search_json:
+            raise ValueError(f"network {name}: a {spec['kind']} network needs its search file")
+        found = json.loads(Path(search_json).read_text())
+        mesh = amorphous(int(found["n"]), int(found["seed"]))
+        mesh.meta["search"] = {"seed": found["seed"], "tried": len(found["tried"]),
+                               "file": rel(search_json)}
+    else:
+        mesh = networks.build(spec)
     topo = topology(mesh)
     write_data(data, mesh.positions, mesh.bonds, title=f"springflow network {name}")
     save_mesh(mesh, npz)
     write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
                       "meta": mesh.meta, "build_seconds": time.perf_counter() - t0,
                       "checksums": {Path(p).name: sha256(p) for p in (data, npz)}})
+
+
+def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
+                 workdir: str, config: dict, executable: str | None = None) -> dict:
+    """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
+    with the configured relaxation; writes the seeds tried and the one found."""
+    from .relax import RelaxStrategy
+    from .search import find_stress_free
+
+    relaxation = {**DEFAULTS["relaxation"], **relaxation}
+    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
+    opts["compressions"] = tuple(opts["compressions"])
+    strategy = RelaxStrategy(**{**opts, "multistart_max_V": None})
+    shutil.rmtree(workdir, ignore_errors=True)
+    rec = find_stress_free(int(spec["n"]), int(search["max_seeds"]),
+                           float(search["cpu_budget_s"]), strategy, workdir,
+                           executable=executable)
+    rec = {"network": {"name": name, **spec}, **rec,
+           "strategy": {**opts, "compressions": list(strategy.compressions)},
+           "provenance": provenance(config)}
+    write_json(out_json, rec)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rec
+
+
+def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: str,
+                 workdir: str, config: dict, executable: str | None = None) -> list[dict]:
+    """One method of the stress-free study on networks of ``n`` particles
+    (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
+    from .relax import RelaxStrategy
+    from .search import method_rows
+
+    relaxation = {**DEFAULTS["relaxation"], **relaxation}
+    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
+    opts["compressions"] = tuple(opts["compressions"])
+    shutil.rmtree(workdir, ignore_errors=True)
+    rows = method_rows(method, n, list(study["seeds"]), study["methods"][method],
+                       RelaxStrategy(**opts), float(study["cpu_budget_s"]), workdir,
+                       executable=executable)
+    write_json(out_json, {"method": method, "V": n, "rows": rows,
+                          "options": study["methods"][method],
+                          "cpu_budget_s": float(study["cpu_budget_s"]),
+                          "provenance": provenance(config)})
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rows
 
 
 def load_built(npz: str, topology_json: str):
@@ -125,14 +185,17 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
 
 
 def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_json: str,
-                thresholds: list[float]) -> dict:
+                thresholds: list[float],
+                quartic_below: float = DEFAULTS["modes"]["quartic_below"]) -> dict:
     """Normal modes of a relaxed network: soft-mode counts, lowest and largest frequency."""
     from .analysis.modes import (
+        ZERO_MODE,
         breathing_rayleigh_omega,
         equipartition_ratio,
         hessian,
         normal_modes,
         soft_mode_counts,
+        soft_modes_with_crossover,
     )
 
     mesh = load_built(npz, topology_json)
@@ -145,8 +208,12 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
            "lowest_nonzero_omegas": m.lowest_nonzero(5),
            "breathing_rayleigh_omega": breathing_rayleigh_omega(x, H),
            "soft_modes": counts,
-           "predicted_ratio_soft": {t: equipartition_ratio(mesh.V, mesh.E, c)
+           "predicted_ratio_soft": {t: equipartition_ratio(mesh.V, c)
                                     for t, c in counts.items()},
+           "predicted_ratio_soft_protocol": "none (K_rb/W = 2/(V - 2))",
+           "zero_modes": int(np.count_nonzero(m.omega2 < ZERO_MODE)) - 6,
+           "zero_mode_threshold": ZERO_MODE,
+           "quartic": soft_modes_with_crossover(x, mesh.bonds, H, m.omega2, quartic_below),
            "predicted_ratio_paper": mesh.V / (mesh.V - 2),
            "omega2_histogram": np.histogram(np.log10(np.clip(m.omega2, 1e-16, None)),
                                             bins=np.arange(-16, 1.5, 0.5))[0].tolist(),

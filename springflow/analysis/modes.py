@@ -40,6 +40,11 @@ def hessian(positions: np.ndarray, bonds: np.ndarray, k0: float | np.ndarray = 1
     return H.tocsr()
 
 
+ZERO_MODE = 1e-10
+"""omega^2 (k0/m) below which a vibrational mode counts as exactly zero (a mechanism:
+no harmonic stiffness at all); the rigid-body eigenvalues sit at ~1e-13."""
+
+
 @dataclass(frozen=True)
 class Modes:
     """Normal-mode summary (m = 1).
@@ -103,16 +108,88 @@ def _largest_eigenvalue(H) -> np.ndarray:
     return scipy.sparse.linalg.eigsh(H, k=1, which="LA", v0=v0, return_eigenvectors=False)
 
 
-def equipartition_ratio(V: int, E: int, soft: int = 0) -> float:
-    """E_K/E_P predicted by equipartition with ``soft`` quartic modes.
+def rigid_fraction(V: int, protocol: str = "none") -> float:
+    """Expected K_rb / (E0 - K_rb) of a uniform start: 2/(V - 2) with no momentum removed,
+    1/(V - 2) with only the linear momentum removed, 0 with both (see
+    :func:`springflow.analysis.energy.equipartition_prediction`)."""
+    return {"none": 2.0 / (V - 2), "linear": 1.0 / (V - 2), "linear+angular": 0.0}[protocol]
 
-    3V kinetic degrees of freedom (the six rigid-body ones keep their initial share); of
-    the 3V - 6 vibrational modes, ``soft`` have no harmonic stiffness: to lowest order their
-    energy is quartic, and the virial theorem gives them <E_P> = k_B T / 4 instead of
-    k_B T / 2. With soft = 0 and E = 3V - 6 this is the paper's V/(V - 2).
+
+def equipartition_ratio(V: int, soft: int = 0, rigid: float | None = None) -> float:
+    """E_K/E_P predicted by equipartition with ``soft`` quartic vibrational modes.
+
+    The six rigid-body modes keep their initial kinetic energy K_rb = ``rigid`` x W, W
+    the vibrational energy (default: the expectation for no momentum removal,
+    :func:`rigid_fraction`); the N = 3V - 6 vibrational modes share W at one temperature:
+    a harmonic mode holds <K> = <U> = kT/2, a quartic one (no harmonic stiffness) <K> =
+    kT/2 and <U> = kT/4 (virial theorem). With W = kT (N_h + 3 N_q / 4):
+
+        E_K/E_P = (f D + N/2) / (N_h/2 + N_q/4),  D = N_h + 3 N_q/4,  f = K_rb/W.
+
+    With soft = 0 this is 1 + 2 f: (V + 2)/(V - 2) with no removal, V/(V - 2) with the
+    linear momentum removed, 1 with both.
     """
-    harmonic = 3 * V - 6 - soft
-    return 3 * V / (harmonic + soft / 2.0)
+    f = rigid_fraction(V) if rigid is None else float(rigid)
+    n = 3 * V - 6
+    nh, nq = n - soft, soft
+    return (f * (nh + 0.75 * nq) + n / 2) / (nh / 2 + nq / 4)
+
+
+def quartic_stiffness(positions: np.ndarray, bonds: np.ndarray,
+                      vectors: np.ndarray) -> np.ndarray:
+    """Leading quartic coefficient c4 of the spring energy along each unit mode vector.
+
+    Along a displacement a u, bond b stretches by a n.D + a^2 |D_perp|^2 / (2 l) + O(a^3)
+    (D the difference of u at its ends, n the bond direction); for a soft mode n.D ~ 0 on
+    every bond, so E(a) - E(0) = omega^2 a^2 / 2 + c4 a^4 with c4 = sum_b |D_perp|^4 / 8
+    (k0 = l0 = 1).
+
+    Parameters
+    ----------
+    vectors : (3V, K) unit mode vectors (columns)
+    """
+    x = np.asarray(positions, float)
+    b = np.asarray(bonds)
+    d = x[b[:, 1]] - x[b[:, 0]]
+    ln = np.linalg.norm(d, axis=1)
+    n = d / ln[:, None]
+    U = np.asarray(vectors, float).reshape(len(x), 3, -1)
+    D = U[b[:, 1]] - U[b[:, 0]]                       # (E, 3, K)
+    par = np.einsum("ei,eik->ek", n, D)
+    perp2 = np.einsum("eik,eik->ek", D, D) - par ** 2
+    return np.sum(perp2 ** 2 / (8 * ln[:, None] ** 2), axis=0)
+
+
+def crossover_gamma(omega2: np.ndarray, c4: np.ndarray, V: int) -> np.ndarray:
+    """Gamma above which a soft mode acts quartic (l0/tau0).
+
+    The quartic term equals the harmonic one at the energy E_c = omega^4 / (4 c4); a
+    uniform start of speed Gamma gives every vibrational mode about V Gamma^2 / (2 (3V -
+    6)), so Gamma_x = sqrt(2 (3V - 6) E_c / V). Zero modes (omega^2 <= 0) have Gamma_x = 0.
+    """
+    w2 = np.clip(np.asarray(omega2, float), 0.0, None)
+    ec = w2 ** 2 / (4 * np.asarray(c4, float))
+    return np.sqrt(2 * (3 * V - 6) * ec / V)
+
+
+def soft_modes_with_crossover(positions: np.ndarray, bonds: np.ndarray, H,
+                              omega2: np.ndarray, omega2_below: float,
+                              max_modes: int = 300) -> dict:
+    """The vibrational modes with omega^2 < ``omega2_below`` (the six rigid ones excluded;
+    at most ``max_modes``): omega^2, quartic coefficient c4 and crossover Gamma.
+
+    ``omega2``: every eigenvalue of ``H`` (sorted); the vectors come from a dense ``eigh``
+    of the lowest ones only.
+    """
+    V = len(positions)
+    k = min(int(np.count_nonzero(np.asarray(omega2) < omega2_below)), 6 + max_modes)
+    if k <= 6:
+        return {"omega2": [], "c4": [], "gamma_crossover": [], "below": omega2_below}
+    vals, vecs = scipy.linalg.eigh(H.toarray(), subset_by_index=[0, k - 1])
+    vals, vecs = vals[6:], vecs[:, 6:]
+    c4 = quartic_stiffness(positions, bonds, vecs)
+    return {"omega2": vals.tolist(), "c4": c4.tolist(),
+            "gamma_crossover": crossover_gamma(vals, c4, V).tolist(), "below": omega2_below}
 
 
 def soft_mode_counts(omega2: np.ndarray, thresholds: list[float]) -> dict[str, int]:
@@ -128,11 +205,15 @@ def breathing_rayleigh_omega(positions: np.ndarray, H) -> float:
     return float(np.sqrt(u @ (H @ u) / (u @ u)))
 
 
-def soft_modes_explaining(ratio: float, V: int, omega2: np.ndarray) -> dict:
+def soft_modes_explaining(ratio: float, V: int, omega2: np.ndarray,
+                          rigid: float | None = None) -> dict:
     """How many quartic soft modes would explain a measured E_K/E_P (inverting
-    :func:`equipartition_ratio` with E = 3V - 6), and the omega^2 below which the Hessian
+    :func:`equipartition_ratio` for ``soft``), and the omega^2 below which the Hessian
     has that many."""
-    needed = 2.0 * (3 * V - 6 - 3 * V / ratio)
+    f = rigid_fraction(V) if rigid is None else float(rigid)
+    n = 3 * V - 6
+    # ratio (N/2 - N_q/4) = f (N - N_q/4) + N/2  ->  N_q
+    needed = (ratio * n / 2 - f * n - n / 2) / (ratio / 4 - f / 4) if ratio > f else 0.0
     w2 = np.sort(omega2)[6:]
     k = int(np.clip(np.ceil(needed), 0, len(w2)))
     return {"soft_modes_needed": float(needed),

@@ -9,11 +9,13 @@ from ..defaults import STRESS_FREE_STRAIN
 from . import STYLE
 
 
-def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]):
-    """Three panels: fraction stress-free vs V, vs number of seven-fold vertices, and the
-    residual strain of every network against its seven-fold count."""
+def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict],
+                           methods: list[dict] = ()):
+    """Four panels: fraction stress-free vs V, vs number of seven-fold vertices, the
+    residual strain of every network against its seven-fold count, and each method's
+    success rate against V (95% Wilson intervals, CPU seconds annotated)."""
     plt.rcParams.update(STYLE)
-    fig, axes = plt.subplots(1, 3, figsize=(10, 3.2), constrained_layout=True)
+    fig, axes = plt.subplots(1, 4, figsize=(13.5, 3.3), constrained_layout=True)
     for ax, groups, key, xlabel in ((axes[0], by_V, "V", "number of particles V"),
                                     (axes[1], by_n7, "n7", "number of seven-fold vertices")):
         xs = np.array([g[key] for g in groups], float)
@@ -38,4 +40,24 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
            ylabel=r"max$|\ell-\ell_0|/\ell_0$")
     fig.colorbar(sc, ax=ax, label="V")
     ax.legend(loc="center right", fontsize=7)
+    ax = axes[3]
+    names = list(dict.fromkeys(m["method"] for m in methods))
+    for k, name in enumerate(names):
+        sel = sorted((m for m in methods if m["method"] == name and m["tried"]),
+                     key=lambda m: m["V"])
+        if not sel:
+            continue
+        x = np.array([m["V"] for m in sel], float) * (1 + 0.03 * (k - len(names) / 2))
+        f = np.array([m["fraction"] for m in sel])
+        err = np.array([[m["fraction"] - m["low"] for m in sel],
+                        [m["high"] - m["fraction"] for m in sel]])
+        ax.errorbar(x, f, yerr=err, fmt="os^Dv"[k % 5] + "-", ms=4, capsize=2, lw=0.8,
+                    label=name)
+        for xi, m in zip(x, sel, strict=True):
+            ax.annotate(f"{m['stress_free']}/{m['tried']}, {m['cpu_seconds']:.0f} s",
+                        (xi, m["fraction"]), textcoords="offset points", xytext=(3, -9),
+                        fontsize=5.5)
+    ax.set(xscale="log", xlabel="number of particles V", ylabel="fraction stress-free",
+           ylim=(-0.05, 1.1), title="methods (95% Wilson)")
+    ax.legend(fontsize=6.5)
     return fig

@@ -60,3 +60,49 @@ def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: 
         keep_config(config)
     write_json(out_json, data)
     return data
+
+
+def prestress_comparison(rows: list[dict], value: str, match: tuple[str, ...] = ("gamma",),
+                         err: str | None = None) -> dict:
+    """The effect of prestress on ``value``: a stress-free and a strained amorphous network
+    of the same V (the largest V among ``rows`` that has both), compared case by case.
+
+    Networks of different V are never compared (that would mix prestress with size).
+    Each row needs ``network`` (spec), ``name``, ``V``, ``stress_free``, ``max_strain``
+    and the ``match`` keys.
+    """
+    from .. import networks
+
+    amorph = [r for r in rows if networks.family(r["network"]) == "amorphous"]
+    both = sorted({r["V"] for r in amorph if r["stress_free"]}
+                  & {r["V"] for r in amorph if not r["stress_free"]})
+    if not both:
+        return {"V": None, "note": "no V has both a stress-free and a strained amorphous "
+                                   "network here: prestress is not separated"}
+    V = both[-1]
+    free = [r for r in amorph if r["V"] == V and r["stress_free"]]
+    strained = [r for r in amorph if r["V"] == V and not r["stress_free"]]
+    a_name, b_name = free[0]["name"], strained[0]["name"]
+    out = []
+    for a in (r for r in free if r["name"] == a_name):
+        b = next((r for r in strained if r["name"] == b_name
+                  and all(r[k] == a[k] for k in match)), None)
+        if b is None or a[value] is None or b[value] is None:
+            continue
+        row = {**{k: a[k] for k in match}, "stress_free": a[value], "strained": b[value],
+               "difference": b[value] - a[value],
+               "relative": (b[value] - a[value]) / a[value] if a[value] else None}
+        if err and a.get(err) is not None and b.get(err) is not None:
+            e = (a[err] ** 2 + b[err] ** 2) ** 0.5
+            row.update(err=e, sigmas=row["difference"] / e if e > 0 else None)
+        out.append(row)
+    sig = [abs(c["sigmas"]) for c in out if c.get("sigmas") is not None]
+    rel = [abs(c["relative"]) for c in out if c.get("relative") is not None]
+    effect = (f"{value}: strained minus stress-free differs by up to {max(rel):.1%}"
+              if rel else f"{value}: no matching cases")
+    if sig:
+        effect += f" ({max(sig):.1f} sigma at most; {sum(s > 3 for s in sig)} of {len(sig)} " \
+                  "cases beyond 3 sigma)"
+    return {"V": V, "stress_free_network": a_name, "strained_network": b_name,
+            "strained_max_strain": strained[0]["max_strain"], "observable": value,
+            "comparisons": out, "effect": effect}

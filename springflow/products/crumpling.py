@@ -7,6 +7,7 @@ from .. import layout, networks
 from ..analysis import crumpling as cr
 from ..defaults import section
 from ..records import net_spec, provenance
+from .base import prestress_comparison
 
 NAME = "crumpling"
 CATEGORY = "Dynamics"
@@ -51,6 +52,8 @@ def collapse_row(run, threshold: float) -> dict:
             "gamma": run["disturbance"]["gamma"], "replicas": run["replicas"],
             "collapsed": int(collapsed.sum()), "window": run["duration"],
             "median_tau_c": s.median, "ci_low": s.ci_low, "ci_high": s.ci_high,
+            "fraction_collapsed": float(collapsed.mean()),
+            "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "tau_c": times.tolist(), "censored": (~collapsed).tolist(), "run": run.path}
 
 
@@ -87,6 +90,8 @@ def measure(records: dict, options: dict) -> dict:
     snapshots = snapshots_of(snap_run) if snap_run is not None else []
     return {"product": NAME, "threshold": threshold, "collapse": collapse,
             "gamma_c": gamma_c, "definition": definition(threshold),
+            "prestress": {v: prestress_comparison(collapse, v)
+                          for v in ("fraction_collapsed", "median_tau_c")},
             "snapshot_times": [t for t, _ in snapshots], "paper": PAPER,
             "runs": provenance(runs),
             "_series": series, "_snapshots": snapshots, "_snap_run": snap_run,

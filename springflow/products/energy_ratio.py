@@ -1,70 +1,167 @@
 """Product ``energy_ratio`` (paper Fig. 4 and Sec. III C): E_K/E_P against time, its
-late-time value, and the bond-strain law."""
+late-time value above the relaxed minimum beside the equipartition readings, scans in
+Gamma and in the averaging window, the hypotheses that could explain it, and the
+bond-strain law.
+
+Every E_P here is E_P - E_min, E_min the spring energy stored in the relaxed network
+the run started from (measured by the NVE job from its data file; zero for a stress-free
+network). The raw ratio is kept as ``late_ratio_raw``.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
 from .. import layout
-from ..analysis.energy import late_ratio, mean_squared_strain
-from ..analysis.modes import soft_modes_explaining
+from ..analysis.energy import (
+    above_minimum,
+    equipartition_prediction,
+    late_ratio,
+    mean_squared_strain,
+    rigid_body_prediction,
+)
+from ..analysis.modes import equipartition_ratio, soft_modes_explaining
 from ..defaults import section
 from ..records import net_spec, network_of
+from .base import prestress_comparison
 
 NAME = "energy_ratio"
 CATEGORY = "Dynamics"
-CAPTION = ('E_K/E_P against time (replica means) with the references 1, V/(V-2) and the soft- '
-           'mode prediction; late-time mean squared bond strain against Gamma with (V/2E) '
-           'Gamma^2 (paper Fig. 4).')
+CAPTION = ('E_K/E_P (E_P above the relaxed minimum) against time with its equipartition '
+           'readings; the late ratio against Gamma and against the averaging window, with '
+           'and without momentum removal; late-time mean squared bond strain against Gamma '
+           'with (V/2E) Gamma^2 (paper Fig. 4).')
 """Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"late_ratio": "V/(V - 2)", "strain_law": "(V/2E) Gamma^2"}
-NOTES = ("late_ratio = <E_K>/<E_P> over t >= late_time, error from block averages "
-         "(blocks per replica x replicas). predicted_ratio = V/(V-2) (paper); "
-         "predicted_ratio_soft_modes treats the Hessian's soft modes (omega^2 below "
-         "each threshold) as quartic, <E_P> = kT/4 each. mean_sq_strain = "
-         "2<E_P>/(k0 E), exact for uniform springs; it includes the relaxed "
-         "network's residual strain (residual_mean_sq_strain).")
+NOTES = ("late_ratio = <E_K>/<E_P - E_min> over t >= late_time (E_min: the relaxed network's "
+         "stored spring energy), error from block averages (blocks per replica x replicas); "
+         "late_ratio_raw uses E_P itself. paper_prediction = V/(V-2). "
+         "predicted_equipartition: the harmonic ensemble mean for the case's protocol "
+         "((V+2)/(V-2) with no momentum removed, V/(V-2) with the linear momentum removed, "
+         "1 with linear and angular): the six rigid-body modes keep their initial kinetic "
+         "energy K_rb. predicted_per_replica: 1 + 2 K_rb/(E0 - K_rb) from each replica's "
+         "measured K_rb; predicted_from_rigid_body pools them as the late ratio does. "
+         "mean_sq_strain = 2<E_P - E_min>/(k0 E): the strain the disturbance adds.")
+HYPOTHESES = {
+    "rigid_body_share": "harmonic vibrations; the rigid-body modes keep their initial "
+                        "kinetic energy: late_ratio = predicted_from_rigid_body",
+    "zero_modes_quartic": "exactly-zero (omega^2 < 1e-10) vibrational modes are quartic "
+                          "(<K> = 2<U>) at every Gamma: a Gamma-independent excess",
+    "soft_modes_crossover": "soft non-zero modes act quartic above their crossover Gamma "
+                            "(omega^4/(4 c4) from the Hessian): the excess grows from zero "
+                            "below the crossovers to the all-quartic value above",
+    "incomplete_equilibration": "the slowest modes have not equilibrated within the "
+                                "window: the ratio drifts with the averaging window",
+}
+SIGMAS = 3.0
+"""A hypothesis fits a measurement within this many standard errors."""
 
 
 def inputs(config: dict) -> dict[str, list[str]]:
-    er = config["energy_ratio"]
-    return {"series": layout.scene_runs(config, er["series_scene"]),
+    er = section("energy_ratio", config)
+    series = series_scenes(config)
+    windows = [er["window_scene"]] if er.get("window_scene") else []
+    return {"series": layout.runs_of(config, series),
+            "window": layout.runs_of(config, windows),
             "strain": layout.runs_of(config, er["strain_scenes"]),
-            "modes": layout.modes_files(layout.scene_networks(config, er["series_scene"]))}
+            "modes": layout.modes_files(layout.scene_networks(config, *series, *windows))}
+
+
+def series_scenes(config: dict) -> list[str]:
+    er = section("energy_ratio", config)
+    return list(dict.fromkeys([er["series_scene"], *(er.get("series_scenes") or [])]))
 
 
 def options(config: dict) -> dict:
     er = section("energy_ratio", config)
-    return {"late_time": float(er["late_time"]), "blocks": int(er["blocks"])}
+    return {"late_time": float(er["late_time"]), "blocks": int(er["blocks"]),
+            "series_scene": er["series_scene"], "windows": [float(w) for w in er["windows"]]}
 
 
-def ratio_case(run, modes: dict, late_time: float, blocks: int) -> dict:
-    """The late-time E_K/E_P of one run beside its predictions."""
+def _quartic_count(mode: dict, gamma: float) -> tuple[int, int]:
+    """(exactly-zero vibrational modes, modes quartic at ``gamma`` by their crossover)."""
+    zero = max(int(mode.get("zero_modes", 0)), 0)
+    cross = np.asarray(mode.get("quartic", {}).get("gamma_crossover", []), float)
+    w2 = np.asarray(mode.get("quartic", {}).get("omega2", []), float)
+    soft = int(np.count_nonzero((cross < gamma) & (w2 >= mode.get("zero_mode_threshold",
+                                                                    1e-10))))
+    return zero, zero + soft
+
+
+def ratio_case(run, modes: dict, late_time: float, blocks: int,
+               t_end: float | None = None) -> dict:
+    """The late-time E_K/E_P of one run (E_P above the minimum) beside its predictions."""
     t, ek, ep = run.energies()
-    lr = late_ratio(t, ek, ep, late_time, blocks)
+    e_min = float(run["minimum_energy"])
+    epa = above_minimum(ep, e_min)
+    lr = late_ratio(t, ek, epa, late_time, blocks, t_end)
+    raw = late_ratio(t, ek, ep, late_time, blocks, t_end)
+    sel = (t >= late_time) & (t <= (t_end if t_end is not None else t[-1]))
+    per_rep = ek[sel].mean(axis=0) / epa[sel].mean(axis=0)
     m = modes[run["network"]["name"]]
     V, E = run["V"], run["E"]
+    g = run["disturbance"]["gamma"]
+    proto = run["remove_momentum"]
+    k_rb = np.asarray(run["rigid_body_kinetic_energy"], float)
+    e0 = np.asarray(run["disturbance_energy"], float)
+    per_pred, pooled = rigid_body_prediction(k_rb, e0)
+    f = float(k_rb.sum() / (e0 - k_rb).sum())
+    zero, quartic = _quartic_count(m, g)
+    left = bool(run["left_basin"])
     return {
-        "network": net_spec(run), "name": run["network"]["name"], "V": V, "E": E,
-        "gamma": run["disturbance"]["gamma"], "replicas": run["replicas"],
-        "late_ratio": lr.mean, "late_ratio_err": lr.error,
-        "late_window": [late_time, float(t[-1])],
-        "predicted_ratio": V / (V - 2),
-        "predicted_ratio_soft_modes": m["predicted_ratio_soft"],
+        "network": net_spec(run), "name": run["network"]["name"], "scene": run["scene"],
+        "V": V, "E": E, "gamma": g, "replicas": run["replicas"], "remove_momentum": proto,
+        "late_ratio": lr.mean, "late_ratio_err": lr.error, "late_ratio_raw": raw.mean,
+        "late_ratio_per_replica": per_rep.tolist(),
+        "late_window": [late_time, float(t[sel][-1])],
+        "paper_prediction": V / (V - 2),
+        "predicted_equipartition": equipartition_prediction(V, proto),
+        "predicted_per_replica": per_pred.tolist(),
+        "predicted_from_rigid_body": pooled,
+        "rigid_fraction": f,
+        "predicted_zero_modes_quartic": equipartition_ratio(V, zero, f),
+        "predicted_soft_modes_crossover": equipartition_ratio(V, quartic, f),
+        "zero_modes": zero, "quartic_modes_at_gamma": quartic,
+        "predicted_ratio_soft_modes": {thr: equipartition_ratio(V, c, f)
+                                       for thr, c in m["soft_modes"].items()},
         "soft_modes": m["soft_modes"],
-        "deviation_sigma": (lr.mean - V / (V - 2)) / lr.error if lr.error > 0 else None,
-        **soft_modes_explaining(lr.mean, V, np.asarray(m["omega2"])),
+        "deviation_sigma_paper": (lr.mean - V / (V - 2)) / lr.error if lr.error > 0 else None,
+        "deviation_sigma_rigid_body": (lr.mean - pooled) / lr.error if lr.error > 0 else None,
+        **soft_modes_explaining(lr.mean, V, np.asarray(m["omega2"]), f),
         "max_rel_energy_error": run["max_rel_energy_error"], "dt": run["dt"],
-        "stress_free": run["stress_free"], "residual_energy": run["residual_energy"],
+        "stress_free": run["stress_free"], "max_strain": run["max_strain"],
+        "minimum_energy": e_min, "min_ep_above_minimum": run["min_ep_above_minimum"],
+        "left_basin": left,
+        "basin_note": ("the run went below its minimum's energy: it left the basin, and its "
+                       "ratio is not that of vibrations about the relaxed network") if left
+        else "stayed in the relaxed minimum's basin",
         "residual_over_disturbance": run["residual_over_disturbance"],
         "run": run.path,
     }
 
 
+def window_rows(run, late_time: float, windows: list[float], blocks: int) -> list[dict]:
+    """The late ratio of one long run over [late_time, late_time + w] for each window w."""
+    t, ek, ep = run.energies()
+    epa = above_minimum(ep, float(run["minimum_energy"]))
+    rows = []
+    for w in windows:
+        if late_time + w > t[-1] + 1e-9:
+            continue
+        lr = late_ratio(t, ek, epa, late_time, blocks, late_time + w)
+        rows.append({"name": run["network"]["name"], "gamma": run["disturbance"]["gamma"],
+                     "remove_momentum": run["remove_momentum"], "window": w,
+                     "t_start": late_time, "late_ratio": lr.mean, "late_ratio_err": lr.error,
+                     "stress_free": run["stress_free"], "run": run.path})
+    return rows
+
+
 def strain_row(run, late_time: float) -> dict:
-    """The late-time mean squared bond strain of one run against (V/2E) Gamma^2."""
+    """The late-time mean squared bond strain the disturbance adds, against (V/2E) Gamma^2."""
     t, _, ep = run.energies()
-    msq = mean_squared_strain(ep[t >= late_time], run["E"])
+    e_min = float(run["minimum_energy"])
+    msq = mean_squared_strain(above_minimum(ep[t >= late_time], e_min), run["E"])
+    raw = mean_squared_strain(ep[t >= late_time], run["E"])
     per_rep = msq.mean(axis=0)
     g = run["disturbance"]["gamma"]
     predicted = run["V"] / (2 * run["E"]) * g * g
@@ -74,23 +171,141 @@ def strain_row(run, late_time: float) -> dict:
         "mean_sq_strain": float(msq.mean()),
         "mean_sq_strain_err": float(per_rep.std(ddof=1) / np.sqrt(len(per_rep)))
         if len(per_rep) > 1 else None,
+        "mean_sq_strain_raw": float(raw.mean()),
         "predicted": predicted,
         "ratio_to_predicted": float(msq.mean()) / predicted,
-        "residual_mean_sq_strain": 2 * run["residual_energy"] / run["E"],
+        "residual_mean_sq_strain": 2 * e_min / run["E"],
+        "stress_free": run["stress_free"], "max_strain": run["max_strain"],
+        "left_basin": bool(run["left_basin"]),
         "max_rel_energy_error": run["max_rel_energy_error"], "dt": run["dt"],
         "run": run.path,
     }
+
+
+def _fits(measured: float, err: float, predicted: float) -> bool:
+    return abs(measured - predicted) <= SIGMAS * max(err, 1e-12)
+
+
+def explain(cases: list[dict], windows: list[dict]) -> list[dict]:
+    """Each hypothesis of :data:`HYPOTHESES` tested per network against the measured
+    late ratios (all Gamma and protocols) and the window scan."""
+    out = []
+    for name in dict.fromkeys(c["name"] for c in cases):
+        own = sorted((c for c in cases if c["name"] == name),
+                     key=lambda c: (c["remove_momentum"], c["gamma"]))
+        label = {"name": name, "stress_free": own[0]["stress_free"],
+                 "max_strain": own[0]["max_strain"]}
+        points = [{"gamma": c["gamma"], "remove_momentum": c["remove_momentum"],
+                   "late_ratio": c["late_ratio"], "err": c["late_ratio_err"]} for c in own]
+        for hyp, key in (("rigid_body_share", "predicted_from_rigid_body"),
+                         ("zero_modes_quartic", "predicted_zero_modes_quartic"),
+                         ("soft_modes_crossover", "predicted_soft_modes_crossover")):
+            pred = [c[key] for c in own]
+            fit = [_fits(c["late_ratio"], c["late_ratio_err"], p) for c, p in zip(own, pred,
+                                                                                 strict=True)]
+            gammas = sorted({c["gamma"] for c in own})
+            fits_at = [g for g in gammas
+                       if all(f for c, f in zip(own, fit, strict=True) if c["gamma"] == g)]
+            out.append({**label, "hypothesis": hyp, "statement": HYPOTHESES[hyp],
+                        "predicts": [{**pt, "predicted": p} for pt, p in zip(points, pred,
+                                                                             strict=True)],
+                        "measured": [{**pt, "sigmas": (pt["late_ratio"] - p) / pt["err"]
+                                      if pt["err"] > 0 else None}
+                                     for pt, p in zip(points, pred, strict=True)],
+                        "fits": f"{sum(fit)} of {len(fit)} cases within {SIGMAS:g} sigma",
+                        "fits_at_gamma": fits_at,
+                        "fails_at_gamma": [g for g in gammas if g not in fits_at],
+                        "supported": bool(all(fit))})
+        wins = [w for w in windows if w["name"] == name]
+        by = {}
+        for w in wins:
+            by.setdefault((w["gamma"], w["remove_momentum"]), []).append(w)
+        drift = []
+        for (g, proto), rows in sorted(by.items()):
+            rows.sort(key=lambda r: r["window"])
+            if len(rows) < 2:
+                continue
+            a, b = rows[0], rows[-1]
+            err = np.hypot(a["late_ratio_err"], b["late_ratio_err"])
+            drift.append({"gamma": g, "remove_momentum": proto, "shortest": a["window"],
+                          "longest": b["window"], "ratio_shortest": a["late_ratio"],
+                          "ratio_longest": b["late_ratio"],
+                          "drift": b["late_ratio"] - a["late_ratio"],
+                          "sigmas": (b["late_ratio"] - a["late_ratio"]) / err if err else None})
+        out.append({**label, "hypothesis": "incomplete_equilibration",
+                    "statement": HYPOTHESES["incomplete_equilibration"],
+                    "predicts": "the late ratio changes with the averaging window by more than "
+                                f"{SIGMAS:g} sigma",
+                    "measured": drift or "no window scan for this network",
+                    "supported": bool(drift) and any(abs(d["sigmas"] or 0) > SIGMAS
+                                                     for d in drift)})
+    return out
+
+
+def summarize(explanation: list[dict]) -> list[dict]:
+    """Per network: at which Gamma each hypothesis fits, and where none does."""
+    out = []
+    for name in dict.fromkeys(e["name"] for e in explanation):
+        own = {e["hypothesis"]: e for e in explanation if e["name"] == name}
+        static = [h for h in ("rigid_body_share", "zero_modes_quartic",
+                              "soft_modes_crossover") if h in own]
+        gammas = sorted({g for h in static for g in own[h]["fits_at_gamma"]
+                         + own[h]["fails_at_gamma"]})
+        none_fit = [g for g in gammas if all(g in own[h]["fails_at_gamma"] for h in static)]
+        eq = own.get("incomplete_equilibration", {})
+        parts = [f"{h} fits at Gamma = {', '.join(f'{g:g}' for g in own[h]['fits_at_gamma'])}"
+                 if own[h]["fits_at_gamma"] else f"{h} fits at no Gamma" for h in static]
+        if eq.get("supported"):
+            parts.append("the ratio drifts with the averaging window (incomplete "
+                         "equilibration of the slowest modes)")
+        elif isinstance(eq.get("measured"), list):
+            parts.append("no drift with the averaging window beyond 3 sigma")
+        if none_fit:
+            parts.append(f"none fits at Gamma = {', '.join(f'{g:g}' for g in none_fit)}: the "
+                         "excess there is beyond the soft-mode crossover count (anharmonic, "
+                         "large-strain vibrations are not in any of these hypotheses)")
+        out.append({"name": name, "stress_free": own[static[0]]["stress_free"],
+                    "none_fits_at_gamma": none_fit, "summary": "; ".join(parts)})
+    return out
 
 
 def measure(records: dict, options: dict) -> dict:
     late_time, blocks = options["late_time"], options["blocks"]
     modes = {network_of(m.path): dict(m) for m in records["modes"]}
     cases = [ratio_case(run, modes, late_time, blocks) for run in records["series"]]
+    gamma_scan = [{"name": c["name"], "gamma": c["gamma"], "scene": c["scene"],
+                   "remove_momentum": c["remove_momentum"], "late_ratio": c["late_ratio"],
+                   "late_ratio_err": c["late_ratio_err"], "window": c["late_window"],
+                   "stress_free": c["stress_free"], "max_strain": c["max_strain"],
+                   "predicted_from_rigid_body": c["predicted_from_rigid_body"],
+                   "predicted_zero_modes_quartic": c["predicted_zero_modes_quartic"],
+                   "predicted_soft_modes_crossover": c["predicted_soft_modes_crossover"]}
+                  for c in cases]
+    window_scan = [row for run in records["window"]
+                   for row in window_rows(run, late_time, options["windows"], blocks)]
+    window_cases = [ratio_case(run, modes, late_time, blocks) for run in records["window"]]
     strain = [strain_row(run, late_time) for run in records["strain"]]
-    series = [(run, *run.energies()) for run in records["series"]]
+    series = [(run, *run.energies()) for run in records["series"]
+              if run["scene"] == options["series_scene"]]
+    quartic = {name: {"zero_modes": m.get("zero_modes"),
+                      "crossover_gamma_range": [min(m["quartic"]["gamma_crossover"]),
+                                                max(m["quartic"]["gamma_crossover"])]
+                      if m.get("quartic", {}).get("gamma_crossover") else None,
+                      "modes_below": m.get("quartic", {}).get("below"),
+                      "lowest_nonzero_omegas": m.get("lowest_nonzero_omegas")}
+               for name, m in modes.items()}
     return {"product": NAME, "late_time": late_time, "blocks": blocks, "cases": cases,
-            "strain_law": strain, "modes": modes, "notes": NOTES,
-            "runs": [r.path for r in [*records["series"], *records["strain"]]],
+            "gamma_scan": gamma_scan, "window_scan": window_scan,
+            "window_cases": window_cases,
+            "explanation": (explanation := explain(cases + window_cases, window_scan)),
+            "explanation_summary": summarize(explanation),
+            "prestress": prestress_comparison(
+                [c for c in cases if c["scene"] == options["series_scene"]], "late_ratio",
+                ("gamma", "remove_momentum"), "late_ratio_err"),
+            "strain_law": strain, "modes": modes, "soft_modes_summary": quartic,
+            "hypotheses": HYPOTHESES, "notes": NOTES,
+            "runs": [r.path for r in [*records["series"], *records["window"],
+                                      *records["strain"]]],
             "_series": series}
 
 
@@ -98,4 +313,4 @@ def plot(result: dict):
     from ..plotting.energy import plot_energy_ratio
 
     return plot_energy_ratio(result["_series"], result["cases"], result["strain_law"],
-                             result["late_time"])
+                             result["late_time"], result["gamma_scan"], result["window_scan"])

@@ -9,6 +9,7 @@ from .. import layout
 from ..analysis import spectra as sp
 from ..defaults import SPECTRA_DOMINANT, section
 from ..records import net_spec, network_of, provenance
+from .base import prestress_comparison
 
 NAME = "spectra"
 CATEGORY = "Dynamics"
@@ -75,6 +76,7 @@ def table_row(run, fraction: float, modes: dict) -> dict:
             "gamma": run["disturbance"]["gamma"], "omega_M": w,
             "period_M": 2 * np.pi / w, "window": [0.0, float(t[-1])],
             "omega_max_hessian": modes.get(run["network"]["name"], {}).get("omega_max"),
+            "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "run": run.path}
 
 
@@ -111,6 +113,7 @@ def measure(records: dict, options: dict) -> dict:
                       for b in breathing],
         "table_period_M_range": [min(periods), max(periods)] if periods else None,
         "omega_M_rule": omega_M_rule(fraction), "paper": PAPER,
+        "prestress": prestress_comparison(table, "period_M"),
         "runs": provenance(runs),
         "_panels": panels, "_breathing": breathing,
     }

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from .. import layout
 from ..records import net_spec, provenance
+from .base import prestress_comparison
 
 NAME = "speeds"
 CATEGORY = "Dynamics"
@@ -37,7 +38,9 @@ def speed_case(run, r: dict) -> dict:
             "v_p_equipartition": r["v_p_equipartition"],
             "relaxation_time": r["relaxation_time"],
             "delta_f_initial": float(r["delta_f"][0]),
-            "delta_f_final": float(r["delta_f"][-1]), "run": run.path}
+            "delta_f_final": float(r["delta_f"][-1]),
+            "stress_free": run["stress_free"], "max_strain": run["max_strain"],
+            "run": run.path}
     case.update({"gamma": d["gamma"]} if d["kind"] == "uniform"
                 else {"mu": d["mu"], "sigma": d["sigma"]})
     return case
@@ -49,7 +52,11 @@ def measure(records: dict, options: dict, name: str = NAME,
 
     runs = records["runs"]
     results = [(run, speed_relaxation(run.universe("velocities"))) for run in runs]
-    return {"product": name, "cases": [speed_case(run, r) for run, r in results],
+    cases = [speed_case(run, r) for run, r in results]
+    match = ("gamma",) if disturbance == "uniform" else ("mu", "sigma")
+    return {"product": name, "cases": cases,
+            "prestress": {v: prestress_comparison(cases, v, match)
+                          for v in ("relaxation_time", "v_p")},
             "definition": DEFINITION, "paper": PAPER, "runs": provenance(runs),
             "_results": results, "_disturbance": disturbance}
 

@@ -4,10 +4,11 @@ stress-free, against V and the number of seven-fold vertices."""
 from __future__ import annotations
 
 from .. import layout
-from ..analysis.stats import binned_fractions
+from ..analysis.stats import binned_fractions, wilson_interval
 from ..config import study_networks
 from ..defaults import N7_BINS, STRESS_FREE_STRAIN
 from ..records import net_spec
+from ..search import METHODS
 
 NAME = "stress_free_study"
 CATEGORY = "Geometry"
@@ -26,7 +27,8 @@ def enabled(config: dict) -> bool:
 def inputs(config: dict) -> dict[str, list[str]]:
     names = study_networks(config)
     return {"relax": layout.relaxed_files(names, "relax.json"),
-            "topo": layout.mesh_files(names, "topology.json")}
+            "topo": layout.mesh_files(names, "topology.json"),
+            "methods": layout.method_files(config)}
 
 
 def options(config: dict) -> dict:
@@ -44,7 +46,37 @@ def study_row(rec: dict, topo: dict) -> dict:
         "stress_free": rec["stress_free"], "best_attempt": rec["best_attempt"],
         "attempts": len(rec["attempts"]),
         "direct_max_strain": rec["attempts"][0]["max_dl"],
+        "direct_seconds": rec["attempts"][0].get("wall_seconds"),
+        "multistart_seconds": sum(a.get("wall_seconds", 0.0) for a in rec["attempts"]
+                                  if a.get("tag") != "probe"),
     }
+
+
+def method_summary(method: str, V: int, rows: list[dict], flag: str, seconds: str) -> dict:
+    """One (method, V) of ``methods``: networks tried, stress-free, Wilson interval, CPU."""
+    k = sum(bool(r[flag]) for r in rows)
+    lo, hi = wilson_interval(k, len(rows)) if rows else (None, None)
+    return {"method": method, "description": METHODS[method], "V": V, "tried": len(rows),
+            "stress_free": k, "fraction": k / len(rows) if rows else None, "low": lo,
+            "high": hi, "cpu_seconds": float(sum(r[seconds] or 0.0 for r in rows))}
+
+
+def methods_table(rows: list[dict], method_records: list) -> list[dict]:
+    """``direct`` and ``multistart`` from the study's own relaxations, then every run
+    method, per V."""
+    out = []
+    for V in sorted({r["V"] for r in rows}):
+        own = [r for r in rows if r["V"] == V]
+        direct = [{**r, "direct_ok": r["direct_max_strain"] <= STRESS_FREE_STRAIN} for r in own]
+        out.append(method_summary("direct", V, direct, "direct_ok", "direct_seconds"))
+        out.append(method_summary("multistart", V, own, "stress_free", "multistart_seconds"))
+    for rec in method_records:
+        out.append({**method_summary(rec["method"], rec["V"], rec["rows"], "stress_free",
+                                     "cpu_seconds"),
+                    "cpu_budget_s": rec["cpu_budget_s"], "options": rec["options"],
+                    "seeds": [r["seed"] for r in rec["rows"]],
+                    "defects": [r["defects"] for r in rec["rows"]]})
+    return out
 
 
 def measure(records: dict, options: dict) -> dict:
@@ -54,12 +86,20 @@ def measure(records: dict, options: dict) -> dict:
                             "stress_free")
     by_n7 = binned_fractions(rows, "n7", N7_BINS, "stress_free")
     relax = records["relax"]
+    methods = methods_table(rows, records.get("methods", []))
     return {"product": NAME, "stress_free_threshold": STRESS_FREE_STRAIN, "by_V": by_V,
-            "by_n7": by_n7, "networks": rows, "runs": [r.path for r in relax],
+            "by_n7": by_n7, "networks": rows, "methods": methods,
+            "method_notes": "direct: the first attempt of each study network (its LAMMPS "
+                            "wall time); multistart: the whole configured relaxation; "
+                            "others: run within cpu_budget_s per (method, V), CPU = Python "
+                            "process time + LAMMPS wall time (one core each). Intervals: "
+                            "95% Wilson.",
+            "runs": [r.path for r in relax] + [m.path for m in records.get("methods", [])],
             "strategy": relax[0]["strategy"] if relax else None}
 
 
 def plot(result: dict):
     from ..plotting.study import plot_stress_free_study
 
-    return plot_stress_free_study(result["networks"], result["by_V"], result["by_n7"])
+    return plot_stress_free_study(result["networks"], result["by_V"], result["by_n7"],
+                                  result["methods"])

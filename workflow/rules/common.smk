@@ -28,5 +28,10 @@ def network_spec(name):
     return networks.resolve(name, config)
 
 
+def search_input(name):
+    """The seed-search file a searched network (kind stressfree) is built from; none else."""
+    return layout.SEARCH.format(network=name) if networks.searched(network_spec(name)) else []
+
+
 def all_products():
     return [f for name in enabled_products(config) for f in layout.figure_files(name)]

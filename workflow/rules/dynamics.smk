@@ -61,6 +61,7 @@ rule modes:
         json=layout.MODES,
     params:
         thresholds=section("modes", config)["soft_thresholds"],
+        quartic_below=section("modes", config)["quartic_below"],
     log:
         "logs/modes/{network}.log",
     script:

@@ -1,8 +1,28 @@
-# Stage 1: build a network (any kind of springflow.networks) and write its LAMMPS data file;
+# Stage 1: build a network (any kind of springflow.networks) and write its LAMMPS data file
+# (a stressfree network: from the seed its stress_free_search job found);
 # plan: its omega_max as built, for scenes that choose dt from their energy budget.
 
 
+rule stress_free_search:
+    output:
+        json=layout.SEARCH,
+    params:
+        spec=lambda w: network_spec(w.network),
+        relaxation=section("relaxation", config),
+        search=section("stress_free_search", config),
+        workdir=lambda w: f"results/search/{w.network}/lammps",
+        executable=LAMMPS["executable"],
+    log:
+        "logs/stress_free_search/{network}.log",
+    benchmark:
+        "results/benchmarks/stress_free_search/{network}.tsv"
+    script:
+        "../scripts/stress_free_search.py"
+
+
 rule build_mesh:
+    input:
+        search=lambda w: search_input(w.network),
     output:
         data=f"{layout.MESH}/network.data",
         mesh=f"{layout.MESH}/mesh.npz",

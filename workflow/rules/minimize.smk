@@ -19,3 +19,22 @@ rule minimize:
         "results/benchmarks/minimize/{network}.tsv"
     script:
         "../scripts/minimize.py"
+
+
+rule stress_free_method:
+    output:
+        json=layout.METHOD,
+    params:
+        study=section("stress_free_study", config),
+        relaxation=section("relaxation", config),
+        workdir=lambda w: f"results/stress_free_methods/{w.method}/n{w.size}.lammps",
+        executable=LAMMPS["executable"],
+    wildcard_constraints:
+        method="[a-z_]+",
+        size="[0-9]+",
+    log:
+        "logs/stress_free_method/{method}_n{size}.log",
+    benchmark:
+        "results/benchmarks/stress_free_method/{method}_n{size}.tsv"
+    script:
+        "../scripts/stress_free_method.py"

@@ -42,7 +42,7 @@ properties:
       type: object
       required: [kind]
       properties:
-        kind: {enum: [regular, amorphous]}
+        kind: {enum: [regular, amorphous, stressfree]}
       allOf:
         - if: {properties: {kind: {const: regular}}}
           then:
@@ -60,6 +60,29 @@ properties:
               kind: {const: amorphous}
               n: {type: integer, minimum: 4, description: number of particles}
               seed: {type: integer, minimum: 0}
+        - if: {properties: {kind: {const: stressfree}}}
+          then:
+            required: [n]
+            additionalProperties: false
+            properties:
+              kind: {const: stressfree}
+              n:
+                type: integer
+                minimum: 4
+                description: >-
+                  particles of an amorphous network that relaxes stress-free, found by a
+                  seed search (stress_free_search)
+  stress_free_search:
+    type: object
+    additionalProperties: false
+    description: the seed search behind every network of kind stressfree
+    properties:
+      max_seeds: {type: integer, minimum: 1, default: 24, description: seeds 1..max_seeds}
+      cpu_budget_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 300.0
+        description: CPU seconds the search may spend per network
   relaxation:
     type: object
     additionalProperties: false
@@ -121,6 +144,37 @@ properties:
         type: array
         uniqueItems: true
         items: {type: integer, minimum: 0}
+      methods:
+        type: object
+        default: {}
+        description: >-
+          other ways of finding stress-free networks, each run on method_sizes within
+          cpu_budget_s per (method, V): long_anneal, deep_compression (relaxation
+          strategy fields), defect_selected (pool = seeds built to choose from)
+        propertyNames: {enum: [long_anneal, deep_compression, defect_selected]}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          properties:
+            starts: {type: integer, minimum: 0}
+            anneal_steps: {type: integer, minimum: 0}
+            anneal_T: {type: number, exclusiveMinimum: 0}
+            compressions:
+              type: array
+              minItems: 1
+              items: {type: number, exclusiveMinimum: 0, maximum: 1.5}
+            jitter: {type: number, minimum: 0}
+            pool: {type: integer, minimum: 1}
+      method_sizes:
+        type: array
+        uniqueItems: true
+        items: {type: integer, minimum: 4}
+        default: []
+      cpu_budget_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 60.0
+        description: CPU seconds per (method, V)
   scenes:
     type: object
     description: dynamics scenes; each runs its networks under its disturbances
@@ -257,6 +311,13 @@ properties:
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [1.0e-6, 1.0e-4]
+      quartic_below:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e-3
+        description: >-
+          vibrational modes with omega^2 below this get a quartic coefficient and a
+          crossover Gamma (energy_ratio's explanation)
   energy_ratio:
     type: object
     additionalProperties: false
@@ -269,6 +330,22 @@ properties:
         uniqueItems: true
         items: {type: string}
         description: scenes whose runs make the bond-strain law
+      series_scenes:
+        type: array
+        uniqueItems: true
+        items: {type: string}
+        default: []
+        description: more scenes of the late ratio (the Gamma scan; e.g. momentum removed)
+      window_scene:
+        type: ["string", "null"]
+        default: null
+        description: scene of long runs whose late ratio is measured over each window
+      windows:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        default: [100.0, 300.0, 1000.0, 3000.0]
+        description: averaging windows from late_time, tau0
       late_time: {type: number, minimum: 0, default: 50.0}
       blocks: {type: integer, minimum: 2, default: 10}
   spectra:

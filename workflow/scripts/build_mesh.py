@@ -7,4 +7,4 @@ from springflow.stages import build_mesh_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 build_mesh_files(sm.wildcards.network, sm.params.spec, sm.output.data, sm.output.mesh,
-                 sm.output.info)
+                 sm.output.info, sm.input.search or None)

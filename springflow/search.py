@@ -1,0 +1,147 @@
+"""Stress-free amorphous networks: a seed search, and methods of finding them compared.
+
+Random triangulations of the sphere with only the twelve five-fold vertices relax
+stress-free; with seven-fold (and eight-fold) defects they mostly stall in a strained
+minimum, and such defect-free triangulations become rare as V grows. Two tools:
+
+* :func:`find_stress_free`: the first seed (in order) whose amorphous network of n
+  particles relaxes stress-free, within a number of seeds and a CPU budget, with every
+  seed tried recorded; it fails with a clear message when none is found. The workflow
+  runs it for networks of kind ``stressfree`` (``stressfree_n200``).
+* :func:`method_rows`: one method of the stress-free study (a relaxation path, or a
+  choice of triangulations by their defects) on networks of n particles, within a CPU
+  budget; each network tried is a row.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from .analysis.shape import bond_strain
+from .defaults import STRESS_FREE_STRAIN
+from .mesh.topology import topology
+from .relax import RelaxationWarning, RelaxStrategy, relax
+
+
+class SearchFailed(RuntimeError):
+    """No stress-free network was found within the search's seeds and budget."""
+
+
+def _try(n: int, seed: int, strategy: RelaxStrategy, workdir: Path, executable=None,
+         mesh=None) -> dict:
+    from .mesh.amorphous import amorphous
+
+    t0 = time.process_time()
+    w0 = time.perf_counter()
+    mesh = amorphous(n, seed) if mesh is None else mesh
+    hist = topology(mesh).coordination_histogram
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RelaxationWarning)
+        res = relax(mesh, strategy, workdir / f"seed{seed}", executable=executable, probe=False)
+    strain = float(np.abs(bond_strain(res.positions, mesh.bonds)).max())
+    lammps_s = sum(a.get("wall_seconds", 0.0) for a in res.attempts)
+    return {"seed": int(seed), "n7": int(hist.get(7, 0)),
+            "defects": int(sum(v for k, v in hist.items() if k != 6) - 12),
+            "stress_free": bool(strain <= STRESS_FREE_STRAIN), "max_strain": strain,
+            "attempts": len(res.attempts),
+            # LAMMPS runs in child processes: their wall time (one core each) counts as CPU
+            "cpu_seconds": time.process_time() - t0 + lammps_s,
+            "wall_seconds": time.perf_counter() - w0}
+
+
+def find_stress_free(n: int, seeds: int, cpu_budget_s: float, strategy: RelaxStrategy,
+                     workdir: str | Path, executable: str | None = None,
+                     first_seed: int = 1) -> dict:
+    """The first seed in ``first_seed``, ``first_seed + 1``, ... whose amorphous network of
+    ``n`` particles relaxes stress-free (max strain <= 1e-9) with ``strategy``.
+
+    Stops after ``seeds`` seeds or once ``cpu_budget_s`` CPU seconds are spent.
+
+    Returns
+    -------
+    {"n", "seed" (the one found), "tried": [rows], "cpu_seconds", ...}
+
+    Raises
+    ------
+    SearchFailed
+        Naming n, the seeds tried, the budget and what to change.
+    """
+    workdir = Path(workdir)
+    tried, spent = [], 0.0
+    for seed in range(first_seed, first_seed + seeds):
+        if spent >= cpu_budget_s:
+            break
+        row = _try(n, seed, strategy, workdir, executable)
+        tried.append(row)
+        spent += row["cpu_seconds"]
+        if row["stress_free"]:
+            return {"n": n, "seed": seed, "tried": tried, "cpu_seconds": spent,
+                    "max_seeds": seeds, "cpu_budget_s": cpu_budget_s}
+    raise SearchFailed(
+        f"no stress-free amorphous network of n = {n} among seeds {first_seed}.."
+        f"{first_seed + len(tried) - 1} ({len(tried)} tried, {spent:.0f} CPU-s of a budget "
+        f"of {cpu_budget_s:g}; best max strain {min(r['max_strain'] for r in tried):.2e}): "
+        "raise stress_free_search.max_seeds or cpu_budget_s, relax with more "
+        "relaxation.starts, or ask for a smaller n")
+
+
+METHODS = {
+    "direct": "one minimization of the built network (cg, polished)",
+    "multistart": "the configured relaxation: direct, then compressed, jittered, annealed "
+                  "restarts",
+    "long_anneal": "multi-start with more starts and longer, hotter annealing",
+    "deep_compression": "multi-start from deeper radial compressions",
+    "defect_selected": "multi-start on the triangulations with the fewest defects among "
+                       "a larger pool of seeds",
+}
+"""Methods of the stress-free study: the first two from the study's own relaxations,
+the others run by :func:`method_rows`."""
+
+
+def method_strategy(base: RelaxStrategy, method: str, options: dict) -> RelaxStrategy:
+    """The relaxation strategy of ``method``: ``base`` overlaid with the method's options
+    (RelaxStrategy fields; ``pool`` is the defect selection's, not a strategy field)."""
+    if method not in METHODS or method in ("direct", "multistart"):
+        raise ValueError(f"stress_free_study.methods: unknown method {method!r}; run "
+                         f"methods are {sorted(set(METHODS) - {'direct', 'multistart'})}")
+    fields = {k: (tuple(v) if k == "compressions" else v) for k, v in options.items()
+              if k != "pool"}
+    return replace(base, restart_above=STRESS_FREE_STRAIN, multistart_max_V=None, **fields)
+
+
+def method_rows(method: str, n: int, seeds: list[int], options: dict,
+                base: RelaxStrategy, cpu_budget_s: float, workdir: str | Path,
+                executable: str | None = None) -> list[dict]:
+    """Networks of ``n`` particles tried by ``method`` within ``cpu_budget_s``, one row each.
+
+    ``defect_selected`` builds ``options['pool']`` seeds (from the largest of ``seeds``
+    up), and relaxes them in order of fewest defects (coordinations other than six,
+    beyond the twelve five-fold vertices); the other methods relax ``seeds`` in order.
+    """
+    from .mesh.amorphous import amorphous
+
+    strategy = method_strategy(base, method, options)
+    workdir = Path(workdir)
+    order = [(s, None) for s in seeds]
+    if method == "defect_selected":
+        pool = int(options.get("pool", 4 * len(seeds)))
+        cands = []
+        for s in range(max(seeds) + 1, max(seeds) + 1 + pool):
+            m = amorphous(n, s)
+            hist = topology(m).coordination_histogram
+            cands.append((int(sum(v for k, v in hist.items() if k != 6) - 12), s, m))
+        cands.sort(key=lambda c: (c[0], c[1]))
+        order = [(s, m) for _, s, m in cands]
+    rows, spent = [], 0.0
+    for s, mesh in order:
+        if spent >= cpu_budget_s:
+            break
+        row = _try(n, s, strategy, workdir, executable, mesh)
+        rows.append({**row, "method": method, "V": n})
+        spent += row["cpu_seconds"]
+    return rows

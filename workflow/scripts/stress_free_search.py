@@ -1,0 +1,10 @@
+# Workflow script: the job's log first, then the stage (see springflow.stages).
+from springflow.joblog import log_to
+
+log_to(snakemake.log[0])  # noqa: F821
+
+from springflow.stages import search_files  # noqa: E402
+
+sm = snakemake  # noqa: F821
+search_files(sm.wildcards.network, sm.params.spec, sm.output.json, sm.params.relaxation,
+             sm.params.search, sm.params.workdir, sm.config, sm.params.executable)
