@@ -76,6 +76,8 @@ stress_free_study:
   - 18
   - 19
   - 20
+  method_sizes: [100, 200, 400, 800]   # the methods of config.yaml, within 300 CPU-s each
+  cpu_budget_s: 300.0
 scenes:
   energy_ratio:
     networks:

@@ -201,7 +201,8 @@ class RelaxResult:
     releasable_energy : spring energy a further minimization to dl_c/10 released from
         the kept positions (k0 l0^2); what a run could still gain from an unfinished
         relaxation. None if the probe was not run.
-    force_free : a minimum, stress-free or strained: the probe released at most
+    probe : the record of the probe minimization
+    force_free : a minimum: dl_c reached, or (strained) the probe released at most
         :data:`FORCE_FREE_RELEASE` of the stored energy (without a probe: residual force
         below k0 dl_c). LAMMPS's line searches stop at residual forces ~1e-9 k0 l0 on
         strained minima, where a further minimization releases ~1e-16 k0 l0^2.
@@ -219,6 +220,7 @@ class RelaxResult:
     residual_force_max: float = float("nan")
     releasable_energy: float | None = None
     force_free: bool = False
+    probe: dict | None = None
 
     def summary(self) -> dict:
         d = asdict(self)
@@ -314,24 +316,24 @@ def relax(
     run_opts = {"executable": executable, "timeout_factor": timeout_factor,
                 "timeout_floor_s": timeout_floor_s}
     fmax = residual_force_max(res.positions, mesh.bonds)
-    releasable = None
+    releasable, probe_info = None, None
     if probe:
         pr = minimize(res.positions, mesh.bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
                       maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
         releasable = (spring_energy(res.positions, mesh.bonds)
                       - spring_energy(pr.positions, mesh.bonds))
-        record.append({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,
+        probe_info = ({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,
                        "energy": pr.energy, "iterations": pr.iterations, "stop": pr.stop,
                        "start": f"attempt{k} (kept), to dl_c/10",
                        "released_energy": releasable, "wall_seconds": pr.wall_seconds})
     out = RelaxResult(
         positions=res.positions, max_dl=res.max_dl, energy=res.energy,
-        iterations=sum(a.get("iterations", 0) for a in record if a.get("tag") != "probe"),
+        iterations=sum(a.get("iterations", 0) for a in record),
         minimizer=info["minimizer"], reached=res.max_dl < s.dl_c, best_attempt=k,
         attempts=record, lammps_version=version, residual_force_max=fmax,
-        releasable_energy=releasable,
-        force_free=fmax < s.dl_c if releasable is None
-        else releasable <= FORCE_FREE_RELEASE * max(res.energy, 1e-300))
+        releasable_energy=releasable, probe=probe_info,
+        force_free=res.max_dl < s.dl_c or (fmax < s.dl_c if releasable is None
+                                           else releasable <= FORCE_FREE_RELEASE * res.energy))
     if not out.reached and on_unreached != "ignore":
         what = (f"a force-free strained minimum (a further minimization released "
                 f"{releasable if releasable is not None else 0.0:.2e} k0 l0^2, largest residual "

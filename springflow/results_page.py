@@ -68,8 +68,34 @@ def page(root: Path, title: str = "Results of the default workflow") -> str:
                           [[f"{x['id']}: {x['claim']}", x["paper_value"], x["measured_value"],
                             x["uncertainty"], x.get("unit", ""), x["verdict"]]
                            for x in rep["claims"]])]
+        more = [x for x in rep["claims"] if len(x.get("readings") or []) > 1]
+        if more:
+            lines += ["Readings (each claim's definitions and predictions, each judged):", "",
+                      *_table(["claim", "reading", "against", "reference", "measured",
+                               "uncertainty", "verdict"],
+                              [[x["id"], r["definition"], r["reference_is"],
+                                r["reference_value"], r["measured_value"], r["uncertainty"],
+                                r["verdict"]] for x in more for r in x["readings"]])]
     lines += _products(products)
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _prestress(pre: dict | None) -> list[str]:
+    """Lines of one prestress comparison (stress-free against strained, one V)."""
+    if not pre:
+        return []
+    if pre.get("V") is None:
+        return [f"Prestress: {pre.get('note')}.", ""]
+    keys = [k for k in pre["comparisons"][0] if k not in ("stress_free", "strained",
+                                                           "difference", "relative", "err",
+                                                           "sigmas")] \
+        if pre["comparisons"] else []
+    return [f"Prestress at V = {pre['V']}: {pre['stress_free_network']} (stress-free) against "
+            f"{pre['strained_network']} (max strain {_fmt(pre['strained_max_strain'])}); "
+            f"{pre['effect']}.", "",
+            *_table([*keys, f"{pre['observable']} stress-free", "strained", "relative"],
+                    [[*(c[k] for k in keys), c["stress_free"], c["strained"], c["relative"]]
+                     for c in pre["comparisons"]])]
 
 
 def _products(p: dict) -> list[str]:
@@ -86,15 +112,42 @@ def _products(p: dict) -> list[str]:
             ["V", "networks", "stress-free", "fraction", "95% interval"],
             [[b["V"], b["networks"], b["stress_free"], b["fraction"],
               f"{b['ci95_low']:.2f}–{b['ci95_high']:.2f}"]
-             for b in p["stress_free_study"]["by_V"]])]
+             for b in p["stress_free_study"]["by_V"]]),
+            "By method (each within its CPU budget per V):", "", *_table(
+            ["method", "V", "tried", "stress-free", "95% interval", "CPU s"],
+            [[m["method"], m["V"], m["tried"], m["stress_free"],
+              f"{m['low']:.2f}–{m['high']:.2f}" if m["tried"] else "–", m["cpu_seconds"]]
+             for m in p["stress_free_study"].get("methods", [])])]
     if "energy_ratio" in p:
-        out += ["## E_K/E_P and the bond-strain law (`energy_ratio`)", "", *_table(
-            ["network", "Gamma", "late E_K/E_P", "error", "V/(V-2)"],
-            [[_label(c["network"]), c["gamma"], c["late_ratio"], c["late_ratio_err"],
-              c["predicted_ratio"]] for c in p["energy_ratio"]["cases"]]), *_table(
-            ["network", "Gamma", "<dl^2>/l0^2", "(V/2E) Gamma^2", "ratio"],
-            [[_label(s["network"]), s["gamma"], s["mean_sq_strain"], s["predicted"],
-              s["ratio_to_predicted"]] for s in p["energy_ratio"]["strain_law"]])]
+        er = p["energy_ratio"]
+        out += ["## E_K/E_P and the bond-strain law (`energy_ratio`)", "",
+                "E_P is measured above the relaxed minimum (E_P - E_min); `raw` keeps E_min. "
+                "Predictions: the paper's V/(V-2); equipartition for the run's protocol "
+                "((V+2)/(V-2) with no momentum removed, 1 with linear and angular momentum "
+                "removed); the harmonic prediction from each replica's measured rigid-body "
+                "kinetic energy; the soft-mode crossover model (docs/methods.md).", "",
+                *_table(["network", "stress-free", "momentum removed", "Gamma",
+                         "late E_K/(E_P-E_min)", "error", "raw", "V/(V-2)", "equipartition",
+                         "rigid-body (measured K_rb)", "soft-mode crossover", "left basin"],
+                        [[_label(c["network"]), c["stress_free"], c["remove_momentum"],
+                          c["gamma"], c["late_ratio"], c["late_ratio_err"],
+                          c["late_ratio_raw"], c["paper_prediction"],
+                          c["predicted_equipartition"], c["predicted_from_rigid_body"],
+                          c["predicted_soft_modes_crossover"], c["left_basin"]]
+                         for c in er["cases"]]),
+                "Late ratio against the averaging window (from t = late_time):", "",
+                *_table(["network", "Gamma", "window (tau0)", "late ratio", "error"],
+                        [[w["name"], w["gamma"], w["window"], w["late_ratio"],
+                          w["late_ratio_err"]] for w in er.get("window_scan", [])]),
+                "What the data support, per network:", "",
+                *[f"- **{e['name']}** ({'stress-free' if e['stress_free'] else 'strained'}): "
+                  f"{e['summary']}." for e in er.get("explanation_summary", [])], "",
+                *_prestress(er.get("prestress")),
+                *_table(["network", "Gamma", "<dl^2>/l0^2 (above E_min)", "raw",
+                         "(V/2E) Gamma^2", "ratio"],
+                        [[_label(s["network"]), s["gamma"], s["mean_sq_strain"],
+                          s.get("mean_sq_strain_raw"), s["predicted"], s["ratio_to_predicted"]]
+                         for s in er["strain_law"]])]
     if "spectra" in p:
         out += ["## Spectra (`spectra`)", "", *_table(
             ["network", "Gamma", "omega_M (1/tau0)", "period (tau0)"],
@@ -102,7 +155,8 @@ def _products(p: dict) -> list[str]:
              for r in p["spectra"]["table"]]), *_table(
             ["network", "amplitude", "omega_g (1/tau0)", "Rayleigh quotient of the breathing mode"],
             [[_label(b["network"]), b["amplitude"], b["omega_g"],
-              b["hessian_breathing_rayleigh"]] for b in p["spectra"]["breathing"]])]
+              b["hessian_breathing_rayleigh"]] for b in p["spectra"]["breathing"]]),
+            *_prestress(p["spectra"].get("prestress"))]
     if "crumpling" in p:
         cr = p["crumpling"]
         out += ["## Crumpling (`crumpling`)", "", *_table(
@@ -110,7 +164,8 @@ def _products(p: dict) -> list[str]:
             [[_label(c["network"]), c["gamma"], c["replicas"], c["collapsed"],
               c["median_tau_c"], c["window"]] for c in cr["collapse"]]), *_table(
             ["family", "Gamma_c", "upper bound"],
-            [[f, g["gamma_c"], g["upper_bound"]] for f, g in cr["gamma_c"].items()])]
+            [[f, g["gamma_c"], g["upper_bound"]] for f, g in cr["gamma_c"].items()]),
+            *[ln for v in (cr.get("prestress") or {}).values() for ln in _prestress(v)]]
     for name in ("speeds", "speeds_gaussian"):
         if name in p:
             out += [f"## Speed relaxation (`{name}`)", "", *_table(
@@ -120,7 +175,9 @@ def _products(p: dict) -> list[str]:
                   f"Gamma = {c['gamma']:g}" if "gamma" in c else
                   f"mu = {c['mu']:g}, sigma = {c['sigma']:g}",
                   c["v_p"], c["v_p_equipartition"], c["relaxation_time"]]
-                 for c in p[name]["cases"]])]
+                 for c in p[name]["cases"]]),
+                *[ln for v in (p[name].get("prestress") or {}).values()
+                  for ln in _prestress(v)]]
     if "work_precision" in p:
         fit = p["work_precision"]["fit"]
         out += ["## Error against timestep (`work_precision`)", "",

@@ -169,6 +169,7 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
         "residual_force_max": res.residual_force_max,
         "force_free": res.force_free,
         "releasable_energy": res.releasable_energy,
+        "probe": res.probe,
         "minimizer": res.minimizer,
         "iterations": res.iterations,
         "best_attempt": res.best_attempt,

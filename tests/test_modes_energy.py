@@ -53,9 +53,71 @@ def test_largest_frequency_is_reproducible_to_the_bit():
     assert runs[0] == pytest.approx(dense, rel=1e-10)
 
 
-def test_equipartition_ratio():
-    assert equipartition_ratio(492, 1470) == pytest.approx(492 / 490)
-    assert equipartition_ratio(492, 1470, soft=60) > 492 / 490
+def test_equipartition_ratio_counts_the_rigid_body_share():
+    from springflow.analysis.energy import equipartition_prediction
+    from springflow.analysis.modes import rigid_fraction
+
+    V = 492
+    # no momentum removed: the six rigid modes keep 2 E0/V -> (V + 2)/(V - 2)
+    assert equipartition_ratio(V) == pytest.approx((V + 2) / (V - 2))
+    for proto in ("none", "linear", "linear+angular"):
+        assert equipartition_ratio(V, 0, rigid_fraction(V, proto)) == pytest.approx(
+            equipartition_prediction(V, proto))
+    # all 3V - 6 vibrational modes quartic, nothing rigid: <K> = 2 <U>
+    assert equipartition_ratio(V, 3 * V - 6, 0.0) == pytest.approx(2.0)
+    assert equipartition_ratio(V, 60) > equipartition_ratio(V)
+
+
+def test_quartic_stiffness_matches_the_energy_along_a_soft_mode():
+    """c4 = sum |D_perp|^4 / 8 against a finite evaluation of the spring energy along the
+    lowest vibrational mode of a (3,1) network relaxed by scipy (no LAMMPS)."""
+    import scipy.linalg
+    import scipy.optimize
+
+    from springflow.analysis.modes import crossover_gamma, quartic_stiffness
+    from springflow.analysis.shape import spring_energy, spring_forces
+    from springflow.mesh import regular
+
+    m = regular(3, 1)
+    res = scipy.optimize.minimize(
+        lambda x: spring_energy(x.reshape(-1, 3), m.bonds), m.positions.ravel(),
+        jac=lambda x: -spring_forces(x.reshape(-1, 3), m.bonds).ravel(), method="L-BFGS-B",
+        options={"gtol": 1e-12, "ftol": 1e-16, "maxiter": 20000})
+    x = res.x.reshape(-1, 3)
+    H = hessian(x, m.bonds)
+    w2, vec = scipy.linalg.eigh(H.toarray(), subset_by_index=[6, 6])
+    u = vec[:, 0]
+    c4 = quartic_stiffness(x, m.bonds, vec)[0]
+    e0 = spring_energy(x, m.bonds)
+    a = 0.05
+    sym = (spring_energy(x + a * u.reshape(-1, 3), m.bonds)
+           + spring_energy(x - a * u.reshape(-1, 3), m.bonds)) / 2 - e0
+    assert sym == pytest.approx(w2[0] / 2 * a * a + c4 * a ** 4, rel=0.02)
+    V = len(x)
+    gx = crossover_gamma(w2, [c4], V)[0]
+    assert gx == pytest.approx(np.sqrt(2 * (3 * V - 6) * w2[0] ** 2 / (4 * c4) / V))
+    assert crossover_gamma([0.0], [1.0], V)[0] == 0.0
+
+
+def test_rigid_body_kinetic_of_a_rotation_and_a_translation():
+    from springflow.analysis.energy import rigid_body_kinetic
+    from springflow.dynamics.disturbance import remove_rigid_motion
+    from springflow.mesh import regular
+
+    x = regular(2, 0).positions
+    x = x - x.mean(axis=0)
+    omega = np.array([0.1, -0.2, 0.3])
+    v = np.cross(omega, x) + np.array([0.5, 0.0, 0.0])
+    lin, rot = rigid_body_kinetic(x, v)
+    assert lin == pytest.approx(0.5 * len(x) * 0.25)
+    assert lin + rot == pytest.approx(0.5 * np.sum(v ** 2), rel=1e-12)  # all rigid
+    rng = np.random.default_rng(0)
+    w = rng.standard_normal(x.shape)
+    lin_only = remove_rigid_motion(x, w, angular=False)
+    assert rigid_body_kinetic(x, lin_only)[0] == pytest.approx(0.0, abs=1e-25)
+    assert rigid_body_kinetic(x, lin_only)[1] > 0
+    assert sum(rigid_body_kinetic(x, remove_rigid_motion(x, w))) == pytest.approx(0.0,
+                                                                                abs=1e-25)
 
 
 def test_late_ratio_block_error_on_synthetic_series():

@@ -75,3 +75,16 @@ def test_omega_max_bounds_hold_on_stress_free_networks():
         omega = largest_frequency(mesh.positions, mesh.bonds, 1.0, lengths)
         lower, upper = networks.omega_max_bounds(spec, max_strain=0.0)
         assert lower <= omega <= upper, (p, q, lower, omega, upper)
+
+
+def test_stressfree_kind_is_named_sized_and_built_only_from_its_search():
+    spec = networks.resolve("stressfree_n200", {})
+    assert spec == {"kind": "stressfree", "n": 200}
+    assert networks.canonical_name(spec) == "stressfree_n200"
+    assert networks.size(spec) == 200 and networks.family(spec) == "amorphous"
+    assert networks.searched(spec) and not networks.searched({"kind": "amorphous", "n": 9,
+                                                              "seed": 1})
+    with pytest.raises(networks.NetworkError, match="seed search"):
+        networks.build(spec)
+    with pytest.raises(networks.NetworkError, match="seed"):
+        networks.normalize({"kind": "stressfree", "n": 200, "seed": 3})

@@ -19,6 +19,11 @@ def _run(network: dict, V: int, E: int, gamma: float, replicas: int, series=None
            "disturbance": {"kind": "uniform", "gamma": gamma}, "replicas": replicas,
            "dt": 0.01, "duration": 100.0, "max_rel_energy_error": 1e-6, "seeds": [1],
            "stress_free": True, "residual_energy": 0.0, "residual_over_disturbance": 0.0,
+           "minimum_energy": 0.0, "max_strain": 0.0, "remove_momentum": "none",
+           "scene": "energy_ratio", "left_basin": False,
+           "min_ep_above_minimum": [0.0] * replicas,
+           "rigid_body_kinetic_energy": [0.0] * replicas,
+           "disturbance_energy": [1.0] * replicas,
            "provenance": {"lammps_version": "test", "config_hash": "0"}, "R": 1.0,
            "files": {}, **extra}
     return Run(rec, series=series, universes=universes)
@@ -81,28 +86,91 @@ def test_stress_free_study_fractions():
     assert by_n7[(0, 0)]["stress_free"] == 2 and by_n7[(1, 4)]["networks"] == 1
 
 
-def test_energy_ratio_of_a_known_series():
+def _modes(V, zero=0, path="results/modes/regular_p7_q3/modes.json"):
+    w2 = np.concatenate([np.zeros(6 + zero), np.linspace(0.01, 12, 3 * V - 6 - zero)])
+    return Record({"predicted_ratio_soft": {"1e-06": V / (V - 2)}, "soft_modes": {"1e-06": zero},
+                   "omega2": w2.tolist(), "zero_modes": zero,
+                   "quartic": {"omega2": [], "c4": [], "gamma_crossover": []}}, path)
+
+
+def test_energy_ratio_above_the_minimum_with_its_readings():
     t = np.arange(0, 100, 0.1)
     rng = np.random.default_rng(1)
     ep = 0.5 + 0.01 * rng.standard_normal((len(t), 4))
-    ek = 1.25 * ep  # E_K/E_P = 1.25 exactly, sample by sample
-    V, E = 792, 2370
-    run = _run(R73, V, E, 0.1, 4, series={"energies": (t, ek, ep)})
-    w2 = np.concatenate([np.zeros(6), np.linspace(0.01, 12, 3 * V - 6)])
-    modes = Record({"predicted_ratio_soft": {"1e-06": V / (V - 2)}, "soft_modes": {"1e-06": 0},
-                    "omega2": w2.tolist()}, "results/modes/regular_p7_q3/modes.json")
-    out = PRODUCTS["energy_ratio"].measure({"series": [run], "strain": [run],
-                                            "modes": [modes]},
-                                           {"late_time": 50.0, "blocks": 5})
+    ek = 1.25 * ep  # E_K/(E_P - E_min) = 1.25 exactly, sample by sample
+    V, E, e_min = 792, 2370, 0.1
+    k_rb = [0.02, 0.01, 0.03, 0.02]
+    run = _run(R73, V, E, 0.1, 4, series={"energies": (t, ek, ep + e_min)},
+               minimum_energy=e_min, rigid_body_kinetic_energy=k_rb, stress_free=False,
+               max_strain=0.005)
+    out = PRODUCTS["energy_ratio"].measure({"series": [run], "strain": [run], "window": [],
+                                            "modes": [_modes(V)]},
+                                           {"late_time": 50.0, "blocks": 5, "windows": [10.0],
+                                            "series_scene": "energy_ratio"})
     case = out["cases"][0]
     assert case["late_ratio"] == pytest.approx(1.25, rel=1e-12)
     assert case["late_ratio_err"] == pytest.approx(0.0, abs=1e-12)
-    assert case["predicted_ratio"] == V / (V - 2)
+    late = t >= 50.0
+    assert case["late_ratio_raw"] == pytest.approx(ek[late].mean() / (ep[late] + e_min).mean())
+    assert case["paper_prediction"] == V / (V - 2)
+    assert case["predicted_equipartition"] == pytest.approx((V + 2) / (V - 2))
+    np.testing.assert_allclose(case["predicted_per_replica"],
+                               [1 + 2 * k / (1 - k) for k in k_rb])
+    w = 1 - np.array(k_rb)
+    assert case["predicted_from_rigid_body"] == pytest.approx(
+        np.sum(k_rb + w / 2) / np.sum(w / 2))
+    # no zero modes: the zero-mode reading is the rigid-body one
+    assert case["predicted_zero_modes_quartic"] == pytest.approx(case["predicted_from_rigid_body"])
+    assert case["stress_free"] is False and case["left_basin"] is False
     law = out["strain_law"][0]
-    late = ep[t >= 50.0]
-    assert law["mean_sq_strain"] == pytest.approx(2 * late.mean() / E, rel=1e-12)
+    assert law["mean_sq_strain"] == pytest.approx(2 * ep[late].mean() / E, rel=1e-12)
+    assert law["mean_sq_strain_raw"] == pytest.approx(2 * (ep[late] + e_min).mean() / E)
     assert law["predicted"] == pytest.approx(V / (2 * E) * 0.01)
     assert "_series" not in public(out) and "modes" in public(out)
+    rigid = next(e for e in out["explanation"] if e["hypothesis"] == "rigid_body_share")
+    assert rigid["supported"] is False and rigid["fails_at_gamma"] == [0.1]
+
+
+def test_energy_ratio_hypotheses_and_window_drift():
+    """A harmonic network (ratio = its rigid-body prediction) supports the rigid-body share;
+    a long run whose ratio settles late shows a window drift."""
+    t = np.arange(0, 1000, 0.5)
+    V, E = 200, 594
+    rng = np.random.default_rng(2)
+    ep = 0.5 + 0.001 * rng.standard_normal((len(t), 4))
+    pred = 1 + 2 * 0.02 / 0.98
+    harmonic = _run(AM, V, E, 1e-4, 4, series={"energies": (t, pred * ep, ep)},
+                    rigid_body_kinetic_energy=[0.02] * 4)
+    drift = 1.0 + 0.1 * np.exp(-t / 100.0)
+    slow = _run(AM, V, E, 1e-4, 4, series={"energies": (t, (drift * ep.T).T, ep)},
+                rigid_body_kinetic_energy=[0.02] * 4, scene="energy_ratio_long")
+    modes = _modes(V, path="results/modes/amorphous_n1000_s1/modes.json")
+    out = PRODUCTS["energy_ratio"].measure(
+        {"series": [harmonic], "strain": [], "window": [slow], "modes": [modes]},
+        {"late_time": 10.0, "blocks": 5, "windows": [50.0, 900.0],
+         "series_scene": "energy_ratio"})
+    hyp = {e["hypothesis"]: e for e in out["explanation"]}
+    assert out["cases"][0]["late_ratio"] == pytest.approx(pred, rel=1e-9)
+    assert hyp["incomplete_equilibration"]["supported"] is True
+    d = hyp["incomplete_equilibration"]["measured"][0]
+    assert d["ratio_shortest"] > d["ratio_longest"]
+    assert [w["window"] for w in out["window_scan"]] == [50.0, 900.0]
+
+
+def test_prestress_is_compared_at_one_V_only():
+    from springflow.products.base import prestress_comparison
+
+    def row(name, V, free, value, g=0.1):
+        return {"network": {"kind": "amorphous", "n": V, "seed": 1}, "name": name, "V": V,
+                "stress_free": free, "max_strain": 0.0 if free else 0.004, "gamma": g,
+                "x": value}
+
+    rows = [row("a", 200, True, 1.0), row("b", 200, False, 1.1), row("c", 1000, False, 2.0),
+            {**row("r", 792, True, 5.0), "network": R73}]
+    out = prestress_comparison(rows, "x")
+    assert out["V"] == 200 and out["stress_free_network"] == "a"
+    assert out["comparisons"][0]["relative"] == pytest.approx(0.1)
+    assert prestress_comparison([rows[2], rows[3]], "x")["V"] is None
 
 
 def test_spectra_of_a_known_tone():

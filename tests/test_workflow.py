@@ -20,16 +20,28 @@ SMALL = {
         "ico": {"kind": "regular", "p": 1, "q": 0},
         "chiral": {"kind": "regular", "p": 2, "q": 1},
         "r20": {"kind": "regular", "p": 2, "q": 0},
+        "sf": {"kind": "stressfree", "n": 30},
     },
+    "stress_free_search": {"max_seeds": 5, "cpu_budget_s": 60.0},
     "relaxation": {"dl_c": 1e-10, "starts": 2, "anneal_steps": 1000,
                    "accept_unconverged": True},
     "shapes": {"networks": ["amorphous_small", "ico", "chiral", "r20"]},
-    "stress_free_study": {"sizes": [20, 30], "seeds": [1, 2]},
+    "stress_free_study": {"sizes": [20, 30], "seeds": [1, 2],
+                          "methods": {"defect_selected": {"pool": 2}}, "method_sizes": [30],
+                          "cpu_budget_s": 5.0},
     "scenes": {
         "ratio": {"networks": ["r20", "amorphous_small"],
                   "disturbance": {"kind": "uniform", "gamma": [0.05, 0.1]},
                   "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
                   "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
+        "ratio_nomom": {"networks": ["r20", "sf"],
+                        "disturbance": {"kind": "uniform", "gamma": [0.05]},
+                        "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
+                        "remove_momentum": "linear+angular",
+                        "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
+        "ratio_long": {"networks": ["sf"], "disturbance": {"kind": "uniform", "gamma": [0.05]},
+                       "replicas": 2, "seed": 1, "duration": 40.0, "dt": 0.02,
+                       "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
         "spec": {"networks": ["r20"], "disturbance": {"kind": "uniform", "gamma": [1e-6, 0.2]},
                  "replicas": 1, "duration": 100.0, "dt": 0.02, "energy_tolerance": 1e-3,
                  "observables": {"energies": 0.04}},
@@ -55,7 +67,8 @@ SMALL = {
                     "velocity_log_per_decade": 5, "observables": {"velocities": 0.01}},
     },
     "energy_ratio": {"series_scene": "ratio", "strain_scenes": ["ratio"], "late_time": 5.0,
-                     "blocks": 4},
+                     "blocks": 4, "series_scenes": ["ratio", "ratio_nomom"],
+                     "window_scene": "ratio_long", "windows": [10.0, 30.0]},
     "spectra": {"main_scene": "spec", "table_scene": "spec_table", "breathing_scene": "breathe",
                 "windows": [50, 100]},
     "crumpling": {"scenes": ["crumple"], "threshold": 0.5, "series_network": "r20",
@@ -117,17 +130,45 @@ def test_products_and_contract(small_run):
             ).is_file()
     study = json.loads((fig / "stress_free_study.json").read_text())
     assert sum(g["networks"] for g in study["by_V"]) == 4
+    methods = {(m["method"], m["V"]): m for m in study["methods"]}
+    assert {("direct", 20), ("multistart", 30), ("defect_selected", 30)} <= set(methods)
+    for m in methods.values():
+        assert {"method", "V", "tried", "stress_free", "low", "high", "cpu_seconds"} <= set(m)
+    assert methods[("defect_selected", 30)]["tried"] >= 1
+    search = json.loads((small_run / f"results/search/{canon('sf')}/search.json").read_text())
+    assert search["tried"][-1]["stress_free"] and search["seed"] == search["tried"][-1]["seed"]
+    topo = json.loads((small_run / f"results/meshes/{canon('sf')}/topology.json").read_text())
+    assert topo["meta"]["search"]["seed"] == search["seed"]
 
 
 def test_energy_ratio_contract(small_run):
     data = json.loads((small_run / "results" / "figures" / "energy_ratio.json").read_text())
-    assert len(data["cases"]) == 4 and len(data["strain_law"]) == 4
+    assert len(data["cases"]) == 6 and len(data["strain_law"]) == 4
     for c in data["cases"]:
         assert {"network", "V", "E", "gamma", "replicas", "late_ratio", "late_ratio_err",
-                "predicted_ratio", "max_rel_energy_error"} <= set(c)
-        assert c["predicted_ratio"] == pytest.approx(c["V"] / (c["V"] - 2))
+                "late_ratio_raw", "paper_prediction", "predicted_equipartition",
+                "predicted_per_replica", "remove_momentum", "stress_free", "max_strain",
+                "left_basin", "max_rel_energy_error"} <= set(c)
+        assert c["paper_prediction"] == pytest.approx(c["V"] / (c["V"] - 2))
+        assert len(c["predicted_per_replica"]) == c["replicas"]
         assert 0 < c["max_rel_energy_error"] < 1e-3
         assert c["late_ratio_err"] > 0
+    removed = [c for c in data["cases"] if c["remove_momentum"] == "linear+angular"]
+    assert len(removed) == 2 and all(c["predicted_equipartition"] == 1.0 for c in removed)
+    for row in data["gamma_scan"]:
+        assert {"name", "gamma", "remove_momentum", "late_ratio", "late_ratio_err",
+                "window"} <= set(row)
+    assert [w["window"] for w in data["window_scan"]] == [10.0, 30.0]
+    assert {"name", "gamma", "window", "late_ratio"} <= set(data["window_scan"][0])
+    hyps = {e["hypothesis"] for e in data["explanation"]}
+    assert hyps == {"rigid_body_share", "zero_modes_quartic", "soft_modes_crossover",
+                    "incomplete_equilibration"}
+    for e in data["explanation"]:
+        assert {"hypothesis", "predicts", "measured", "supported"} <= set(e)
+    for key in ("residual_force_max", "releasable_energy", "residual_check",
+                "min_ep_above_minimum"):
+        assert key in json.loads((small_run / f"results/ratio/{canon('r20')}/gamma0.1/"
+                                  "run.json").read_text())
     for s in data["strain_law"]:
         assert s["predicted"] == pytest.approx(s["V"] / (2 * s["E"]) * s["gamma"] ** 2)
     run = json.loads((small_run / f"results/ratio/{canon('r20')}/gamma0.1/run.json"
@@ -135,6 +176,8 @@ def test_energy_ratio_contract(small_run):
     for key in ("config_hash", "lammps_version", "lammps_command", "wall_seconds"):
         assert run["provenance"][key]
     assert run["seeds"] == [[1, 0], [1, 1]] and run["dt"] == 0.02
+    assert run["residual_check"] == "ok" and len(run["min_ep_above_minimum"]) == 2
+    assert run["releasable_energy"] is not None and not run["left_basin"]
 
 
 def test_dynamics_products_contract(small_run):
@@ -243,8 +286,17 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         tol = Tolerance(c["tolerance"]["kind"], c["tolerance"]["value"])
         assert verdict(c["measured_value"], c["paper_value"], tol, c["uncertainty"])[0] == \
             c["verdict"], c["id"]
+        assert c["readings"][0]["verdict"] == c["verdict"]  # the primary reading
+        for r in c["readings"]:
+            assert {"definition", "measured_value", "uncertainty", "unit", "verdict",
+                    "reason"} <= set(r)
     md = (small_run / "results/report/reproduction.md").read_text()
-    assert md.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
+    table = md.split("## Readings")[0]
+    assert table.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
+    more = [c for c in rep["claims"] if len(c["readings"]) > 1]
+    assert "strain_law" in {c["id"] for c in more}
+    readings = md.split("## Readings")[1]
+    assert readings.count("\n| ") == sum(len(c["readings"]) for c in more) + 2
     assert (small_run / "results/report/reproduction.html").stat().st_size > 0
 
 

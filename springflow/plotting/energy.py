@@ -114,6 +114,8 @@ def _gamma_panel(ax, rows):
                     color=f"C{k}", lw=1.6, alpha=0.35)
     ax.set(xscale="log", xlabel=r"disturbance $\Gamma$ ($\ell_0/\tau_0$)",
            ylabel=r"late $E_K/(E_P - E_{\min})$", title="late ratio against Γ")
+    if rows:
+        readable_log_axis(ax.xaxis)
     ax.plot([], [], color="0.3", lw=0.7, label="line: rigid-body share (harmonic)")
     ax.plot([], [], color="0.3", lw=1.6, alpha=0.35, label="band: soft-mode crossover")
     ax.legend(fontsize=5.5, loc="upper left")

@@ -55,8 +55,8 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                     label=name)
         for xi, m in zip(x, sel, strict=True):
             ax.annotate(f"{m['stress_free']}/{m['tried']}, {m['cpu_seconds']:.0f} s",
-                        (xi, m["fraction"]), textcoords="offset points", xytext=(3, -9),
-                        fontsize=5.5)
+                        (xi, m["fraction"]), textcoords="offset points",
+                        xytext=(3, -9 - 8 * k), fontsize=5.5, color=f"C{k}")
     ax.set(xscale="log", xlabel="number of particles V", ylabel="fraction stress-free",
            ylim=(-0.05, 1.1), title="methods (95% Wilson)")
     ax.legend(fontsize=6.5)

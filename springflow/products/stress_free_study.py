@@ -47,8 +47,7 @@ def study_row(rec: dict, topo: dict) -> dict:
         "attempts": len(rec["attempts"]),
         "direct_max_strain": rec["attempts"][0]["max_dl"],
         "direct_seconds": rec["attempts"][0].get("wall_seconds"),
-        "multistart_seconds": sum(a.get("wall_seconds", 0.0) for a in rec["attempts"]
-                                  if a.get("tag") != "probe"),
+        "multistart_seconds": sum(a.get("wall_seconds", 0.0) for a in rec["attempts"]),
     }
 
 

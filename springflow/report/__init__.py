@@ -66,6 +66,36 @@ class Claim:
     product: str
     measure: Callable[[dict], tuple[float | None, float | None, str]]
     note: str = ""
+    readings: Callable[[dict], list[Reading]] | None = None
+    """More readings of the claim beside the primary one (``measure`` against
+    ``paper_value``): other definitions of the quantity, or the same measurement against
+    another prediction (e.g. the equipartition value for the run's protocol)."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of a claim: a precise definition, its measurement and the value it is
+    judged against (``reference``: the paper's value or a prediction for that reading)."""
+
+    definition: str
+    measured: float | None
+    uncertainty: float | None
+    reference: float
+    tolerance: Tolerance
+    unit: str = ""
+    reference_is: str = "paper"
+
+
+def _reading_row(r: Reading) -> dict:
+    v, reason = verdict(r.measured, r.reference, r.tolerance, r.uncertainty)
+
+    def fin(x):
+        return None if x is None or not math.isfinite(x) else float(x)
+
+    return {"definition": r.definition, "measured_value": fin(r.measured),
+            "uncertainty": fin(r.uncertainty), "unit": r.unit,
+            "reference_value": r.reference, "reference_is": r.reference_is,
+            "tolerance": r.tolerance.describe(), "verdict": v, "reason": reason}
 
 
 def _load(product_jsons: dict[str, str]) -> dict:
@@ -85,6 +115,17 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
         except (KeyError, IndexError, TypeError, ValueError) as exc:
             m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
         v, reason = verdict(m, c.paper_value, c.tolerance, u)
+        readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
+                                         c.paper_value, c.tolerance, UNITS[c.id]))]
+        if c.readings is not None:
+            try:
+                readings += [_reading_row(r) for r in c.readings(products)]
+            except (KeyError, IndexError, TypeError, ValueError) as exc:
+                readings.append({"definition": "further readings", "measured_value": None,
+                                 "uncertainty": None, "unit": UNITS[c.id],
+                                 "reference_value": None, "reference_is": "",
+                                 "tolerance": "", "verdict": "not measured",
+                                 "reason": f"{type(exc).__name__}: {exc}"})
         claims.append({"id": c.id, "section": c.section, "claim": c.claim,
                        "paper_value": c.paper_value,
                        "measured_value": None if m is None or not math.isfinite(m) else m,
@@ -94,7 +135,7 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "unit": UNITS[c.id], "product": c.product, "how": how,
                        "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
-                       "verdict": v, "reason": reason})
+                       "verdict": v, "reason": reason, "readings": readings})
     counts = {k: sum(c["verdict"] == k for c in claims)
               for k in ("agrees", "disagrees", "not measured")}
     return {"claims": claims, "counts": counts, "products": product_jsons}
@@ -103,8 +144,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
 from .claims import CLAIMS, UNITS  # noqa: E402
 from .render import to_html, to_markdown  # noqa: E402
 
-__all__ = ["CLAIMS", "Claim", "Tolerance", "build_report", "to_html", "to_markdown", "verdict",
-           "write_report"]
+__all__ = ["CLAIMS", "Claim", "Reading", "Tolerance", "build_report", "to_html", "to_markdown",
+           "verdict", "write_report"]
 
 
 def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: str,

@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from .. import networks
-from . import Claim, Tolerance
+from . import Claim, Reading, Tolerance
 
 
 def _get(products: dict, name: str) -> dict:
@@ -137,20 +137,103 @@ def _critical_strain(family):
     return f
 
 
+def _case(p, name, gamma, protocol="none"):
+    for c in _get(p, "energy_ratio")["cases"]:
+        if c["name"] == name and abs(c["gamma"] - gamma) < 1e-12 and \
+                c.get("remove_momentum", "none") == protocol:
+            return c
+    return None
+
+
 def _ratio(name, gamma):
     def f(p):
-        for c in _get(p, "energy_ratio")["cases"]:
-            if c["name"] == name and abs(c["gamma"] - gamma) < 1e-12:
-                return c["late_ratio"], c["late_ratio_err"], f"{name}, Gamma = {gamma:g}"
-        return None, None, ""
+        c = _case(p, name, gamma)
+        if c is None:
+            return None, None, ""
+        return c["late_ratio"], c["late_ratio_err"], (
+            f"{name}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)")
     return f
 
 
+RATIO_TOL = Tolerance("abs", 0.01)
+
+
+def _ratio_readings(name, gamma):
+    """The late ratio against each equipartition reading, momentum removed, the raw
+    ratio, the harmonic regime, and (amorphous) a stress-free network."""
+    def f(p):
+        c = _case(p, name, gamma)
+        if c is None:
+            return []
+        u = "1 (ratio)"
+        out = [Reading("same runs, against the equipartition value for no momentum removal "
+                       "(V + 2)/(V - 2)", c["late_ratio"], c["late_ratio_err"],
+                       c["predicted_equipartition"], RATIO_TOL, u, "equipartition, protocol"),
+               Reading("same runs, against 1 + 2 K_rb/(E0 - K_rb) from each replica's "
+                       "measured rigid-body kinetic energy", c["late_ratio"],
+                       c["late_ratio_err"], c["predicted_from_rigid_body"], RATIO_TOL, u,
+                       "per-replica harmonic prediction"),
+               Reading("raw <E_K>/<E_P> (E_P with the energy stored in the relaxed network)",
+                       c["late_ratio_raw"], c["late_ratio_err"], c["paper_prediction"],
+                       RATIO_TOL, u, "paper")]
+        nm = _case(p, name, gamma, "linear+angular")
+        if nm is not None:
+            out.append(Reading("linear and angular momentum removed, against 1 (harmonic)",
+                               nm["late_ratio"], nm["late_ratio_err"],
+                               nm["predicted_equipartition"], RATIO_TOL, u,
+                               "equipartition, protocol"))
+        own = sorted((x for x in _get(p, "energy_ratio")["cases"] if x["name"] == name
+                      and x.get("remove_momentum", "none") == "none"), key=lambda x: x["gamma"])
+        if own and own[0]["gamma"] < gamma:
+            lo = own[0]
+            out.append(Reading(f"harmonic regime: Gamma = {lo['gamma']:g}, against the "
+                               "per-replica harmonic prediction", lo["late_ratio"],
+                               lo["late_ratio_err"], lo["predicted_from_rigid_body"],
+                               RATIO_TOL, u, "per-replica harmonic prediction"))
+        if networks.family(c["network"]) == "amorphous" and not c["stress_free"]:
+            sf = next((x for x in _get(p, "energy_ratio")["cases"]
+                       if networks.family(x["network"]) == "amorphous" and x["stress_free"]
+                       and abs(x["gamma"] - gamma) < 1e-12
+                       and x.get("remove_momentum", "none") == "none"), None)
+            if sf is not None:
+                out.append(Reading(f"a stress-free amorphous network ({sf['name']}, V = "
+                                   f"{sf['V']}), Gamma = {gamma:g}, against V/(V - 2)",
+                                   sf["late_ratio"], sf["late_ratio_err"],
+                                   sf["paper_prediction"], RATIO_TOL, u, "paper"))
+        return out
+    return f
+
+
+def _strain_mean(rows, key="ratio_to_predicted"):
+    v = np.array([r[key] for r in rows])
+    return float(v.mean()), float(v.std() / np.sqrt(len(v))) if len(v) > 1 else None
+
+
 def _strain_law(p):
+    rows = [r for r in _get(p, "energy_ratio")["strain_law"] if r["gamma"] >= 0.01]
+    m, u = _strain_mean(rows)
+    return m, u, (f"mean measured/predicted over {len(rows)} runs with Gamma >= 0.01, "
+                  "<dl^2> = 2 <E_P - E_min>/(k0 E)")
+
+
+def _strain_readings(p):
     rows = _get(p, "energy_ratio")["strain_law"]
-    v = np.array([r["ratio_to_predicted"] for r in rows if r["gamma"] >= 0.01])
-    return float(v.mean()), float(v.std() / np.sqrt(len(v))), (
-        f"mean measured/predicted over {len(v)} runs with Gamma >= 0.01")
+    tol, unit, out = Tolerance("abs", 0.05), "1 (ratio)", []
+    for label, sel in (("every Gamma", rows),
+                       ("Gamma < 0.01 (harmonic regime)", [r for r in rows if r["gamma"] < 0.01]),
+                       ("stress-free networks, Gamma >= 0.01",
+                        [r for r in rows if r["gamma"] >= 0.01 and r.get("stress_free")])):
+        if sel:
+            m, u = _strain_mean(sel)
+            out.append(Reading(f"{label}: mean measured/predicted over {len(sel)} runs", m, u,
+                               1.0, tol, unit))
+    raw = [r for r in rows if r["gamma"] >= 0.01 and "mean_sq_strain_raw" in r]
+    if raw:
+        v = np.array([r["mean_sq_strain_raw"] / r["predicted"] for r in raw])
+        out.append(Reading("raw: <dl^2> from E_P with the stored prestress energy, Gamma >= "
+                           "0.01", float(v.mean()), float(v.std() / np.sqrt(len(v))), 1.0, tol,
+                           unit))
+    return out
 
 
 def _vp(p):
@@ -215,12 +298,14 @@ CLAIMS = [
     Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
           0.048, Tolerance("abs", 0.005), "crumpling", _critical_strain("regular")),
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
-          792 / 790, Tolerance("abs", 0.01), "energy_ratio", _ratio("regular_p7_q3", 0.01)),
+          792 / 790, RATIO_TOL, "energy_ratio", _ratio("regular_p7_q3", 0.01),
+          readings=_ratio_readings("regular_p7_q3", 0.01)),
     Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
-          1000 / 998, Tolerance("abs", 0.01), "energy_ratio", _ratio("amorphous_n1000_s1", 0.1)),
+          1000 / 998, RATIO_TOL, "energy_ratio", _ratio("amorphous_n1000_s1", 0.1),
+          readings=_ratio_readings("amorphous_n1000_s1", 0.1)),
     Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
           Tolerance("abs", 0.05), "energy_ratio", _strain_law,
-          "measured/predicted ratio"),
+          "measured/predicted ratio", readings=_strain_readings),
     Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", 15.99, Tolerance("rel", 0.05),
           "speeds", _vp, "the paper states no unit for v_p"),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "

@@ -38,6 +38,21 @@ def to_markdown(rep: dict) -> str:
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{cell(why + note)} | `{c['command']}` |")
+    more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
+    if more:
+        lines += ["", "## Readings", "",
+                  "Where a claim can be read more than one way, or a measurement compared with "
+                  "more than one prediction, each reading has its own verdict (the first row "
+                  "of each claim is the table above).", "",
+                  "| id | reading | judged against | reference | measured | uncertainty | "
+                  "unit | verdict | reason |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for c in more:
+            for r in c["readings"]:
+                lines.append(f"| {c['id']} | {cell(r['definition'])} | {cell(r['reference_is'])}"
+                             f" | {fmt(r['reference_value'])} | {fmt(r['measured_value'])} | "
+                             f"{fmt(r['uncertainty'])} | {r['unit']} | **{r['verdict']}** | "
+                             f"{cell(r['reason'])} |")
     return "\n".join(lines) + "\n"
 
 
@@ -52,17 +67,31 @@ def to_html(md_table: str) -> str:
         t = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", t)
         return re.sub(r"`(.+?)`", r"<code>\1</code>", t)
 
-    rows = [ln for ln in md_table.splitlines() if ln.startswith("|") and "---" not in ln]
-    cells = [[inline(c.strip().replace("\\|", "|"))
-              for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
-    head = "".join(f"<th>{c}</th>" for c in cells[0])
-    body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in cells[1:])
-    lines = md_table.splitlines()
-    first_row = next(i for i, ln in enumerate(lines) if ln.startswith("|"))
-    intro = "".join(f"<p>{inline(ln)}</p>" for ln in lines[1:first_row]
-                    if ln and not ln.startswith("#"))
+    def table(block: list[str]) -> str:
+        rows = [ln for ln in block if "---" not in ln]
+        cells = [[inline(c.strip().replace("\\|", "|"))
+                  for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
+        head = "".join(f"<th>{c}</th>" for c in cells[0])
+        body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>"
+                       for r in cells[1:])
+        return f"<table><tr>{head}</tr>{body}</table>"
+
+    parts, block = [], []
+    for ln in md_table.splitlines() + [""]:
+        if ln.startswith("|"):
+            block.append(ln)
+            continue
+        if block:
+            parts.append(table(block))
+            block = []
+        if ln.startswith("## "):
+            parts.append(f"<h2>{inline(ln[3:])}</h2>")
+        elif ln.startswith("# "):
+            parts.append(f"<h1>{inline(ln[2:])}</h1>")
+        elif ln:
+            parts.append(f"<p>{inline(ln)}</p>")
     return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
             "</title><style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
             "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 6px;"
-            "font-size:13px;vertical-align:top}</style></head><body><h1>Reproduction report"
-            f"</h1>{intro}<table><tr>{head}</tr>{body}</table></body></html>\n")
+            "font-size:13px;vertical-align:top}</style></head><body>"
+            f"{''.join(parts)}</body></html>\n")
