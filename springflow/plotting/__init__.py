@@ -61,6 +61,16 @@ def panel_letters(fig) -> None:
         panels[i].set_title(f"({chr(ord('a') + k)})", loc="left", fontweight="bold")
 
 
+def strain_tag(row: dict) -> str:
+    """", stress-free" or ", strained 0.42%" from a row's ``stress_free`` and
+    ``max_strain`` (empty when the row has neither)."""
+    if "stress_free" not in row:
+        return ""
+    if row["stress_free"]:
+        return ", stress-free"
+    return f", strained {100 * row['max_strain']:.2g}%"
+
+
 def network_title(net: dict, V: int) -> str:
     """A network's label with its size: "(7,0), V = 492", "amorphous, V = 1002"."""
     from ..networks import label

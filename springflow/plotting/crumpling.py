@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE, network_title
+from . import STYLE, network_title, strain_tag
 
 
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None):
@@ -66,7 +66,8 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             ok = ~np.isnan(med)
             ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
                         fmt="o-", ms=3, capsize=2, color=f"C{j}",
-                        label=network_title(sel[0]["network"], sel[0]["V"]))
+                        label=network_title(sel[0]["network"], sel[0]["V"])
+                        + strain_tag(sel[0]))
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE
+from . import STYLE, strain_tag
 
 
 def _plain_log_ticks(axis) -> None:
@@ -67,7 +67,9 @@ def plot_spectra(panels, table, breathing):
         xs = [names.index(r["name"]) + 0.08 * (k - len(gammas) / 2) for r in rows]
         ax.plot(xs, [r["period_M"] for r in rows], "o", ms=4, label=rf"$\Gamma$ = {g:g}")
     ax.set_xticks(range(len(names)))
-    labels = {r["name"]: networks.label(r["network"]) for r in table}
+    labels = {r["name"]: networks.label(r["network"])
+              + (strain_tag(r) if networks.family(r["network"]) == "amorphous" else "")
+              for r in table}
     ax.set_xticklabels([labels[n] for n in names], rotation=90, fontsize=6)
     ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
     ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")

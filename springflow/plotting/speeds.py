@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE
+from . import STYLE, strain_tag
 
 FAMILY_LINESTYLE = {"regular": "-", "amorphous": "--"}
 
@@ -20,8 +20,10 @@ def _case(run):
 
 def plot_speeds(results, kind):
     plt.rcParams.update(STYLE)
-    fig, axes = plt.subplots(1, 4, figsize=(14, 3.3), constrained_layout=True)
     names = list(dict.fromkeys(run["network"]["name"] for run, _ in results))
+    pair = names[2:]  # further networks: the prestress comparison at one V
+    fig, axes = plt.subplots(1, 5 if pair else 4, figsize=(17.5 if pair else 14, 3.3),
+                             constrained_layout=True)
     # pick the middle disturbance for the distribution panels
     keys = sorted({_case(run) for run, _ in results})
     pick = keys[len(keys) // 2]
@@ -56,6 +58,8 @@ def plot_speeds(results, kind):
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
     for run, r in results:
+        if run["network"]["name"] not in names[:2]:
+            continue
         fam = networks.family(run["network"])
         ls = FAMILY_LINESTYLE[fam]
         col = f"C{cases.index(_case(run)) % 10}"
@@ -65,4 +69,20 @@ def plot_speeds(results, kind):
     ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
            title="solid: regular, dashed: amorphous")
     ax.legend(fontsize=6)
+    if pair:
+        ax = axes[4]
+        for k, name in enumerate(pair):
+            for run, r in results:
+                if run["network"]["name"] != name:
+                    continue
+                ok = r["times"] > 0
+                tag = strain_tag({"stress_free": run["stress_free"],
+                                  "max_strain": run["max_strain"]})
+                ax.plot(r["times"][ok], r["delta_f"][ok], "-:"[k % 2],
+                        color=f"C{cases.index(_case(run)) % 10}", lw=0.9,
+                        label=f"{networks.label(run['network'])}{tag}"
+                        if _case(run) == cases[0] else None)
+        ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
+               title="prestress at one V (colours: as left)")
+        ax.legend(fontsize=6)
     return fig

@@ -54,6 +54,8 @@ def collapse_row(run, threshold: float) -> dict:
             "median_tau_c": s.median, "ci_low": s.ci_low, "ci_high": s.ci_high,
             "fraction_collapsed": float(collapsed.mean()),
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
+            "left_basin": run.get("left_basin"),
+            "min_ep_above_minimum_total": run.get("min_ep_above_minimum_total"),
             "tau_c": times.tolist(), "censored": (~collapsed).tolist(), "run": run.path}
 
 
