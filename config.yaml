@@ -35,6 +35,10 @@ relaxation:
 # Product 'shapes' (paper Fig. 1).
 shapes:
   networks: [amorphous_V100, regular_7_0, regular_10_0, regular_7_3]
+  relaxation_paths:         # the paper's steepest descent beside cg, at its dl_c
+    networks: [regular_7_0]
+    paths: [{minimizer: sd, dl_c: 1.0e-7}, {minimizer: cg, dl_c: 1.0e-7},
+            {minimizer: sd, dl_c: 1.0e-5}]
 
 # Fraction of amorphous networks that relax stress-free, against V and the number of
 # seven-fold vertices (product 'stress_free_study').
@@ -104,7 +108,7 @@ scenes:
     duration: 5000.0
     dt: 0.01
     energy_tolerance: 1.0e-4
-    observables: {energies: 0.05}
+    observables: {energies: 0.01}   # T_i: maxima need 0.01 or finer
   spectra_table:            # period of omega_M over (7,q), q = 0..7, and amorphous
     networks: [regular_p7_q0, regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4,
                regular_p7_q5, regular_p7_q6, regular_p7_q7, amorphous_n492_s1,
@@ -116,14 +120,24 @@ scenes:
     dt: 0.01
     energy_tolerance: 1.0e-4
     observables: {energies: 0.05}
-  breathing:                # uniform outward radial displacement, zero velocity
-    networks: [regular_7_0]
-    disturbance: {kind: breathing, amplitude: [0.01]}
+  energy_paper_dt:          # the paper's dt = 1e-4, 1e6 steps: the energy error measured
+    networks: [regular_p7_q0]
+    disturbance: {kind: uniform, gamma: [0.1]}
+    replicas: 1
+    seed: 8
+    duration: 100.0
+    dt: 1.0e-4
+    energy_tolerance: 1.0e-6
+    thermo_every: 0.01
+    observables: {}
+  breathing:                # uniform outward radial displacement, zero velocity: an
+    networks: [regular_7_0]   # amplitude scan; E_K as well (its spectrum peaks at 2 omega)
+    disturbance: {kind: breathing, amplitude: [0.001, 0.01, 0.1]}
     replicas: 1
     duration: 200.0
     dt: 0.01
     energy_tolerance: 1.0e-4
-    observables: {rg: 0.05}
+    observables: {rg: 0.05, energies: 0.05}
   crumpling:                # paper Fig. 3(a-c); stops once every replica has crumpled
     networks: [regular_7_0]   # frames: the snapshots of Fig. 3(b)
     disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
@@ -134,17 +148,17 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0, frames: 50.0}
-  crumpling_amorphous:      # paper Fig. 3(c): same runs, no frames (no snapshot needed);
+  crumpling_amorphous:      # paper Fig. 3(c): same runs;
                             # the V = 200 pair separates prestress
     networks: [amorphous_n492_s1, stressfree_n200, amorphous_n200_s1]
-    disturbance: {kind: uniform, gamma: [0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
+    disturbance: {kind: uniform, gamma: [0.06, 0.08, 0.1, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18]}
     replicas: 4
     seed: 5
     duration: 1500.0
     dt: 0.02
     energy_tolerance: 1.0e-3
     halt_below: 0.25
-    observables: {rg: 1.0}
+    observables: {rg: 1.0, frames: 50.0}   # frames: bond strain before collapse
   crumpling_family:         # paper Fig. 3(d): (7,q), q = 1..7
     networks: [regular_p7_q1, regular_p7_q2, regular_p7_q3, regular_p7_q4, regular_p7_q5,
                regular_p7_q6, regular_p7_q7]
@@ -155,7 +169,7 @@ scenes:
     dt: 0.02
     energy_tolerance: 1.0e-3
     halt_below: 0.25
-    observables: {rg: 1.0}
+    observables: {rg: 1.0, frames: 50.0}
   speeds:                   # paper Fig. 5: uniform starts (the V = 200 pair: prestress)
     networks: [regular_10_0, amorphous_n1002_s1, stressfree_n200, amorphous_n200_s1]
     disturbance: {kind: uniform, gamma: [0.001, 0.01, 0.1, 0.2]}
@@ -198,12 +212,14 @@ spectra:
   table_scene: spectra_table
   breathing_scene: breathing
   fraction: 0.01            # omega_M rule: highest peak with >= 1% of the largest amplitude
+  fractions: [0.01, 0.05, 0.1]    # every cut, one reading each (omega_M_by_cut)
   windows: [1000, 2000, 5000]
 
 # Product 'crumpling' (paper Fig. 3).
 crumpling:
   scenes: [crumpling, crumpling_amorphous, crumpling_family]
-  threshold: 0.5            # tau_c: first time R_g^2/R^2 < threshold
+  threshold: 0.5            # tau_c (primary reading): first time R_g^2/R^2 < threshold
+  thresholds: [0.75, 0.5, 0.25]   # every reading of tau_c (and onset_to_end, from 0.9)
   series_network: regular_7_0
   snapshot_gamma: 0.14
 
@@ -222,6 +238,7 @@ work_precision:
   dt: [0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16]
   duration: 20.0
   thermo_every: 0.02
+  paper_dt_scene: energy_paper_dt   # measured at dt = 1e-4 (the paper's), not extrapolated
 stability:
   energy_budget: 1.0e-4
   large_p: 32               # (32,0): V = 10242

@@ -2,6 +2,10 @@
 
     python benchmarks/predict_cost.py config.paper.yaml [atom_steps_per_second]
 
+The config is config.yaml with each given file merged onto it as ``snakemake
+--configfile`` merges (:func:`springflow.config.merged_config`); ``config.yaml`` alone
+prices the default run.
+
 Counts every NVE job's atom-steps (particles x replicas x steps; a crumpling job that
 halts early costs less, so this is an upper bound) and divides by the rate measured by
 benchmarks/bench.py (default: the V = 1002 LAMMPS throughput in benchmarks/results.json).
@@ -13,12 +17,11 @@ import json
 import sys
 from pathlib import Path
 
-import yaml
-
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from springflow import networks  # noqa: E402
+from springflow.config import merged_config  # noqa: E402
 from springflow.scenes import scene_cases  # noqa: E402
 
 
@@ -36,7 +39,10 @@ def atom_steps(cfg: dict) -> list[dict]:
 
 
 if __name__ == "__main__":
-    cfg = yaml.safe_load(open(sys.argv[1]))
+    files = [ROOT / "config.yaml"]
+    if Path(sys.argv[1]).resolve() != files[0].resolve():
+        files.append(Path(sys.argv[1]))
+    cfg = merged_config(*files)
     if len(sys.argv) > 2:
         rate = float(sys.argv[2])
     else:

@@ -17,6 +17,21 @@ from . import networks
 from .defaults import MAX_STRAIN_FOR_BOUNDS, section
 
 
+def merged_config(*paths) -> dict:
+    """The configuration Snakemake builds from ``config.yaml`` and ``--configfile`` files:
+    each file merged onto the ones before (``snakemake.utils.update_config``: nested
+    mappings merge, lists and values replace)."""
+    import copy
+
+    import yaml
+    from snakemake.utils import update_config
+
+    out: dict = {}
+    for p in paths:
+        update_config(out, copy.deepcopy(yaml.safe_load(Path(p).read_text()) or {}))
+    return out
+
+
 def study_networks(config: dict) -> list[str]:
     """Canonical names of the amorphous networks of the stress-free study."""
     st = config.get("stress_free_study") or {}
@@ -275,6 +290,11 @@ def check_config(config: dict) -> None:
                 raise ValueError(f"scenes.{n}.halt_below = {hb} must be below "
                                  f"crumpling.threshold = {cp['threshold']}, or collapse "
                                  "times are cut off")
+            deepest = min(cp.get("thresholds") or [cp["threshold"]])
+            if hb is not None and hb > deepest:
+                raise ValueError(f"scenes.{n}.halt_below = {hb} must be <= min("
+                                 f"crumpling.thresholds) = {deepest}: a run must go on until "
+                                 "every replica has passed the deepest threshold")
         _resolve_all("crumpling.series_network", [cp["series_network"]], config)
         nets = {networks.canonical(n, config) for sc in cp["scenes"]
                 for n in scenes[sc]["networks"]}

@@ -33,9 +33,11 @@ DEFAULTS: dict[str, dict] = {
     "modes": {"soft_thresholds": [1.0e-6, 1.0e-4], "quartic_below": 1.0e-3},
     "energy_ratio": {"late_time": 50.0, "blocks": 10, "series_scenes": [], "window_scene": None,
                      "windows": [100.0, 300.0, 1000.0, 3000.0]},
-    "spectra": {"fraction": 0.01, "windows": [1000, 2000, 5000]},
-    "crumpling": {"snapshot_gamma": None},
-    "work_precision": {"thermo_every": 0.02},
+    "spectra": {"fraction": 0.01, "windows": [1000, 2000, 5000],
+                "fractions": [0.01, 0.05, 0.1]},
+    "crumpling": {"snapshot_gamma": None, "thresholds": [0.75, 0.5, 0.25], "plateau": 0.9,
+                  "min_replicas_interval": 20, "bootstrap": 500},
+    "work_precision": {"thermo_every": 0.02, "paper_dt_scene": None},
     "stability": {"energy_budget": 1.0e-4, "large_p": 32},
 }
 """Defaults by config section (``scene``: the keys of every scene)."""

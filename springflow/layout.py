@@ -14,6 +14,20 @@ MESH = "results/meshes/{network}"
 RELAXED = "results/relaxed/{network}"
 SEARCH = "results/search/{network}/search.json"
 METHOD = "results/stress_free_methods/{method}/n{size}.json"
+RELAX_PATH = "results/relax_paths/{network}/{path}.json"
+
+
+def path_label(path: dict) -> str:
+    """The file label of a relaxation path: ``sd_dl1e-07``."""
+    return f"{path['minimizer']}_dl{path['dl_c']:g}"
+
+
+def relax_path_files(config: dict) -> list[str]:
+    """One record per (network, relaxation path) of ``shapes.relaxation_paths``."""
+    rp = (config.get("shapes") or {}).get("relaxation_paths") or {}
+    nets = networks.canonical_list(rp.get("networks") or [], config)
+    return [RELAX_PATH.format(network=n, path=path_label(p)) for n in nets
+            for p in rp.get("paths") or []]
 
 
 def method_files(config: dict) -> list[str]:

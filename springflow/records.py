@@ -123,7 +123,9 @@ def load(path: str | os.PathLike):
     if p.suffix == ".npz":
         from .mesh.io import load_mesh
 
-        return load_mesh(p)
+        mesh = load_mesh(p)
+        mesh.meta["source"] = rel(p)  # which network it is (results/meshes/<net>/mesh.npz)
+        return mesh
     if p.suffix == ".data":
         from .lammps.datafile import read_data
 

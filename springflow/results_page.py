@@ -63,7 +63,7 @@ def page(root: Path, title: str = "Results of the default workflow") -> str:
         c = rep["counts"]
         lines += ["## Reproduction verdicts", "",
                   f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, not measured: "
-                  f"{c['not measured']}.", "",
+                  f"{c['not measured']}, not comparable: {c.get('not comparable', 0)}.", "",
                   *_table(["claim", "paper", "measured", "uncertainty", "unit", "verdict"],
                           [[f"{x['id']}: {x['claim']}", x["paper_value"], x["measured_value"],
                             x["uncertainty"], x.get("unit", ""), x["verdict"]]

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .analysis.shape import bond_strain
+from .analysis.shape import bond_strain, radius_of_gyration
 from .defaults import STRESS_FREE_STRAIN
 from .mesh.topology import topology
 from .relax import RelaxationWarning, RelaxStrategy, relax
@@ -48,6 +48,8 @@ def _try(n: int, seed: int, strategy: RelaxStrategy, workdir: Path, executable=N
     return {"seed": int(seed), "n7": int(hist.get(7, 0)),
             "defects": int(sum(v for k, v in hist.items() if k != 6) - 12),
             "stress_free": bool(strain <= STRESS_FREE_STRAIN), "max_strain": strain,
+            # a stress-free state from an annealed start can be a folded polyhedron: compare
+            "rg_over_R": radius_of_gyration(res.positions) / radius_of_gyration(mesh.positions),
             "attempts": len(res.attempts),
             # LAMMPS runs in child processes: their wall time (one core each) counts as CPU
             "cpu_seconds": time.process_time() - t0 + lammps_s,

@@ -98,6 +98,49 @@ def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: s
     return rows
 
 
+def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
+                     workdir: str, config: dict, thresholds: list[float],
+                     executable: str | None = None) -> dict:
+    """One relaxation path of a network (the paper's steepest descent beside cg): relaxed
+    from the built network with ``path``'s minimizer alone (no polish, no multi-start) to
+    its dl_c, and what it reached: max strain, out-of-plane deviation, soft Hessian modes."""
+    import warnings
+
+    from .analysis.modes import hessian, normal_modes, soft_mode_counts
+    from .analysis.shape import out_of_plane
+    from .mesh.topology import coordination
+    from .relax import RelaxationWarning, RelaxStrategy, relax
+
+    mesh = load_built(npz, topology_json)
+    strategy = RelaxStrategy(dl_c=float(path["dl_c"]), minimizer=path["minimizer"],
+                             polish=None, starts=0,
+                             maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
+    shutil.rmtree(workdir, ignore_errors=True)
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RelaxationWarning)
+        res = relax(mesh, strategy, workdir, executable=executable, probe=False)
+    wall = time.perf_counter() - t0
+    x = res.positions
+    z = coordination(mesh.bonds, mesh.V)
+    w2 = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds),
+                      H=hessian(x, mesh.bonds)).omega2
+    oop = out_of_plane(x, np.flatnonzero(z == 5)) if networks.icosahedral(
+        networks.resolve(name, config)) else None
+    rec = {"network": name, "minimizer": path["minimizer"], "dl_c": float(path["dl_c"]),
+           "reached_dl_c": res.reached, "max_dl_lammps": res.max_dl,
+           "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
+           "residual_energy": spring_energy(x, mesh.bonds),
+           "iterations": res.iterations, "stop": res.attempts[0]["stop"],
+           "out_of_plane_max": None if oop is None else oop.max,
+           "out_of_plane_mean": None if oop is None else oop.mean,
+           "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
+           "provenance": provenance(config, res.lammps_version)}
+    write_json(out_json, rec)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rec
+
+
 def load_built(npz: str, topology_json: str):
     """The built mesh, checked against the checksum its build job recorded."""
     verify(npz, json.loads(Path(topology_json).read_text()), topology_json)
@@ -195,6 +238,7 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
         equipartition_ratio,
         hessian,
         normal_modes,
+        radial_overlaps,
         soft_mode_counts,
         soft_modes_with_crossover,
     )
@@ -215,6 +259,7 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
            "zero_modes": int(np.count_nonzero(m.omega2 < ZERO_MODE)) - 6,
            "zero_mode_threshold": ZERO_MODE,
            "quartic": soft_modes_with_crossover(x, mesh.bonds, H, m.omega2, quartic_below),
+           "radial_overlap": radial_overlaps(x, H) if mesh.V <= RADIAL_OVERLAP_MAX_V else None,
            "predicted_ratio_paper": mesh.V / (mesh.V - 2),
            "omega2_histogram": np.histogram(np.log10(np.clip(m.omega2, 1e-16, None)),
                                             bins=np.arange(-16, 1.5, 0.5))[0].tolist(),
@@ -345,6 +390,10 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     keep_config(config)
     return rec
 
+
+RADIAL_OVERLAP_MAX_V = 800
+"""The modes job finds the normal modes closest to a breathing motion (dense eigenvectors)
+for networks up to this size."""
 
 BASIN_TOLERANCE = 1e-9
 """E_P - E_min below -BASIN_TOLERANCE x max(E_min, disturbance energy) counts as having

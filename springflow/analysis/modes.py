@@ -205,6 +205,19 @@ def breathing_rayleigh_omega(positions: np.ndarray, H) -> float:
     return float(np.sqrt(u @ (H @ u) / (u @ u)))
 
 
+def radial_overlaps(positions: np.ndarray, H, count: int = 3) -> list[dict]:
+    """The normal modes with the largest overlap |<u, e_k>|^2 with a uniform radial
+    displacement u (unit norm): their omega (tau0^-1) and overlap (dense ``eigh``)."""
+    r = positions - positions.mean(axis=0)
+    u = (r / np.linalg.norm(r, axis=1, keepdims=True)).ravel()
+    u /= np.linalg.norm(u)
+    w2, vec = scipy.linalg.eigh(H.toarray())
+    ov = (vec.T @ u) ** 2
+    top = np.argsort(ov)[::-1][:count]
+    return [{"omega": float(np.sqrt(max(w2[k], 0.0))), "overlap": float(ov[k]),
+             "index": int(k)} for k in top]
+
+
 def soft_modes_explaining(ratio: float, V: int, omega2: np.ndarray,
                           rigid: float | None = None) -> dict:
     """How many quartic soft modes would explain a measured E_K/E_P (inverting

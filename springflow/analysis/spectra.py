@@ -63,10 +63,32 @@ def maximum_frequency(spec: Spectrum, fraction: float = 0.01, prominence: float 
     return float(spec.omega[strong].max())
 
 
-def maxima_separations(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def maxima_separations(t: np.ndarray, y: np.ndarray, interpolate: bool = True
+                        ) -> tuple[np.ndarray, np.ndarray]:
     """Times of the local maxima of y(t) (``signal.find_peaks``) and the separations T_i of
-    adjacent maxima. Returns (times of the i-th maximum, T_i)."""
+    adjacent maxima. Returns (times of the i-th maximum, T_i).
+
+    With ``interpolate`` each maximum is placed at the vertex of the parabola through the
+    sample and its two neighbours (uniform sampling), so T_i is not quantized to the
+    sampling interval.
+    """
     t = np.asarray(t, float)
-    peaks, _ = signal.find_peaks(np.asarray(y, float))
+    y = np.asarray(y, float)
+    peaks, _ = signal.find_peaks(y)
     tp = t[peaks]
+    if interpolate and len(peaks):
+        a, b, c = y[peaks - 1], y[peaks], y[peaks + 1]
+        den = a - 2 * b + c
+        shift = np.where(den != 0, 0.5 * (a - c) / np.where(den != 0, den, 1.0), 0.0)
+        tp = tp + np.clip(shift, -0.5, 0.5) * (t[peaks + 1] - t[peaks - 1]) / 2
     return tp[:-1], np.diff(tp)
+
+
+def omega_from_separations(T: np.ndarray) -> dict:
+    """omega_M read from the separations of adjacent maxima: 2 pi over their median, and
+    over their 5th percentile (the shortest typical separation), tau0^-1."""
+    T = np.asarray(T, float)
+    if not len(T):
+        return {"median": None, "p05": None, "count": 0}
+    return {"median": float(2 * np.pi / np.median(T)),
+            "p05": float(2 * np.pi / np.percentile(T, 5)), "count": int(len(T))}

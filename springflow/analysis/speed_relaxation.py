@@ -50,7 +50,7 @@ class SpeedHistograms(AnalysisBase):
         self._atoms, self._edges, self._late = atoms, np.asarray(edges), late_frames
 
     def _prepare(self):
-        self._dens = []
+        self._dens, self._counts, self._v2 = [], [], []
         self._late_counts = np.zeros(len(self._edges) - 1)
         self._late_n, self._late_v2 = 0, 0.0
         self._first_late = self.n_frames - self._late
@@ -58,6 +58,8 @@ class SpeedHistograms(AnalysisBase):
     def _single_frame(self):
         sp = _speeds(self._atoms)
         self._dens.append(spd.speed_density(sp, self._edges))
+        self._counts.append(np.histogram(sp, bins=self._edges)[0])
+        self._v2.append(float(np.mean(sp * sp)))
         if self._frame_index >= self._first_late:
             self._late_counts += np.histogram(sp, bins=self._edges)[0]
             self._late_n += len(sp)
@@ -65,8 +67,14 @@ class SpeedHistograms(AnalysisBase):
 
     def _conclude(self):
         self.results.density = self._dens
+        self.results.counts = self._counts
+        self.results.mean_v2 = self._v2
         self.results.late_density = self._late_counts / (self._late_n * np.diff(self._edges))
         self.results.late_v2 = self._late_v2 / self._late_n
+
+
+GOF_ALPHA = 0.05
+"""Level of the per-frame chi-square test against Maxwell--Boltzmann."""
 
 
 def speed_relaxation(universe, bins: int = 60, late_frames: int = 5) -> dict:
@@ -92,7 +100,13 @@ def speed_relaxation(universe, bins: int = 60, late_frames: int = 5) -> dict:
     A, vp = spd.fit_maxwell_boltzmann(c, f_last)
     f0 = spd.maxwell_boltzmann(c, A, vp)
     df = np.array([spd.delta_f(d, f0, w) for d in h.results.density])
+    tests = [spd.chi2_maxwell_boltzmann(cnt, edges, v2)
+             for cnt, v2 in zip(h.results.counts, h.results.mean_v2, strict=True)]
+    pvals = np.array([p for _, p, _ in tests])
     return {"times": times, "delta_f": df, "v_p": vp, "A": A, "centres": c,
             "f0": f0, "f_first": h.results.density[0], "f_last": f_last,
             "relaxation_time": spd.relaxation_time(times, df),
+            "chi2_p_values": pvals, "chi2_dof": [d for _, _, d in tests],
+            "gof_time": spd.gof_time(times, pvals, GOF_ALPHA),
+            "noise_floor_time": spd.noise_floor_time(times, df),
             "v_p_equipartition": float(np.sqrt(2 * h.results.late_v2 / 3))}

@@ -54,3 +54,75 @@ def relaxation_time(t: np.ndarray, df: np.ndarray, floor: float | None = None) -
     if i == 0:
         return float(t[0])
     return float(t[i - 1] + (target - df[i - 1]) * (t[i] - t[i - 1]) / (df[i] - df[i - 1]))
+
+
+def mb_cdf(v: np.ndarray, vp: float) -> np.ndarray:
+    """Cumulative Maxwell--Boltzmann distribution of speeds with most probable speed v_p:
+    erf(x) - (2/sqrt(pi)) x exp(-x^2), x = v/v_p."""
+    from scipy.special import erf
+
+    x = np.asarray(v, float) / vp
+    return erf(x) - 2.0 / np.sqrt(np.pi) * x * np.exp(-x * x)
+
+
+def chi2_maxwell_boltzmann(counts: np.ndarray, edges: np.ndarray, mean_v2: float,
+                           min_expected: float = 5.0) -> tuple[float, float, int]:
+    """Chi-square test of binned speeds against Maxwell--Boltzmann with v_p from the measured
+    kinetic energy (v_p^2 = 2 <v^2>/3, no fit): works on a histogram alone.
+
+    Bins are merged from the top down until each expects ``min_expected`` counts; the last
+    bin takes everything above the histogram range. Degrees of freedom: bins - 2 (the
+    total and v_p come from the data).
+
+    Returns
+    -------
+    (statistic, p-value, degrees of freedom)
+    """
+    from scipy import stats
+
+    counts = np.asarray(counts, float)
+    n = counts.sum()
+    vp = np.sqrt(2.0 * mean_v2 / 3.0)
+    cdf = mb_cdf(np.asarray(edges, float), vp)
+    p = np.diff(cdf)
+    p[-1] += 1.0 - cdf[-1]  # the tail above the range
+    p[0] += cdf[0]
+    obs, exp = [], []
+    o_acc = e_acc = 0.0
+    for o, e in zip(counts[::-1], n * p[::-1], strict=True):
+        o_acc, e_acc = o_acc + o, e_acc + e
+        if e_acc >= min_expected:
+            obs.append(o_acc)
+            exp.append(e_acc)
+            o_acc = e_acc = 0.0
+    if e_acc > 0 and exp:
+        obs[-1] += o_acc
+        exp[-1] += e_acc
+    obs, exp = np.array(obs), np.array(exp)
+    dof = len(obs) - 2
+    if dof < 1:
+        return float("nan"), float("nan"), dof
+    stat = float(np.sum((obs - exp) ** 2 / exp))
+    return stat, float(stats.chi2.sf(stat, dof)), dof
+
+
+def gof_time(t: np.ndarray, p_values: np.ndarray, alpha: float = 0.05) -> float:
+    """The earliest frame time after which the chi-square test rejects Maxwell--Boltzmann
+    (p < alpha) in at most a fraction alpha of the frames (nan if none)."""
+    t = np.asarray(t, float)
+    rej = np.asarray(p_values, float) < alpha
+    for i in range(len(t)):
+        if rej[i:].mean() <= alpha:
+            return float(t[i])
+    return float("nan")
+
+
+def noise_floor_time(t: np.ndarray, df: np.ndarray, sigmas: float = 2.0) -> float:
+    """The first time delta_f comes within ``sigmas`` standard deviations of its noise
+    floor (median and spread of the last quarter of the series)."""
+    t = np.asarray(t, float)
+    df = np.asarray(df, float)
+    late = df[-max(2, len(df) // 4):]
+    level = float(np.median(late) + sigmas * late.std(ddof=1))
+    idx = np.flatnonzero(df <= level)
+    return float(t[idx[0]]) if len(idx) else float("nan")

@@ -6,7 +6,7 @@ from __future__ import annotations
 from .. import layout, networks
 from ..analysis import crumpling as cr
 from ..defaults import section
-from ..records import net_spec, provenance
+from ..records import net_spec, network_of, provenance
 from .base import prestress_comparison
 
 NAME = "crumpling"
@@ -31,19 +31,82 @@ def definition(threshold: float) -> str:
 
 def inputs(config: dict) -> dict[str, list[str]]:
     series = networks.canonical(config["crumpling"]["series_network"], config)
-    return {"runs": layout.runs_of(config, config["crumpling"]["scenes"]),
-            "mesh": layout.mesh_files([series], "mesh.npz")}
+    scenes = config["crumpling"]["scenes"]
+    return {"runs": layout.runs_of(config, scenes),
+            "mesh": layout.mesh_files([series], "mesh.npz"),
+            "meshes": layout.mesh_files(layout.scene_networks(config, *scenes), "mesh.npz")}
+
+
+LATE = 100.0
+"""Bond strain is measured on frames from this time (tau0) until a replica starts to
+collapse (R_g^2/R^2 falls below the plateau)."""
+
+
+def rms_bond_strain(run, bonds, plateau: float) -> dict | None:
+    """rms of (l_b(t) - l_b(0))/l0 over bonds, per replica, averaged over the frames with
+    t >= LATE before the replica's R_g^2/R^2 first drops below ``plateau`` (against the
+    relaxed lengths of the start, so prestress does not count). None without frames."""
+    import numpy as np
+
+    from ..trajectory import frames
+
+    if not run.has("frames"):
+        return None
+    t_rg, y = run.rg2_over_R2()
+    V, R = run["V"], run["replicas"]
+    onset = [t_rg[np.argmax(y[:, r] < plateau)] if (y[:, r] < plateau).any() else np.inf
+             for r in range(R)]
+    l_start, acc = None, [[] for _ in range(R)]
+    for t, _, x in frames(run.universe("frames"), "positions"):
+        xr = x.reshape(R, V, 3)
+        ln = np.linalg.norm(xr[:, bonds[:, 1]] - xr[:, bonds[:, 0]], axis=2)
+        if l_start is None:
+            l_start = ln
+            continue
+        for r in range(R):
+            if LATE <= t < onset[r]:
+                acc[r].append(float(np.sqrt(np.mean((ln[r] - l_start[r]) ** 2))))
+    per = [float(np.mean(a)) if a else None for a in acc]
+    ok = [v for v in per if v is not None]
+    return {"per_replica": per, "mean": float(np.mean(ok)) if ok else None,
+            "frames_used": [len(a) for a in acc], "from": LATE}
 
 
 def options(config: dict) -> dict:
     c = section("crumpling", config)
     return {"threshold": float(c["threshold"]),
+            "thresholds": [float(x) for x in c["thresholds"]],
+            "plateau": float(c["plateau"]), "min_replicas": int(c["min_replicas_interval"]),
+            "bootstrap": int(c["bootstrap"]),
             "series_network": networks.canonical(c["series_network"], config),
             "snapshot_gamma": c["snapshot_gamma"]}
 
 
-def collapse_row(run, threshold: float) -> dict:
-    """Collapse times of one run's replicas and their Kaplan-Meier median."""
+READINGS_NOTE = ("tau_c_by_reading: for each threshold x, the first time R_g^2/R^2 < x; "
+                 "onset_to_end: the first crossing of the deepest threshold minus the last "
+                 "time before it above the plateau (the duration of the collapse process). "
+                 "Each with the paper's statistic (mean and standard deviation over the "
+                 "collapsed replicas), the Kaplan-Meier median with its 95% interval and the "
+                 "restricted mean (area under the KM survival curve up to the window).")
+
+
+def tau_c_readings(t, y, thresholds: list[float], plateau: float, window: float) -> dict:
+    """Every reading of tau_c for one run's replicas (keyed "0.75", ..., "onset_to_end")."""
+    out = {}
+    for thr in thresholds:
+        times, collapsed = cr.collapse_times(t, y, thr)
+        out[f"{thr:g}"] = {**cr.collapse_statistics(times, collapsed, window),
+                           "times": times.tolist(), "censored": (~collapsed).tolist()}
+    times, collapsed = cr.onset_to_end(t, y, min(thresholds), plateau)
+    out["onset_to_end"] = {**cr.collapse_statistics(times, collapsed, window),
+                           "times": times.tolist(), "censored": (~collapsed).tolist(),
+                           "plateau": plateau, "deepest": min(thresholds)}
+    return out
+
+
+def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
+                 plateau: float = 0.9, bonds=None) -> dict:
+    """Collapse times of one run's replicas under every reading and their statistics."""
     t, y = run.rg2_over_R2()
     times, collapsed = cr.collapse_times(t, y, threshold)
     s = cr.km_median(times, collapsed)
@@ -56,7 +119,12 @@ def collapse_row(run, threshold: float) -> dict:
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "left_basin": run.get("left_basin"),
             "min_ep_above_minimum_total": run.get("min_ep_above_minimum_total"),
-            "tau_c": times.tolist(), "censored": (~collapsed).tolist(), "run": run.path}
+            "tau_c": times.tolist(), "censored": (~collapsed).tolist(),
+            "tau_c_by_reading": tau_c_readings(t, y, sorted(set(thresholds or [threshold])
+                                                            | {threshold}, reverse=True),
+                                               plateau, run["duration"]),
+            "rms_bond_strain": None if bonds is None else rms_bond_strain(run, bonds, plateau),
+            "run": run.path}
 
 
 def snapshots_of(run) -> list[tuple[float, object]]:
@@ -76,7 +144,26 @@ def snapshots_of(run) -> list[tuple[float, object]]:
 def measure(records: dict, options: dict) -> dict:
     threshold = options["threshold"]
     runs = records["runs"]
-    collapse = [collapse_row(run, threshold) for run in runs]
+    bonds = {network_of(m.meta["source"]): m.bonds for m in records.get("meshes", [])
+             if "source" in m.meta}
+    collapse = [collapse_row(run, threshold, options.get("thresholds"),
+                             options.get("plateau", 0.9), bonds.get(run["network"]["name"]))
+                for run in runs]
+    readings = []
+    keys = list(collapse[0]["tau_c_by_reading"]) if collapse else []
+    groups = [("name", n, [c for c in collapse if c["name"] == n])
+              for n in dict.fromkeys(c["name"] for c in collapse)]
+    groups += [("family", f, [c for c in collapse if c["family"] == f])
+               for f in sorted({c["family"] for c in collapse})]
+    for key_name, value, rows in groups:
+        windows = sorted({c["window"] for c in rows})
+        for thr in keys:
+            res = cr.gamma_c_readings(rows, thr, options.get("min_replicas", 20),
+                                      options.get("bootstrap", 500))
+            for reading, r in res.items():
+                readings.append({key_name: value, "reading": reading, "threshold": thr,
+                                 "window": windows[0] if len(windows) == 1 else windows,
+                                 **r})
     series = [(run, *run.rg2_over_R2()) for run in runs
               if run["network"]["name"] == options["series_network"]]
     gamma_c = {}
@@ -92,6 +179,7 @@ def measure(records: dict, options: dict) -> dict:
     snapshots = snapshots_of(snap_run) if snap_run is not None else []
     return {"product": NAME, "threshold": threshold, "collapse": collapse,
             "gamma_c": gamma_c, "definition": definition(threshold),
+            "gamma_c_readings": readings, "readings_note": READINGS_NOTE,
             "prestress": {v: prestress_comparison(collapse, v)
                           for v in ("fraction_collapsed", "median_tau_c")},
             "snapshot_times": [t for t, _ in snapshots], "paper": PAPER,

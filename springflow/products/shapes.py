@@ -35,7 +35,8 @@ def inputs(config: dict) -> dict[str, list[str]]:
     names = networks.canonical_list(config["shapes"]["networks"], config)
     return {"relax": layout.relaxed_files(names, "relax.json"),
             "mesh": layout.mesh_files(names, "mesh.npz"),
-            "data": layout.relaxed_files(names, "minimized.data")}
+            "data": layout.relaxed_files(names, "minimized.data"),
+            "paths": layout.relax_path_files(config)}
 
 
 def options(config: dict) -> dict:
@@ -84,8 +85,16 @@ def measure(records: dict, options: dict) -> dict:
         data_path = str(Path(r.path).with_name("minimized.data")) if r.path else None
         rows.append(shape_row(r, mesh, data.positions, data_path))
         shapes.append(mesh.with_positions(data.positions))
+    paths = [{k: v for k, v in dict(p).items() if k != "provenance"}
+             for p in records.get("paths", [])]
     return {"product": NAME, "stress_free_threshold": STRESS_FREE_STRAIN, "networks": rows,
-            "runs": [r.path for r in records["relax"]], "_meshes": shapes}
+            "relaxation_paths": paths,
+            "relaxation_paths_note": "each path: the built network minimized by that "
+                                     "minimizer alone (no polish, no multi-start) until "
+                                     "max|l - l0| < dl_c or it stops",
+            "runs": [r.path for r in records["relax"]] + [p.path for p in
+                                                          records.get("paths", [])],
+            "_meshes": shapes}
 
 
 def plot(result: dict):

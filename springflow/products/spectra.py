@@ -43,10 +43,16 @@ def inputs(config: dict) -> dict[str, list[str]]:
 def options(config: dict) -> dict:
     s = section("spectra", config)
     return {"fraction": float(s["fraction"]), "windows": [float(w) for w in s["windows"]],
-            "dominant": SPECTRA_DOMINANT}
+            "fractions": [float(f) for f in s["fractions"]], "dominant": SPECTRA_DOMINANT}
 
 
-def main_case(run, fraction: float, windows: list[float], dominant: int):
+def by_cut(spec, fractions: list[float]) -> dict:
+    """omega_M of one spectrum for each amplitude cut (keyed "0.01", "0.05", ...)."""
+    return {f"{f:g}": sp.maximum_frequency(spec, f) for f in fractions}
+
+
+def main_case(run, fraction: float, windows: list[float], dominant: int,
+              fractions: list[float] | None = None):
     """omega_M of one run for each window, the early dominant frequencies and the
     separations T_i of the maxima of E_K."""
     t, ek = run.kinetic()
@@ -56,25 +62,36 @@ def main_case(run, fraction: float, windows: list[float], dominant: int):
     wM = {w: sp.maximum_frequency(sp.amplitude_spectrum(t, ek, (0.0, w)), fraction)
           for w in windows if w <= t[-1] + 1e-9}
     omega_M = wM[max(wM)]
+    full = sp.amplitude_spectrum(t, ek, (0.0, max(wM)))
     tmax, T = sp.maxima_separations(t, ek)
+    sampling = float(np.median(np.diff(t)))
     case = {"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
             "gamma": run["disturbance"]["gamma"], "omega_M": omega_M,
             "period_M": 2 * np.pi / omega_M,
             "omega_M_by_window": {f"{w:g}": v for w, v in wM.items()},
             "dominant_omegas_0_200": dom.tolist(),
             "T_i_median": float(np.median(T)), "T_i_mean": float(T.mean()),
+            "omega_M_by_cut": by_cut(full, fractions or [fraction]),
+            "omega_M_from_T_i": {**sp.omega_from_separations(T), "sampling": sampling,
+                                 "fine_enough": sampling <= 0.01 + 1e-12,
+                                 "definition": "2 pi / median T_i (and / 5th percentile), "
+                                               "maxima placed by parabolic interpolation"},
             "residual_over_disturbance": run["residual_over_disturbance"],
             "max_rel_energy_error": run["max_rel_energy_error"], "run": run.path}
     return case, (run, t, ek, spec, dom, omega_M, tmax, T)
 
 
-def table_row(run, fraction: float, modes: dict) -> dict:
-    """omega_M of one run over its whole window."""
+def table_row(run, fraction: float, modes: dict, fractions: list[float] | None = None) -> dict:
+    """omega_M of one run over its whole window (and for each amplitude cut)."""
     t, ek = run.kinetic()
-    w = sp.maximum_frequency(sp.amplitude_spectrum(t, ek, (0.0, t[-1])), fraction)
+    spec = sp.amplitude_spectrum(t, ek, (0.0, t[-1]))
+    w = sp.maximum_frequency(spec, fraction)
+    cuts = by_cut(spec, fractions or [fraction])
     return {"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
             "gamma": run["disturbance"]["gamma"], "omega_M": w,
             "period_M": 2 * np.pi / w, "window": [0.0, float(t[-1])],
+            "omega_M_by_cut": cuts,
+            "period_M_by_cut": {k: 2 * np.pi / v for k, v in cuts.items()},
             "omega_max_hessian": modes.get(run["network"]["name"], {}).get("omega_max"),
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "run": run.path}
@@ -86,9 +103,16 @@ def breathing_row(run, modes: dict) -> dict:
     rg = rg_all[:, 0]
     spec = sp.amplitude_spectrum(t, rg, (0.0, t[-1]))
     m = modes.get(run["network"]["name"], {})
+    half_ek = None
+    if run.has("energies"):
+        te, ek = run.kinetic()
+        es = sp.amplitude_spectrum(te, ek, (0.0, te[-1]))
+        half_ek = float(es.omega[np.argmax(es.amplitude)]) / 2  # E_K oscillates at 2 omega
     return {"network": net_spec(run), "name": run["network"]["name"],
             "amplitude": run["disturbance"]["amplitude"],
             "omega_g": float(spec.omega[np.argmax(spec.amplitude)]),
+            "omega_from_ek_spectrum": half_ek,
+            "hessian_radial_modes": m.get("radial_overlap"),
             "hessian_omegas": m.get("lowest_nonzero_omegas"),
             "hessian_breathing_rayleigh": m.get("breathing_rayleigh_omega"),
             "omega_max_hessian": m.get("omega_max"), "run": run.path,
@@ -100,10 +124,12 @@ def measure(records: dict, options: dict) -> dict:
     modes = {network_of(m.path): dict(m) for m in records["modes"]}
     cases, panels = [], []
     for run in records["main"]:
-        case, panel = main_case(run, fraction, options["windows"], options["dominant"])
+        case, panel = main_case(run, fraction, options["windows"], options["dominant"],
+                                options.get("fractions"))
         cases.append(case)
         panels.append(panel)
-    table = [table_row(run, fraction, modes) for run in records["table"]]
+    table = [table_row(run, fraction, modes, options.get("fractions"))
+             for run in records["table"]]
     breathing = [breathing_row(run, modes) for run in records["breathing"]]
     periods = [r["period_M"] for r in table]
     runs = list({id(r): r for g in ("main", "table", "breathing") for r in records[g]}.values())

@@ -4,6 +4,8 @@ Gaussian-speed starts of the Appendix."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from .. import layout
 from ..records import net_spec, provenance
 from .base import prestress_comparison
@@ -16,7 +18,12 @@ CAPTION = ('Speed distributions and their relaxation to Maxwell-Boltzmann from u
 DISTURBANCE = "uniform"
 PAPER = {"v_p": "15.99 (10,0) and 15.96 (amorphous) at Gamma = 0.1, units not stated",
          "relaxation_time": "about 1 tau0"}
-DEFINITION = ("f_t: histogram density of the speeds of all particles of all "
+DEFINITION = ("gof_time: the earliest frame time after which a chi-square test of the "
+              "binned speeds against Maxwell-Boltzmann (v_p^2 = 2<v^2>/3 of that frame, no "
+              "fit; bins merged to >= 5 expected) rejects at alpha = 0.05 in at most 5% of "
+              "the frames; noise_floor_time: the first time delta_f is within 2 standard "
+              "deviations of the median of its last quarter. "
+              "f_t: histogram density of the speeds of all particles of all "
               "replicas at time t; f0 = A v^2 exp(-v^2/v_p^2) fitted (least squares) "
               "to the pooled last five frames; delta_f = int (f_t - f0)^2 dv / int "
               "f0^2 dv; relaxation_time: first time delta_f falls to floor + "
@@ -37,6 +44,12 @@ def speed_case(run, r: dict) -> dict:
             "replicas": run["replicas"], "v_p": r["v_p"],
             "v_p_equipartition": r["v_p_equipartition"],
             "relaxation_time": r["relaxation_time"],
+            "gof_time": r["gof_time"], "noise_floor_time": r["noise_floor_time"],
+            "chi2_rejected_fraction_late": float(np.mean(
+                np.asarray(r["chi2_p_values"])[np.asarray(r["times"]) >= r["times"][-1] / 2]
+                < 0.05)),
+            "disturbance_energy_per_particle": float(np.mean(run["disturbance_energy"]))
+            / run["V"] if run.get("disturbance_energy") else None,
             "delta_f_initial": float(r["delta_f"][0]),
             "delta_f_final": float(r["delta_f"][-1]),
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],

@@ -74,6 +74,7 @@ def methods_table(rows: list[dict], method_records: list) -> list[dict]:
                                      "cpu_seconds"),
                     "cpu_budget_s": rec["cpu_budget_s"], "options": rec["options"],
                     "seeds": [r["seed"] for r in rec["rows"]],
+                    "rg_over_R": [r.get("rg_over_R") for r in rec["rows"]],
                     "defects": [r["defects"] for r in rec["rows"]]})
     return out
 

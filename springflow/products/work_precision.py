@@ -6,14 +6,14 @@ import numpy as np
 
 from .. import layout, networks
 from ..analysis.precision import fit_slope
+from ..defaults import section
+from ..records import net_spec
 
 NAME = "work_precision"
 CATEGORY = "Numerics"
-CAPTION = ('Maximum relative energy error against timestep (dt^2 reference) and against LAMMPS '
-           'loop time. The error is relative to the total energy, which for an amorphous '
-           '(strained) network includes the energy stored in its relaxed minimum: at Gamma = '
-           '1e-6 that stored energy is far larger than the disturbance, so those curves lie '
-           'orders of magnitude lower (measuring above the minimum is an open issue).')
+CAPTION = ('Maximum relative energy error max|E(t) - E0|/(E0 - E_min), E_min the energy '
+           'stored in the relaxed minimum, against timestep (dt^2 reference) and against '
+           'LAMMPS loop time; the runs at the paper\'s dt = 1e-4 measured directly.')
 """Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"energy_error_at_dt_1e-4": 1e-8}
 DEFINITION = ("max relative energy error over a fixed physical time against dt and against "
@@ -21,8 +21,11 @@ DEFINITION = ("max relative energy error over a fixed physical time against dt a
 
 
 def inputs(config: dict) -> dict[str, list[str]]:
-    names = networks.canonical_list(config["work_precision"]["networks"], config)
-    return {"rows": [layout.WORK_PRECISION_ROWS.format(network=n) for n in names]}
+    wp = section("work_precision", config)
+    names = networks.canonical_list(wp["networks"], config)
+    scene = wp.get("paper_dt_scene")
+    return {"rows": [layout.WORK_PRECISION_ROWS.format(network=n) for n in names],
+            "paper_dt": layout.scene_runs(config, scene) if scene else []}
 
 
 def options(config: dict) -> dict:
@@ -42,9 +45,17 @@ def measure(records: dict, options: dict) -> dict:
                                "of error against dt"}
     per = {name: fit_slope([r for r in rows if r["name"] == name])
            for name in dict.fromkeys(r["name"] for r in rows)}
+    paper_dt = [{"name": r["network"]["name"], "network": net_spec(r), "V": r["V"],
+                 "gamma": r["disturbance"].get("gamma"), "dt": r["dt"], "steps": r["steps_run"],
+                 "duration": r["duration"], "replicas": r["replicas"],
+                 "max_rel_energy_error": r["max_rel_energy_error"],
+                 "predicted_from_fit": (fit.get("error_over_dt2_median") or float("nan"))
+                 * r["dt"] ** 2, "run": r.path} for r in records.get("paper_dt", [])]
     return {"product": NAME, "rows": rows, "slope": fit["slope"], "fit": fit,
+            "paper_dt": paper_dt,
             "fit_per_network": per, "fit_per_case": per_case, "definition": DEFINITION,
-            "runs": [f.path for f in records["rows"]]}
+            "runs": [f.path for f in records["rows"]]
+            + [r.path for r in records.get("paper_dt", [])]}
 
 
 def plot(result: dict):

@@ -13,6 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+VERDICTS = ("agrees", "disagrees", "not measured", "not comparable")
+
 
 @dataclass(frozen=True)
 class Tolerance:
@@ -67,6 +69,13 @@ class Claim:
     measure: Callable[[dict], tuple[float | None, float | None, str]]
     note: str = ""
     readings: Callable[[dict], list[Reading]] | None = None
+    not_comparable: str = ""
+    """Why the paper's value cannot be compared with any measurement (verdict
+    ``not comparable``); its readings still compare what can be."""
+    kind: str | Callable[[dict], str] = "physics"
+    """``identity`` for a claim that holds by construction (V = 10T + 2, f = 0, the
+    curvature of a stress-free network); ``physics`` otherwise; or a function of the
+    products that decides."""
     """More readings of the claim beside the primary one (``measure`` against
     ``paper_value``): other definitions of the quantity, or the same measurement against
     another prediction (e.g. the equipartition value for the run's protocol)."""
@@ -115,8 +124,12 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
         except (KeyError, IndexError, TypeError, ValueError) as exc:
             m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
         v, reason = verdict(m, c.paper_value, c.tolerance, u)
+        if c.not_comparable:
+            v, reason = "not comparable", c.not_comparable
         readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
                                          c.paper_value, c.tolerance, UNITS[c.id]))]
+        if c.not_comparable:
+            readings[0].update(verdict=v, reason=reason)
         if c.readings is not None:
             try:
                 readings += [_reading_row(r) for r in c.readings(products)]
@@ -126,7 +139,11 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                                  "reference_value": None, "reference_is": "",
                                  "tolerance": "", "verdict": "not measured",
                                  "reason": f"{type(exc).__name__}: {exc}"})
-        claims.append({"id": c.id, "section": c.section, "claim": c.claim,
+        try:
+            kind = c.kind(products) if callable(c.kind) else c.kind
+        except (KeyError, IndexError, TypeError, ValueError):
+            kind = "physics"
+        claims.append({"id": c.id, "section": c.section, "claim": c.claim, "kind": kind,
                        "paper_value": c.paper_value,
                        "measured_value": None if m is None or not math.isfinite(m) else m,
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
@@ -136,9 +153,24 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
                        "verdict": v, "reason": reason, "readings": readings})
-    counts = {k: sum(c["verdict"] == k for c in claims)
-              for k in ("agrees", "disagrees", "not measured")}
-    return {"claims": claims, "counts": counts, "products": product_jsons}
+    counts = {k: sum(c["verdict"] == k for c in claims) for k in VERDICTS}
+    by_kind = {kind: {k: sum(c["verdict"] == k for c in claims if c["kind"] == kind)
+                      for k in VERDICTS}
+               for kind in ("physics", "identity")}
+    return {"claims": claims, "counts": counts, "counts_by_kind": by_kind,
+            "products": product_jsons, "replicas": _replicas(products)}
+
+
+def _replicas(products: dict) -> dict:
+    """The replica counts behind the statistical claims, per product (min and max)."""
+    out = {}
+    for name, key in (("crumpling", "collapse"), ("energy_ratio", "cases"),
+                      ("speeds", "cases"), ("speeds_gaussian", "cases")):
+        rows = (products.get(name) or {}).get(key) or []
+        reps = [r["replicas"] for r in rows if "replicas" in r]
+        if reps:
+            out[name] = {"min": min(reps), "max": max(reps), "runs": len(reps)}
+    return out
 
 
 from .claims import CLAIMS, UNITS  # noqa: E402

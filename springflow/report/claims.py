@@ -68,7 +68,40 @@ def _disclination_curvature(p):
 
 def _total_curvature_dev(p):
     r = _row(p, "regular_p7_q0")
-    return abs(r["total_curvature_over_4pi"] - 1.0), None, "(7,0): |sum K / 4 pi - 1|"
+    k = np.array(r["disclination_curvature"])
+    return abs(k.sum() / (4 * math.pi) - 1.0), None, (
+        "(7,0): |sum of the 12 disclinations' angle deficits / 4 pi - 1| (the paper's sum)")
+
+
+def _curvature_readings(p):
+    r = _row(p, "regular_p7_q0")
+    return [Reading("sum over every vertex (4 pi for any closed polyhedron, Gauss-Bonnet)",
+                    abs(r["total_curvature_over_4pi"] - 1.0), None, 1.6e-5,
+                    Tolerance("max", 0.0), "1 (relative)", "paper")]
+
+
+def _path_readings(key, paper, tol, unit, name="regular_p7_q0"):
+    """The claim's quantity along each relaxation path of ``shapes.relaxation_paths``."""
+    def f(p):
+        out = []
+        for r in _get(p, "shapes").get("relaxation_paths") or []:
+            if r["network"] != name:
+                continue
+            soft = ", ".join(f"{v} below {k}" for k, v in r["soft_modes"].items())
+            out.append(Reading(f"{r['minimizer']} to dl_c = {r['dl_c']:g} ({r['iterations']} "
+                               f"iterations; soft modes: {soft})", r[key], None, paper, tol,
+                               unit))
+        return out
+    return f
+
+
+def _stress_free_identity(name):
+    """identity where the network is stress-free (every triangle equilateral, so every
+    deficit is fixed by the triangles: pi/3 at a five-fold vertex, 0 elsewhere)."""
+    def f(p):
+        r = _row(p, name)
+        return "identity" if r is not None and r.get("stress_free") else "physics"
+    return f
 
 
 def _period(p, pred):
@@ -90,6 +123,61 @@ def _period_gamma_ratio(p):
     return float(np.median(hi) / np.median(lo)), None, how
 
 
+def _cut_periods(p, pred, cut):
+    t = [r for r in _get(p, "spectra")["table"] if pred(r) and "period_M_by_cut" in r]
+    return np.array([r["period_M_by_cut"][cut] for r in t if cut in r["period_M_by_cut"]])
+
+
+def _cuts(p):
+    t = _get(p, "spectra")["table"]
+    return list(t[0].get("period_M_by_cut", {})) if t else []
+
+
+def _t_i_period(p, gamma_pred):
+    """2 pi / omega_M from the T_i statistics of the main spectra runs."""
+    out = []
+    for c in _get(p, "spectra")["cases"]:
+        ti = c.get("omega_M_from_T_i") or {}
+        if gamma_pred(c["gamma"]) and ti.get("median"):
+            out.append((c, 2 * np.pi / ti["median"]))
+    return out
+
+
+def _period_readings(p):
+    out = []
+    for cut in _cuts(p):
+        v = _cut_periods(p, lambda r: r["gamma"] <= 0.01, cut)
+        if len(v):
+            out.append(Reading(f"amplitude cut {cut}: median period over {len(v)} networks x "
+                               "Gamma <= 0.01", float(np.median(v)), float(v.std()), 1.4,
+                               Tolerance("abs", 0.1), "tau0"))
+    for c, per in _t_i_period(p, lambda g: g <= 0.01):
+        fine = "" if c["omega_M_from_T_i"].get("fine_enough") else " (sampled coarser than 0.01)"
+        out.append(Reading(f"T_i statistics: median separation of E_K maxima, {c['name']}, "
+                           f"Gamma = {c['gamma']:g}{fine}", per, None, 1.4,
+                           Tolerance("abs", 0.1), "tau0"))
+    return out
+
+
+def _gamma_ratio_readings(p):
+    out = []
+    for cut in _cuts(p):
+        hi = _cut_periods(p, lambda r: r["gamma"] >= 0.2, cut)
+        lo = _cut_periods(p, lambda r: r["gamma"] <= 1e-6, cut)
+        if len(hi) and len(lo):
+            out.append(Reading(f"amplitude cut {cut}: median period at Gamma = 0.2 over "
+                               "Gamma = 1e-6", float(np.median(hi) / np.median(lo)), None, 1.0,
+                               Tolerance("abs", 0.1), "1 (ratio)"))
+    ti = _t_i_period(p, lambda g: True)
+    hi = [per for c, per in ti if c["gamma"] >= 0.2]
+    lo = [per for c, per in ti if c["gamma"] <= 1e-6]
+    if hi and lo:
+        out.append(Reading("T_i statistics of the main runs: period at Gamma = 0.2 over "
+                           "Gamma = 1e-6", float(np.median(hi) / np.median(lo)), None, 1.0,
+                           Tolerance("abs", 0.1), "1 (ratio)"))
+    return out
+
+
 def _period_regularity_ratio(p):
     am = _period(p, lambda r: networks.family(r["network"]) == "amorphous" and r["gamma"] <= 0.01)
     rg = _period(p, lambda r: networks.family(r["network"]) == "regular" and r["gamma"] <= 0.01)
@@ -97,8 +185,96 @@ def _period_regularity_ratio(p):
 
 
 def _omega_g(p):
-    b = _get(p, "spectra")["breathing"]
-    return (b[0]["omega_g"], None, b[0]["name"]) if b else (None, None, "")
+    b = sorted(_get(p, "spectra")["breathing"], key=lambda r: abs(r["amplitude"] - 0.01))
+    return (b[0]["omega_g"], None, f"{b[0]['name']}: highest peak of the R_g(t) spectrum, "
+            f"radial start of {b[0]['amplitude']:g} l0") if b else (None, None, "")
+
+
+def _omega_g_readings(p):
+    out = []
+    tol, unit = Tolerance("rel", 0.1), "1/tau0"
+    rows = sorted(_get(p, "spectra")["breathing"], key=lambda r: r["amplitude"])
+    for b in rows:
+        out.append(Reading(f"R_g spectrum, radial amplitude {b['amplitude']:g} l0",
+                           b["omega_g"], None, 0.86, tol, unit))
+        if b.get("omega_from_ek_spectrum") is not None:
+            out.append(Reading(f"E_K spectrum / 2 (E_K oscillates at twice a mode frequency), "
+                               f"amplitude {b['amplitude']:g}", b["omega_from_ek_spectrum"],
+                               None, 0.86, tol, unit))
+    if rows and rows[0].get("hessian_radial_modes"):
+        for k, m in enumerate(rows[0]["hessian_radial_modes"]):
+            out.append(Reading(f"Hessian mode with the {k + 1}. largest overlap with a uniform "
+                               f"radial displacement (overlap {m['overlap']:.3f})",
+                               m["omega"], None, 0.86, tol, unit))
+    if rows and rows[0].get("hessian_breathing_rayleigh") is not None:
+        out.append(Reading("Rayleigh quotient of the uniform radial displacement",
+                           rows[0]["hessian_breathing_rayleigh"], None, 0.86, tol, unit))
+    return out
+
+
+def _collapse(p, gamma, name="regular_p7_q0"):
+    for c in _get(p, "crumpling")["collapse"]:
+        if c["name"] == name and abs(c["gamma"] - gamma) < 1e-9:
+            return c
+    return None
+
+
+def _tau_c_readings(gamma):
+    """Every reading of tau_c, each with the paper's statistic (mean over the collapsed
+    replicas) and the Kaplan-Meier median."""
+    def f(p):
+        c = _collapse(p, gamma)
+        if c is None or "tau_c_by_reading" not in c:
+            return []
+        paper = PAPER_TAU_C[gamma]
+        out = []
+        for key, rd in c["tau_c_by_reading"].items():
+            what = ("the onset-to-end duration (deepest crossing minus the last time above "
+                    f"{rd.get('plateau', 0.9):g})" if key == "onset_to_end"
+                    else f"the first time R_g^2/R^2 < {key}")
+            sd = rd["sd_collapsed"] if rd["sd_collapsed"] is not None else float("nan")
+            n = max(rd["collapsed"], 1)
+            out.append(Reading(f"{what}: mean over the {rd['collapsed']} of {rd['replicas']} "
+                               "replicas collapsed (the paper's statistic)",
+                               rd["mean_collapsed"], sd / math.sqrt(n), paper,
+                               Tolerance("rel", 0.3), "tau0"))
+            lo, hi = rd["km_low"], rd["km_high"]
+            u = (hi - lo) / 4 if lo is not None and hi is not None and \
+                math.isfinite(lo) and math.isfinite(hi) else None
+            out.append(Reading(f"{what}: Kaplan-Meier median (censored at {rd['window']:g})",
+                               rd["km_median"], u, paper, Tolerance("rel", 0.3), "tau0"))
+            out.append(Reading(f"{what}: restricted mean up to {rd['window']:g}",
+                               rd["restricted_mean"], None, paper, Tolerance("rel", 0.3),
+                               "tau0"))
+        return out
+    return f
+
+
+PAPER_TAU_C = {0.13: 1500.0, 0.16: 300.0}
+
+
+def _gamma_c_ratio_readings(p):
+    rows = _get(p, "crumpling").get("gamma_c_readings") or []
+    fam = {(r.get("family"), r["reading"], r["threshold"]): r for r in rows if "family" in r}
+    out = []
+    for (f, reading, thr), r in sorted(fam.items(), key=lambda x: str(x[0])):
+        if f != "regular":
+            continue
+        a = fam.get(("amorphous", reading, thr))
+        if a is None or not r["gamma_c"] or not a["gamma_c"]:
+            out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous",
+                               None, None, 1.2, Tolerance("abs", 0.1), "1 (ratio)"))
+            continue
+        ratio = r["gamma_c"] / a["gamma_c"]
+        u = None
+        if r.get("interval") and a.get("interval"):
+            rel = np.hypot((r["high"] - r["low"]) / 4 / r["gamma_c"],
+                           (a["high"] - a["low"]) / 4 / a["gamma_c"])
+            u = ratio * rel
+        note = "" if a["bracketed"] and r["bracketed"] else " (grid does not bracket 1/2)"
+        out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous{note}",
+                           ratio, u, 1.2, Tolerance("abs", 0.1), "1 (ratio)"))
+    return out
 
 
 def _tau_c(gamma):
@@ -134,6 +310,36 @@ def _critical_strain(family):
         bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
         return float(np.sqrt(1 / 6) * g["gamma_c"]), None, (
             f"sqrt(1/6) Gamma_c, Gamma_c = {g['gamma_c']:.3g}{bound}")
+    return f
+
+
+def _critical_strain_readings(family, paper):
+    """sqrt(1/6) Gamma_c under each Gamma_c reading, and the rms bond strain measured from
+    bond lengths (against the relaxed lengths) at the grid Gamma nearest Gamma_c."""
+    def f(p):
+        cp = _get(p, "crumpling")
+        out, tol, unit = [], Tolerance("abs", 0.005), "1 (strain)"
+        for r in cp.get("gamma_c_readings") or []:
+            if r.get("family") == family and r["threshold"] == "0.5":
+                gc = r["gamma_c"]
+                out.append(Reading(f"sqrt(1/6) Gamma_c, Gamma_c from {r['reading']} (tau_c "
+                                   "threshold 0.5)", None if gc is None else
+                                   float(np.sqrt(1 / 6) * gc), None, paper, tol, unit))
+        g = cp["gamma_c"].get(family, {}).get("gamma_c")
+        rows = [c for c in cp["collapse"] if c["family"] == family
+                and (c.get("rms_bond_strain") or {}).get("mean") is not None]
+        if g is not None and rows:
+            near = min({c["gamma"] for c in rows}, key=lambda x: abs(x - g))
+            v = [c["rms_bond_strain"]["mean"] for c in rows if c["gamma"] == near]
+            out.append(Reading(f"rms bond strain from bond lengths against the relaxed "
+                               f"lengths, t >= 100 before collapse, Gamma = {near:g} (nearest "
+                               f"Gamma_c = {g:.3g}), {len(v)} networks", float(np.mean(v)),
+                               None, paper, tol, unit))
+        else:
+            out.append(Reading("rms bond strain from bond lengths (needs the frames "
+                               "observable in the family's crumpling scenes)", None, None,
+                               paper, tol, unit))
+        return out
     return f
 
 
@@ -243,11 +449,67 @@ def _vp(p):
     return None, None, ""
 
 
+def _vp_readings(p):
+    """Unit-free comparisons the paper's statements imply: v_p against its equipartition
+    value from the disturbance energy, and regular against amorphous."""
+    cases = [c for c in _get(p, "speeds")["cases"] if abs(c.get("gamma", -1) - 0.1) < 1e-12]
+    out = []
+    for c in cases:
+        e = c.get("disturbance_energy_per_particle")
+        if e:
+            # half the disturbance energy kinetic: <v^2> = E0/V, v_p = sqrt(2 <v^2> / 3)
+            ref = math.sqrt(2 * e / 3)
+            out.append(Reading(f"{c['name']}, Gamma = 0.1: v_p / sqrt(2 E0 / 3V) (equipartition "
+                               "of the disturbance energy, half kinetic)", c["v_p"] / ref, None,
+                               1.0, Tolerance("rel", 0.05), "1 (ratio)", "equipartition"))
+    reg = [c for c in cases if networks.family(c["network"]) == "regular"]
+    am = [c for c in cases if networks.family(c["network"]) == "amorphous"]
+    if reg and am:
+        out.append(Reading(f"v_p regular / amorphous ({reg[0]['name']} / {am[0]['name']}), "
+                           "Gamma = 0.1; paper 15.99 / 15.96", reg[0]["v_p"] / am[0]["v_p"],
+                           None, 15.99 / 15.96, Tolerance("rel", 0.02), "1 (ratio)", "paper"))
+    return out
+
+
+def _relax_time_readings(product):
+    def f(p):
+        cases = _get(p, product)["cases"]
+        out = []
+        for key, label in (("gof_time", "the time after which a chi-square test against "
+                                        "Maxwell-Boltzmann (v_p from the kinetic energy) "
+                                        "rejects at 5% in at most 5% of the frames"),
+                           ("noise_floor_time", "the time delta_f reaches its noise floor")):
+            v = np.array([c[key] for c in cases if c.get(key) is not None], float)
+            v = v[np.isfinite(v)]
+            if len(v):
+                out.append(Reading(f"{label}: median over {len(v)} cases", float(np.median(v)),
+                                   float(v.std()), 1.0, Tolerance("log", 0.3), "tau0"))
+            else:
+                out.append(Reading(label, None, None, 1.0, Tolerance("log", 0.3), "tau0"))
+        return out
+    return f
+
+
 def _relax_time(product):
     def f(p):
         v = np.array([c["relaxation_time"] for c in _get(p, product)["cases"]])
         return float(np.median(v)), float(v.std()), f"median (std) over {len(v)} cases"
     return f
+
+
+def _energy_measured_at_paper_dt(p):
+    rows = _get(p, "work_precision").get("paper_dt") or []
+    if not rows:
+        return _energy_at_paper_dt(p)
+    r = max(rows, key=lambda r: r["max_rel_energy_error"])
+    return r["max_rel_energy_error"], None, (
+        f"measured: {r['name']}, Gamma = {r['gamma']:g}, dt = {r['dt']:g}, {r['steps']} steps, "
+        "max|E(t) - E0|/(E0 - E_min)")
+
+
+def _energy_readings(p):
+    m, u, how = _energy_at_paper_dt(p)
+    return [Reading(f"extrapolated: {how}", m, u, 1e-8, Tolerance("log", 1.0), "1 (relative)")]
 
 
 def _energy_at_paper_dt(p):
@@ -260,9 +522,9 @@ def _energy_at_paper_dt(p):
 
 CLAIMS = [
     Claim("V_and_f", "II, III A", "Caspar-Klug networks have V = 10T + 2 and f = 3V - 6 - E = 0",
-          0.0, Tolerance("abs", 0.0), "shapes", _f_regular),
+          0.0, Tolerance("abs", 0.0), "shapes", _f_regular, kind="identity"),
     Claim("f_amorphous", "III A", "f = 0 for any closed triangulation (amorphous networks)",
-          0.0, Tolerance("abs", 0.0), "shapes", _f_amorphous),
+          0.0, Tolerance("abs", 0.0), "shapes", _f_amorphous, kind="identity"),
     Claim("amorphous_stress_free", "III A", "all amorphous networks relax to stress-free "
           "polyhedra (max|l - l0| ~ 1e-10)", 1.0, Tolerance("abs", 0.0), "stress_free_study",
           _stress_free_fraction, "fraction of amorphous networks with max strain <= 1e-9"),
@@ -270,33 +532,41 @@ CLAIMS = [
           1e-10, Tolerance("max", 9e-10), "shapes", _shape_value("regular_p10_q0", "max_strain")),
     Claim("max_strain_7_0", "III A", "(7,0) relaxes with max spring deformation ~1e-6 l0 at "
           "dl_c = 1e-7 and below at 1e-10", 1e-6, Tolerance("max", 0.0), "shapes",
-          _shape_value("regular_p7_q0", "max_strain")),
+          _shape_value("regular_p7_q0", "max_strain"),
+          readings=_path_readings("max_strain", 1e-6, Tolerance("max", 0.0), "l0")),
     Claim("out_of_plane_7_0", "III A", "the largest deviation of (7,0) from its reference "
           "triangles is about 10% of l0", 0.10, Tolerance("abs", 0.03), "shapes",
-          _shape_value("regular_p7_q0", "out_of_plane_max")),
+          _shape_value("regular_p7_q0", "out_of_plane_max"),
+          readings=_path_readings("out_of_plane_max", 0.10, Tolerance("abs", 0.03), "l0")),
     Claim("disclination_curvature", "III A", "the Gaussian curvature at each disclination of "
           "(7,0) is very close to pi/3", math.pi / 3, Tolerance("rel", 1e-3), "shapes",
           _disclination_curvature),
     Claim("total_curvature", "III A", "the curvature sums to 4 pi within 1.6e-3 %",
           1.6e-5, Tolerance("max", 0.0), "shapes", _total_curvature_dev),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
-          "networks", 1.4, Tolerance("abs", 0.1), "spectra", _period_small_gamma),
+          "networks", 1.4, Tolerance("abs", 0.1), "spectra", _period_small_gamma,
+          readings=_period_readings),
     Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
-          Tolerance("abs", 0.1), "spectra", _period_gamma_ratio),
+          Tolerance("abs", 0.1), "spectra", _period_gamma_ratio,
+          readings=_gamma_ratio_readings),
     Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
           Tolerance("abs", 0.1), "spectra", _period_regularity_ratio),
     Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)", 0.86,
-          Tolerance("rel", 0.1), "spectra", _omega_g),
+          Tolerance("rel", 0.1), "spectra", _omega_g, readings=_omega_g_readings),
     Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
-          1500.0, Tolerance("rel", 0.3), "crumpling", _tau_c(0.13)),
+          1500.0, Tolerance("rel", 0.3), "crumpling", _tau_c(0.13),
+          readings=_tau_c_readings(0.13)),
     Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300", 300.0,
-          Tolerance("rel", 0.3), "crumpling", _tau_c(0.16)),
+          Tolerance("rel", 0.3), "crumpling", _tau_c(0.16), readings=_tau_c_readings(0.16)),
     Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
-          "amorphous ones", 1.2, Tolerance("abs", 0.1), "crumpling", _gamma_c_ratio),
+          "amorphous ones", 1.2, Tolerance("abs", 0.1), "crumpling", _gamma_c_ratio,
+          readings=_gamma_c_ratio_readings),
     Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
-          0.04, Tolerance("abs", 0.005), "crumpling", _critical_strain("amorphous")),
+          0.04, Tolerance("abs", 0.005), "crumpling", _critical_strain("amorphous"),
+          readings=_critical_strain_readings("amorphous", 0.04)),
     Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
-          0.048, Tolerance("abs", 0.005), "crumpling", _critical_strain("regular")),
+          0.048, Tolerance("abs", 0.005), "crumpling", _critical_strain("regular"),
+          readings=_critical_strain_readings("regular", 0.048)),
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
           792 / 790, RATIO_TOL, "energy_ratio", _ratio("regular_p7_q3", 0.01),
           readings=_ratio_readings("regular_p7_q3", 0.01)),
@@ -307,14 +577,19 @@ CLAIMS = [
           Tolerance("abs", 0.05), "energy_ratio", _strain_law,
           "measured/predicted ratio", readings=_strain_readings),
     Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", 15.99, Tolerance("rel", 0.05),
-          "speeds", _vp, "the paper states no unit for v_p"),
+          "speeds", _vp, "the paper states no unit for v_p",
+          not_comparable="the paper's 15.99 has no unit, and no unit of this study (l0/tau0 "
+          "at Gamma = 0.1 gives v_p ~ 0.06) makes it comparable; the readings compare the "
+          "unit-free quantities its statements imply", readings=_vp_readings),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
-          "in about one tau0", 1.0, Tolerance("log", 0.3), "speeds", _relax_time("speeds")),
+          "in about one tau0", 1.0, Tolerance("log", 0.3), "speeds", _relax_time("speeds"),
+          readings=_relax_time_readings("speeds")),
     Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
           "tau0", 1.0, Tolerance("log", 0.3), "speeds_gaussian",
-          _relax_time("speeds_gaussian")),
+          _relax_time("speeds_gaussian"), readings=_relax_time_readings("speeds_gaussian")),
     Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
-          "(1e-6 %)", 1e-8, Tolerance("log", 1.0), "work_precision", _energy_at_paper_dt),
+          "(1e-6 %)", 1e-8, Tolerance("log", 1.0), "work_precision",
+          _energy_measured_at_paper_dt, readings=_energy_readings),
 ]
 
 

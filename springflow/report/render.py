@@ -13,17 +13,38 @@ def _provenance_line(p: dict | None) -> list[str]:
             f"{p.get('config_hash')}); LAMMPS {p.get('lammps_version')}; {p.get('date')}.", ""]
 
 
+def _kinds(rep: dict) -> list[str]:
+    k = rep.get("counts_by_kind")
+    if not k:
+        return []
+    ph, idn = k["physics"], k["identity"]
+    return [f"Physics claims: {ph['agrees']} agree, {ph['disagrees']} disagree, "
+            f"{ph['not measured']} not measured. Identities of the construction (counted "
+            f"apart): {idn['agrees']} agree, {idn['disagrees']} disagree.", ""]
+
+
+def _replica_line(rep: dict) -> list[str]:
+    r = rep.get("replicas")
+    if not r:
+        return []
+    parts = [f"{name} {v['min']}" + (f"–{v['max']}" if v["max"] != v["min"] else "")
+             for name, v in r.items()]
+    return ["Replicas per run behind the statistical claims: " + ", ".join(parts) + ".", ""]
+
+
 def to_markdown(rep: dict) -> str:
     lines = ["# Reproduction report", "",
              "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
              "topology* beside what this workflow measures. Verdicts are computed from the "
              "product JSONs with the stated tolerance (springflow/report/).", "",
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
-             f"not measured: {rep['counts']['not measured']}.", "",
+             f"not measured: {rep['counts']['not measured']}, not comparable: "
+             f"{rep['counts'].get('not comparable', 0)}.", "",
+             *_kinds(rep), *_replica_line(rep),
              *_provenance_line(rep.get("provenance")),
-             "| id | section | claim | paper | measured | uncertainty | unit | verdict "
+             "| id | kind | section | claim | paper | measured | uncertainty | unit | verdict "
              "| reason | command |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
     def fmt(x):
         return "–" if x is None else f"{x:.4g}"
@@ -34,7 +55,8 @@ def to_markdown(rep: dict) -> str:
     for c in rep["claims"]:
         why = c["reason"] or c["how"]
         note = f"; {c['note']}" if c["note"] else ""
-        lines.append(f"| {c['id']} | {c['section']} | {cell(c['claim'])} | "
+        lines.append(f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
+                     f"{cell(c['claim'])} | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{cell(why + note)} | `{c['command']}` |")

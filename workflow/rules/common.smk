@@ -28,6 +28,12 @@ def network_spec(name):
     return networks.resolve(name, config)
 
 
+def relax_path_spec(label):
+    """The relaxation path of shapes.relaxation_paths with file label ``label``."""
+    paths = (config.get("shapes") or {}).get("relaxation_paths", {}).get("paths", [])
+    return next(p for p in paths if layout.path_label(p) == label)
+
+
 def search_input(name):
     """The seed-search file a searched network (kind stressfree) is built from; none else."""
     return layout.SEARCH.format(network=name) if networks.searched(network_spec(name)) else []

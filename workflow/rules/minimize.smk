@@ -38,3 +38,22 @@ rule stress_free_method:
         "results/benchmarks/stress_free_method/{method}_n{size}.tsv"
     script:
         "../scripts/stress_free_method.py"
+
+
+rule relax_path:
+    input:
+        mesh=f"{layout.MESH}/mesh.npz",
+        topology=f"{layout.MESH}/topology.json",
+    output:
+        json=layout.RELAX_PATH,
+    params:
+        path=lambda w: relax_path_spec(w.path),
+        thresholds=section("modes", config)["soft_thresholds"],
+        workdir=lambda w: f"results/relax_paths/{w.network}/{w.path}.lammps",
+        executable=LAMMPS["executable"],
+    log:
+        "logs/relax_path/{network}/{path}.log",
+    benchmark:
+        "results/benchmarks/relax_path/{network}/{path}.tsv"
+    script:
+        "../scripts/relax_path.py"

@@ -132,6 +132,24 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {type: string}
+      relaxation_paths:
+        type: object
+        additionalProperties: false
+        description: >-
+          relax these networks along each path (one minimizer, no polish, no multi-start)
+          and compare what each reaches (shapes.json relaxation_paths)
+        properties:
+          networks: {type: array, uniqueItems: true, items: {type: string}}
+          paths:
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [minimizer, dl_c]
+              properties:
+                minimizer: {enum: [sd, cg, fire, quickmin, hftn]}
+                dl_c: {type: number, exclusiveMinimum: 0}
+                maxiter: {type: integer, minimum: 1}
   stress_free_study:
     type: object
     additionalProperties: false
@@ -268,6 +286,12 @@ properties:
           exclusiveMinimum: 0
           exclusiveMaximum: 1
           description: stop once every replica's R_g^2/R^2 is below this (crumpled)
+        thermo_every:
+          type: number
+          exclusiveMinimum: 0
+          description: >-
+            cadence of the thermo rows (total energy, progress), tau0; default 100 rows a
+            run
         observables:
           type: object
           additionalProperties: false
@@ -357,6 +381,13 @@ properties:
       table_scene: {type: string}
       breathing_scene: {type: string}
       fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01}
+      fractions:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        default: [0.01, 0.05, 0.1]
+        description: amplitude cuts of the omega_M rule, one reading each (omega_M_by_cut)
       windows:
         type: array
         minItems: 1
@@ -380,6 +411,25 @@ properties:
         exclusiveMinimum: 0
         default: null
         description: Gamma of the run whose first and last frames are drawn (null - none)
+      thresholds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        default: [0.75, 0.5, 0.25]
+        description: readings of tau_c, the first time R_g^2/R^2 < each
+      plateau:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.9
+        description: onset of the collapse (onset_to_end reading) - the last time above this
+      min_replicas_interval:
+        type: integer
+        minimum: 2
+        default: 20
+        description: Gamma_c gets a bootstrap interval only with this many replicas per Gamma
+      bootstrap: {type: integer, minimum: 10, default: 500}
   speeds:
     type: object
     additionalProperties: false
@@ -410,6 +460,12 @@ properties:
         items: {type: number, exclusiveMinimum: 0}
       duration: {type: number, exclusiveMinimum: 0}
       thermo_every: {type: number, exclusiveMinimum: 0, default: 0.02}
+      paper_dt_scene:
+        type: ["string", "null"]
+        default: null
+        description: >-
+          a scene run at the paper's dt = 1e-4 whose measured energy error the product
+          reports directly (energy_conservation claim)
   stability:
     type: object
     additionalProperties: false

@@ -1,0 +1,11 @@
+# Workflow script: the job's log first, then the stage (see springflow.stages).
+from springflow.joblog import log_to
+
+log_to(snakemake.log[0])  # noqa: F821
+
+from springflow.stages import relax_path_files  # noqa: E402
+
+sm = snakemake  # noqa: F821
+relax_path_files(sm.wildcards.network, sm.input.mesh, sm.input.topology, sm.params.path,
+                 sm.output.json, sm.params.workdir, sm.config, sm.params.thresholds,
+                 sm.params.executable)
