@@ -102,3 +102,105 @@ def test_relaxation_time_of_an_exponential_decay():
     t = np.linspace(0, 20, 2001)
     df = 0.01 + 0.5 * np.exp(-t / 1.3)
     assert relaxation_time(t, df, floor=0.01) == pytest.approx(1.3, rel=0.01)
+
+
+# --- the definitions issue: each new statistic on synthetic data with a known answer ---
+
+
+def test_collapse_readings_on_censored_exponential_times():
+    from springflow.analysis.crumpling import collapse_statistics, onset_to_end, restricted_mean
+
+    rng = np.random.default_rng(3)
+    t = rng.exponential(100.0, 4000)
+    horizon = 150.0
+    seen = t < horizon
+    times = np.minimum(t, horizon)
+    st = collapse_statistics(times, seen, horizon)
+    # restricted mean of an exponential: tau (1 - exp(-h/tau))
+    assert st["restricted_mean"] == pytest.approx(100 * (1 - np.exp(-1.5)), rel=0.03)
+    assert restricted_mean(times, seen, horizon) == st["restricted_mean"]
+    # KM median of an exponential: tau ln 2 (reached inside the window)
+    assert st["km_median"] == pytest.approx(100 * np.log(2), rel=0.05)
+    # the paper's statistic is biased low by censoring: the mean of the collapsed only
+    assert st["mean_collapsed"] < st["km_median"] * 1.2 < 100
+    assert st["collapsed"] == seen.sum() and st["replicas"] == 4000
+    # onset to end: a ramp from the plateau at t = 40 down through 0.25 at t = 70
+    tt = np.arange(0, 100, 1.0)
+    y = np.clip(1.0 - 0.025 * np.clip(tt - 40, 0, None), 0, 1)[:, None]
+    dur, done = onset_to_end(tt, y, deepest=0.25, plateau=0.9)
+    assert done[0] and dur[0] == pytest.approx(71.0 - 43.0)  # first < 0.25, last > 0.9
+
+
+def _collapse_rows(rng, gc=0.142, width=0.008, replicas=60):
+    rows = []
+    for g in [0.10, 0.12, 0.14, 0.16, 0.18]:
+        c = rng.random(replicas) < 1 / (1 + np.exp(-(g - gc) / width))
+        tau = np.where(c, 50.0 / (g - 0.09), 2000.0)
+        rows.append({"gamma": g, "tau_c_by_reading": {"0.5": {"times": tau.tolist(),
+                                                              "censored": (~c).tolist()}}})
+    return rows
+
+
+def test_gamma_c_half_collapsed_recovers_a_logistic_midpoint():
+    """Over 16 synthetic 60-replica grids the bootstrap interval covers the true midpoint
+    0.142 in at least 12 (a 95% interval: P(fewer than 12) ~ 1e-3); 1/tau_c = (Gamma -
+    0.09)/50 extrapolates to 0.09; fewer than 20 replicas give a point value."""
+    from springflow.analysis.crumpling import gamma_c_readings
+
+    rng = np.random.default_rng(4)
+    covered, est = 0, []
+    for _ in range(16):
+        res = gamma_c_readings(_collapse_rows(rng), "0.5", min_replicas=20, bootstrap=100)
+        half = res["half_collapsed"]
+        assert half["interval"] and half["bracketed"]
+        covered += half["low"] <= 0.142 <= half["high"]
+        est.append(half["gamma_c"])
+        assert res["divergence"]["gamma_c"] == pytest.approx(0.09, abs=1e-6)
+    assert covered >= 12
+    assert np.mean(est) == pytest.approx(0.142, abs=0.003)
+    few = gamma_c_readings(_collapse_rows(rng, replicas=4), "0.5")
+    assert few["half_collapsed"]["interval"] is False  # a point value with 4 replicas
+
+
+def test_omega_M_by_cut_on_a_spectrum_with_known_peaks():
+    from springflow.analysis.spectra import (
+        amplitude_spectrum,
+        maxima_separations,
+        maximum_frequency,
+        omega_from_separations,
+    )
+
+    t = np.arange(0, 2000, 0.01)
+    y = np.cos(1.0 * t) + 0.07 * np.cos(3.0 * t) + 0.02 * np.cos(4.5 * t)
+    spec = amplitude_spectrum(t, y, (0, 2000))
+    tol = 2 * np.pi / 2000 * 2
+    assert maximum_frequency(spec, 0.01) == pytest.approx(4.5, abs=tol)
+    assert maximum_frequency(spec, 0.05) == pytest.approx(3.0, abs=tol)
+    assert maximum_frequency(spec, 0.1) == pytest.approx(1.0, abs=tol)
+    # maxima of a pure tone sampled coarsely: interpolation recovers the period
+    tc = np.arange(0, 500, 0.3)
+    _, T = maxima_separations(tc, np.cos(2.0 * tc))
+    assert np.median(T) == pytest.approx(np.pi, rel=1e-3)
+    assert omega_from_separations(T)["median"] == pytest.approx(2.0, rel=1e-3)
+    _, T0 = maxima_separations(tc, np.cos(2.0 * tc), interpolate=False)
+    assert np.abs(T0 - np.pi).max() > np.abs(T - np.pi).max()
+
+
+def test_chi_square_against_maxwell_boltzmann_is_calibrated_and_rejects_a_shell():
+    from springflow.analysis.speeds import chi2_maxwell_boltzmann, gof_time, noise_floor_time
+
+    rng = np.random.default_rng(5)
+    edges = np.linspace(0, 0.6, 61)
+    p = []
+    for _ in range(300):
+        v = np.linalg.norm(rng.normal(0, 0.1, (2000, 3)), axis=1)
+        p.append(chi2_maxwell_boltzmann(np.histogram(v, edges)[0], edges, np.mean(v * v))[1])
+    assert 0.02 < np.mean(np.array(p) < 0.05) < 0.09  # rejects about alpha of true MB frames
+    shell = np.full(2000, 0.15)  # every speed equal: the uniform start
+    assert chi2_maxwell_boltzmann(np.histogram(shell, edges)[0], edges, 0.15 ** 2)[1] < 1e-12
+    t = np.arange(20.0)
+    pv = np.where(t < 5, 0.0, 0.5)
+    pv[12] = 0.01  # one rejection late: 1 of 15 > alpha, 1 of 8 > alpha, none after 12
+    assert gof_time(t, pv, 0.05) == 13.0
+    df = np.where(t < 5, 1.0 / (1 + t), 0.01)
+    assert noise_floor_time(t, df) == 5.0

@@ -25,7 +25,10 @@ SMALL = {
     "stress_free_search": {"max_seeds": 5, "cpu_budget_s": 60.0},
     "relaxation": {"dl_c": 1e-10, "starts": 2, "anneal_steps": 1000,
                    "accept_unconverged": True},
-    "shapes": {"networks": ["amorphous_small", "ico", "chiral", "r20"]},
+    "shapes": {"networks": ["amorphous_small", "ico", "chiral", "r20"],
+               "relaxation_paths": {"networks": ["r20"],
+                                    "paths": [{"minimizer": "sd", "dl_c": 1e-5},
+                                              {"minimizer": "cg", "dl_c": 1e-7}]}},
     "stress_free_study": {"sizes": [20, 30], "seeds": [1, 2],
                           "methods": {"defect_selected": {"pool": 2}}, "method_sizes": [30],
                           "cpu_budget_s": 5.0},
@@ -128,6 +131,11 @@ def test_products_and_contract(small_run):
     assert (small_run / "logs" / "minimize" / f"{canon('chiral')}.log").is_file()
     assert (small_run / "results" / "benchmarks" / "minimize" / f"{canon('chiral')}.tsv"
             ).is_file()
+    paths = {(p["minimizer"], p["dl_c"]): p for p in data["relaxation_paths"]}
+    assert set(paths) == {("sd", 1e-5), ("cg", 1e-7)}
+    for p in paths.values():
+        assert {"max_strain", "out_of_plane_max", "soft_modes", "iterations"} <= set(p)
+    assert paths[("cg", 1e-7)]["max_strain"] < 1e-6
     study = json.loads((fig / "stress_free_study.json").read_text())
     assert sum(g["networks"] for g in study["by_V"]) == 4
     methods = {(m["method"], m["V"]): m for m in study["methods"]}
@@ -187,19 +195,41 @@ def test_dynamics_products_contract(small_run):
     for c in sp["cases"]:
         assert {"network", "gamma", "omega_M", "period_M"} <= set(c)
         assert c["period_M"] == pytest.approx(2 * 3.141592653589793 / c["omega_M"])
+    for c in sp["cases"] + sp["table"]:
+        assert set(c["omega_M_by_cut"]) == {"0.01", "0.05", "0.1"}
+        # a larger cut keeps fewer peaks: omega_M can only fall
+        cuts = [c["omega_M_by_cut"][k] for k in ("0.01", "0.05", "0.1")]
+        assert cuts == sorted(cuts, reverse=True)
+    for c in sp["cases"]:
+        assert c["omega_M_from_T_i"]["median"] > 0
     b = sp["breathing"][0]
-    assert {"network", "omega_g", "hessian_omegas"} <= set(b) and b["omega_g"] > 0
+    assert {"network", "omega_g", "hessian_omegas", "omega_from_ek_spectrum"} <= set(b)
+    assert b["omega_g"] > 0 and b["hessian_radial_modes"][0]["overlap"] > 0
     cr = json.loads((fig / "crumpling.json").read_text())
     for c in cr["collapse"]:
         assert {"network", "V", "gamma", "replicas", "collapsed", "window", "median_tau_c",
                 "ci_low", "ci_high"} <= set(c)
         assert 0 <= c["collapsed"] <= c["replicas"]
+        by = c["tau_c_by_reading"]
+        assert set(by) == {"0.75", "0.5", "0.25", "onset_to_end"}
+        for rd in by.values():
+            assert {"collapsed", "replicas", "mean_collapsed", "sd_collapsed", "km_median",
+                    "km_low", "km_high", "restricted_mean", "window"} <= set(rd)
+            assert rd["restricted_mean"] <= rd["window"] + 1e-9
+        # a deeper threshold is crossed later, by no more replicas
+        assert by["0.25"]["collapsed"] <= by["0.5"]["collapsed"] <= by["0.75"]["collapsed"]
     assert set(cr["gamma_c"]) == {"regular", "amorphous"}
     assert all("definition" in v for v in cr["gamma_c"].values())
+    readings = cr["gamma_c_readings"]
+    assert {r["reading"] for r in readings} == {"half_collapsed", "divergence"}
+    for r in readings:
+        assert {"reading", "threshold", "window", "gamma_c", "low", "high"} <= set(r)
+        assert ("name" in r) != ("family" in r)
     for name, keys in (("speeds", {"gamma"}), ("speeds_gaussian", {"mu", "sigma"})):
         d = json.loads((fig / f"{name}.json").read_text())
         for c in d["cases"]:
-            assert {"network", "v_p", "relaxation_time"} | keys <= set(c)
+            assert {"network", "v_p", "relaxation_time", "gof_time",
+                    "noise_floor_time"} | keys <= set(c)
             assert c["v_p"] > 0
 
 
@@ -284,19 +314,30 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         assert {"id", "section", "claim", "paper_value", "measured_value", "uncertainty",
                 "product", "verdict", "reason"} <= set(c)
         tol = Tolerance(c["tolerance"]["kind"], c["tolerance"]["value"])
-        assert verdict(c["measured_value"], c["paper_value"], tol, c["uncertainty"])[0] == \
-            c["verdict"], c["id"]
+        assert c["kind"] in ("identity", "physics")
+        if c["verdict"] == "not comparable":
+            assert c["reason"] and c["id"] == "v_p"
+        else:
+            assert verdict(c["measured_value"], c["paper_value"], tol,
+                           c["uncertainty"])[0] == c["verdict"], c["id"]
         assert c["readings"][0]["verdict"] == c["verdict"]  # the primary reading
         for r in c["readings"]:
             assert {"definition", "measured_value", "uncertainty", "unit", "verdict",
                     "reason"} <= set(r)
+    assert {c["id"] for c in rep["claims"] if c["kind"] == "identity"} >= {"V_and_f",
+                                                                          "f_amorphous"}
+    for key in ("springflow_version", "commit", "dirty", "config_hash", "config_file",
+                "lammps_version", "date"):
+        assert key in rep["provenance"]
     md = (small_run / "results/report/reproduction.md").read_text()
+    assert "Physics claims:" in md and "Replicas per run" in md
     table = md.split("## Readings")[0]
     assert table.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
     more = [c for c in rep["claims"] if len(c["readings"]) > 1]
     assert "strain_law" in {c["id"] for c in more}
     readings = md.split("## Readings")[1]
-    assert readings.count("\n| ") == sum(len(c["readings"]) for c in more) + 2
+    # header, separator, a summary row a claim, then its readings
+    assert readings.count("\n| ") == sum(len(c["readings"]) + 1 for c in more) + 2
     assert (small_run / "results/report/reproduction.html").stat().st_size > 0
 
 

@@ -152,7 +152,9 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "unit": UNITS[c.id], "product": c.product, "how": how,
                        "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
-                       "verdict": v, "reason": reason, "readings": readings})
+                       "verdict": v, "reason": reason, "readings": readings,
+                       "readings_agreeing": [r["definition"] for r in readings
+                                             if r["verdict"] == "agrees"]})
     counts = {k: sum(c["verdict"] == k for c in claims) for k in VERDICTS}
     by_kind = {kind: {k: sum(c["verdict"] == k for c in claims if c["kind"] == kind)
                       for k in VERDICTS}

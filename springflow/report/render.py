@@ -70,6 +70,9 @@ def to_markdown(rep: dict) -> str:
                   "unit | verdict | reason |",
                   "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for c in more:
+            fits = c.get("readings_agreeing") or []
+            lines.append(f"| {c['id']} | *{len(fits)} of {len(c['readings'])} readings agree "
+                         f"with their reference* | | | | | | | |")
             for r in c["readings"]:
                 lines.append(f"| {c['id']} | {cell(r['definition'])} | {cell(r['reference_is'])}"
                              f" | {fmt(r['reference_value'])} | {fmt(r['measured_value'])} | "
