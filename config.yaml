@@ -179,7 +179,7 @@ scenes:
     dt: 0.01
     energy_tolerance: 1.0e-4
     velocity_log_per_decade: 10
-    observables: {velocities: 0.01}
+    observables: {speeds: 0.01}     # histograms inside LAMMPS; {velocities: ...} dumps
   speeds_gaussian:          # paper Fig. 6: isotropic Gaussian-speed starts
     networks: [regular_10_0, amorphous_n1002_s1]
     disturbance: {kind: gaussian, mu: [0.01, 0.1], sigma_over_mu: [0.1, 0.25]}
@@ -189,7 +189,7 @@ scenes:
     dt: 0.01
     energy_tolerance: 1.0e-4
     velocity_log_per_decade: 10
-    observables: {velocities: 0.01}
+    observables: {speeds: 0.01}     # histograms inside LAMMPS; {velocities: ...} dumps
 
 # Hessian normal modes of relaxed networks: soft modes are those with omega^2 below each
 # threshold (k0/m).

@@ -238,9 +238,10 @@ def _need_scenes(config, product, key, names, kinds, observable):
         if scenes[n]["disturbance"]["kind"] not in kinds:
             raise ValueError(f"{product}.{key}: scene {n!r} must use a {' or '.join(kinds)} "
                              "disturbance")
-        if observable not in scenes[n]["observables"]:
+        wanted = (observable,) if isinstance(observable, str) else tuple(observable)
+        if not any(o in scenes[n]["observables"] for o in wanted):
             raise ValueError(f"{product}.{key}: scene {n!r} must list the "
-                             f"{observable!r} observable")
+                             f"{' or '.join(repr(o) for o in wanted)} observable")
 
 
 def check_config(config: dict) -> None:
@@ -303,7 +304,7 @@ def check_config(config: dict) -> None:
                              f"network of the crumpling scenes ({sorted(nets)})")
     for prod, kinds in (("speeds", ["uniform"]), ("speeds_gaussian", ["gaussian"])):
         if pc := config.get(prod):
-            _need_scenes(config, prod, "scene", [pc["scene"]], kinds, "velocities")
+            _need_scenes(config, prod, "scene", [pc["scene"]], kinds, ("speeds", "velocities"))
     if wp := config.get("work_precision"):
         _resolve_all("work_precision.networks", wp["networks"], config)
     if er := config.get("energy_ratio"):

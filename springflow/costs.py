@@ -46,10 +46,12 @@ def nve_output_bytes(V: int, replicas: int, duration: float, dt: float,
     total = 0
     for name, every in (observables or {}).items():
         frames = duration / every + 1
-        if name == "velocities" and velocity_log_per_decade:
+        if name in ("velocities", "speeds") and velocity_log_per_decade:
             frames = velocity_log_per_decade * (math.log10(steps) + 1) + 1
         if name in ("energies", "rg"):
             total += frames * replicas * BYTES_PER_REPLICA_ROW
+        elif name == "speeds":  # one row of 67 numbers a frame, whatever V
+            total += frames * 67 * 12
         else:
             total += frames * V * replicas * BYTES_PER_ATOM_FRAME
     return int(total)

@@ -88,6 +88,21 @@ class Run(Record):
         t, rg = self.rg()
         return t, (rg / self["R"]) ** 2
 
+    def speed_histograms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(t (F,), counts (F, B + 1), edges (B + 1,), <v^2> (F,)) of the in-LAMMPS speed
+        histograms (``speeds`` observable), the start (t = 0, counted by the NVE job from
+        the velocities it wrote) first; the last column counts speeds above the range."""
+        if "speeds" not in self._series:
+            a = np.loadtxt(self._checked(self["files"]["speeds"]), ndmin=2)
+            first = self["speeds_initial"]
+            counts = np.vstack([first["counts"], a[:, 2:]])
+            n = counts.sum(axis=1)
+            v2 = np.concatenate([[first["sum_v2"]], a[:, 1]]) / n
+            t = np.concatenate([[0.0], a[:, 0] * self["dt"]])
+            edges = np.arange(counts.shape[1]) * self["speed_width"]
+            self._series["speeds"] = (t, counts, edges, v2)
+        return self._series["speeds"]
+
     def universe(self, kind: str):
         """MDAnalysis Universe of the run's ``velocities`` or ``frames`` dump."""
         if kind not in self._universes:

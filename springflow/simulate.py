@@ -10,6 +10,8 @@ observable         LAMMPS output                               file
 ``rg``             gyration/chunk molecule, fix ave/time        ``rg.txt``
 ``velocities``     dump custom id mol vx vy vz (linear or log)  ``velocities.dump``
 ``frames``         dump custom id mol x y z                     ``frames.dump``
+``speeds``         per-atom speed, compute reduce of 64 bins,   ``speeds.txt``
+                   fix print (linear or log-spaced)
 (always)           thermo: step, time, progress, etotal         the LAMMPS log
 =================  ==========================================  ======================
 """
@@ -33,7 +35,9 @@ from .lammps.outputs import read_ave_time_vector
 from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 from .stability import check_residual
 
-OBSERVABLES = ("energies", "rg", "velocities", "frames")
+OBSERVABLES = ("energies", "rg", "velocities", "frames", "speeds")
+SPEED_BINS = 64
+"""Bins of the in-LAMMPS speed histograms (``lammps_inputs/obs.speeds``), plus one over."""
 
 
 class EnergyConservationError(RuntimeError):
@@ -136,6 +140,17 @@ def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
     return fired
 
 
+def speed_bin_width(ensemble: Ensemble) -> float:
+    """Bin width of the in-LAMMPS speed histograms: the 64 bins span 4 x the larger of the
+    start's largest speed (x 1.5) and 3 x the Maxwell--Boltzmann v_p of its whole energy as
+    kinetic (sqrt(2 <v^2>/3) x sqrt 2), so late and early speeds both fit; speeds above
+    land in the overflow column."""
+    v = np.linalg.norm(np.asarray(ensemble.velocities, float), axis=1)
+    vp = np.sqrt(2.0 * np.mean(v * v) / 3.0) * np.sqrt(2.0)
+    top = max(float(v.max()) * 1.5, 3.0 * vp)
+    return top / SPEED_BINS if top > 0 else 1e-3
+
+
 def disturbance_energies(ensemble: Ensemble, minimum_energy: float = 0.0,
                          k0: float | np.ndarray = 1.0, l0: float | np.ndarray = 1.0,
                          bond_types: np.ndarray | None = None) -> np.ndarray:
@@ -175,6 +190,7 @@ def run_nve(
     k0: float | np.ndarray = 1.0,
     l0: float | np.ndarray = 1.0,
     bond_types: np.ndarray | None = None,
+    speed_width: float | None = None,
     minimum_energy: float = 0.0,
     releasable_energy: float | None = None,
     residual_fraction: float = DEFAULTS["scene"]["residual_fraction"],
@@ -236,6 +252,9 @@ def run_nve(
         "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
         "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
         "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
+        "speeds_cadence": obs.get("speeds", 0) if not velocity_log_per_decade else 0,
+        "speeds_log": velocity_log_per_decade if "speeds" in obs else 0,
+        "speed_width": repr(float(speed_width or speed_bin_width(ensemble))),
     }
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
                      executable=executable, nprocs=nprocs,
@@ -254,7 +273,7 @@ def run_nve(
     err = relative_energy_error(E, e_min_total) if E[0] != e_min_total else float("nan")
     files = {}
     names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
-             "frames": "frames.dump"}
+             "frames": "frames.dump", "speeds": "speeds.txt"}
     for k in obs:
         p = workdir / names[k]
         if not p.is_file():

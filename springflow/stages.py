@@ -348,6 +348,17 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     k_rb = [rigid_body_kinetic(ens.positions[r * V:(r + 1) * V],
                                ens.velocities[r * V:(r + 1) * V]) for r in range(ens.replicas)]
     min_above = basin_record(res, start_energy)
+    speeds0 = {}
+    if "speeds" in obs:
+        from .simulate import SPEED_BINS, speed_bin_width
+
+        width = speed_bin_width(ens)
+        sp = np.linalg.norm(ens.velocities, axis=1)
+        counts = np.bincount(np.minimum(np.floor(sp / width), SPEED_BINS).astype(int),
+                             minlength=SPEED_BINS + 1)
+        speeds0 = {"speed_width": width,
+                   "speeds_initial": {"counts": counts.tolist(),
+                                      "sum_v2": float(np.sum(sp * sp))}}
     rec = {
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": V, "E": int(len(relaxed.bonds)),
@@ -372,7 +383,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "residual_force_max": fmax,
         "releasable_energy": releasable,
         "residual_check": residual,
-        **min_above,
+        **min_above, **speeds0,
         "max_strain": start_strain,
         "stress_free": bool(start_strain <= STRESS_FREE_STRAIN),
         "residual_over_disturbance": start_energy / max(np.mean(ek0), 1e-300),

@@ -64,7 +64,7 @@ BAD = [
     ("scenes.speed_g.disturbance.sigma_over_mu", [-0.1], "-0.1 is less than the minimum"),
     ("energy_ratio.series_scene", "nope", "scene 'nope' is not defined"),
     ("energy_ratio.strain_scenes", ["speed_g"], "must use a uniform disturbance|uniform"),
-    ("speeds.scene", "ratio", "must list the 'velocities' observable"),
+    ("speeds.scene", "ratio", "must list the 'speeds' or 'velocities' observable"),
     ("crumpling.threshold", 1.5, "1.5 is greater than or equal to the maximum of 1"),
     ("crumpling.threshold", 0.1, "halt_below = 0.2 must be below crumpling.threshold"),
     ("crumpling.series_network", "ico", "is not a network of the crumpling scenes"),

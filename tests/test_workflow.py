@@ -63,7 +63,7 @@ SMALL = {
         "speed": {"networks": ["r20", "amorphous_small"],
                   "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
                   "duration": 5.0, "energy_tolerance": 1e-4,
-                  "velocity_log_per_decade": 5, "observables": {"velocities": 0.05}},
+                  "velocity_log_per_decade": 5, "observables": {"speeds": 0.05}},
         "speed_g": {"networks": ["r20"],
                     "disturbance": {"kind": "gaussian", "mu": [0.1], "sigma_over_mu": [0.1]},
                     "replicas": 2, "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,

@@ -78,35 +78,62 @@ GOF_ALPHA = 0.05
 
 
 def speed_relaxation(universe, bins: int = 60, late_frames: int = 5) -> dict:
-    """delta_f(t) of a run: histograms of all replicas' speeds per frame, f0 the
-    Maxwell--Boltzmann fit to the pooled last ``late_frames`` frames.
+    """delta_f(t) of a run from its velocity trajectory: histograms of all replicas' speeds
+    per frame, f0 the Maxwell--Boltzmann fit to the pooled last ``late_frames`` frames.
 
     Two passes over the frames (memory of one frame): the first fixes the bins to
-    [0, 1.1 x the largest 99.9% quantile], the second histograms every frame.
-
-    Returns
-    -------
-    dict with times (tau0), delta_f, v_p and A of the fit, bin centres, f0, the first and
-    the late density, relaxation_time (tau0) and v_p_equipartition = sqrt(2 <v^2> / 3).
+    [0, 1.1 x the largest 99.9% quantile], the second histograms every frame; then
+    :func:`relaxation_from_histograms`.
     """
     atoms = universe.atoms
     rng = SpeedQuantile(atoms).run()
     times = np.asarray(rng.times, float)
     edges = np.linspace(0.0, 1.1 * rng.results.top, bins + 1)
+    h = SpeedHistograms(atoms, edges, late_frames).run()
+    n = len(atoms)
+    counts = np.array(h.results.counts, float)
+    over = n - counts.sum(axis=1)
+    return relaxation_from_histograms(times, np.column_stack([counts, over]), edges,
+                                      np.array(h.results.mean_v2), late_frames)
+
+
+def relaxation_from_histograms(times: np.ndarray, counts: np.ndarray, edges: np.ndarray,
+                               mean_v2: np.ndarray, late_frames: int = 5) -> dict:
+    """delta_f(t), the Maxwell--Boltzmann fit and the goodness-of-fit readings from speed
+    histograms alone (from a velocity trajectory, or made inside LAMMPS by the ``speeds``
+    observable).
+
+    Parameters
+    ----------
+    times : (F,) tau0; counts : (F, B + 1) counts in the B bins of ``edges`` and, last,
+        above the range; edges : (B + 1,) l0/tau0; mean_v2 : (F,) <v^2> of each frame
+
+    Returns
+    -------
+    dict with times (tau0), delta_f, v_p and A of the fit, bin centres, f0, the first and
+    the late density, relaxation_time (tau0), v_p_equipartition = sqrt(2 <v^2> / 3) of the
+    late frames, the chi-square p-values, gof_time and noise_floor_time.
+    """
+    times = np.asarray(times, float)
+    counts = np.asarray(counts, float)
+    edges = np.asarray(edges, float)
     c = 0.5 * (edges[1:] + edges[:-1])
     w = np.diff(edges)
-    h = SpeedHistograms(atoms, edges, late_frames).run()
-    f_last = h.results.late_density
+    n = counts.sum(axis=1)
+    dens = counts[:, :-1] / (n[:, None] * w[None, :])
+    late = slice(len(times) - late_frames, None)
+    f_last = counts[late, :-1].sum(axis=0) / (n[late].sum() * w)
     A, vp = spd.fit_maxwell_boltzmann(c, f_last)
     f0 = spd.maxwell_boltzmann(c, A, vp)
-    df = np.array([spd.delta_f(d, f0, w) for d in h.results.density])
-    tests = [spd.chi2_maxwell_boltzmann(cnt, edges, v2)
-             for cnt, v2 in zip(h.results.counts, h.results.mean_v2, strict=True)]
+    df = np.array([spd.delta_f(d, f0, w) for d in dens])
+    tests = [spd.chi2_maxwell_boltzmann(cnt[:-1], edges, v2, over=cnt[-1])
+             for cnt, v2 in zip(counts, mean_v2, strict=True)]
     pvals = np.array([p for _, p, _ in tests])
+    late_v2 = float(np.sum(np.asarray(mean_v2)[late] * n[late]) / n[late].sum())
     return {"times": times, "delta_f": df, "v_p": vp, "A": A, "centres": c,
-            "f0": f0, "f_first": h.results.density[0], "f_last": f_last,
+            "f0": f0, "f_first": dens[0], "f_last": f_last,
             "relaxation_time": spd.relaxation_time(times, df),
             "chi2_p_values": pvals, "chi2_dof": [d for _, _, d in tests],
             "gof_time": spd.gof_time(times, pvals, GOF_ALPHA),
             "noise_floor_time": spd.noise_floor_time(times, df),
-            "v_p_equipartition": float(np.sqrt(2 * h.results.late_v2 / 3))}
+            "v_p_equipartition": float(np.sqrt(2 * late_v2 / 3))}

@@ -66,13 +66,14 @@ def mb_cdf(v: np.ndarray, vp: float) -> np.ndarray:
 
 
 def chi2_maxwell_boltzmann(counts: np.ndarray, edges: np.ndarray, mean_v2: float,
-                           min_expected: float = 5.0) -> tuple[float, float, int]:
+                           min_expected: float = 5.0, over: float = 0.0
+                           ) -> tuple[float, float, int]:
     """Chi-square test of binned speeds against Maxwell--Boltzmann with v_p from the measured
     kinetic energy (v_p^2 = 2 <v^2>/3, no fit): works on a histogram alone.
 
     Bins are merged from the top down until each expects ``min_expected`` counts; the last
-    bin takes everything above the histogram range. Degrees of freedom: bins - 2 (the
-    total and v_p come from the data).
+    bin takes everything above the histogram range (``over``: the counts there). Degrees
+    of freedom: bins - 2 (the total and v_p come from the data).
 
     Returns
     -------
@@ -80,7 +81,8 @@ def chi2_maxwell_boltzmann(counts: np.ndarray, edges: np.ndarray, mean_v2: float
     """
     from scipy import stats
 
-    counts = np.asarray(counts, float)
+    counts = np.array(counts, float)
+    counts[-1] += over
     n = counts.sum()
     vp = np.sqrt(2.0 * mean_v2 / 3.0)
     cdf = mb_cdf(np.asarray(edges, float), vp)

@@ -33,10 +33,21 @@ def readable_log_axis(axis) -> None:
     5 per decade; no minor labels (matplotlib labels every minor tick on a short log axis,
     and "2x10^0 3x10^0 ..." run into each other)."""
     import numpy as np
-    from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullFormatter
+    from matplotlib.ticker import (
+        FormatStrFormatter,
+        LogFormatterSciNotation,
+        LogLocator,
+        MaxNLocator,
+        NullFormatter,
+    )
 
     lo, hi = sorted(abs(v) for v in axis.get_view_interval())
     decades = np.log10(hi / lo) if lo > 0 else 3.0
+    if decades < 0.5:  # less than a factor of 3: a few plain ticks
+        axis.set_major_locator(MaxNLocator(3))
+        axis.set_major_formatter(FormatStrFormatter("%.2g"))
+        axis.set_minor_formatter(NullFormatter())
+        return
     subs = (1.0,) if decades >= 2 else (1.0, 2.0, 5.0)
     axis.set_major_locator(LogLocator(base=10, subs=subs))
     axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))

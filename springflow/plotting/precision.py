@@ -31,10 +31,11 @@ def plot_work_precision(rows, fit):
                      label=f"{fit['error_over_dt2_median']:.2f} dt² "
                            f"(median slope {fit['slope']:.2f})")
     axes[0].set(xscale="log", yscale="log", xlabel=r"timestep dt ($\tau_0$)",
-                ylabel=r"max$|E(t)-E_0|/E_0$", title="error against timestep")
+                ylabel=r"max$|E(t)-E_0|/(E_0-E_{\min})$", title="error against timestep")
     axes[0].legend(fontsize=5.5, ncol=2)
     axes[1].set(xscale="log", yscale="log", xlabel="LAMMPS loop time (s)",
-                ylabel=r"max$|E(t)-E_0|/E_0$", title="error against run time (same runs)")
+                ylabel=r"max$|E(t)-E_0|/(E_0-E_{\min})$",
+                title="error against run time (same runs)")
     # the loop times (and so this axis's span) vary from run to run: labels that cannot
     # collide whatever the span
     for ax in axes:

@@ -18,7 +18,9 @@ CAPTION = ('Speed distributions and their relaxation to Maxwell-Boltzmann from u
 DISTURBANCE = "uniform"
 PAPER = {"v_p": "15.99 (10,0) and 15.96 (amorphous) at Gamma = 0.1, units not stated",
          "relaxation_time": "about 1 tau0"}
-DEFINITION = ("gof_time: the earliest frame time after which a chi-square test of the "
+DEFINITION = ("speeds: histograms made inside LAMMPS (the speeds observable; 64 bins and "
+              "an overflow) or, from a velocity dump, 60 bins on [0, 1.1 x the largest 99.9% "
+              "quantile]. gof_time: the earliest frame time after which a chi-square test of the "
               "binned speeds against Maxwell-Boltzmann (v_p^2 = 2<v^2>/3 of that frame, no "
               "fit; bins merged to >= 5 expected) rejects at alpha = 0.05 in at most 5% of "
               "the frames; noise_floor_time: the first time delta_f is within 2 standard "
@@ -61,10 +63,11 @@ def speed_case(run, r: dict) -> dict:
 
 def measure(records: dict, options: dict, name: str = NAME,
             disturbance: str = DISTURBANCE) -> dict:
-    from ..analysis.speed_relaxation import speed_relaxation
+    from ..analysis.speed_relaxation import relaxation_from_histograms, speed_relaxation
 
     runs = records["runs"]
-    results = [(run, speed_relaxation(run.universe("velocities"))) for run in runs]
+    results = [(run, relaxation_from_histograms(*run.speed_histograms()) if run.has("speeds")
+                else speed_relaxation(run.universe("velocities"))) for run in runs]
     cases = [speed_case(run, r) for run, r in results]
     match = ("gamma",) if disturbance == "uniform" else ("mu", "sigma")
     return {"product": name, "cases": cases,

@@ -301,6 +301,12 @@ properties:
             rg: {type: number, exclusiveMinimum: 0}
             velocities: {type: number, exclusiveMinimum: 0}
             frames: {type: number, exclusiveMinimum: 0}
+            speeds:
+              type: number
+              exclusiveMinimum: 0
+              description: >-
+                speed histograms made inside LAMMPS (64 bins), no dump; log-spaced with
+                velocity_log_per_decade
   limits:
     type: object
     additionalProperties: false
