@@ -10,6 +10,7 @@ run: the machines are shared and noisy.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import platform
 import subprocess
@@ -108,6 +109,85 @@ def bench_throughput(sizes, steps, work, repeats):
                      "energy_lammps": e_lmp, "energy_numpy": e_np,
                      "energy_rel_difference": abs(e_lmp - e_np) / abs(e_np),
                      "agree_12_digits": abs(e_lmp - e_np) / abs(e_np) < 1e-12})
+        print(rows[-1], flush=True)
+    return rows
+
+
+def openmm_run(x, v, bonds, dt, steps, integrator="velocity-verlet"):
+    """The same network in OpenMM (CPU platform, one thread, HarmonicBondForce k = 1,
+    r0 = 1, unit masses, no other force): (energy after ``steps``, loop wall seconds).
+
+    ``velocity-verlet``: a CustomIntegrator doing exactly LAMMPS's kick-drift-kick, so the
+    energies are comparable step for step. ``leapfrog``: OpenMM's VerletIntegrator, whose
+    velocities live at half steps (its kinetic energy, and so its total energy, is then
+    not the velocity-Verlet one; only its speed is compared).
+    """
+    import openmm as mm
+
+    system = mm.System()
+    for _ in range(len(x)):
+        system.addParticle(1.0)
+    hb = mm.HarmonicBondForce()
+    for i, j in bonds:
+        hb.addBond(int(i), int(j), 1.0, 1.0)
+    system.addForce(hb)
+    if integrator == "velocity-verlet":
+        integ = mm.CustomIntegrator(dt)
+        integ.addUpdateContextState()
+        integ.addComputePerDof("v", "v+0.5*dt*f/m")
+        integ.addComputePerDof("x", "x+dt*v")
+        integ.addComputePerDof("v", "v+0.5*dt*f/m")
+    else:
+        integ = mm.VerletIntegrator(dt)
+    platform = mm.Platform.getPlatformByName("CPU")
+    ctx = mm.Context(system, integ, platform, {"Threads": "1"})
+    ctx.setPositions(x)
+    ctx.setVelocities(v)
+    integ.step(1)  # set up the kernels outside the timing
+    ctx.setPositions(x)
+    ctx.setVelocities(v)
+    t0 = time.perf_counter()
+    integ.step(steps)
+    wall = time.perf_counter() - t0
+    st = ctx.getState(getEnergy=True)
+    e = st.getKineticEnergy()._value + st.getPotentialEnergy()._value
+    return float(e), wall
+
+
+def bench_openmm(sizes, steps, work, repeats):
+    """(f) A peer engine: OpenMM beside LAMMPS and numpy on the same networks, starts and
+    dt, energies after the same ``steps``, and throughput (median of ``repeats``)."""
+    try:
+        import openmm  # noqa: F401
+    except ImportError:
+        print("OpenMM not installed (python -m pip install -e '.[bench]'): skipped")
+        return []
+    rows = []
+    for p in sizes:
+        m = regular(p, 0)
+        ens = uniform_ensemble(m, 1)
+        x, v, b = ens.positions, ens.velocities, ens.bonds
+        res = run_nve(ens, dt=0.01, steps=steps, workdir=work / f"om{p}", progress_every=steps)
+        e_lmp = float(res.etotal[-1])
+        e_np, _ = numpy_verlet(x, v, b, 0.01, steps)
+        e_vv, _ = openmm_run(x, v, b, 0.01, steps)
+        n = throughput_steps(m.V)
+        rates = {"lammps": [], "openmm_vv": [], "openmm_leapfrog": []}
+        for k in range(repeats):
+            r = run_nve(ens, dt=0.01, steps=n, workdir=work / f"om{p}_{k}", progress_every=n)
+            rates["lammps"].append(m.V * n / r.loop_seconds)
+            rates["openmm_vv"].append(m.V * n / openmm_run(x, v, b, 0.01, n)[1])
+            rates["openmm_leapfrog"].append(m.V * n / openmm_run(x, v, b, 0.01, n,
+                                                                 "leapfrog")[1])
+        med = {k: float(np.median(r)) for k, r in rates.items()}
+        rows.append({"V": m.V, "steps": steps, "throughput_steps": n, "repeats": repeats,
+                     "lammps_atom_steps_per_s": med["lammps"],
+                     "openmm_vv_atom_steps_per_s": med["openmm_vv"],
+                     "openmm_leapfrog_atom_steps_per_s": med["openmm_leapfrog"],
+                     "openmm_vv_over_lammps": med["openmm_vv"] / med["lammps"],
+                     "energy_lammps": e_lmp, "energy_numpy": e_np, "energy_openmm_vv": e_vv,
+                     "openmm_vs_lammps_rel_difference": abs(e_vv - e_lmp) / abs(e_lmp),
+                     "openmm_vs_numpy_rel_difference": abs(e_vv - e_np) / abs(e_np)})
         print(rows[-1], flush=True)
     return rows
 
@@ -294,6 +374,18 @@ def markdown(res: dict) -> str:
     out += table(res["two_at_once"], ["V", "steps", "repeats", "alone_atom_steps_per_s",
                                        "two_at_once_atom_steps_per_s", "two_at_once_min",
                                        "two_at_once_max", "ratio"])
+    if res.get("openmm"):
+        out += ["", "## f. A peer engine: OpenMM (CPU, 1 thread) beside LAMMPS and numpy", "",
+                "Same networks, starts and dt = 0.01; energies after `steps` (OpenMM with a "
+                "velocity-Verlet CustomIntegrator, step for step LAMMPS's scheme); throughput "
+                "median over `repeats` runs of `throughput_steps` steps, also for OpenMM's "
+                "leap-frog VerletIntegrator.", ""]
+        out += table(res["openmm"], ["V", "steps", "repeats", "lammps_atom_steps_per_s",
+                                      "openmm_vv_atom_steps_per_s",
+                                      "openmm_leapfrog_atom_steps_per_s",
+                                      "openmm_vv_over_lammps",
+                                      "openmm_vs_lammps_rel_difference",
+                                      "openmm_vs_numpy_rel_difference"])
     out += ["", "## d. Minimizers on (7,0)", ""]
     out += table(res["minimizers"], ["minimizer", "dl_c", "reached", "max_dl", "iterations",
                                       "wall_s"])
@@ -304,22 +396,37 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "benchmarks"))
+    ap.add_argument("--only", default="", help="comma-separated sections to rerun (the "
+                    "others are kept from results.json), e.g. openmm")
     a = ap.parse_args()
+    sections = {
+        "throughput": lambda w: bench_throughput(sizes, 1000, w, 1 if a.quick else 5),
+        "ensemble": lambda w: bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64],
+                                             1000 if a.quick else 5000, w,
+                                             1 if a.quick else 5),
+        "observables": lambda w: bench_observables(w, 1 if a.quick else 3),
+        "two_at_once": lambda w: bench_two_at_once(w, 1 if a.quick else 3),
+        "ranks": lambda w: bench_ranks([10] if a.quick else [10, 32, 100], w),
+        "minimizers": lambda w: bench_minimizers(w, 20000 if a.quick else 300000),
+        "openmm": lambda w: bench_openmm([1, 7] if a.quick else [1, 2, 7, 10, 32, 100], 1000,
+                                         w, 1 if a.quick else 5),
+    }
+    sizes = [1, 2, 7, 10] if a.quick else [1, 2, 7, 10, 32, 100]
+    only = a.only.split(",") if a.only else list(sections)
+    unknown = set(only) - set(sections)
+    if unknown:
+        ap.error(f"--only: unknown sections {sorted(unknown)}; known: {sorted(sections)}")
+    previous = Path(a.out) / "results.json"
+    res = json.loads(previous.read_text()) if a.only and previous.is_file() else {}
     with tempfile.TemporaryDirectory(prefix="springflow-bench-") as tmp:
         work = Path(tmp)
-        sizes = [1, 2, 7, 10] if a.quick else [1, 2, 7, 10, 32, 100]
-        res = {"machine": machine(),
-               "lammps_version": subprocess.run(
-                   [sys.executable, "-c", "import lammps; print(lammps.__version__)"],
-                   capture_output=True, text=True).stdout.strip(),
-               "throughput": bench_throughput(sizes, 1000, work, 1 if a.quick else 5),
-               "ensemble": bench_ensemble([1, 4] if a.quick else [1, 4, 16, 64],
-                                          1000 if a.quick else 5000, work,
-                                          1 if a.quick else 5),
-               "observables": bench_observables(work, 1 if a.quick else 3),
-               "two_at_once": bench_two_at_once(work, 1 if a.quick else 3),
-               "ranks": bench_ranks([10] if a.quick else [10, 32, 100], work),
-               "minimizers": bench_minimizers(work, 20000 if a.quick else 300000)}
+        res.update({"machine": machine(),
+                    "lammps_version": subprocess.run(
+                        [sys.executable, "-c", "import lammps; print(lammps.__version__)"],
+                        capture_output=True, text=True).stdout.strip()})
+        for name in only:
+            res[name] = sections[name](work)
+            res.setdefault("sections_run", {})[name] = machine()["date"]
     out = Path(a.out)
     write_json(out / "results.json", res)
     results_md = out / "RESULTS.md"

@@ -182,6 +182,11 @@ FORCE_FREE_RELEASE = 1e-9
 this fraction of its stored spring energy."""
 
 
+FORCE_FREE_FLOOR = 1e-20
+"""... or releases at most this much (k0 l0^2): round-off, far below any disturbance energy
+the workflow runs (Gamma = 1e-6 brings V x 5e-13)."""
+
+
 class RelaxationWarning(UserWarning):
     """:func:`relax` ended without max|l - l0| < dl_c (a strained or unfinished minimum)."""
 
@@ -332,8 +337,9 @@ def relax(
         minimizer=info["minimizer"], reached=res.max_dl < s.dl_c, best_attempt=k,
         attempts=record, lammps_version=version, residual_force_max=fmax,
         releasable_energy=releasable, probe=probe_info,
-        force_free=res.max_dl < s.dl_c or (fmax < s.dl_c if releasable is None
-                                           else releasable <= FORCE_FREE_RELEASE * res.energy))
+        force_free=res.max_dl < s.dl_c or (
+            fmax < s.dl_c if releasable is None
+            else releasable <= max(FORCE_FREE_RELEASE * res.energy, FORCE_FREE_FLOOR)))
     if not out.reached and on_unreached != "ignore":
         what = (f"a force-free strained minimum (a further minimization released "
                 f"{releasable if releasable is not None else 0.0:.2e} k0 l0^2, largest residual "

@@ -247,6 +247,11 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
     x = read_relaxed(data, relax_json)[0].positions
     H = hessian(x, mesh.bonds)
     m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H)
+    eig = None
+    if mesh.V <= RADIAL_OVERLAP_MAX_V:  # every eigenvector, once, for both uses below
+        import scipy.linalg
+
+        eig = scipy.linalg.eigh(H.toarray())
     counts = soft_mode_counts(m.omega2, thresholds)
     rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
            "dt_limit_verlet": 2.0 / m.omega_max,
@@ -258,8 +263,9 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
            "predicted_ratio_soft_protocol": "none (K_rb/W = 2/(V - 2))",
            "zero_modes": int(np.count_nonzero(m.omega2 < ZERO_MODE)) - 6,
            "zero_mode_threshold": ZERO_MODE,
-           "quartic": soft_modes_with_crossover(x, mesh.bonds, H, m.omega2, quartic_below),
-           "radial_overlap": radial_overlaps(x, H) if mesh.V <= RADIAL_OVERLAP_MAX_V else None,
+           "quartic": soft_modes_with_crossover(x, mesh.bonds, H, m.omega2, quartic_below,
+                                                vectors=None if eig is None else eig[1]),
+           "radial_overlap": radial_overlaps(x, H, eig=eig) if eig is not None else None,
            "predicted_ratio_paper": mesh.V / (mesh.V - 2),
            "omega2_histogram": np.histogram(np.log10(np.clip(m.omega2, 1e-16, None)),
                                             bins=np.arange(-16, 1.5, 0.5))[0].tolist(),

@@ -20,6 +20,7 @@ def _run(network: dict, V: int, E: int, gamma: float, replicas: int, series=None
            "dt": 0.01, "duration": 100.0, "max_rel_energy_error": 1e-6, "seeds": [1],
            "stress_free": True, "residual_energy": 0.0, "residual_over_disturbance": 0.0,
            "minimum_energy": 0.0, "max_strain": 0.0, "remove_momentum": "none",
+           "omega_max": 2.4,
            "scene": "energy_ratio", "left_basin": False,
            "min_ep_above_minimum": [0.0] * replicas,
            "rigid_body_kinetic_energy": [0.0] * replicas,

@@ -174,19 +174,22 @@ def crossover_gamma(omega2: np.ndarray, c4: np.ndarray, V: int) -> np.ndarray:
 
 def soft_modes_with_crossover(positions: np.ndarray, bonds: np.ndarray, H,
                               omega2: np.ndarray, omega2_below: float,
-                              max_modes: int = 300) -> dict:
+                              max_modes: int = 300, vectors: np.ndarray | None = None) -> dict:
     """The vibrational modes with omega^2 < ``omega2_below`` (the six rigid ones excluded;
     at most ``max_modes``): omega^2, quartic coefficient c4 and crossover Gamma.
 
-    ``omega2``: every eigenvalue of ``H`` (sorted); the vectors come from a dense ``eigh``
-    of the lowest ones only.
+    ``omega2``: every eigenvalue of ``H`` (sorted); the vectors come from ``vectors`` (all
+    eigenvectors, if the caller has them) or a dense ``eigh`` of the lowest ones only.
     """
     V = len(positions)
     k = min(int(np.count_nonzero(np.asarray(omega2) < omega2_below)), 6 + max_modes)
     if k <= 6:
         return {"omega2": [], "c4": [], "gamma_crossover": [], "below": omega2_below}
-    vals, vecs = scipy.linalg.eigh(H.toarray(), subset_by_index=[0, k - 1])
-    vals, vecs = vals[6:], vecs[:, 6:]
+    if vectors is not None:
+        vals, vecs = np.asarray(omega2)[6:k], vectors[:, 6:k]
+    else:
+        vals, vecs = scipy.linalg.eigh(H.toarray(), subset_by_index=[0, k - 1])
+        vals, vecs = vals[6:], vecs[:, 6:]
     c4 = quartic_stiffness(positions, bonds, vecs)
     return {"omega2": vals.tolist(), "c4": c4.tolist(),
             "gamma_crossover": crossover_gamma(vals, c4, V).tolist(), "below": omega2_below}
@@ -205,13 +208,15 @@ def breathing_rayleigh_omega(positions: np.ndarray, H) -> float:
     return float(np.sqrt(u @ (H @ u) / (u @ u)))
 
 
-def radial_overlaps(positions: np.ndarray, H, count: int = 3) -> list[dict]:
+def radial_overlaps(positions: np.ndarray, H, count: int = 3,
+                    eig: tuple[np.ndarray, np.ndarray] | None = None) -> list[dict]:
     """The normal modes with the largest overlap |<u, e_k>|^2 with a uniform radial
-    displacement u (unit norm): their omega (tau0^-1) and overlap (dense ``eigh``)."""
+    displacement u (unit norm): their omega (tau0^-1) and overlap (dense ``eigh``, or the
+    caller's (eigenvalues, eigenvectors) ``eig``)."""
     r = positions - positions.mean(axis=0)
     u = (r / np.linalg.norm(r, axis=1, keepdims=True)).ravel()
     u /= np.linalg.norm(u)
-    w2, vec = scipy.linalg.eigh(H.toarray())
+    w2, vec = eig if eig is not None else scipy.linalg.eigh(H.toarray())
     ov = (vec.T @ u) ** 2
     top = np.argsort(ov)[::-1][:count]
     return [{"omega": float(np.sqrt(max(w2[k], 0.0))), "overlap": float(ov[k]),

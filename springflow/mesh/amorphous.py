@@ -5,8 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from ase.calculators.calculator import Calculator, all_changes
-from scipy import optimize
 from scipy.spatial import cKDTree
 
 from .base import Mesh, bonds_from_triangles, check_int, check_l0, hull_triangles
@@ -89,32 +87,39 @@ def _tangential(g: np.ndarray, x: np.ndarray) -> np.ndarray:
     return g - np.sum(g * x, axis=1, keepdims=True) * x
 
 
-class _LJCalculator(Calculator):
-    """ASE calculator: shifted-force Lennard-Jones with its minimum at r = 1 (rm units)."""
+def _lj_calculator(radius: float):
+    """An ASE calculator of the Lennard-Jones relaxation (ASE imported here, on first use,
+    so that reading a built network does not pay for it)."""
+    from ase.calculators.calculator import Calculator, all_changes
 
-    implemented_properties = ["energy", "forces"]
+    class _LJCalculator(Calculator):
+        """ASE calculator: shifted-force Lennard-Jones with its minimum at r = 1 (rm units)."""
 
-    def __init__(self, radius: float):
-        super().__init__()
-        self.radius = radius
-        self.plist = _PairList(2.5 / _R6, 0.3)
+        implemented_properties = ["energy", "forces"]
 
-    def check_state(self, atoms, tol=1e-15):
-        """Only positions change during the relaxation: compare those alone.
+        def __init__(self, radius: float):
+            super().__init__()
+            self.radius = radius
+            self.plist = _PairList(2.5 / _R6, 0.3)
 
-        ASE's default compares every property of the Atoms with ``allclose`` on each call,
-        a third of the relaxation's time at n = 1000 (measured with cProfile). The test is
-        the same as ASE's for positions: changed when some |x - x_cached| > ``tol``.
-        """
-        if self.atoms is None or self.atoms.positions.shape != atoms.positions.shape or not (
-                np.max(np.abs(self.atoms.positions - atoms.positions)) <= tol):
-            return ["positions"]
-        return []
+        def check_state(self, atoms, tol=1e-15):
+            """Only positions change during the relaxation: compare those alone.
 
-    def calculate(self, atoms=None, properties=("energy",), system_changes=all_changes):
-        super().calculate(atoms, properties, system_changes)
-        e, g = _energy_gradient(self.atoms.positions, 1.0, "lj", self.plist)
-        self.results = {"energy": e, "forces": -g}
+            ASE's default compares every property of the Atoms with ``allclose`` on each call,
+            a third of the relaxation's time at n = 1000 (measured with cProfile). The test is
+            the same as ASE's for positions: changed when some |x - x_cached| > ``tol``.
+            """
+            if self.atoms is None or self.atoms.positions.shape != atoms.positions.shape or not (
+                    np.max(np.abs(self.atoms.positions - atoms.positions)) <= tol):
+                return ["positions"]
+            return []
+
+        def calculate(self, atoms=None, properties=("energy",), system_changes=all_changes):
+            super().calculate(atoms, properties, system_changes)
+            e, g = _energy_gradient(self.atoms.positions, 1.0, "lj", self.plist)
+            self.results = {"energy": e, "forces": -g}
+
+    return _LJCalculator(radius)
 
 
 class _OnSphere:
@@ -177,6 +182,7 @@ def relax_on_sphere(
     """
     from ase import Atoms
     from ase.optimize import FIRE
+    from scipy import optimize
 
     x0 = np.asarray(x0, float)
     n = len(x0)
@@ -198,7 +204,7 @@ def relax_on_sphere(
     radius = 1.0 / rm  # work in units of rm
     atoms = Atoms(positions=x * radius)
     atoms.set_constraint(_OnSphere(radius))
-    atoms.calc = _LJCalculator(radius)
+    atoms.calc = _lj_calculator(radius)
     opt = FIRE(atoms, logfile=None, maxstep=0.1)
     opt.run(fmax=ftol, steps=maxiter)
     fmax = float(np.max(np.linalg.norm(atoms.get_forces(), axis=1)))

@@ -42,22 +42,27 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     ax.legend(loc="center right", fontsize=7)
     ax = axes[3]
     names = list(dict.fromkeys(m["method"] for m in methods))
+    sizes = sorted({m["V"] for m in methods})
+    step = 0.6 / max(len(names), 1)
     for k, name in enumerate(names):
         sel = sorted((m for m in methods if m["method"] == name and m["tried"]),
                      key=lambda m: m["V"])
         if not sel:
             continue
-        x = np.array([m["V"] for m in sel], float) * (1 + 0.03 * (k - len(names) / 2))
+        x = np.array([sizes.index(m["V"]) for m in sel], float) + step * (k - len(names) / 2)
         f = np.array([m["fraction"] for m in sel])
         err = np.array([[m["fraction"] - m["low"] for m in sel],
                         [m["high"] - m["fraction"] for m in sel]])
-        ax.errorbar(x, f, yerr=err, fmt="os^Dv"[k % 5] + "-", ms=4, capsize=2, lw=0.8,
-                    label=name)
+        cpu = sum(m["cpu_seconds"] for m in sel)
+        ax.errorbar(x, f, yerr=err, fmt="os^Dv"[k % 5], ms=4, capsize=2, ls="none",
+                    color=f"C{k}", label=f"{name} ({cpu:.0f} CPU-s)")
         for xi, m in zip(x, sel, strict=True):
-            ax.annotate(f"{m['stress_free']}/{m['tried']}, {m['cpu_seconds']:.0f} s",
-                        (xi, m["fraction"]), textcoords="offset points",
-                        xytext=(3, -9 - 8 * k), fontsize=5.5, color=f"C{k}")
-    ax.set(xscale="log", xlabel="number of particles V", ylabel="fraction stress-free",
-           ylim=(-0.05, 1.1), title="methods (95% Wilson)")
-    ax.legend(fontsize=6.5)
+            ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
+                        textcoords="offset points", xytext=(0, 2), ha="center",
+                        fontsize=5.5, color=f"C{k}")
+    ax.set_xticks(range(len(sizes)))
+    ax.set_xticklabels([str(v) for v in sizes])
+    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.25),
+           title="by method (95% Wilson; counts above)")
+    ax.legend(fontsize=6, loc="lower left")
     return fig

@@ -36,8 +36,9 @@ def inputs(config: dict) -> dict[str, list[str]]:
     return {"main": layout.scene_runs(config, s["main_scene"]),
             "table": layout.scene_runs(config, s["table_scene"]),
             "breathing": layout.scene_runs(config, s["breathing_scene"]),
-            "modes": layout.modes_files(layout.scene_networks(config, s["table_scene"],
-                                                              s["breathing_scene"]))}
+            # the table needs only omega_max, which each NVE job measured (sparse eigsh):
+            # dense normal modes only for the breathing networks
+            "modes": layout.modes_files(layout.scene_networks(config, s["breathing_scene"]))}
 
 
 def options(config: dict) -> dict:
@@ -92,7 +93,7 @@ def table_row(run, fraction: float, modes: dict, fractions: list[float] | None =
             "period_M": 2 * np.pi / w, "window": [0.0, float(t[-1])],
             "omega_M_by_cut": cuts,
             "period_M_by_cut": {k: 2 * np.pi / v for k, v in cuts.items()},
-            "omega_max_hessian": modes.get(run["network"]["name"], {}).get("omega_max"),
+            "omega_max_hessian": run["omega_max"],
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "run": run.path}
 

@@ -35,8 +35,11 @@ def relax_path_spec(label):
 
 
 def search_input(name):
-    """The seed-search file a searched network (kind stressfree) is built from; none else."""
-    return layout.SEARCH.format(network=name) if networks.searched(network_spec(name)) else []
+    """The seed-search file a searched network (kind stressfree) is built from (its
+    checkpoint's output, once the search has run); none for other kinds."""
+    if not networks.searched(network_spec(name)):
+        return []
+    return checkpoints.stress_free_search.get(network=name).output.json
 
 
 def all_products():

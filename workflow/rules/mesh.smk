@@ -1,9 +1,10 @@
 # Stage 1: build a network (any kind of springflow.networks) and write its LAMMPS data file
-# (a stressfree network: from the seed its stress_free_search job found);
+# (a stressfree network: from the seed its stress_free_search checkpoint found; the build
+# waits for the search, whose result - the seed - decides the network);
 # plan: its omega_max as built, for scenes that choose dt from their energy budget.
 
 
-rule stress_free_search:
+checkpoint stress_free_search:
     output:
         json=layout.SEARCH,
     params:
