@@ -155,7 +155,7 @@ def openmm_run(x, v, bonds, dt, steps, integrator="velocity-verlet"):
 
 
 def bench_openmm(sizes, steps, work, repeats):
-    """(f) A peer engine: OpenMM beside LAMMPS and numpy on the same networks, starts and
+    """(g) A peer engine: OpenMM beside LAMMPS and numpy on the same networks, starts and
     dt, energies after the same ``steps``, and throughput (median of ``repeats``)."""
     try:
         import openmm  # noqa: F401
@@ -375,7 +375,7 @@ def markdown(res: dict) -> str:
                                        "two_at_once_atom_steps_per_s", "two_at_once_min",
                                        "two_at_once_max", "ratio"])
     if res.get("openmm"):
-        out += ["", "## f. A peer engine: OpenMM (CPU, 1 thread) beside LAMMPS and numpy", "",
+        out += ["", "## g. A peer engine: OpenMM (CPU, 1 thread) beside LAMMPS and numpy", "",
                 "Same networks, starts and dt = 0.01; energies after `steps` (OpenMM with a "
                 "velocity-Verlet CustomIntegrator, step for step LAMMPS's scheme); throughput "
                 "median over `repeats` runs of `throughput_steps` steps, also for OpenMM's "

@@ -64,9 +64,13 @@ def page(root: Path, title: str = "Results of the default workflow") -> str:
         lines += ["## Reproduction verdicts", "",
                   f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, not measured: "
                   f"{c['not measured']}, not comparable: {c.get('not comparable', 0)}.", "",
-                  *_table(["claim", "paper", "measured", "uncertainty", "unit", "verdict"],
-                          [[f"{x['id']}: {x['claim']}", x["paper_value"], x["measured_value"],
-                            x["uncertainty"], x.get("unit", ""), x["verdict"]]
+                  *_table(["claim", "kind", "paper", "measured", "uncertainty", "unit",
+                           "verdict", "readings agreeing"],
+                          [[f"{x['id']}: {x['claim']}", x.get("kind", "physics"),
+                            x["paper_value"], x["measured_value"], x["uncertainty"],
+                            x.get("unit", ""), x["verdict"],
+                            f"{len(x.get('readings_agreeing') or [])} of "
+                            f"{len(x.get('readings') or [])}"]
                            for x in rep["claims"]])]
         more = [x for x in rep["claims"] if len(x.get("readings") or []) > 1]
         if more:

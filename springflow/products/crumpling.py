@@ -38,14 +38,15 @@ def inputs(config: dict) -> dict[str, list[str]]:
 
 
 LATE = 100.0
-"""Bond strain is measured on frames from this time (tau0) until a replica starts to
-collapse (R_g^2/R^2 falls below the plateau)."""
+"""Bond strain is measured on frames from this time (tau0) until a replica collapses
+(R_g^2/R^2 first below the primary tau_c threshold)."""
 
 
-def rms_bond_strain(run, bonds, plateau: float) -> dict | None:
+def rms_bond_strain(run, bonds, threshold: float) -> dict | None:
     """rms of (l_b(t) - l_b(0))/l0 over bonds, per replica, averaged over the frames with
-    t >= LATE before the replica's R_g^2/R^2 first drops below ``plateau`` (against the
-    relaxed lengths of the start, so prestress does not count). None without frames."""
+    t >= LATE before the replica's R_g^2/R^2 first drops below ``threshold`` (against the
+    relaxed lengths of the start, so prestress does not count). None without frames.
+    (The plateau is not the bound: R_g^2/R^2 fluctuates below 0.9 long before collapse.)"""
     import numpy as np
 
     from ..trajectory import frames
@@ -54,7 +55,7 @@ def rms_bond_strain(run, bonds, plateau: float) -> dict | None:
         return None
     t_rg, y = run.rg2_over_R2()
     V, R = run["V"], run["replicas"]
-    onset = [t_rg[np.argmax(y[:, r] < plateau)] if (y[:, r] < plateau).any() else np.inf
+    onset = [t_rg[np.argmax(y[:, r] < threshold)] if (y[:, r] < threshold).any() else np.inf
              for r in range(R)]
     l_start, acc = None, [[] for _ in range(R)]
     for t, _, x in frames(run.universe("frames"), "positions"):
@@ -123,7 +124,7 @@ def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
             "tau_c_by_reading": tau_c_readings(t, y, sorted(set(thresholds or [threshold])
                                                             | {threshold}, reverse=True),
                                                plateau, run["duration"]),
-            "rms_bond_strain": None if bonds is None else rms_bond_strain(run, bonds, plateau),
+            "rms_bond_strain": None if bonds is None else rms_bond_strain(run, bonds, threshold),
             "run": run.path}
 
 

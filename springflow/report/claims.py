@@ -332,7 +332,8 @@ def _critical_strain_readings(family, paper):
             near = min({c["gamma"] for c in rows}, key=lambda x: abs(x - g))
             v = [c["rms_bond_strain"]["mean"] for c in rows if c["gamma"] == near]
             out.append(Reading(f"rms bond strain from bond lengths against the relaxed "
-                               f"lengths, t >= 100 before collapse, Gamma = {near:g} (nearest "
+                               f"lengths, t >= 100 before collapse (R_g^2/R^2 < 0.5), "
+                               f"Gamma = {near:g} (nearest "
                                f"Gamma_c = {g:.3g}), {len(v)} networks", float(np.mean(v)),
                                None, paper, tol, unit))
         else:
