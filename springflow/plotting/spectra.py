@@ -77,7 +77,8 @@ def plot_spectra(panels, table, breathing):
     ax = last[1]
     for b in breathing:
         ax.plot(b["t"], b["rg"], lw=0.7,
-                label=f"{networks.label(b['network'])}: ω_g = {b['omega_g']:.3f}")
+                label=f"{networks.label(b['network'])}, radial {b['amplitude']:g} ℓ0: "
+                      f"ω_g = {b['omega_g']:.3f}")
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g$ ($\ell_0$)", title="breathing mode")
     ax.legend(fontsize=6)
     ax = last[2]
@@ -88,9 +89,18 @@ def plot_spectra(panels, table, breathing):
         if b.get("hessian_breathing_rayleigh"):
             ax.plot(k, b["hessian_breathing_rayleigh"], "s", mfc="none", color="k",
                     label="Rayleigh quotient of radial mode" if k == 0 else None)
+        if b.get("omega_from_ek_spectrum"):
+            ax.plot(k, b["omega_from_ek_spectrum"], "x", color="C1",
+                    label="E_K spectrum / 2" if k == 0 else None)
+        for j, m in enumerate(b.get("hessian_radial_modes") or []):
+            ax.plot(k + 0.15, m["omega"], "^", ms=3 + 4 * m["overlap"], color="C2",
+                    label="modes most like a radial motion (size: overlap)"
+                    if k == 0 and j == 0 else None)
     ax.set(yscale="log", ylabel=r"$\omega$ ($\tau_0^{-1}$)", xticks=range(len(breathing)),
-           xticklabels=[networks.label(b["network"]) for b in breathing],
+           xticklabels=[f"{networks.label(b['network'])}\n{b['amplitude']:g} ℓ0"
+                        for b in breathing],
            title="breathing vs normal modes")
-    ax.legend(fontsize=6)
+    ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
+    ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.03, 0.5))  # beside, in (l)
     last[3].axis("off")
     return fig
