@@ -1,6 +1,7 @@
 """config.paper.yaml holds only what differs from config.yaml, merged as Snakemake merges
 ``--configfile`` files; the merged configuration is valid."""
 
+import pytest
 import yaml
 from snakemake.utils import validate
 
@@ -38,3 +39,32 @@ def test_merged_paper_config_is_valid_and_merges_like_snakemake(root):
     assert len(cfg["stress_free_study"]["seeds"]) == 20
     validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
     check_config(cfg)
+
+
+def test_predict_cost_merges_the_configs_and_prices_relaxations(root, tmp_path):
+    """benchmarks/predict_cost.py: the paper config merged onto config.yaml has more NVE
+    atom-steps than config.yaml alone; relaxations priced from measured benchmarks (a
+    measured network costs what it cost, others the per-particle median of their kind)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("predict_cost",
+                                                  root / "benchmarks" / "predict_cost.py")
+    pc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pc)
+    base = merged_config(root / "config.yaml")
+    paper = merged_config(root / "config.yaml", root / "config.paper.yaml")
+    assert sum(r["atom_steps"] for r in pc.atom_steps(paper)) > \
+        sum(r["atom_steps"] for r in pc.atom_steps(base))
+    bench = tmp_path / "benchmarks" / "minimize"
+    bench.mkdir(parents=True)
+    for name, wall in (("amorphous_n100_s1", 2.0), ("amorphous_n200_s1", 4.0),
+                       ("regular_p7_q0", 5.0)):
+        (bench / f"{name}.tsv").write_text(f"s\th:m:s\n{wall}\t0:00:0{int(wall)}\n")
+    measured = pc.calibration(tmp_path)
+    assert measured == {"amorphous_n100_s1": 2.0, "amorphous_n200_s1": 4.0,
+                        "regular_p7_q0": 5.0}
+    cfg = {"networks": {}, "relaxation": {"multistart_max_V": 500},
+           "stress_free_study": {"sizes": [100, 400], "seeds": [1]}}
+    secs, guessed = pc.predict_relaxations(cfg, measured)
+    # n100_s1 measured (2 s); n400_s1 at the amorphous multi-start median of 0.02 s a particle
+    assert guessed == ["amorphous_n400_s1"] and secs == pytest.approx(2.0 + 0.02 * 400)
