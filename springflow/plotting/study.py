@@ -63,6 +63,6 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels([str(v) for v in sizes])
     ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.25),
-           title="by method (95% Wilson; counts above)")
+           title="by method (95% Wilson)")
     ax.legend(fontsize=6, loc="lower left")
     return fig
