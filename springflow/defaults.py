@@ -48,6 +48,12 @@ SPECTRA_DOMINANT = 8
 N7_BINS = [(0, 0), (1, 4), (5, 9), (10, 19), (20, float("inf"))]
 """Bins of the number of seven-fold vertices in the stress-free study."""
 
+FOLDED_RG_OVER_R = 0.7
+"""A relaxed network whose radius of gyration is below this fraction of its built
+sphere's is folded (crumpled), not a polyhedron near the sphere. Measured on the default
+run: direct and multi-start relaxations 0.79-0.99; the stress-free states of hot annealing
+(long_anneal, T = 0.03) 0.42-0.59."""
+
 MAX_STRAIN_FOR_BOUNDS = 0.01
 """Largest bond strain of a relaxed network assumed by the cheap omega_max bounds of the
 configuration check (measured: at most 0.87% on the amorphous networks of the workflow)."""

@@ -118,10 +118,14 @@ def _products(p: dict) -> list[str]:
               f"{b['ci95_low']:.2f}–{b['ci95_high']:.2f}"]
              for b in p["stress_free_study"]["by_V"]]),
             "By method (each within its CPU budget per V):", "", *_table(
-            ["method", "V", "tried", "stress-free", "95% interval", "CPU s"],
+            ["method", "V", "tried", "stress-free", "95% interval", "of them folded",
+             "CPU s"],
             [[m["method"], m["V"], m["tried"], m["stress_free"],
-              f"{m['low']:.2f}–{m['high']:.2f}" if m["tried"] else "–", m["cpu_seconds"]]
-             for m in p["stress_free_study"].get("methods", [])])]
+              f"{m['low']:.2f}–{m['high']:.2f}" if m["tried"] else "–", m.get("folded"),
+              m["cpu_seconds"]]
+             for m in p["stress_free_study"].get("methods", [])]),
+            f"Folded: R_g below {p['stress_free_study'].get('folded_rg_over_R')} of the built "
+            "sphere's (a crumpled state, not a polyhedron near the sphere).", ""]
     if "energy_ratio" in p:
         er = p["energy_ratio"]
         out += ["## E_K/E_P and the bond-strain law (`energy_ratio`)", "",

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .analysis.shape import bond_strain, radius_of_gyration
-from .defaults import STRESS_FREE_STRAIN
+from .defaults import FOLDED_RG_OVER_R, STRESS_FREE_STRAIN
 from .mesh.topology import topology
 from .relax import RelaxationWarning, RelaxStrategy, relax
 
@@ -60,7 +60,9 @@ def find_stress_free(n: int, seeds: int, cpu_budget_s: float, strategy: RelaxStr
                      workdir: str | Path, executable: str | None = None,
                      first_seed: int = 1) -> dict:
     """The first seed in ``first_seed``, ``first_seed + 1``, ... whose amorphous network of
-    ``n`` particles relaxes stress-free (max strain <= 1e-9) with ``strategy``.
+    ``n`` particles relaxes stress-free (max strain <= 1e-9) with ``strategy`` to a
+    polyhedron near the sphere (not folded: R_g at least FOLDED_RG_OVER_R of the built
+    sphere's).
 
     Stops after ``seeds`` seeds or once ``cpu_budget_s`` CPU seconds are spent.
 
@@ -79,15 +81,17 @@ def find_stress_free(n: int, seeds: int, cpu_budget_s: float, strategy: RelaxStr
         if spent >= cpu_budget_s:
             break
         row = _try(n, seed, strategy, workdir, executable)
+        row["folded"] = bool(row["rg_over_R"] < FOLDED_RG_OVER_R)
         tried.append(row)
         spent += row["cpu_seconds"]
-        if row["stress_free"]:
+        if row["stress_free"] and not row["folded"]:  # a polyhedron near the sphere
             return {"n": n, "seed": seed, "tried": tried, "cpu_seconds": spent,
                     "max_seeds": seeds, "cpu_budget_s": cpu_budget_s}
     raise SearchFailed(
         f"no stress-free amorphous network of n = {n} among seeds {first_seed}.."
         f"{first_seed + len(tried) - 1} ({len(tried)} tried, {spent:.0f} CPU-s of a budget "
-        f"of {cpu_budget_s:g}; best max strain {min(r['max_strain'] for r in tried):.2e}): "
+        f"of {cpu_budget_s:g}; best max strain {min(r['max_strain'] for r in tried):.2e}, "
+        f"{sum(r['stress_free'] and r['folded'] for r in tried)} stress-free but folded): "
         "raise stress_free_search.max_seeds or cpu_budget_s, relax with more "
         "relaxation.starts, or ask for a smaller n")
 

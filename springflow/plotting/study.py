@@ -60,9 +60,13 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
             ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
                         textcoords="offset points", xytext=(0, 2), ha="center",
                         fontsize=5.5, color=f"C{k}")
+            if m.get("folded"):  # open marker: the stress-free ones that are not folded
+                ax.plot([xi], [m["stress_free_spherical"] / m["tried"]], "os^Dv"[k % 5],
+                        mfc="none", color=f"C{k}", ms=6)
     ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels([str(v) for v in sizes])
     ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.25),
            title="by method (95% Wilson)")
+    ax.plot([], [], "o", mfc="none", color="0.4", label="open: not folded only")
     ax.legend(fontsize=6, loc="lower left")
     return fig

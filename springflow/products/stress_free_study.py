@@ -6,7 +6,7 @@ from __future__ import annotations
 from .. import layout
 from ..analysis.stats import binned_fractions, wilson_interval
 from ..config import study_networks
-from ..defaults import N7_BINS, STRESS_FREE_STRAIN
+from ..defaults import FOLDED_RG_OVER_R, N7_BINS, STRESS_FREE_STRAIN
 from ..records import net_spec
 from ..search import METHODS
 
@@ -28,6 +28,8 @@ def inputs(config: dict) -> dict[str, list[str]]:
     names = study_networks(config)
     return {"relax": layout.relaxed_files(names, "relax.json"),
             "topo": layout.mesh_files(names, "topology.json"),
+            "data": layout.relaxed_files(names, "minimized.data"),
+            "mesh": layout.mesh_files(names, "mesh.npz"),
             "methods": layout.method_files(config)}
 
 
@@ -35,7 +37,7 @@ def options(config: dict) -> dict:
     return {}
 
 
-def study_row(rec: dict, topo: dict) -> dict:
+def study_row(rec: dict, topo: dict, rg_over_R: float | None = None) -> dict:
     hist = {int(k): v for k, v in topo["coordination_histogram"].items()}
     return {
         "network": net_spec(rec),
@@ -44,6 +46,8 @@ def study_row(rec: dict, topo: dict) -> dict:
         "n_under5": sum(v for k, v in hist.items() if k < 5),
         "max_strain": rec["max_strain"], "residual_energy": rec["residual_energy"],
         "stress_free": rec["stress_free"], "best_attempt": rec["best_attempt"],
+        "rg_over_R": rg_over_R,
+        "folded": None if rg_over_R is None else bool(rg_over_R < FOLDED_RG_OVER_R),
         "attempts": len(rec["attempts"]),
         "direct_max_strain": rec["attempts"][0]["max_dl"],
         "direct_seconds": rec["attempts"][0].get("wall_seconds"),
@@ -52,12 +56,21 @@ def study_row(rec: dict, topo: dict) -> dict:
 
 
 def method_summary(method: str, V: int, rows: list[dict], flag: str, seconds: str) -> dict:
-    """One (method, V) of ``methods``: networks tried, stress-free, Wilson interval, CPU."""
+    """One (method, V) of ``methods``: networks tried, stress-free, Wilson interval, CPU;
+    and how many of the stress-free ones are folded (R_g below FOLDED_RG_OVER_R of the
+    built sphere's) rather than polyhedra near the sphere, with the spherical fraction."""
     k = sum(bool(r[flag]) for r in rows)
     lo, hi = wilson_interval(k, len(rows)) if rows else (None, None)
+    known = all(r.get("rg_over_R") is not None for r in rows)
+    folded = sum(1 for r in rows if r[flag] and (r.get("rg_over_R") or 1.0) < FOLDED_RG_OVER_R)
+    ks = k - folded
+    slo, shi = wilson_interval(ks, len(rows)) if rows and known else (None, None)
     return {"method": method, "description": METHODS[method], "V": V, "tried": len(rows),
             "stress_free": k, "fraction": k / len(rows) if rows else None, "low": lo,
-            "high": hi, "cpu_seconds": float(sum(r[seconds] or 0.0 for r in rows))}
+            "high": hi, "cpu_seconds": float(sum(r[seconds] or 0.0 for r in rows)),
+            "folded": folded if known else None,
+            "stress_free_spherical": ks if known else None,
+            "spherical_low": slo, "spherical_high": shi}
 
 
 def methods_table(rows: list[dict], method_records: list) -> list[dict]:
@@ -66,7 +79,12 @@ def methods_table(rows: list[dict], method_records: list) -> list[dict]:
     out = []
     for V in sorted({r["V"] for r in rows}):
         own = [r for r in rows if r["V"] == V]
-        direct = [{**r, "direct_ok": r["direct_max_strain"] <= STRESS_FREE_STRAIN} for r in own]
+        # the direct attempt's shape is not kept: its R_g is that of the kept network when
+        # the direct attempt is the kept one, else unknown
+        direct = [{**r, "direct_ok": r["direct_max_strain"] <= STRESS_FREE_STRAIN,
+                   "rg_over_R": r["rg_over_R"] if r["best_attempt"] == 0 else
+                   (None if r["direct_max_strain"] <= STRESS_FREE_STRAIN else 1.0)}
+                  for r in own]
         out.append(method_summary("direct", V, direct, "direct_ok", "direct_seconds"))
         out.append(method_summary("multistart", V, own, "stress_free", "multistart_seconds"))
     for rec in method_records:
@@ -80,8 +98,14 @@ def methods_table(rows: list[dict], method_records: list) -> list[dict]:
 
 
 def measure(records: dict, options: dict) -> dict:
-    rows = [study_row(r, t["topology"]) for r, t in zip(records["relax"], records["topo"],
-                                                         strict=True)]
+    from ..analysis.shape import radius_of_gyration
+
+    data, meshes = records.get("data"), records.get("mesh")
+    rgs = [radius_of_gyration(d.positions) / radius_of_gyration(m.positions)
+           for d, m in zip(data, meshes, strict=True)] if data and meshes else \
+        [None] * len(records["relax"])
+    rows = [study_row(r, t["topology"], g) for r, t, g in zip(records["relax"], records["topo"],
+                                                             rgs, strict=True)]
     by_V = binned_fractions(rows, "V", [(v, v) for v in sorted({r["V"] for r in rows})],
                             "stress_free")
     by_n7 = binned_fractions(rows, "n7", N7_BINS, "stress_free")
@@ -89,6 +113,7 @@ def measure(records: dict, options: dict) -> dict:
     methods = methods_table(rows, records.get("methods", []))
     return {"product": NAME, "stress_free_threshold": STRESS_FREE_STRAIN, "by_V": by_V,
             "by_n7": by_n7, "networks": rows, "methods": methods,
+            "folded_rg_over_R": FOLDED_RG_OVER_R,
             "method_notes": "direct: the first attempt of each study network (its LAMMPS "
                             "wall time); multistart: the whole configured relaxation; "
                             "others: run within cpu_budget_s per (method, V), CPU = Python "
