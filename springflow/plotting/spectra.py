@@ -99,7 +99,7 @@ def plot_spectra(panels, table, breathing):
     ax.set(yscale="log", ylabel=r"$\omega$ ($\tau_0^{-1}$)", xticks=range(len(breathing)),
            xticklabels=[f"{networks.label(b['network'])}\n{b['amplitude']:g} ℓ0"
                         for b in breathing],
-           title="breathing vs normal modes")
+           title="ω_g and modes")
     ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
     ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.03, 0.5))  # beside, in (l)
     last[3].axis("off")
