@@ -172,15 +172,17 @@ def bench_openmm(sizes, steps, work, repeats):
         e_np, _ = numpy_verlet(x, v, b, 0.01, steps)
         e_vv, _ = openmm_run(x, v, b, 0.01, steps)
         n = throughput_steps(m.V)
+        n_omm = max(200, int(2e5 // m.V))  # OpenMM is far slower here: a shorter loop
         rates = {"lammps": [], "openmm_vv": [], "openmm_leapfrog": []}
         for k in range(repeats):
             r = run_nve(ens, dt=0.01, steps=n, workdir=work / f"om{p}_{k}", progress_every=n)
             rates["lammps"].append(m.V * n / r.loop_seconds)
-            rates["openmm_vv"].append(m.V * n / openmm_run(x, v, b, 0.01, n)[1])
-            rates["openmm_leapfrog"].append(m.V * n / openmm_run(x, v, b, 0.01, n,
-                                                                 "leapfrog")[1])
+            rates["openmm_vv"].append(m.V * n_omm / openmm_run(x, v, b, 0.01, n_omm)[1])
+            rates["openmm_leapfrog"].append(m.V * n_omm / openmm_run(x, v, b, 0.01, n_omm,
+                                                                     "leapfrog")[1])
         med = {k: float(np.median(r)) for k, r in rates.items()}
-        rows.append({"V": m.V, "steps": steps, "throughput_steps": n, "repeats": repeats,
+        rows.append({"V": m.V, "steps": steps, "throughput_steps": n,
+                     "openmm_throughput_steps": n_omm, "repeats": repeats,
                      "lammps_atom_steps_per_s": med["lammps"],
                      "openmm_vv_atom_steps_per_s": med["openmm_vv"],
                      "openmm_leapfrog_atom_steps_per_s": med["openmm_leapfrog"],
@@ -378,9 +380,11 @@ def markdown(res: dict) -> str:
         out += ["", "## g. A peer engine: OpenMM (CPU, 1 thread) beside LAMMPS and numpy", "",
                 "Same networks, starts and dt = 0.01; energies after `steps` (OpenMM with a "
                 "velocity-Verlet CustomIntegrator, step for step LAMMPS's scheme); throughput "
-                "median over `repeats` runs of `throughput_steps` steps, also for OpenMM's "
-                "leap-frog VerletIntegrator.", ""]
-        out += table(res["openmm"], ["V", "steps", "repeats", "lammps_atom_steps_per_s",
+                "median over `repeats` runs (LAMMPS `throughput_steps`, OpenMM "
+                "`openmm_throughput_steps` steps), also for OpenMM's leap-frog "
+                "VerletIntegrator.", ""]
+        out += table(res["openmm"], ["V", "steps", "repeats", "openmm_throughput_steps",
+                                      "lammps_atom_steps_per_s",
                                       "openmm_vv_atom_steps_per_s",
                                       "openmm_leapfrog_atom_steps_per_s",
                                       "openmm_vv_over_lammps",
@@ -408,8 +412,8 @@ def main():
         "two_at_once": lambda w: bench_two_at_once(w, 1 if a.quick else 3),
         "ranks": lambda w: bench_ranks([10] if a.quick else [10, 32, 100], w),
         "minimizers": lambda w: bench_minimizers(w, 20000 if a.quick else 300000),
-        "openmm": lambda w: bench_openmm([1, 7] if a.quick else [1, 2, 7, 10, 32, 100], 1000,
-                                         w, 1 if a.quick else 5),
+        "openmm": lambda w: bench_openmm([1, 7] if a.quick else [1, 2, 7, 10, 32], 1000,
+                                         w, 1 if a.quick else 3),
     }
     sizes = [1, 2, 7, 10] if a.quick else [1, 2, 7, 10, 32, 100]
     only = a.only.split(",") if a.only else list(sections)
