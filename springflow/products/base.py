@@ -71,6 +71,8 @@ def prestress_comparison(rows: list[dict], value: str, match: tuple[str, ...] = 
     Each row needs ``network`` (spec), ``name``, ``V``, ``stress_free``, ``max_strain``
     and the ``match`` keys.
     """
+    import math
+
     from .. import networks
 
     amorph = [r for r in rows if networks.family(r["network"]) == "amorphous"]
@@ -87,8 +89,9 @@ def prestress_comparison(rows: list[dict], value: str, match: tuple[str, ...] = 
     for a in (r for r in free if r["name"] == a_name):
         b = next((r for r in strained if r["name"] == b_name
                   and all(r[k] == a[k] for k in match)), None)
-        if b is None or a[value] is None or b[value] is None:
-            continue
+        if b is None or not all(isinstance(x, (int, float)) and math.isfinite(x)
+                                for x in (a[value], b[value])):
+            continue  # not measured on one side (e.g. no median inside the window)
         row = {**{k: a[k] for k in match}, "stress_free": a[value], "strained": b[value],
                "difference": b[value] - a[value],
                "relative": (b[value] - a[value]) / a[value] if a[value] else None}
