@@ -120,9 +120,14 @@ def test_a_run_that_ends_early_without_halt_is_an_error():
     assert not check_end(log, 1000, 1000, halt_asked=False)
 
 
+HANG_S = 313
+"""How long the fake LAMMPS hangs; the test looks for exactly ``sleep 313`` (anchored), so a
+shell that merely mentions a sleep on its command line is not mistaken for it."""
+
+
 def _hanging_lmp(tmp_path: Path) -> Path:
     exe = tmp_path / "lmp"
-    exe.write_text("#!/bin/sh\nexec sleep 300\n")
+    exe.write_text(f"#!/bin/sh\nexec sleep {HANG_S}\n")
     exe.chmod(0o755)
     return exe
 
@@ -136,7 +141,8 @@ def test_runaway_lammps_is_killed_after_its_timeout(tmp_path):
         run_nve(ens, dt=0.01, steps=100, workdir=tmp_path / "run", executable=str(exe),
                 timeout_factor=1.0, timeout_floor_s=2.0)
     assert time.monotonic() - t0 < 60
-    left = subprocess.run(["pgrep", "-f", "sleep 300"], capture_output=True, text=True)
+    left = subprocess.run(["pgrep", "-f", f"^sleep {HANG_S}$"], capture_output=True,
+                          text=True)
     assert not left.stdout.strip(), left.stdout
 
 
