@@ -59,6 +59,10 @@ class NVEResult:
         with ``energies``, over every replica's own energy series), E_min the energy of
         the relaxed minimum (``minimum_energy`` per replica)
     disturbance_energy : (R,) each replica's start energy above E_min, k0 l0^2
+    basin : ``min_ep_above_minimum`` (per replica, from the per-replica energies; None
+        without them), ``min_ep_above_minimum_total`` (thermo rows), ``left_basin``
+    speeds : with the ``speeds`` observable, ``speed_width`` and ``speeds_initial`` (the
+        start's histogram on the same bins, counted here: LAMMPS prints none at step 0)
     files : observable name -> output path
     data : the ensemble's data file; log : the LAMMPS log
     """
@@ -76,6 +80,8 @@ class NVEResult:
     steps: int
     halted: bool = False
     disturbance_energy: np.ndarray | None = None
+    basin: dict = field(default_factory=dict)
+    speeds: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
 
 
@@ -140,6 +146,37 @@ def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
     return fired
 
 
+BASIN_TOLERANCE = 1e-9
+"""E_P - E_min below -BASIN_TOLERANCE x max(E_min, disturbance energy) counts as having
+left the relaxed minimum's basin (rounding of E_P is ~1e-16 of it)."""
+
+
+def basin_record(pe_total: np.ndarray, ep: np.ndarray | None, minimum_energy: float,
+                 disturbance: np.ndarray) -> dict:
+    """min over t of E_P - E_min per replica (``ep`` (T, R), when the run wrote per-replica
+    energies) and over the ensemble's thermo rows (``pe_total``), and whether the run went
+    below its minimum, i.e. left the relaxed minimum's basin."""
+    from .analysis.energy import above_minimum
+
+    R = len(disturbance)
+    scale = BASIN_TOLERANCE * max(minimum_energy, float(np.min(disturbance)))
+    per = None if ep is None else above_minimum(ep, minimum_energy).min(axis=0).tolist()
+    total = float(np.min(above_minimum(pe_total, R * minimum_energy)))
+    left = (min(per) < -scale) if per is not None else total < -R * scale
+    return {"min_ep_above_minimum": per, "min_ep_above_minimum_total": total,
+            "left_basin": bool(left)}
+
+
+def initial_speeds(ensemble: Ensemble, width: float) -> dict:
+    """The start's speed histogram on the bins of ``obs.speeds`` (bin floor(v/width), the
+    last one everything above) and its sum of v^2."""
+    sp = np.linalg.norm(np.asarray(ensemble.velocities, float), axis=1)
+    counts = np.bincount(np.minimum(np.floor(sp / width), SPEED_BINS).astype(int),
+                         minlength=SPEED_BINS + 1)
+    return {"speed_width": width,
+            "speeds_initial": {"counts": counts.tolist(), "sum_v2": float(np.sum(sp * sp))}}
+
+
 def speed_bin_width(ensemble: Ensemble) -> float:
     """Bin width of the in-LAMMPS speed histograms: the 64 bins span 4 x the larger of the
     start's largest speed (x 1.5) and 3 x the Maxwell--Boltzmann v_p of its whole energy as
@@ -194,6 +231,7 @@ def run_nve(
     minimum_energy: float = 0.0,
     releasable_energy: float | None = None,
     residual_fraction: float = DEFAULTS["scene"]["residual_fraction"],
+    residual_force: float | None = None,
 ) -> NVEResult:
     """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
 
@@ -216,7 +254,8 @@ def run_nve(
     releasable_energy : what a further minimization of that minimum released
         (:attr:`springflow.relax.RelaxResult.releasable_energy`); given, the run is
         refused (:class:`springflow.stability.StartRefused`) when it exceeds
-        ``residual_fraction`` of the smallest replica's disturbance energy
+        ``residual_fraction`` of the smallest replica's disturbance energy, before anything
+        is written; ``residual_force`` (the minimum's largest force) goes in the message
 
     Raises
     ------
@@ -236,7 +275,8 @@ def run_nve(
                              f"got {v!r}")
     dist = disturbance_energies(ensemble, minimum_energy, k0, l0, bond_types)
     if releasable_energy is not None:
-        check_residual(releasable_energy, float(dist.min()), residual_fraction, where=label)
+        check_residual(releasable_energy, float(dist.min()), residual_fraction, where=label,
+                       residual_force=residual_force, stored_energy=minimum_energy)
     workdir = Path(workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
@@ -254,8 +294,9 @@ def run_nve(
         "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
         "speeds_cadence": obs.get("speeds", 0) if not velocity_log_per_decade else 0,
         "speeds_log": velocity_log_per_decade if "speeds" in obs else 0,
-        "speed_width": repr(float(speed_width or speed_bin_width(ensemble))),
     }
+    width = float(speed_width or speed_bin_width(ensemble))
+    variables["speed_width"] = repr(width)
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
                      executable=executable, nprocs=nprocs,
                      timeout=lammps_timeout(len(ensemble.positions) * steps, timeout_factor,
@@ -279,6 +320,7 @@ def run_nve(
         if not p.is_file():
             raise LammpsError(f"NVE run {label}: expected output {p.name} is missing", run.log)
         files[k] = str(p)
+    ev = None
     if "energies" in files:
         _, ev = read_ave_time_vector(files["energies"])
         Er = ev[:, :, 0] + ev[:, :, 1]
@@ -288,7 +330,10 @@ def run_nve(
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,
                     loop_seconds=_loop_time(run.log_text), steps=int(th["Step"][-1]),
-                    halted=halted, disturbance_energy=dist)
+                    halted=halted, disturbance_energy=dist,
+                    basin=basin_record(th["PotEng"], None if ev is None else ev[:, :, 1],
+                                       minimum_energy, dist),
+                    speeds=initial_speeds(ensemble, width) if "speeds" in obs else {})
     if energy_tolerance is not None and not err <= energy_tolerance:
         raise EnergyConservationError(
             f"{label}: relative energy error {err:.3e} exceeds the tolerance "

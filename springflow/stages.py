@@ -53,17 +53,28 @@ def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str,
                       "checksums": {Path(p).name: sha256(p) for p in (data, npz)}})
 
 
-def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
-                 workdir: str, config: dict, executable: str | None = None) -> dict:
-    """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
-    with the configured relaxation; writes the seeds tried and the one found."""
+def relax_strategy(relaxation: dict) -> tuple:
+    """(RelaxStrategy, its options as plain values, the relaxation section with defaults)
+    of a config's ``relaxation`` section (``accept_unconverged`` is a workflow choice, not a
+    strategy field)."""
     from .relax import RelaxStrategy
-    from .search import find_stress_free
 
     relaxation = {**DEFAULTS["relaxation"], **relaxation}
     opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
     opts["compressions"] = tuple(opts["compressions"])
-    strategy = RelaxStrategy(**{**opts, "multistart_max_V": None})
+    return RelaxStrategy(**opts), opts, relaxation
+
+
+def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
+                 workdir: str, config: dict, executable: str | None = None) -> dict:
+    """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
+    with the configured relaxation; writes the seeds tried and the one found."""
+    from dataclasses import replace
+
+    from .search import find_stress_free
+
+    strategy, opts, _ = relax_strategy(relaxation)
+    strategy = replace(strategy, multistart_max_V=None)
     shutil.rmtree(workdir, ignore_errors=True)
     rec = find_stress_free(int(spec["n"]), int(search["max_seeds"]),
                            float(search["cpu_budget_s"]), strategy, workdir,
@@ -80,15 +91,11 @@ def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: s
                  workdir: str, config: dict, executable: str | None = None) -> list[dict]:
     """One method of the stress-free study on networks of ``n`` particles
     (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
-    from .relax import RelaxStrategy
     from .search import method_rows
 
-    relaxation = {**DEFAULTS["relaxation"], **relaxation}
-    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
-    opts["compressions"] = tuple(opts["compressions"])
     shutil.rmtree(workdir, ignore_errors=True)
     rows = method_rows(method, n, list(study["seeds"]), study["methods"][method],
-                       RelaxStrategy(**opts), float(study["cpu_budget_s"]), workdir,
+                       relax_strategy(relaxation)[0], float(study["cpu_budget_s"]), workdir,
                        executable=executable)
     write_json(out_json, {"method": method, "V": n, "rows": rows,
                           "options": study["methods"][method],
@@ -177,14 +184,10 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
         If dl_c was not reached and ``relaxation['accept_unconverged']`` is false; the
         message gives the value reached.
     """
-    from .relax import RelaxStrategy, relax
+    from .relax import relax
 
     mesh = load_built(npz, topology_json)
-    relaxation = {**DEFAULTS["relaxation"], **relaxation}
-    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
-    if "compressions" in opts:
-        opts["compressions"] = tuple(opts["compressions"])
-    strategy = RelaxStrategy(**opts)
+    strategy, opts, relaxation = relax_strategy(relaxation)
     shutil.rmtree(workdir, ignore_errors=True)
     t0 = time.perf_counter()
     lmp = section("lammps", config)
@@ -246,12 +249,13 @@ def modes_files(npz: str, topology_json: str, data: str, relax_json: str, out_js
     mesh = load_built(npz, topology_json)
     x = read_relaxed(data, relax_json)[0].positions
     H = hessian(x, mesh.bonds)
-    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H)
     eig = None
-    if mesh.V <= RADIAL_OVERLAP_MAX_V:  # every eigenvector, once, for both uses below
+    if mesh.V <= RADIAL_OVERLAP_MAX_V:  # every eigenpair, once, for all the uses below
         import scipy.linalg
 
         eig = scipy.linalg.eigh(H.toarray())
+    m = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds), H=H,
+                     omega2=None if eig is None else eig[0])
     counts = soft_mode_counts(m.omega2, thresholds)
     rec = {"V": mesh.V, "E": mesh.E, "omega_max": m.omega_max,
            "dt_limit_verlet": 2.0 / m.omega_max,
@@ -304,8 +308,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     from .analysis.shape import residual_force_max
     from .dynamics.ensemble import build_ensemble
     from .scenes import cadence_steps
-    from .simulate import disturbance_energies, run_nve
-    from .stability import check_dt, check_residual, dt_limit, predicted_error
+    from .simulate import run_nve
+    from .stability import check_dt, dt_limit, predicted_error
 
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
@@ -333,13 +337,6 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     halt = scene.get("halt_below")
     halt_rg = float(np.sqrt(halt) * R) if halt else 0.0
     V = relaxed.positions.shape[0]
-    if releasable is None:
-        residual = "not checked: the relax record has no releasable_energy"
-    else:  # refuses (StartRefused) before anything is run or written
-        check_residual(releasable, float(disturbance_energies(ens, start_energy).min()),
-                       float(scene["residual_fraction"]), where=f"network {network} ({label})",
-                       residual_force=fmax, stored_energy=start_energy)
-        residual = "ok"
     shutil.rmtree(workdir, ignore_errors=True)
     thermo = scene.get("thermo_every")
     res = run_nve(ens, dt=dt, steps=steps, workdir=workdir, observables=obs,
@@ -347,24 +344,17 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                   halt_rg=halt_rg, progress_every=cadence_steps(thermo, dt) if thermo else None,
                   energy_tolerance=float(scene["energy_tolerance"]), label=label,
                   executable=executable, nprocs=nprocs, minimum_energy=start_energy,
+                  # refuses an unfinished relaxation (StartRefused) before writing anything
+                  releasable_energy=releasable,
+                  residual_fraction=float(scene["residual_fraction"]), residual_force=fmax,
                   **{k: section("lammps", config)[k]
                      for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
     ek0 = [0.5 * float(np.sum(ens.velocities[r * V:(r + 1) * V] ** 2))
            for r in range(ens.replicas)]
     k_rb = [rigid_body_kinetic(ens.positions[r * V:(r + 1) * V],
                                ens.velocities[r * V:(r + 1) * V]) for r in range(ens.replicas)]
-    min_above = basin_record(res, start_energy)
-    speeds0 = {}
-    if "speeds" in obs:
-        from .simulate import SPEED_BINS, speed_bin_width
-
-        width = speed_bin_width(ens)
-        sp = np.linalg.norm(ens.velocities, axis=1)
-        counts = np.bincount(np.minimum(np.floor(sp / width), SPEED_BINS).astype(int),
-                             minlength=SPEED_BINS + 1)
-        speeds0 = {"speed_width": width,
-                   "speeds_initial": {"counts": counts.tolist(),
-                                      "sum_v2": float(np.sum(sp * sp))}}
+    residual = "ok" if releasable is not None else \
+        "not checked: the relax record has no releasable_energy"
     rec = {
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": V, "E": int(len(relaxed.bonds)),
@@ -389,7 +379,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "residual_force_max": fmax,
         "releasable_energy": releasable,
         "residual_check": residual,
-        **min_above, **speeds0,
+        **res.basin, **res.speeds,
         "max_strain": start_strain,
         "stress_free": bool(start_strain <= STRESS_FREE_STRAIN),
         "residual_over_disturbance": start_energy / max(np.mean(ek0), 1e-300),
@@ -411,31 +401,6 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
 RADIAL_OVERLAP_MAX_V = 800
 """The modes job finds the normal modes closest to a breathing motion (dense eigenvectors)
 for networks up to this size."""
-
-BASIN_TOLERANCE = 1e-9
-"""E_P - E_min below -BASIN_TOLERANCE x max(E_min, disturbance energy) counts as having
-left the relaxed minimum's basin (rounding of E_P is ~1e-16 of it)."""
-
-
-def basin_record(res, minimum_energy: float) -> dict:
-    """min over t of E_P - E_min per replica (from the per-replica energies, when the run
-    wrote them) and over the ensemble's thermo rows, and whether the run left the basin."""
-    from .analysis.energy import above_minimum
-    from .lammps.log import thermo_blocks
-    from .lammps.outputs import read_ave_time_vector
-
-    R = len(res.disturbance_energy)
-    scale = BASIN_TOLERANCE * max(minimum_energy, float(np.min(res.disturbance_energy)))
-    per = None
-    if "energies" in res.files:
-        _, ev = read_ave_time_vector(res.files["energies"])
-        per = above_minimum(ev[:, :, 1], minimum_energy).min(axis=0).tolist()
-    pe = thermo_blocks(Path(res.log).read_text())[-1]["PotEng"]
-    total = float(np.min(above_minimum(pe, R * minimum_energy)))
-    left = (min(per) < -scale) if per is not None else total < -R * scale
-    return {"min_ep_above_minimum": per, "min_ep_above_minimum_total": total,
-            "left_basin": bool(left)}
-
 
 def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,
                          workdir: str, out_json: str,

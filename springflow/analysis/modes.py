@@ -72,19 +72,20 @@ class Modes:
 
 def normal_modes(positions: np.ndarray, bonds: np.ndarray, k0=1.0, l0=1.0,
                  soft_threshold: float = 1e-6, dense_limit: int = 9000,
-                 H: scipy.sparse.csr_matrix | None = None) -> Modes:
+                 H: scipy.sparse.csr_matrix | None = None,
+                 omega2: np.ndarray | None = None) -> Modes:
     """Eigenvalues of the Hessian; soft modes counted below ``soft_threshold`` (k0/m).
 
     Dense ``scipy.linalg.eigvalsh`` for 3V <= ``dense_limit`` (every eigenvalue, so the
     soft modes are counted exactly); for larger networks sparse ``eigsh`` gives the
-    largest eigenvalue and the soft count is not computed (-1). ``H``: the Hessian, if the
-    caller has built it already.
+    largest eigenvalue and the soft count is not computed (-1). ``H``: the Hessian, and
+    ``omega2``: its sorted eigenvalues, if the caller has them already.
     """
     if H is None:
         H = hessian(positions, bonds, k0, l0)
     n = H.shape[0]
     if n <= dense_limit:
-        w2 = scipy.linalg.eigvalsh(H.toarray())
+        w2 = scipy.linalg.eigvalsh(H.toarray()) if omega2 is None else np.asarray(omega2)
         soft = int(np.count_nonzero(w2 < soft_threshold)) - 6
         return Modes(omega2=w2, soft=soft, omega_max=float(np.sqrt(w2[-1])),
                      soft_threshold=soft_threshold)
