@@ -6,8 +6,8 @@
 stress_free_study:
   sizes: [50, 100, 200, 400, 800]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
-  method_sizes: [100, 200, 400, 800]   # the methods of config.yaml, within 300 CPU-s each
-  cpu_budget_s: 300.0
+  method_sizes: [100, 200, 400, 800]   # the methods of config.yaml, within 120 CPU-s each
+  cpu_budget_s: 120.0   # per (method, V): the paper run fits 2 hours on 2 cores
 scenes:
   energy_ratio:
     replicas: 16
@@ -26,6 +26,10 @@ scenes:
     replicas: 60
     duration: 2000.0
     observables: {frames: 250.0}   # 60 replicas: fewer frames (snapshots, bond strain)
+  crumpling_dt:               # the dt check on the paper's statistics: crumpling's grid at dt 0.04
+    disturbance: {gamma: [0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
+    replicas: 60
+    duration: 2000.0
   crumpling_amorphous:
     networks: [amorphous_n492_s1, amorphous_n792_s1, amorphous_n1002_s1, stressfree_n200,
                amorphous_n200_s1]
@@ -33,11 +37,13 @@ scenes:
                                          0.16, 0.17, 0.18, 0.2]}
     replicas: 60
     duration: 2000.0
+    dt: 0.04                   # from the energy budget; crumpling_dt checks it
     observables: {frames: 250.0}
   crumpling_family:
     disturbance: {gamma: [0.12, 0.13, 0.14, 0.15, 0.16, 0.18, 0.2]}
     replicas: 60
     duration: 2000.0
+    dt: 0.04                   # from the energy budget; crumpling_dt checks it
     observables: {frames: 250.0}
   speeds:
     disturbance: {gamma: [0.001, 0.005, 0.01, 0.05, 0.1, 0.15, 0.2]}

@@ -148,6 +148,16 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0, frames: 50.0}
+  crumpling_dt:             # the crumpling dt check: scene crumpling at twice its dt
+    networks: [regular_7_0]
+    disturbance: {kind: uniform, gamma: [0.14, 0.16, 0.18]}
+    replicas: 4
+    seed: 5                 # crumpling's: the same initial velocities, paired replicas
+    duration: 1500.0
+    dt: 0.04
+    energy_tolerance: 1.0e-3
+    halt_below: 0.25
+    observables: {rg: 1.0}
   crumpling_amorphous:      # paper Fig. 3(c): same runs;
                             # the V = 200 pair separates prestress
     networks: [amorphous_n492_s1, stressfree_n200, amorphous_n200_s1]
@@ -222,6 +232,7 @@ crumpling:
   thresholds: [0.75, 0.5, 0.25]   # every reading of tau_c (and onset_to_end, from 0.9)
   series_network: regular_7_0
   snapshot_gamma: 0.14
+  dt_check: {scene: crumpling_dt, margin: 0.1}   # mean tau_c at dt 0.04 against dt 0.02
 
 # Products 'speeds' and 'speeds_gaussian' (paper Figs. 5 and 6).
 speeds:

@@ -296,6 +296,26 @@ def check_config(config: dict) -> None:
                 raise ValueError(f"scenes.{n}.halt_below = {hb} must be <= min("
                                  f"crumpling.thresholds) = {deepest}: a run must go on until "
                                  "every replica has passed the deepest threshold")
+        if check := cp.get("dt_check"):
+            name = check["scene"]
+            _need_scenes(config, "crumpling", "dt_check.scene", [name], ["uniform"], "rg")
+            if name in cp["scenes"]:
+                raise ValueError(f"crumpling.dt_check.scene = {name!r} is one of "
+                                 "crumpling.scenes: the check's runs would enter tau_c and "
+                                 "Gamma_c")
+            sc = scenes[name]
+            nets = set(networks.canonical_list(sc["networks"], config))
+            ref = [n for n in cp["scenes"] if nets & set(networks.canonical_list(
+                scenes[n]["networks"], config))]
+            if not ref:
+                raise ValueError(f"crumpling.dt_check.scene = {name!r}: none of its networks "
+                                 f"{sorted(nets)} is in a crumpling scene")
+            for n in ref:
+                for k in ("duration", "seed", "halt_below"):
+                    if scenes[n].get(k) != sc.get(k):
+                        raise ValueError(f"scenes.{name}.{k} = {sc.get(k)} must equal "
+                                         f"scenes.{n}.{k} = {scenes[n].get(k)} (the dt check "
+                                         "compares like with like but for dt)")
         _resolve_all("crumpling.series_network", [cp["series_network"]], config)
         nets = {networks.canonical(n, config) for sc in cp["scenes"]
                 for n in scenes[sc]["networks"]}

@@ -36,7 +36,7 @@ DEFAULTS: dict[str, dict] = {
     "spectra": {"fraction": 0.01, "windows": [1000, 2000, 5000],
                 "fractions": [0.01, 0.05, 0.1]},
     "crumpling": {"snapshot_gamma": None, "thresholds": [0.75, 0.5, 0.25], "plateau": 0.9,
-                  "min_replicas_interval": 20, "bootstrap": 500},
+                  "min_replicas_interval": 20, "bootstrap": 500, "dt_check": None},
     "work_precision": {"thermo_every": 0.02, "paper_dt_scene": None},
     "stability": {"energy_budget": 1.0e-4, "large_p": 32},
 }
@@ -53,6 +53,10 @@ FOLDED_RG_OVER_R = 0.7
 sphere's is folded (crumpled), not a polyhedron near the sphere. Measured on the default
 run: direct and multi-start relaxations 0.79-0.99; the stress-free states of hot annealing
 (long_anneal, T = 0.03) 0.42-0.59."""
+
+DT_CHECK_MARGIN = 0.1
+"""Equivalence margin of the crumpling dt check (crumpling.dt_check.margin): mean collapse
+times at the larger dt within 10% of the reference dt's (the performance issue's margin)."""
 
 MAX_STRAIN_FOR_BOUNDS = 0.01
 """Largest bond strain of a relaxed network assumed by the cheap omega_max bounds of the

@@ -254,3 +254,82 @@ def gamma_c_readings(rows: list[dict], threshold: str, min_replicas: int = 20,
                    "fraction_collapsed": fk,
                    "bracketed": bool(fk and min(fk) < 0.5 <= max(fk))}
             for j, name in enumerate(("half_collapsed", "divergence"))}
+
+
+def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
+                   min_fraction: float = 0.5, seed: int = 0) -> dict:
+    """Whether collapse times at a larger time step agree with a reference time step.
+
+    Each arm pairs the replicas of one Gamma at the two time steps. The statistic is the
+    mean collapse time restricted to the window (the area under the Kaplan--Meier survival
+    curve up to the window; with censoring only at the window's end, the mean of
+    min(tau_c, window)), which is the plain mean when every replica collapsed. The ratio
+    test / reference is judged by two one-sided tests at 5% each: equivalent when its 90%
+    percentile bootstrap interval lies inside [1 - margin, 1 + margin]. Replicas are
+    resampled in pairs when both arms ran the same seeds (the same initial velocities),
+    independently otherwise. A Gamma enters the pooled ratio (sum over Gamma of the test's
+    restricted means over the reference's) only when at least ``min_fraction`` of the
+    replicas of both arms collapsed: below that the window, not tau_c, sets the mean.
+
+    Parameters
+    ----------
+    arms : list of dict with ``gamma``, ``window`` (tau0), ``reference`` and ``test``,
+        each ``{"times": (R,) tau0, "collapsed": (R,) bool, "seeds": list, "dt": tau0}``
+    margin : equivalence margin on the ratio of means
+    bootstrap : bootstrap resamples
+    min_fraction : fraction of replicas collapsed, in both arms, for a Gamma to count
+
+    Returns
+    -------
+    dict with ``per_gamma`` rows (means, ratio, interval, equivalent), ``pooled`` (ratio,
+    interval, equivalent, gammas used) and the test's parameters
+    """
+    rng = np.random.default_rng(seed)
+    rows, pooled_ref, pooled_test, used = [], [], [], []
+    for arm in sorted(arms, key=lambda a: a["gamma"]):
+        w = float(arm["window"])
+        ref, test = arm["reference"], arm["test"]
+        t_r = np.asarray(ref["times"], float)
+        c_r = np.asarray(ref["collapsed"], bool)
+        t_t = np.asarray(test["times"], float)
+        c_t = np.asarray(test["collapsed"], bool)
+        for t, c in ((t_r, c_r), (t_t, c_t)):
+            if (t[~c] < w * (1 - 1e-9)).any():
+                raise ValueError(f"Gamma = {arm['gamma']}: a replica censored before the "
+                                 f"window's end {w:g}")
+        t_r, t_t = np.minimum(t_r, w), np.minimum(t_t, w)
+        paired = list(ref.get("seeds") or []) == list(test.get("seeds") or []) and \
+            len(t_r) == len(t_t) and ref.get("seeds") is not None
+        if paired:
+            idx = rng.integers(0, len(t_r), (bootstrap, len(t_r)))
+            b_r, b_t = t_r[idx].mean(axis=1), t_t[idx].mean(axis=1)
+        else:
+            b_r = t_r[rng.integers(0, len(t_r), (bootstrap, len(t_r)))].mean(axis=1)
+            b_t = t_t[rng.integers(0, len(t_t), (bootstrap, len(t_t)))].mean(axis=1)
+        ratio = float(t_t.mean() / t_r.mean())
+        lo, hi = (float(v) for v in np.percentile(b_t / b_r, [5.0, 95.0]))
+        counts = min(c_r.mean(), c_t.mean()) >= min_fraction
+        rows.append({"gamma": arm["gamma"], "window": w, "dt_reference": ref.get("dt"),
+                     "dt_test": test.get("dt"), "replicas": [len(t_r), len(t_t)],
+                     "fraction_collapsed": [float(c_r.mean()), float(c_t.mean())],
+                     "restricted_mean": [float(t_r.mean()), float(t_t.mean())],
+                     "mean_collapsed": [float(t_r[c_r].mean()) if c_r.any() else None,
+                                        float(t_t[c_t].mean()) if c_t.any() else None],
+                     "ratio": ratio, "low": lo, "high": hi, "paired": paired,
+                     "equivalent": bool(1 - margin <= lo and hi <= 1 + margin),
+                     "counts": bool(counts)})
+        if counts:
+            pooled_ref.append(b_r)
+            pooled_test.append(b_t)
+            used.append((arm["gamma"], float(t_r.mean()), float(t_t.mean())))
+    pooled = None
+    if used:
+        ratio = sum(m for _, _, m in used) / sum(m for _, m, _ in used)
+        b = np.sum(pooled_test, axis=0) / np.sum(pooled_ref, axis=0)
+        lo, hi = (float(v) for v in np.percentile(b, [5.0, 95.0]))
+        pooled = {"ratio": float(ratio), "low": lo, "high": hi,
+                  "equivalent": bool(1 - margin <= lo and hi <= 1 + margin),
+                  "gammas": [g for g, _, _ in used]}
+    return {"per_gamma": rows, "pooled": pooled, "margin": margin, "bootstrap": bootstrap,
+            "min_fraction": min_fraction, "interval": "90% percentile bootstrap (TOST, 5%)",
+            "statistic": "restricted mean collapse time (mean of min(tau_c, window))"}

@@ -9,11 +9,12 @@ from .. import networks
 from . import STYLE, network_title, strain_tag
 
 
-def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None):
+def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None,
+                   dt_eq=None):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
-    gs = fig.add_gridspec(2, 4)
-    ax = fig.add_subplot(gs[0, :2])
+    gs = fig.add_gridspec(2, 12)
+    ax = fig.add_subplot(gs[0, :6])
     cmap = plt.get_cmap("plasma")
     gammas = sorted({r["disturbance"]["gamma"] for r, *_ in series})
     for run, t, y in sorted(series, key=lambda s: s[0]["disturbance"]["gamma"]):
@@ -37,7 +38,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
     elev, azim = np.radians(20.0), np.radians(35.0)
     eye = np.array([np.cos(elev) * np.cos(azim), np.cos(elev) * np.sin(azim), np.sin(elev)])
     for k, (ts, x) in enumerate(snapshots[:2]):
-        a3 = fig.add_subplot(gs[0, 2 + k], projection="3d")
+        a3 = fig.add_subplot(gs[0, 6 + 3 * k:9 + 3 * k], projection="3d")
         x = x - x.mean(axis=0)
         if triangles is not None:  # the triangulated surface, shaded (one colour)
             draw_surface(a3, x, triangles, np.tile(colors.to_rgba("C0"), (len(triangles), 1)),
@@ -50,8 +51,9 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         a3.set_box_aspect((1, 1, 1))
         a3.set_axis_off()
         a3.set_title(rf"t = {ts:.0f} $\tau_0$, $\Gamma$ = {snap_run['disturbance']['gamma']:g}")
+    width = 4 if dt_eq and dt_eq.get("per_gamma") else 6
     for k, fam in enumerate(sorted(networks.FAMILIES)):
-        ax = fig.add_subplot(gs[1, 2 * k:2 * k + 2])
+        ax = fig.add_subplot(gs[1, width * k:width * (k + 1)])
         rows = [c for c in collapse if c["family"] == fam]
         names = list(dict.fromkeys(c["name"] for c in rows))
         for j, name in enumerate(names):
@@ -75,4 +77,36 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI",
                title=f"{fam} networks (open triangles: no median within the window)")
         ax.legend(fontsize=6)
+    if width == 4:
+        plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
     return fig
+
+
+def plot_dt_check(ax, dt_eq) -> None:
+    """Ratio of restricted mean collapse times at the larger dt over the reference dt,
+    per Gamma with its 90% bootstrap interval, and the equivalence band."""
+    rows = dt_eq["per_gamma"]
+    m = dt_eq["margin"]
+    g = np.array([r["gamma"] for r in rows])
+    ratio = np.array([r["ratio"] for r in rows])
+    lo = np.array([r["low"] for r in rows])
+    hi = np.array([r["high"] for r in rows])
+    counts = np.array([r["counts"] for r in rows], bool)
+    ax.axhspan(1 - m, 1 + m, color="0.9", label=f"equivalence margin $\\pm${m:.0%}")
+    ax.axhline(1.0, color="k", lw=0.6)
+    for sel, fmt, lab in ((counts, "o", "both arms >= half collapsed"),
+                          (~counts, "s", "fewer collapsed (window-bound)")):
+        if sel.any():
+            ax.errorbar(g[sel], ratio[sel], yerr=[ratio[sel] - lo[sel], hi[sel] - ratio[sel]],
+                        fmt=fmt, ms=3, capsize=2, color="C3" if fmt == "o" else "0.5",
+                        mfc="C3" if fmt == "o" else "none", label=lab)
+    p = dt_eq.get("pooled")
+    title = "dt check"
+    if p:
+        title += (f"\npooled {p['ratio']:.3f} [{p['low']:.3f}, {p['high']:.3f}]: "
+                  + ("equivalent" if p["equivalent"] else "not shown equivalent"))
+    dts = rows[0]["dt_test"], rows[0]["dt_reference"]
+    ax.set(xlabel=r"disturbance $\Gamma$ ($v_0$)",
+           ylabel=rf"$\bar\tau_c$(dt = {dts[0]:g}) / $\bar\tau_c$(dt = {dts[1]:g})",
+           title=title)
+    ax.legend(fontsize=6)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from .. import layout, networks
 from ..analysis import crumpling as cr
-from ..defaults import section
+from ..defaults import DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
 from .base import prestress_comparison
 
@@ -32,9 +32,11 @@ def definition(threshold: float) -> str:
 def inputs(config: dict) -> dict[str, list[str]]:
     series = networks.canonical(config["crumpling"]["series_network"], config)
     scenes = config["crumpling"]["scenes"]
+    check = section("crumpling", config)["dt_check"]
     return {"runs": layout.runs_of(config, scenes),
             "mesh": layout.mesh_files([series], "mesh.npz"),
-            "meshes": layout.mesh_files(layout.scene_networks(config, *scenes), "mesh.npz")}
+            "meshes": layout.mesh_files(layout.scene_networks(config, *scenes), "mesh.npz"),
+            **({"dt_runs": layout.runs_of(config, [check["scene"]])} if check else {})}
 
 
 LATE = 100.0
@@ -80,7 +82,53 @@ def options(config: dict) -> dict:
             "plateau": float(c["plateau"]), "min_replicas": int(c["min_replicas_interval"]),
             "bootstrap": int(c["bootstrap"]),
             "series_network": networks.canonical(c["series_network"], config),
-            "snapshot_gamma": c["snapshot_gamma"]}
+            "snapshot_gamma": c["snapshot_gamma"],
+            "dt_check": c["dt_check"] and {"scene": c["dt_check"]["scene"],
+                                           "margin": float(c["dt_check"].get("margin",
+                                                                        DT_CHECK_MARGIN))}}
+
+
+DT_NOTE = ("dt_equivalence: the runs of the dt_check scene (same network, Gammas, window and "
+           "seeds, a larger dt) against the crumpling scenes' runs at their dt; tau_c at the "
+           "primary threshold; ratio of restricted mean collapse times (test / reference) "
+           "with a 90% bootstrap interval; equivalent when the interval lies within "
+           "1 +- margin (two one-sided tests at 5%).")
+
+
+def dt_equivalence(runs, dt_runs, threshold: float, margin: float) -> dict:
+    """The dt check: each run of ``dt_runs`` against the run of ``runs`` with its network
+    and Gamma (:func:`springflow.analysis.crumpling.dt_equivalence`)."""
+    def key(run):
+        return run["network"]["name"], round(run["disturbance"]["gamma"], 12)
+
+    ref = {key(r): r for r in runs}
+    arms = []
+    for run in dt_runs:
+        other = ref.get(key(run))
+        if other is None:
+            continue
+        if other["duration"] != run["duration"]:
+            raise ValueError(f"dt check {run.path}: window {run['duration']} differs from "
+                             f"the reference's {other['duration']} ({other.path})")
+        arm = {"gamma": run["disturbance"]["gamma"], "window": run["duration"],
+               "network": run["network"]["name"]}
+        for side, r in (("reference", other), ("test", run)):
+            t, y = r.rg2_over_R2()
+            times, collapsed = cr.collapse_times(t, y, threshold)
+            arm[side] = {"times": times, "collapsed": collapsed, "seeds": r.get("seeds"),
+                         "dt": r["dt"], "run": r.path}
+        arms.append(arm)
+    if not arms:
+        return {"per_gamma": [], "pooled": None, "margin": margin,
+                "note": "no run of the dt check shares a network and Gamma with the "
+                        "crumpling scenes"}
+    out = cr.dt_equivalence(arms, margin=margin)
+    for row, arm in zip(out["per_gamma"], sorted(arms, key=lambda a: a["gamma"])):
+        row["network"] = arm["network"]
+        row["runs"] = [arm["reference"]["run"], arm["test"]["run"]]
+    out["threshold"] = threshold
+    out["note"] = DT_NOTE
+    return out
 
 
 READINGS_NOTE = ("tau_c_by_reading: for each threshold x, the first time R_g^2/R^2 < x; "
@@ -178,13 +226,16 @@ def measure(records: dict, options: dict) -> dict:
         (r for r, *_ in series if abs(r["disturbance"]["gamma"] - g) < GAMMA_MATCH
          and r.has("frames")), None)
     snapshots = snapshots_of(snap_run) if snap_run is not None else []
-    return {"product": NAME, "threshold": threshold, "collapse": collapse,
+    check = options.get("dt_check")
+    dt_eq = None if not check else dt_equivalence(runs, records.get("dt_runs", []),
+                                                  threshold, check["margin"])
+    return {"dt_equivalence": dt_eq, "product": NAME, "threshold": threshold, "collapse": collapse,
             "gamma_c": gamma_c, "definition": definition(threshold),
             "gamma_c_readings": readings, "readings_note": READINGS_NOTE,
             "prestress": {v: prestress_comparison(collapse, v)
                           for v in ("fraction_collapsed", "median_tau_c")},
             "snapshot_times": [t for t, _ in snapshots], "paper": PAPER,
-            "runs": provenance(runs),
+            "runs": provenance(runs + list(records.get("dt_runs", []))),
             "_series": series, "_snapshots": snapshots, "_snap_run": snap_run,
             "_triangles": records["mesh"][0].triangles if records.get("mesh") else None}
 
@@ -193,4 +244,5 @@ def plot(result: dict):
     from ..plotting.crumpling import plot_crumpling
 
     return plot_crumpling(result["_series"], result["collapse"], result["_snapshots"],
-                          result["threshold"], result["_snap_run"], result.get("_triangles"))
+                          result["threshold"], result["_snap_run"], result.get("_triangles"),
+                          result.get("dt_equivalence"))

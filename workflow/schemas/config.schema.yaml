@@ -436,6 +436,17 @@ properties:
         default: 20
         description: Gamma_c gets a bootstrap interval only with this many replicas per Gamma
       bootstrap: {type: integer, minimum: 10, default: 500}
+      dt_check:
+        type: [object, "null"]
+        additionalProperties: false
+        required: [scene]
+        default: null
+        description: >-
+          a scene of the series network at a larger dt (same Gammas, window and seeds as the
+          crumpling scenes): its mean collapse times against theirs (null - no check)
+        properties:
+          scene: {type: string}
+          margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1}
   speeds:
     type: object
     additionalProperties: false
