@@ -68,3 +68,32 @@ def test_predict_cost_merges_the_configs_and_prices_relaxations(root, tmp_path):
     secs, guessed = pc.predict_relaxations(cfg, measured)
     # n100_s1 measured (2 s); n400_s1 at the amorphous multi-start median of 0.02 s a particle
     assert guessed == ["amorphous_n400_s1"] and secs == pytest.approx(2.0 + 0.02 * 400)
+
+
+def test_predict_cost_prices_halting_crumpling_jobs(root):
+    """A halting job runs until its last replica crosses the halt threshold: the expected
+    fraction of its window is E[min(max of R collapse times, window)] / window, drawn from
+    an earlier run's collapse times of the family at the nearest Gamma at or below."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("predict_cost",
+                                                  root / "benchmarks" / "predict_cost.py")
+    pc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pc)
+
+    def row(gamma, times, censored, family="regular"):
+        return {"family": family, "gamma": gamma,
+                "tau_c_by_reading": {"0.25": {"times": times, "censored": censored}}}
+
+    rows = [row(0.1, [1000.0] * 4, [True] * 4), row(0.2, [100.0] * 4, [False] * 4),
+            row(0.15, [100.0, 300.0], [False, False])]
+    f = pc.expected_halt_fraction
+    assert f(rows, "regular", 0.1, 60, 1000.0, "0.25") == pytest.approx(1.0)
+    assert f(rows, "regular", 0.25, 60, 1000.0, "0.25") == pytest.approx(0.1, abs=1e-3)
+    # the nearest Gamma below: 0.15 for 0.17; 60 draws of {100, 300}: the max is 300
+    assert f(rows, "regular", 0.17, 60, 1000.0, "0.25") == pytest.approx(0.3, abs=1e-3)
+    # one replica of two: the max of 1 draw, mean of 100 and 300
+    assert f(rows, "regular", 0.17, 1, 1000.0, "0.25") == pytest.approx(0.2, abs=2e-3)
+    # nothing known below this Gamma, or for this family: the full window
+    assert f(rows, "regular", 0.05, 60, 1000.0, "0.25") == 1.0
+    assert f(rows, "amorphous", 0.2, 60, 1000.0, "0.25") == 1.0

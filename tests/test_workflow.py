@@ -60,6 +60,10 @@ SMALL = {
                     "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
                     "duration": 60.0, "dt": 0.02, "energy_tolerance": 1e-2,
                     "halt_below": 0.2, "observables": {"rg": 0.5, "frames": 10.0}},
+        "crumple_dt": {"networks": ["r20"],
+                       "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
+                       "duration": 60.0, "dt": 0.04, "energy_tolerance": 1e-2,
+                       "halt_below": 0.2, "observables": {"rg": 0.5}},
         "speed": {"networks": ["r20", "amorphous_small"],
                   "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
                   "duration": 5.0, "energy_tolerance": 1e-4,
@@ -75,7 +79,7 @@ SMALL = {
     "spectra": {"main_scene": "spec", "table_scene": "spec_table", "breathing_scene": "breathe",
                 "windows": [50, 100]},
     "crumpling": {"scenes": ["crumple"], "threshold": 0.5, "series_network": "r20",
-                  "snapshot_gamma": 0.6},
+                  "snapshot_gamma": 0.6, "dt_check": {"scene": "crumple_dt"}},
     "speeds": {"scene": "speed"},
     "speeds_gaussian": {"scene": "speed_g"},
     "work_precision": {"networks": ["r20", "amorphous_small"], "gamma": [0.01],
@@ -225,6 +229,15 @@ def test_dynamics_products_contract(small_run):
     for r in readings:
         assert {"reading", "threshold", "window", "gamma_c", "low", "high"} <= set(r)
         assert ("name" in r) != ("family" in r)
+    # the dt check pairs each crumple_dt run with the crumple run of its network and Gamma
+    eq = cr["dt_equivalence"]
+    assert [(r["gamma"], r["dt_reference"], r["dt_test"]) for r in eq["per_gamma"]] == \
+        [(0.3, 0.02, 0.04), (0.6, 0.02, 0.04)]
+    for r in eq["per_gamma"]:
+        assert r["paired"] and r["replicas"] == [3, 3]
+        assert r["low"] <= r["ratio"] <= r["high"]
+        assert r["equivalent"] == (1 - eq["margin"] <= r["low"] and r["high"] <= 1 + eq["margin"])
+    assert {p["run"] for p in cr["runs"]} >= {r["runs"][1] for r in eq["per_gamma"]}
     for name, keys in (("speeds", {"gamma"}), ("speeds_gaussian", {"mu", "sigma"})):
         d = json.loads((fig / f"{name}.json").read_text())
         for c in d["cases"]:
@@ -432,6 +445,41 @@ def test_results_page_is_written_from_the_products(small_run, tmp_path):
     for name in PRODUCTS:
         assert f"(`{name}`)" in text, name
     assert "## Provenance" in text and rep["provenance"]["config_hash"] in text
+
+
+def test_results_page_sets_the_reference_beside_the_run(small_run, tmp_path, root):
+    """Claim by claim, this run's verdict and the shipped paper-fidelity reference's, with
+    the replica counts of each, and which disagreements survive."""
+    from springflow.reference import REFERENCE_DIR
+    from springflow.results_page import main
+
+    out = tmp_path / "results.md"
+    assert main([str(small_run), "--out", str(out), "--reference",
+                 str(root / REFERENCE_DIR)]) == 0
+    text = out.read_text()
+    ref = json.loads((root / REFERENCE_DIR / "reproduction.json").read_text())
+    assert "## This run against the paper-fidelity reference" in text
+    survive = [c["id"] for c in ref["claims"] if c["verdict"] == "disagrees"]
+    line = next(ln for ln in text.splitlines() if ln.startswith("Disagreements that survive"))
+    for c in json.loads((small_run / "results/report/reproduction.json").read_text())["claims"]:
+        theirs = next(x for x in ref["claims"] if x["id"] == c["id"])
+        row = next(ln for ln in text.splitlines() if ln.startswith(f"| {c['id']} |"))
+        assert f"| {c['verdict']} |" in row and f"| {theirs['verdict']} |" in row
+        assert (c["id"] in line) == (c["verdict"] == "disagrees" and c["id"] in survive)
+    mx = ref["replicas"]["crumpling"]["max"]
+    assert any(ln.startswith("| tau_c_016 |") and f"| {mx} |" in ln for ln in text.splitlines())
+
+
+def test_shipped_reference_has_the_key_sets_of_the_current_code(small_run, root):
+    """Every product JSON the current code writes (here on the small config) has the key
+    set of the shipped reference's: a product change that adds or drops a key makes the
+    reference stale (rerun it, or decide visibly)."""
+    from springflow.reference import product_keys, staleness
+
+    current = {p.stem: product_keys(json.loads(p.read_text()))
+               for p in (small_run / "results/figures").glob("*.json")}
+    assert len(current) >= 8
+    assert staleness(root=root, current_keys=current) == []
 
 
 def test_readme_quick_start_commands_work_and_name_real_paths(tmp_path, root):

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 
 def bond_strain(positions: np.ndarray, bonds: np.ndarray, l0: float = 1.0) -> np.ndarray:
@@ -114,6 +113,8 @@ def out_of_plane(positions: np.ndarray, disclinations: np.ndarray) -> OutOfPlane
         raise ValueError(f"an icosahedral frame needs 12 five-fold disclinations, got {len(d)}")
     centre = x[d].mean(axis=0)
     y = x - centre
+    from scipy.spatial import ConvexHull  # lazy: scipy.spatial costs NVE jobs 0.1 s
+
     hull = ConvexHull(y[d])
     if len(hull.simplices) != 20:
         raise ValueError("the five-fold disclinations do not span an icosahedral frame")

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from .base import Mesh, bonds_from_triangles, check_int, check_l0, hull_triangles
 
@@ -60,6 +59,7 @@ class _PairList:
             np.max(np.sum((x - self.ref) ** 2, axis=1)) > (0.5 * self.skin) ** 2
         ):
             self.ref = x.copy()
+            from scipy.spatial import cKDTree  # lazy: NVE jobs never build
             self.pairs = cKDTree(x).query_pairs(self.cutoff + self.skin, output_type="ndarray")
         return self.pairs
 

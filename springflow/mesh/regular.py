@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from .base import Mesh, bonds_from_triangles, check_int, check_l0, hull_triangles
 
@@ -74,6 +73,7 @@ def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
     verts, faces = icosahedron()
     pts = np.concatenate([w @ verts[f] for f in faces])
     # Points on shared icosahedron edges and vertices appear on several faces: merge them.
+    from scipy.spatial import cKDTree  # lazy: NVE jobs never build
     tree = cKDTree(pts)
     spacing = np.linalg.norm(verts[faces[0, 1]] - verts[faces[0, 0]]) / np.sqrt(T)
     pairs = tree.query_pairs(1e-6 * spacing, output_type="ndarray")

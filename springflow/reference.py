@@ -1,0 +1,235 @@
+"""The shipped paper-fidelity reference run (``reference/paper-fidelity/``): what it holds,
+how it is written from a finished run, and whether the current code would still produce it.
+
+    python -m springflow.reference ship WORKDIR --time TIME_V.txt --prediction PRED.json
+    python -m springflow.reference check
+
+``ship`` copies a finished ``snakemake --configfile config.paper.yaml`` run's reproduction
+report (md, html, json), every product JSON and PNG and the merged config it ran with, and
+writes ``provenance.json``. ``check`` lists what makes the shipped reference stale: claim
+ids or the product list that the current code and ``config.paper.yaml`` would not give, or
+a different config hash (all computed without running anything). Product JSON key sets are
+checked against a real run of the current code by ``tests/test_workflow.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import shutil
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE_DIR = "reference/paper-fidelity"
+PAPER_CONFIG = "config.paper.yaml"
+REPORT_FILES = ("reproduction.md", "reproduction.html", "reproduction.json")
+PROVENANCE_KEYS = ("commit", "config_hash", "wall_seconds", "cpu_seconds", "machine",
+                   "predicted_seconds", "date")
+"""The keys provenance.json must carry (the reference issue's contract)."""
+
+
+def paper_config(root: Path = ROOT) -> dict:
+    """config.yaml with config.paper.yaml merged onto it and validated as the Snakefile does
+    (the schema's defaults filled in): the config every job of the paper run hashes."""
+    from snakemake.utils import validate
+
+    from .config import merged_config
+
+    cfg = merged_config(root / "config.yaml", root / PAPER_CONFIG)
+    validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
+    return cfg
+
+
+def expected(root: Path = ROOT) -> dict:
+    """What the current code and config.paper.yaml give without running: the config hash,
+    the report's claim ids and the products the config enables."""
+    from .config import config_hash
+    from .products import enabled_products
+    from .report import CLAIMS
+
+    cfg = paper_config(root)
+    return {"config_hash": config_hash(cfg), "claim_ids": [c.id for c in CLAIMS],
+            "products": enabled_products(cfg)}
+
+
+def product_keys(doc: dict) -> list[str]:
+    """The key set of a product JSON (its public top-level keys), sorted."""
+    return sorted(k for k in doc if not k.startswith("_"))
+
+
+def shipped(ref: Path) -> dict:
+    """What the shipped reference holds: its provenance, claim ids and product key sets."""
+    ref = Path(ref)
+    prov = json.loads((ref / "provenance.json").read_text())
+    rep = json.loads((ref / "reproduction.json").read_text())
+    products = {p.stem: product_keys(json.loads(p.read_text()))
+                for p in sorted((ref / "products").glob("*.json"))}
+    return {"provenance": prov, "claim_ids": [c["id"] for c in rep["claims"]],
+            "products": products}
+
+
+def staleness(ref: Path | None = None, root: Path = ROOT,
+              current_keys: dict[str, list[str]] | None = None) -> list[str]:
+    """Why the shipped reference is stale (empty when it is not).
+
+    Parameters
+    ----------
+    ref : the reference directory (default ``reference/paper-fidelity`` under ``root``)
+    current_keys : {product: key set} from a run of the current code, compared for the
+        products both have (None: not compared)
+    """
+    ref = Path(ref or root / REFERENCE_DIR)
+    have, want = shipped(ref), expected(root)
+    out = []
+    missing = [k for k in PROVENANCE_KEYS if have["provenance"].get(k) is None]
+    if missing:
+        out.append(f"provenance.json lacks {missing}")
+    if have["provenance"].get("config_hash") != want["config_hash"]:
+        out.append(f"config hash {have['provenance'].get('config_hash')} shipped, "
+                   f"{want['config_hash']} from config.yaml + {PAPER_CONFIG} now")
+    if have["claim_ids"] != want["claim_ids"]:
+        out.append(f"claim ids differ: shipped {have['claim_ids']}, the report now "
+                   f"{want['claim_ids']}")
+    if sorted(have["products"]) != sorted(want["products"]):
+        out.append(f"products differ: shipped {sorted(have['products'])}, enabled now "
+                   f"{sorted(want['products'])}")
+    for name, keys in sorted((current_keys or {}).items()):
+        if name in have["products"] and keys != have["products"][name]:
+            gone = sorted(set(have["products"][name]) - set(keys))
+            new = sorted(set(keys) - set(have["products"][name]))
+            out.append(f"product {name}: keys {new} new, {gone} gone")
+    if out:
+        out.append("rerun the paper config and ship it (README: the paper-fidelity "
+                   "reference), or say in the commit why the shipped run still stands")
+    return out
+
+
+def time_v(path: Path) -> dict:
+    """Wall, CPU seconds and peak memory from GNU time's ``-v`` report."""
+    text = Path(path).read_text()
+
+    def field(name):
+        m = re.search(rf"{re.escape(name)}: (.+)", text)
+        if not m:
+            raise ValueError(f"{path}: no '{name}' line (not a /usr/bin/time -v report)")
+        return m.group(1).strip()
+
+    parts = [float(x) for x in field("Elapsed (wall clock) time (h:mm:ss or m:ss)").split(":")]
+    wall = sum(p * 60 ** k for k, p in enumerate(reversed(parts)))
+    user, sys_ = float(field("User time (seconds)")), float(field("System time (seconds)"))
+    return {"wall_seconds": wall, "cpu_seconds": user + sys_, "user_seconds": user,
+            "system_seconds": sys_, "max_rss_kb": int(field("Maximum resident set size "
+                                                            "(kbytes)")),
+            "exit_status": int(field("Exit status"))}
+
+
+def machine() -> dict:
+    """The machine a run was timed on."""
+    cpu = None
+    try:
+        cpu = next((ln.split(":", 1)[1].strip() for ln in
+                    Path("/proc/cpuinfo").read_text().splitlines()
+                    if ln.startswith("model name")), None)
+    except OSError:
+        pass
+    mem = None
+    try:
+        mem = int(next(ln.split()[1] for ln in Path("/proc/meminfo").read_text().splitlines()
+                       if ln.startswith("MemTotal"))) // 1024
+    except (OSError, StopIteration):
+        pass
+    return {"cpu": cpu or platform.processor(), "cores": os.cpu_count(), "memory_mib": mem,
+            "system": platform.platform(), "python": platform.python_version()}
+
+
+def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
+         note: str | None = None) -> dict:
+    """Copy a finished paper run's report, product JSONs and PNGs and merged config from
+    ``workdir`` into ``dest`` and write ``dest/provenance.json``. Refuses a run whose report
+    is missing or whose config hash is not config.paper.yaml's; nothing is written then."""
+    from .io import write_json
+
+    workdir, dest = Path(workdir), Path(dest)
+    res = workdir / "results"
+    rep_json = res / "report" / "reproduction.json"
+    if not rep_json.is_file():
+        raise FileNotFoundError(f"{rep_json}: the run has no reproduction report")
+    rep = json.loads(rep_json.read_text())
+    prov = rep.get("provenance") or {}
+    want = expected(ROOT)["config_hash"]
+    if prov.get("config_hash") != want:
+        raise ValueError(f"{rep_json}: config hash {prov.get('config_hash')} is not "
+                         f"{PAPER_CONFIG}'s {want}")
+    timing = time_v(time_file)
+    if timing["exit_status"] != 0:
+        raise ValueError(f"{time_file}: the run exited with {timing['exit_status']}")
+    pred = json.loads(Path(prediction).read_text())
+    figures = sorted((res / "figures").glob("*.json"))
+    commits = sorted({(json.loads(f.read_text()).get("provenance") or {}).get("commit")
+                      for f in figures} - {None})
+    run_commits = sorted({r.get("provenance", {}).get("commit")
+                          for r in _run_records(res)} - {None})
+    tmp = dest.with_name(f".{dest.name}.tmp")  # built aside, moved in place when complete
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    (tmp / "products").mkdir(parents=True)
+    for name in REPORT_FILES:
+        shutil.copyfile(res / "report" / name, tmp / name)
+    for f in figures:
+        shutil.copyfile(f, tmp / "products" / f.name)
+        png = f.with_suffix(".png")
+        if png.is_file():
+            shutil.copyfile(png, tmp / "products" / png.name)
+    shutil.copyfile(res / "configs" / f"{want}.yaml", tmp / "config.yaml")
+    out = {"commit": prov.get("commit"), "dirty": prov.get("dirty"), "config_hash": want,
+           "config_files": ["config.yaml", PAPER_CONFIG],
+           "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
+           "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],
+           "max_rss_kb": timing["max_rss_kb"], "machine": machine(),
+           "predicted_seconds": pred["total_seconds_2cores"], "prediction": pred,
+           "date": prov.get("date"), "lammps_version": prov.get("lammps_version"),
+           "product_commits": commits, "run_commits": run_commits,
+           "replicas": rep.get("replicas"), "counts": rep.get("counts"), "note": note}
+    write_json(tmp / "provenance.json", out)
+    if dest.exists():
+        shutil.rmtree(dest)
+    tmp.rename(dest)
+    return out
+
+
+def _run_records(res: Path):
+    for p in res.glob("*/*/*/run.json"):
+        try:
+            yield json.loads(p.read_text())
+        except (OSError, ValueError):
+            continue
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("ship", help="copy a finished paper run into reference/paper-fidelity")
+    s.add_argument("workdir", type=Path)
+    s.add_argument("--time", type=Path, required=True, help="/usr/bin/time -v report")
+    s.add_argument("--prediction", type=Path, required=True,
+                   help="benchmarks/predict_cost.py --json output for config.paper.yaml")
+    s.add_argument("--dest", type=Path, default=ROOT / REFERENCE_DIR)
+    s.add_argument("--note", default=None)
+    sub.add_parser("check", help="say whether the shipped reference is stale")
+    args = ap.parse_args(argv)
+    if args.cmd == "ship":
+        out = ship(args.workdir, args.dest, args.time, args.prediction, args.note)
+        print(f"shipped {args.dest}: {out['wall_seconds']:.0f} s wall, "
+              f"{out['cpu_seconds']:.0f} CPU-s, predicted {out['predicted_seconds']:.0f} s")
+        return 0
+    problems = staleness()
+    print("\n".join(problems) if problems else "the shipped reference is current")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,125 @@
+"""The shipped paper-fidelity reference (reference/paper-fidelity/) against what the current
+code and config.paper.yaml give, computed without running anything; and the checker itself
+catching each kind of staleness."""
+
+import json
+import shutil
+
+import pytest
+
+from springflow.reference import (
+    PROVENANCE_KEYS,
+    REFERENCE_DIR,
+    expected,
+    paper_config,
+    ship,
+    shipped,
+    staleness,
+    time_v,
+)
+
+
+def test_shipped_reference_is_current(root):
+    """Fails when a change alters the paper config's hash, the report's claim ids or the
+    products the paper config enables: rerun the paper config and ship it, or decide."""
+    assert staleness(root=root) == []
+
+
+def test_shipped_reference_holds_its_contract(root):
+    ref = root / REFERENCE_DIR
+    prov = json.loads((ref / "provenance.json").read_text())
+    assert set(PROVENANCE_KEYS) <= set(prov)
+    assert prov["wall_seconds"] > 0 and prov["cpu_seconds"] > 0
+    assert prov["predicted_seconds"] > 0
+    for name in ("reproduction.md", "reproduction.html", "reproduction.json", "config.yaml"):
+        assert (ref / name).is_file(), name
+    have = shipped(ref)
+    for name in have["products"]:
+        assert (ref / "products" / f"{name}.png").is_file(), name
+    # only small files: no dumps, logs or intermediate results
+    for f in ref.rglob("*"):
+        if f.is_file():
+            assert f.suffix in {".json", ".md", ".html", ".png", ".yaml"}, f
+            assert f.stat().st_size < 2_000_000, f
+    # the config it ran with is config.paper.yaml merged onto config.yaml
+    import yaml
+
+    from springflow.config import config_hash
+    assert config_hash(yaml.safe_load((ref / "config.yaml").read_text())) == \
+        prov["config_hash"]
+
+
+@pytest.fixture()
+def copy_ref(root, tmp_path):
+    dest = tmp_path / "ref"
+    shutil.copytree(root / REFERENCE_DIR, dest)
+    return dest
+
+
+def test_staleness_catches_a_new_config_hash(copy_ref, root):
+    prov = json.loads((copy_ref / "provenance.json").read_text())
+    prov["config_hash"] = "0" * 16
+    (copy_ref / "provenance.json").write_text(json.dumps(prov))
+    assert any("config hash" in p for p in staleness(copy_ref, root))
+
+
+def test_staleness_catches_changed_claims_and_products(copy_ref, root):
+    rep = json.loads((copy_ref / "reproduction.json").read_text())
+    rep["claims"] = rep["claims"][1:]
+    (copy_ref / "reproduction.json").write_text(json.dumps(rep))
+    first = sorted((copy_ref / "products").glob("*.json"))[0]
+    first.unlink()
+    problems = staleness(copy_ref, root)
+    assert any("claim ids differ" in p for p in problems)
+    assert any("products differ" in p for p in problems)
+
+
+def test_staleness_catches_changed_key_sets(copy_ref, root):
+    have = shipped(copy_ref)["products"]
+    name = sorted(have)[0]
+    current = {name: sorted(set(have[name]) - {have[name][0]}) + ["new_key"]}
+    problems = staleness(copy_ref, root, current_keys=current)
+    assert any(f"product {name}: keys ['new_key'] new, ['{have[name][0]}'] gone" in p
+               for p in problems)
+
+
+def test_the_paper_config_hash_needs_no_run(root):
+    """The hash is the one every job of a paper run records: the merged config with the
+    schema's defaults, as the Snakefile validates it."""
+    from springflow.config import config_hash
+
+    cfg = paper_config(root)
+    assert cfg["scenes"]["crumpling"]["replicas"] == 60
+    assert expected(root)["config_hash"] == config_hash(cfg)
+
+
+TIME_V = """\
+\tCommand being timed: "snakemake --cores 2 --configfile config.paper.yaml"
+\tUser time (seconds): 6000.50
+\tSystem time (seconds): 120.25
+\tElapsed (wall clock) time (h:mm:ss or m:ss): 1:02:03
+\tMaximum resident set size (kbytes): 812345
+\tExit status: 0
+"""
+
+
+def test_time_v_report_is_read(tmp_path):
+    f = tmp_path / "time.txt"
+    f.write_text(TIME_V)
+    t = time_v(f)
+    assert t["wall_seconds"] == 3723.0 and t["cpu_seconds"] == pytest.approx(6120.75)
+    assert t["max_rss_kb"] == 812345 and t["exit_status"] == 0
+    f.write_text("not a report")
+    with pytest.raises(ValueError, match="Elapsed"):
+        time_v(f)
+
+
+def test_ship_refuses_a_run_of_another_config_and_writes_nothing(tmp_path):
+    work = tmp_path / "run"
+    (work / "results" / "report").mkdir(parents=True)
+    (work / "results" / "report" / "reproduction.json").write_text(
+        json.dumps({"claims": [], "provenance": {"config_hash": "deadbeefdeadbeef"}}))
+    dest = tmp_path / "out"
+    with pytest.raises(ValueError, match="is not config.paper.yaml's"):
+        ship(work, dest, tmp_path / "time.txt", tmp_path / "pred.json")
+    assert not dest.exists() and not list(tmp_path.glob(".out*"))
