@@ -217,6 +217,37 @@ def test_crumpling_collapse_times_and_gamma_c():
     assert out["snapshot_times"] == []
 
 
+def test_crumpling_dt_check_pairs_runs_by_network_and_gamma():
+    """The dt check's runs are compared with the crumpling runs of their network and Gamma,
+    kept out of tau_c and Gamma_c, and a run twice as slow to collapse is not equivalent."""
+    t = np.arange(0, 100.0, 1.0)
+
+    def y(times):
+        return np.stack([np.where(t < tc, 1.0, 0.1) for tc in times], axis=1)
+
+    seeds = [[5, k] for k in range(4)]
+    ref, test = [], []
+    for g, times in ((0.2, [10.0, 20.0, 30.0, 40.0]), (0.3, [5.0, 6.0, 7.0, 8.0])):
+        ref.append(_run(R73, 792, 2370, g, 4, series={"rg": (t, np.sqrt(y(times)))},
+                        seeds=seeds, dt=0.02, duration=99.0))
+        slow = [2 * x for x in times] if g == 0.3 else times
+        test.append(_run(R73, 792, 2370, g, 4, series={"rg": (t, np.sqrt(y(slow)))},
+                         seeds=seeds, dt=0.04, duration=99.0))
+    out = PRODUCTS["crumpling"].measure(
+        {"runs": ref, "dt_runs": test},
+        {"threshold": 0.5, "series_network": "regular_p7_q3", "snapshot_gamma": None,
+         "dt_check": {"scene": "crumpling_dt", "margin": 0.1}})
+    assert len(out["collapse"]) == 2  # the check's runs are not collapse rows
+    rows = out["dt_equivalence"]["per_gamma"]
+    assert [(r["gamma"], r["dt_reference"], r["dt_test"]) for r in rows] == \
+        [(0.2, 0.02, 0.04), (0.3, 0.02, 0.04)]
+    assert rows[0]["ratio"] == pytest.approx(1.0) and rows[0]["equivalent"]
+    assert rows[1]["ratio"] == pytest.approx(2.0) and not rows[1]["equivalent"]
+    assert all(r["paired"] for r in rows)
+    assert not out["dt_equivalence"]["pooled"]["equivalent"]
+    assert len(out["runs"]) == 4
+
+
 def _speed_universe(vp_of_frame, n=4000, seed=0):
     import MDAnalysis as mda
     from MDAnalysis.coordinates.memory import MemoryReader
