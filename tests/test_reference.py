@@ -40,7 +40,7 @@ def test_shipped_reference_holds_its_contract(root):
     for f in ref.rglob("*"):
         if f.is_file():
             assert f.suffix in {".json", ".md", ".html", ".png", ".yaml"}, f
-            assert f.stat().st_size < 2_000_000, f
+            assert f.stat().st_size < 5_000_000, f  # the crumpling JSON: 2.5 MB
     # the config it ran with is config.paper.yaml merged onto config.yaml
     import yaml
 

@@ -56,6 +56,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         ax = fig.add_subplot(gs[1, width * k:width * (k + 1)])
         rows = [c for c in collapse if c["family"] == fam]
         names = list(dict.fromkeys(c["name"] for c in rows))
+        censored_shown = False
         for j, name in enumerate(names):
             sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
             g = np.array([c["gamma"] for c in sel])
@@ -73,9 +74,11 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")
+                censored_shown = True
+        if censored_shown:
+            ax.plot([], [], "v", color="0.4", mfc="none", label="no median within the window")
         ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0$)",
-               ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI",
-               title=f"{fam} networks (open triangles: no median within the window)")
+               ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI", title=f"{fam} networks")
         ax.legend(fontsize=6)
     if width == 4:
         plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
