@@ -185,7 +185,10 @@ def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
         if png.is_file():
             shutil.copyfile(png, tmp / "products" / png.name)
     shutil.copyfile(res / "configs" / f"{want}.yaml", tmp / "config.yaml")
-    out = {"commit": prov.get("commit"), "dirty": prov.get("dirty"), "config_hash": want,
+    # the commit the runs were made at (the report may have been remade later)
+    commit = run_commits[0] if len(run_commits) == 1 else prov.get("commit")
+    out = {"commit": commit, "report_commit": prov.get("commit"), "dirty": prov.get("dirty"),
+           "config_hash": want,
            "config_files": ["config.yaml", PAPER_CONFIG],
            "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
            "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],

@@ -46,8 +46,8 @@ def _label(net: dict) -> str:
     return label(net)
 
 
-def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity reference"
-                 ) -> list[str]:
+def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity reference",
+                 run: dict | None = None) -> list[str]:
     """Lines comparing two reproduction reports claim by claim (this run's and the shipped
     reference's), with the replica counts behind each and which disagreements survive."""
     def reps(r, product):
@@ -72,10 +72,18 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
             resolved.append(c["id"])
     cr, cf = rep["counts"], ref["counts"]
     prov = ref.get("provenance") or {}
+    cost = [] if not run else [
+        f"It ran {run['wall_seconds']:.0f} s wall ({run['wall_seconds'] / 3600:.2f} h), "
+        f"{run['cpu_seconds']:.0f} CPU-s on {run['machine'].get('cores')} cores "
+        f"({run['machine'].get('cpu')}), predicted {run['predicted_seconds']:.0f} s by "
+        "`benchmarks/predict_cost.py` before it finished (provenance.json; "
+        "benchmarks/RESULTS.md section i).", ""]
     return ["## This run against the " + ref_label, "",
-            f"The reference: `config.paper.yaml` (commit {prov.get('commit')}, config "
+            f"The reference: `config.paper.yaml` (runs at commit "
+            f"{(run or prov).get('commit')}, report at {prov.get('commit')}, config "
             f"{prov.get('config_hash')}), shipped under reference/paper-fidelity/. Replicas: "
             "per product, the fewest and most of its runs (statistical claims only).", "",
+            *cost,
             f"This run: {cr['agrees']} agree, {cr['disagrees']} disagree; the reference: "
             f"{cf['agrees']} agree, {cf['disagrees']} disagree.", "",
             *_table(["claim", "paper", "this run", "verdict", "replicas",
@@ -126,7 +134,9 @@ def page(root: Path, title: str = "Results of the default workflow",
                                 r["verdict"]] for x in more for r in x["readings"]])]
     if rep and reference is not None:
         ref = json.loads((Path(reference) / "reproduction.json").read_text())
-        lines += side_by_side(rep, ref)
+        run = Path(reference) / "provenance.json"
+        lines += side_by_side(rep, ref, run=json.loads(run.read_text()) if run.is_file()
+                              else None)
     lines += _products(products)
     return "\n".join(lines).rstrip() + "\n"
 
