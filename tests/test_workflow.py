@@ -62,7 +62,7 @@ SMALL = {
                     "halt_below": 0.2, "observables": {"rg": 0.5, "frames": 10.0}},
         "crumple_dt": {"networks": ["r20"],
                        "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
-                       "duration": 60.0, "dt": 0.04, "energy_tolerance": 1e-2,
+                       "duration": 60.0, "dt": 0.05, "energy_tolerance": 1e-2,
                        "halt_below": 0.2, "observables": {"rg": 0.5}},
         "speed": {"networks": ["r20", "amorphous_small"],
                   "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
@@ -232,7 +232,7 @@ def test_dynamics_products_contract(small_run):
     # the dt check pairs each crumple_dt run with the crumple run of its network and Gamma
     eq = cr["dt_equivalence"]
     assert [(r["gamma"], r["dt_reference"], r["dt_test"]) for r in eq["per_gamma"]] == \
-        [(0.3, 0.02, 0.04), (0.6, 0.02, 0.04)]
+        [(0.3, 0.02, 0.05), (0.6, 0.02, 0.05)]
     for r in eq["per_gamma"]:
         assert r["paired"] and r["replicas"] == [3, 3]
         assert r["low"] <= r["ratio"] <= r["high"]
