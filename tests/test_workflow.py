@@ -460,14 +460,16 @@ def test_results_page_sets_the_reference_beside_the_run(small_run, tmp_path, roo
     ref = json.loads((root / REFERENCE_DIR / "reproduction.json").read_text())
     assert "## This run against the paper-fidelity reference" in text
     survive = [c["id"] for c in ref["claims"] if c["verdict"] == "disagrees"]
-    line = next(ln for ln in text.splitlines() if ln.startswith("Disagreements that survive"))
+    section = text.split("## This run against the paper-fidelity reference", 1)[1]
+    section = section.split("\n## ", 1)[0].splitlines()
+    line = next(ln for ln in section if ln.startswith("Disagreements that survive"))
     for c in json.loads((small_run / "results/report/reproduction.json").read_text())["claims"]:
         theirs = next(x for x in ref["claims"] if x["id"] == c["id"])
-        row = next(ln for ln in text.splitlines() if ln.startswith(f"| {c['id']} |"))
+        row = next(ln for ln in section if ln.startswith(f"| {c['id']} |"))
         assert f"| {c['verdict']} |" in row and f"| {theirs['verdict']} |" in row
         assert (c["id"] in line) == (c["verdict"] == "disagrees" and c["id"] in survive)
     mx = ref["replicas"]["crumpling"]["max"]
-    assert any(ln.startswith("| tau_c_016 |") and f"| {mx} |" in ln for ln in text.splitlines())
+    assert any(ln.startswith("| tau_c_016 |") and f"| {mx} |" in ln for ln in section)
 
 
 def test_shipped_reference_has_the_key_sets_of_the_current_code(small_run, root):
