@@ -123,7 +123,7 @@ def dt_equivalence(runs, dt_runs, threshold: float, margin: float) -> dict:
                 "note": "no run of the dt check shares a network and Gamma with the "
                         "crumpling scenes"}
     out = cr.dt_equivalence(arms, margin=margin)
-    for row, arm in zip(out["per_gamma"], sorted(arms, key=lambda a: a["gamma"])):
+    for row, arm in zip(out["per_gamma"], sorted(arms, key=lambda a: a["gamma"]), strict=True):
         row["network"] = arm["network"]
         row["runs"] = [arm["reference"]["run"], arm["test"]["run"]]
     out["threshold"] = threshold
