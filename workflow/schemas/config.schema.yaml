@@ -446,7 +446,11 @@ properties:
           crumpling scenes): its mean collapse times against theirs (null - no check)
         properties:
           scene: {type: string}
-          margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1}
+          margin:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            description: equivalence margin (default springflow.defaults.DT_CHECK_MARGIN, 0.1)
   speeds:
     type: object
     additionalProperties: false
