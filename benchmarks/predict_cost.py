@@ -24,6 +24,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # workflow_share
 
 from springflow import networks  # noqa: E402
 from springflow.config import merged_config  # noqa: E402
@@ -85,9 +86,8 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
 def nve_fixed_cost(results: Path) -> tuple[float, int]:
     """(mean seconds outside the integration loop per NVE job, jobs measured) of an earlier
     run: each job's ``benchmark:`` wall time minus the 'Loop time' of its LAMMPS log."""
-    import re
+    from workflow_share import LOOP as loop  # benchmarks/: the same 'Loop time' reader
 
-    loop = re.compile(r"^Loop time of ([\d.eE+-]+) on (\d+) procs", re.M)
     extra = []
     for tsv in sorted((results / "benchmarks" / "nve").glob("*/*/*.tsv")):
         scene, net, case = tsv.parent.parent.name, tsv.parent.name, tsv.stem

@@ -102,9 +102,6 @@ def test_interrupted_workflow_finishes_identically(tmp_path, root):
             proc.send_signal(signal.SIGINT)
             proc.wait(timeout=120)
             assert not (work / "results/figures/energy_ratio.json").exists()
-            # a job killed between writing its output and Snakemake recording it is marked
-            # incomplete; Snakemake's advice for resuming is --rerun-incomplete
-            cmd = [*cmd, "--rerun-incomplete"]
         done = subprocess.run(cmd, capture_output=True, text=True)
         assert done.returncode == 0, done.stderr[-2000:]
         runs[name] = {p: _numbers(json.loads((work / "results/figures" / p).read_text()))
