@@ -6,8 +6,9 @@
 stress_free_study:
   sizes: [50, 100, 200, 400, 800]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
-  method_sizes: [100, 200, 400, 800]   # the methods of config.yaml, within 120 CPU-s each
-  cpu_budget_s: 120.0   # per (method, V): the paper run fits 2 hours on 2 cores
+  method_sizes: [100, 200, 400]   # the methods of config.yaml, within 120 CPU-s each; at
+                                  # V = 800 that budget bought one attempt per method (378 s)
+  cpu_budget_s: 120.0   # per (method, V)
 scenes:
   energy_ratio:
     replicas: 16

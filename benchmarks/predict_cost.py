@@ -1,14 +1,17 @@
 """Predicted LAMMPS cost of a configuration's dynamics from its atom-steps.
 
     python benchmarks/predict_cost.py config.paper.yaml [atom_steps_per_second]
-        [--calibrate=RESULTS] [--json=PATH]
+        [--calibrate=RESULTS | --workflow=RUN] [--json=PATH]
 
 The config is config.yaml with each given file merged onto it as ``snakemake
 --configfile`` merges (:func:`springflow.config.merged_config`); ``config.yaml`` alone
 prices the default run. ``--calibrate=RESULTS`` also prices the relaxations from the
 ``minimize`` benchmarks of an earlier run's results/ (a network measured there costs what it
 cost; others, the median per-particle cost of their kind and multi-start regime).
-``--json=PATH`` writes the prediction (seconds on 2 cores, ``total_seconds_2cores``) for
+``--workflow=RUN`` prices the whole workflow (:func:`predict_workflow`) from a finished run
+in the directory RUN (its results/, Snakemake log and ``time.txt``), which also serves as
+the calibration. ``--json=PATH`` writes the prediction (seconds on 2 cores,
+``total_seconds_2cores``: the whole workflow with ``--workflow``) for
 :mod:`springflow.reference`'s provenance.
 
 Counts every NVE job's atom-steps (particles x replicas x steps; a crumpling job that
@@ -19,6 +22,7 @@ benchmarks/bench.py (default: the V = 1002 LAMMPS throughput in benchmarks/resul
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -155,9 +159,178 @@ def predict_relaxations(cfg: dict, measured: dict[str, float]) -> tuple[float, l
     return total, guessed
 
 
+NVE_LOG = re.compile(r"^Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with "
+                     r"(\d+) atoms", re.M)
+
+
+def nve_jobs_measured(results: Path) -> list[dict]:
+    """Every NVE job of an earlier run: atoms, steps run, LAMMPS loop seconds (per core) and
+    the ``benchmark:`` wall seconds of the job (results/benchmarks/nve/)."""
+    out = []
+    for tsv in sorted((results / "benchmarks" / "nve").glob("*/*/*.tsv")):
+        scene, net, case = tsv.parent.parent.name, tsv.parent.name, tsv.stem
+        rows = tsv.read_text().splitlines()
+        runs = [m for lg in (results / scene / net / case / "lammps").glob("*.log")
+                for m in NVE_LOG.finditer(lg.read_text(errors="replace"))]
+        if len(rows) < 2 or not runs:
+            continue
+        out.append({"scene": scene, "atoms": int(runs[0].group(4)),
+                    "atom_steps": sum(int(m.group(3)) * int(m.group(4)) for m in runs),
+                    "loop": sum(float(m.group(1)) * int(m.group(2)) for m in runs),
+                    "wall": float(rows[-1].split("\t")[0])})
+    return out
+
+
+def replica_cases(cfg: dict, scenes: list[str]) -> float:
+    """Sum over the given scenes of cases x replicas x networks: the data a product reads."""
+    total = 0.0
+    for name in scenes:
+        sc = (cfg.get("scenes") or {}).get(name)
+        if sc:
+            total += len(scene_cases(sc)) * sc["replicas"] * len(sc["networks"])
+    return total
+
+
+def product_scenes(cfg: dict, rule: str) -> list[str]:
+    """The scenes a product rule reads: its config section's ``*scene`` / ``*scenes`` keys
+    (and the crumpling dt check's scene)."""
+    sec = cfg.get(rule) or {}
+    out = []
+    for key, v in sec.items():
+        if key.endswith("scene") and isinstance(v, str):
+            out.append(v)
+        elif key.endswith("scenes") and isinstance(v, list):
+            out += v
+        elif isinstance(v, dict) and isinstance(v.get("scene"), str):
+            out.append(v["scene"])
+    return list(dict.fromkeys(out))
+
+
+def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
+                     collapse: list[dict] | None) -> dict:
+    """Wall seconds of the whole workflow of ``cfg`` on the machine of an earlier, finished
+    run of ``cal_cfg`` in ``run_dir`` (its results/, Snakemake log and, if present,
+    ``time.txt`` of ``/usr/bin/time -v``), every stage priced from what that run measured:
+
+    - NVE jobs: atom-steps (halting priced) at the run's own loop rate (atom-steps per
+      loop-second of its NVE jobs, which ran as the workflow runs them: two at once, with
+      observables), plus a cost outside the loop linear in the job's atoms (least squares
+      over the run's NVE jobs: start-up, data file, outputs);
+    - relaxations: :func:`predict_relaxations`; stress-free methods: their CPU budget times
+      the run's measured wall over budget;
+    - builds, modes, numerics: the run's mean job wall times the config's job count (scaled
+      by networks); products: the run's wall scaled by the replica-cases they read;
+    - wall: the summed job wall over the run's concurrency (summed job wall / wall), which
+      carries the scheduler and the two cores' sharing.
+    """
+    import numpy as np
+    from workflow_share import cpu_seconds, rule_wall
+
+    results = run_dir / "results"
+    logs = sorted((run_dir / ".snakemake" / "log").glob("*.snakemake.log"))
+    if not logs:
+        raise SystemExit(f"--workflow={run_dir}: no Snakemake log under .snakemake/log")
+    # the run itself: the log with the most finished jobs (not a later partial rerun)
+    log = max(logs, key=lambda f: sum(n for n, _ in rule_wall(f).values()))
+    walls = rule_wall(log)
+    jobs = nve_jobs_measured(results)
+    rate = sum(j["atom_steps"] for j in jobs) / sum(j["loop"] for j in jobs)
+    A = np.array([[1.0, j["atoms"]] for j in jobs])
+    out_loop = np.array([j["wall"] - j["loop"] for j in jobs])
+    (a, b), *_ = np.linalg.lstsq(A, out_loop, rcond=None)
+    rows = atom_steps(cfg, collapse)
+    atoms_of = {}
+    for name, sc in (cfg.get("scenes") or {}).items():
+        for net in sc["networks"]:
+            atoms_of[(name, net)] = networks.size(networks.resolve(net, cfg)) * sc["replicas"]
+    nve = sum(r["atom_steps"] for r in rows) / rate
+    nve_fixed = sum(max(a + b * atoms_of[(r["scene"], r["network"])], 0.0) for r in rows)
+    stages = {"nve": nve + nve_fixed}
+    relax, _ = predict_relaxations(cfg, calibration(results))
+    stages["minimize"] = relax
+    st, cst = cfg.get("stress_free_study") or {}, cal_cfg.get("stress_free_study") or {}
+    n_m = len(st.get("methods") or {}) * len(st.get("method_sizes") or [])
+    n_cm = len(cst.get("methods") or {}) * len(cst.get("method_sizes") or [])
+    per_budget = 1.0
+    if "stress_free_method" in walls and n_cm:
+        per_budget = walls["stress_free_method"][1] / (n_cm * float(cst.get("cpu_budget_s",
+                                                                            60.0)))
+    stages["stress_free_method"] = n_m * float(st.get("cpu_budget_s", 60.0)) * per_budget
+    nets, cnets = len(relaxation_networks(cfg)), len(relaxation_networks(cal_cfg))
+    for rule, (n, w) in walls.items():
+        if rule in stages or rule in ("all",):
+            continue
+        scenes = product_scenes(cal_cfg, rule)
+        if scenes and replica_cases(cal_cfg, scenes):
+            stages[rule] = w * replica_cases(cfg, scenes) / replica_cases(cal_cfg, scenes)
+        elif rule == "build_mesh" and job_walls(log, rule):  # per network, as relaxations
+            stages[rule], _ = predict_relaxations(cfg, job_walls(log, rule))
+        elif rule == "relax_path":
+            stages[rule] = w * nets / max(cnets, 1)
+        elif rule == "work_precision_network":
+            k = len((cfg.get("work_precision") or {}).get("networks", []))
+            stages[rule] = w / n * k
+        else:
+            stages[rule] = w
+    time_file = run_dir / "time.txt"
+    # the run's summed job wall, from the same sources as the stages (benchmark files where
+    # the rule has them: finer than the log's 1 s stamps)
+    cal_stage = {r: w for r, (_, w) in walls.items()}
+    cal_stage["nve"] = sum(j["wall"] for j in jobs)
+    cal_stage["minimize"] = sum(calibration(results).values())
+    cal_sum = sum(cal_stage.values())
+    if time_file.is_file():
+        _, cal_wall = cpu_seconds(time_file)
+    else:  # the log's first and last time stamps
+        cal_wall = _log_span(log)
+    concurrency = cal_sum / cal_wall
+    total = sum(stages.values())
+    return {"workflow_calibration": str(run_dir), "workflow_rate_atom_steps_per_s": rate,
+            "nve_fixed_seconds": {"intercept": float(a), "per_atom": float(b),
+                                  "jobs_fitted": len(jobs)},
+            "stage_job_seconds": {k: float(v) for k, v in stages.items()},
+            "calibration_job_seconds": cal_sum, "calibration_wall_seconds": cal_wall,
+            "concurrency": concurrency, "job_seconds": total,
+            "wall_seconds": total / concurrency}
+
+
+def job_walls(snakemake_log: Path, rule: str) -> dict[str, float]:
+    """{network wildcard: wall seconds} of one rule's jobs in a Snakemake log (1 s stamps)."""
+    import datetime
+
+    stamp = re.compile(r"^\[(\w{3} \w{3}\s+\d+ [\d:]+ \d{4})\]")
+    start, net, out = {}, {}, {}
+    ts, cur, jid = None, None, None
+    for line in snakemake_log.read_text(errors="replace").splitlines():
+        if m := stamp.match(line):
+            ts = datetime.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
+        elif m := re.match(r"(?:local)?(?:rule|checkpoint) (\w+):", line):
+            cur, jid = m.group(1), None
+        elif (m := re.match(r"\s+jobid: (\d+)", line)) and cur == rule:
+            jid = m.group(1)
+            start[jid] = ts
+        elif (m := re.match(r"\s+wildcards: .*network=([\w.-]+)", line)) and jid:
+            net[jid] = m.group(1)
+        elif (m := re.match(r"Finished jobid: (\d+)", line)) and m.group(1) in net:
+            out[net[m.group(1)]] = (ts - start[m.group(1)]).total_seconds()
+    return out
+
+
+def _log_span(log: Path) -> float:
+    import datetime
+
+    stamps = re.findall(r"^\[(\w{3} \w{3}\s+\d+ [\d:]+ \d{4})\]", log.read_text(), re.M)
+    t = [datetime.datetime.strptime(x, "%a %b %d %H:%M:%S %Y") for x in stamps]
+    return (t[-1] - t[0]).total_seconds()
+
+
 if __name__ == "__main__":
-    args = [a for a in sys.argv[1:] if not a.startswith(("--calibrate=", "--json="))]
+    opts = ("--calibrate=", "--json=", "--workflow=")
+    args = [a for a in sys.argv[1:] if not a.startswith(opts)]
     cal = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--calibrate=")]
+    wf = [Path(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--workflow=")]
+    if wf and not cal:
+        cal = [str(wf[0] / "results")]
     out_json = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--json=")]
     files = [ROOT / "config.yaml"]
     if Path(args[0]).resolve() != files[0].resolve():
@@ -207,6 +380,25 @@ if __name__ == "__main__":
                     methods_core_seconds=methods, relax_seconds_2cores=(secs + methods) / 2)
     pred["total_seconds_2cores"] = pred["nve_seconds_2cores"] + pred.get(
         "relax_seconds_2cores", 0.0)
+    print(f"dynamics and relaxations alone: {pred['total_seconds_2cores']:.0f} s on 2 cores")
+    if wf:
+        import yaml
+
+        cfgs = sorted((wf[0] / "results" / "configs").glob("*.yaml"),
+                      key=lambda f: f.stat().st_mtime)
+        if not cfgs:
+            raise SystemExit(f"--workflow={wf[0]}: no results/configs/*.yaml (the config "
+                             "the run validated)")
+        cal_cfg = yaml.safe_load(cfgs[-1].read_text())
+        w = predict_workflow(cfg, cal_cfg, wf[0], collapse)
+        print(f"\nthe whole workflow, priced from the run in {wf[0]} (concurrency "
+              f"{w['concurrency']:.2f}, NVE loops at {w['workflow_rate_atom_steps_per_s']:.3g} "
+              "atom-steps/s per core):")
+        for k, v in sorted(w["stage_job_seconds"].items(), key=lambda kv: -kv[1]):
+            if v >= 1:
+                print(f"  {k:28s} {v:8.0f} job-s")
+        pred.update(w, dynamics_and_relaxations_seconds_2cores=pred["total_seconds_2cores"],
+                    total_seconds_2cores=w["wall_seconds"])
     print(f"predicted: {pred['total_seconds_2cores']:.0f} s on 2 cores")
     if out_json:
         Path(out_json[0]).write_text(json.dumps(pred, indent=2) + "\n")

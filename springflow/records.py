@@ -108,9 +108,11 @@ class Run(Record):
         if kind not in self._universes:
             from .trajectory import open_universe
 
-            self._universes[kind] = open_universe(self._checked(self["data"]),
-                                                  self._checked(self["files"][kind]),
-                                                  self["dt"])
+            # checked against the NVE job's checksums (written once LAMMPS had finished):
+            # complete, so open_universe need not parse the last frame to prove it
+            self._universes[kind] = open_universe(
+                self._checked(self["data"]), self._checked(self["files"][kind]), self["dt"],
+                verified=self.get("checksums") is not None)
         return self._universes[kind]
 
     def has(self, observable: str) -> bool:

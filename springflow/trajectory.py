@@ -16,8 +16,13 @@ from collections.abc import Iterator
 import numpy as np
 
 
-def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float):
+def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
+                  verified: bool = False):
     """MDAnalysis Universe of a springflow ensemble data file and one of its dumps.
+
+    ``verified``: the dump's bytes were checked against the checksum its NVE job recorded
+    after LAMMPS finished (:meth:`springflow.records.Run.universe`), so it is complete and
+    its last frame is not parsed again to prove it (seconds for a 60-replica dump).
 
     Raises
     ------
@@ -31,9 +36,10 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float):
         u = mda.Universe(str(data), str(dump), format="LAMMPSDUMP",
                          atom_style="id resid type x y z", dt=float(dt))
         n_frames = len(u.trajectory)
-        _check_frame_complete(dump, u.trajectory._offsets[n_frames - 1], len(u.atoms))
-        u.trajectory[n_frames - 1]
-        u.trajectory[0]
+        if not verified:
+            _check_frame_complete(dump, u.trajectory._offsets[n_frames - 1], len(u.atoms))
+            u.trajectory[n_frames - 1]
+            u.trajectory[0]
     except (ValueError, IndexError, OSError, EOFError) as exc:
         raise ValueError(f"dump {dump} could not be read (truncated or corrupt?): {exc}") from exc
     return u

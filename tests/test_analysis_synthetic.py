@@ -162,6 +162,26 @@ def test_gamma_c_half_collapsed_recovers_a_logistic_midpoint():
     assert few["half_collapsed"]["interval"] is False  # a point value with 4 replicas
 
 
+def test_vectorized_logistic_fits_equal_the_one_at_a_time_fit():
+    """The bootstrap's vectorized Newton fits give _logistic_fit's maximum (to 1e-8 in
+    Gamma), nan where the counts do not bracket 1/2, and the one-at-a-time fit where the
+    data are (quasi-)separated; a steep and a shallow transition, 60 replicas per Gamma."""
+    from springflow.analysis.crumpling import _logistic_fit, _logistic_fits
+
+    rng = np.random.default_rng(7)
+    g = np.array([0.10, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.18, 0.2])
+    n = np.full(len(g), 60.0)
+    width = rng.uniform(0.001, 0.03, 300)
+    k = rng.binomial(60, 1 / (1 + np.exp(-(g[None, :] - 0.14) / width[:, None]))).astype(float)
+    k[0] = 0.0  # nothing collapsed: not bracketed
+    k[1] = [0, 0, 0, 21, 60, 60, 60, 60, 60]  # one intermediate count: quasi-separated
+    one = np.array([_logistic_fit(g, ki, n) for ki in k])
+    many = _logistic_fits(g, k, n)
+    np.testing.assert_array_equal(np.isnan(one), np.isnan(many))
+    assert np.isnan(many[0]) and np.isfinite(many[1])
+    np.testing.assert_allclose(many[np.isfinite(one)], one[np.isfinite(one)], atol=1e-8)
+
+
 def test_omega_M_by_cut_on_a_spectrum_with_known_peaks():
     from springflow.analysis.spectra import (
         amplitude_spectrum,

@@ -97,3 +97,83 @@ def test_predict_cost_prices_halting_crumpling_jobs(root):
     # nothing known below this Gamma, or for this family: the full window
     assert f(rows, "regular", 0.05, 60, 1000.0, "0.25") == 1.0
     assert f(rows, "amorphous", 0.2, 60, 1000.0, "0.25") == 1.0
+
+
+def _fake_run(run, cfg, nve_jobs, rules, wall):
+    """A finished run's files as predict_cost reads them: NVE logs and benchmarks, the
+    validated config, a Snakemake log with each job's start and end, time.txt."""
+    import datetime
+
+    res = run / "results"
+    (res / "configs").mkdir(parents=True)
+    (res / "configs" / "abc.yaml").write_text(yaml.safe_dump(cfg))
+    lines, t0, jid = [], datetime.datetime(2026, 12, 15, 3, 0, 0), 0
+
+    def stamp(t):
+        return f"[{(t0 + datetime.timedelta(seconds=t)).strftime('%a %b %d %H:%M:%S %Y')}]"
+
+    for scene, net, case, atoms, steps, loop, job_wall in nve_jobs:
+        d = res / scene / net / case / "lammps"
+        d.mkdir(parents=True)
+        (d / "nve.log").write_text(f"Loop time of {loop} on 1 procs for {steps} steps with "
+                                   f"{atoms} atoms\n")
+        b = res / "benchmarks" / "nve" / scene / net
+        b.mkdir(parents=True, exist_ok=True)
+        (b / f"{case}.tsv").write_text(f"s\th:m:s\n{job_wall}\t0:00:01\n")
+        rules.append(("nve", job_wall))
+    for rule, w in rules:
+        if rule.startswith("minimize:"):
+            b = res / "benchmarks" / "minimize"
+            b.mkdir(parents=True, exist_ok=True)
+            (b / f"{rule.split(':')[1]}.tsv").write_text(f"s\th:m:s\n{w}\t0:00:01\n")
+            rule = "minimize"
+        jid += 1
+        lines += [stamp(0), f"rule {rule}:", f"    jobid: {jid}", stamp(w),
+                  f"Finished jobid: {jid} (Rule: {rule})"]
+    log = run / ".snakemake" / "log"
+    log.mkdir(parents=True)
+    (log / "2026-12-15T030000.000000.snakemake.log").write_text("\n".join(lines) + "\n")
+    (run / "time.txt").write_text("User time (seconds): 10.0\nSystem time (seconds): 1.0\n"
+                                  f"Elapsed (wall clock) time (h:mm:ss or m:ss): 0:{wall}\n")
+
+
+def test_predict_workflow_returns_its_calibration_run_and_scales(root, tmp_path):
+    """Priced on the run it was calibrated on, the whole-workflow model gives back that
+    run's wall time (every stage at its measured cost, the NVE fixed cost's least-squares
+    residuals summing to zero); twice the replicas doubles the NVE loops; a product's cost
+    follows the replica-cases it reads."""
+    import copy
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("predict_cost",
+                                                  root / "benchmarks" / "predict_cost.py")
+    pc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pc)
+    sc = {"networks": ["regular_p7_q0", "regular_p2_q0", "regular_p5_q0"], "replicas": 2,
+          "duration": 10.0,
+          "dt": 0.01, "disturbance": {"kind": "uniform", "gamma": [0.1]}}
+    cfg = {"networks": {}, "scenes": {"speeds": sc}, "speeds": {"scene": "speeds"}}
+    # V = 492, 42 and 252, 2 replicas, 1000 steps; loops at 1e7 atom-steps/s; outside the
+    # loop 1 s + 1e-4 s per atom plus residuals orthogonal to (1, atoms)
+    jobs = [("speeds", "regular_p7_q0", "gamma0.1", 984, 1000, 0.0984, 0.0984 + 1.0984 + 0.21),
+            ("speeds", "regular_p2_q0", "gamma0.1", 84, 1000, 0.0084, 0.0084 + 1.0084 + 0.24),
+            ("speeds", "regular_p5_q0", "gamma0.1", 504, 1000, 0.0504, 0.0504 + 1.0504 - 0.45)]
+    run = tmp_path / "run"
+    _fake_run(run, cfg, jobs, [("speeds", 4.0), ("build_mesh", 3.0), ("build_mesh", 1.0),
+                               ("minimize:regular_p7_q0", 2.0), ("minimize:regular_p2_q0", 1.0),
+                               ("minimize:regular_p5_q0", 1.0)],
+              wall=9)
+    same = pc.predict_workflow(cfg, cfg, run, None)
+    assert same["job_seconds"] == pytest.approx(same["calibration_job_seconds"])
+    assert same["wall_seconds"] == pytest.approx(9.0)
+    assert same["nve_fixed_seconds"]["intercept"] == pytest.approx(1.0)
+    assert same["workflow_rate_atom_steps_per_s"] == pytest.approx(1e7)
+    assert same["nve_fixed_seconds"]["per_atom"] == pytest.approx(1e-4)
+    bigger = copy.deepcopy(cfg)
+    bigger["scenes"]["speeds"]["replicas"] = 4
+    more = pc.predict_workflow(bigger, cfg, run, None)["stage_job_seconds"]
+    base = same["stage_job_seconds"]
+    atoms = 984 + 84 + 504
+    assert more["nve"] - base["nve"] == pytest.approx(atoms * 1000 / 1e7 + 1e-4 * atoms)
+    assert more["speeds"] == pytest.approx(2 * base["speeds"])
+    assert more["build_mesh"] == pytest.approx(base["build_mesh"])

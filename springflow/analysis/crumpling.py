@@ -170,7 +170,7 @@ def collapse_statistics(times: np.ndarray, collapsed: np.ndarray, window: float)
 def _logistic_fit(g: np.ndarray, k: np.ndarray, n: np.ndarray) -> float:
     """Maximum-likelihood midpoint of p(Gamma) = 1/(1 + exp(-(Gamma - Gamma_c)/w))
     for k of n collapsed at each Gamma (nan if the data do not bracket 1/2)."""
-    from scipy import optimize
+    from scipy import optimize, special
 
     f = k / n
     if not (f.min() <= 0.5 <= f.max() and f.min() < f.max()):
@@ -179,16 +179,77 @@ def _logistic_fit(g: np.ndarray, k: np.ndarray, n: np.ndarray) -> float:
 
     def nll(p):
         gc, logw = p
-        z = np.clip((g - gc) / np.exp(logw), -50, 50)
+        w = np.exp(logw)
+        u = (g - gc) / w
+        z = np.clip(u, -50, 50)
         lp = -np.logaddexp(0, -z)
         lq = -np.logaddexp(0, z)
-        return -np.sum(k * lp + (n - k) * lq)
+        # d(-log L)/dz = n sigma(z) - k; z = (Gamma - Gamma_c)/w, zero slope where clipped
+        dz = (n * special.expit(z) - k) * (np.abs(u) < 50)
+        return -np.sum(k * lp + (n - k) * lq), np.array([-dz.sum() / w, -(dz * z).sum()])
 
     start = [float(np.interp(0.5, np.sort(f), g[np.argsort(f)])), np.log(span / 10)]
-    res = optimize.minimize(nll, start, method="Nelder-Mead",
-                            options={"xatol": 1e-8, "fatol": 1e-10, "maxiter": 4000})
+    # the analytic gradient: a bootstrap of a few hundred fits per reading takes seconds
+    res = optimize.minimize(nll, start, jac=True, method="BFGS", options={"gtol": 1e-9})
     gc = float(res.x[0])
     return gc if g.min() - span <= gc <= g.max() + span else float("nan")
+
+
+def _logistic_fits(g: np.ndarray, k: np.ndarray, n: np.ndarray,
+                   max_iter: int = 100) -> np.ndarray:
+    """:func:`_logistic_fit` of many samples at once, (B, G) counts ``k`` of ``n`` (G,):
+    Newton's method on the concave log-likelihood of logit p = b0 + b1 (Gamma - mean)/span
+    (the same maximum, Gamma_c = mean - b0 span / b1), with step halving; a sample where it
+    does not converge to b1 > 0 (separated data) is fitted by :func:`_logistic_fit`."""
+    from scipy import special
+
+    k = np.atleast_2d(np.asarray(k, float))
+    f = k / n
+    fmin, fmax = f.min(axis=1), f.max(axis=1)
+    ok = (fmin <= 0.5) & (0.5 <= fmax) & (fmin < fmax)
+    gm, span = g.mean(), g.max() - g.min()
+    u = (g - gm) / span
+    X = np.stack([np.ones_like(u), u], axis=1)  # (G, 2)
+
+    def loglik(th, kk=k):
+        z = th @ X.T
+        return (kk * z - n * np.logaddexp(0, z)).sum(axis=1)
+
+    start = np.array([float(np.interp(0.5, np.sort(fi), g[np.argsort(fi)])) for fi in f])
+    th = np.stack([(gm - start) * 10 / span, np.full(len(k), 10.0)], axis=1)
+    ll = loglik(th)
+    converged = np.zeros(len(k), bool)
+    for _ in range(max_iter):
+        p = special.expit(th @ X.T)
+        grad = (k - n * p) @ X  # (B, 2)
+        W = n * p * (1 - p)
+        # (the tiny ridge keeps separated samples, p -> 0 or 1 everywhere, solvable; they
+        # do not converge and are refitted below)
+        H = np.einsum("bg,gi,gj->bij", W, X, X) + 1e-12 * n.max() * np.eye(2)
+        step = np.linalg.solve(H, grad[:, :, None])[:, :, 0]
+        t = np.ones(len(k))
+        new = th + step
+        lnew = loglik(new)
+        for _ in range(30):  # halve the steps that lower the likelihood
+            worse = lnew < ll - 1e-12 * np.abs(ll)
+            if not worse.any():
+                break
+            t[worse] /= 2
+            new[worse] = th[worse] + t[worse, None] * step[worse]
+            lnew[worse] = loglik(new[worse], k[worse])
+        converged = np.abs(new - th).max(axis=1) < 1e-11 * (1 + np.abs(th).max(axis=1))
+        th, ll = new, lnew
+        if converged[ok].all():
+            break
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gc = gm - th[:, 0] * span / th[:, 1]
+    good = ok & converged & (th[:, 1] > 0) & np.isfinite(gc)
+    out = np.full(len(k), np.nan)
+    inside = good & (g.min() - span <= gc) & (gc <= g.max() + span)
+    out[inside] = gc[inside]
+    for b in np.flatnonzero(ok & ~good):
+        out[b] = _logistic_fit(g, k[b], n)
+    return out
 
 
 def _divergence_fit(g: np.ndarray, tau: np.ndarray) -> float:
@@ -223,26 +284,26 @@ def gamma_c_readings(rows: list[dict], threshold: str, min_replicas: int = 20,
         per.append((np.array(t, float), np.array(c, bool)))
     n = np.array([len(t) for t, _ in per], float)
 
-    def estimate(samples):
-        k = np.array([c.sum() for _, c in samples], float)
-        nn = np.array([len(c) for _, c in samples], float)
-        tau = np.array([t[c].mean() if c.any() and c.mean() >= 0.5 else np.nan
-                        for t, c in samples])
-        return _logistic_fit(gs, k, nn), _divergence_fit(gs, tau)
+    def tau_of(samples):
+        return np.array([t[c].mean() if c.any() and c.mean() >= 0.5 else np.nan
+                         for t, c in samples])
 
-    point = estimate(per)
+    k0 = np.array([c.sum() for _, c in per], float)
+    point = (_logistic_fit(gs, k0, n), _divergence_fit(gs, tau_of(per)))
     interval = bool(len(gs) and n.min() >= min_replicas)
     lows, highs = [None, None], [None, None]
     if interval:
         rng = np.random.default_rng(seed)
-        boots = []
-        for _ in range(bootstrap):
+        ks, div = np.empty((bootstrap, len(gs))), np.empty(bootstrap)
+        for i in range(bootstrap):
             res = []
             for t, c in per:
                 idx = rng.integers(0, len(t), len(t))
                 res.append((t[idx], c[idx]))
-            boots.append(estimate(res))
-        b = np.array(boots, float)
+            ks[i] = [c.sum() for _, c in res]
+            div[i] = _divergence_fit(gs, tau_of(res))
+        # every resample's logistic fit at once (the same maximum as _logistic_fit's)
+        b = np.stack([_logistic_fits(gs, ks, n), div], axis=1)
         for j in range(2):
             col = b[:, j][np.isfinite(b[:, j])]
             if len(col) >= 0.9 * bootstrap:
