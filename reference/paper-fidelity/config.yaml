@@ -476,7 +476,6 @@ stress_free_study:
   - 100
   - 200
   - 400
-  - 800
   methods:
     defect_selected:
       pool: 24
