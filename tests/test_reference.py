@@ -123,3 +123,19 @@ def test_ship_refuses_a_run_of_another_config_and_writes_nothing(tmp_path):
     with pytest.raises(ValueError, match="is not config.paper.yaml's"):
         ship(work, dest, tmp_path / "time.txt", tmp_path / "pred.json")
     assert not dest.exists() and not list(tmp_path.glob(".out*"))
+
+
+def test_results_page_repeats_the_last_performance_targets_table(root):
+    """The results page's performance section is the last targets table of
+    benchmarks/RESULTS.md, row for row, and nothing after it."""
+    from springflow.results_page import performance_targets
+
+    md = ("# b\n\n### Targets (old)\n\n| a | b |\n| --- | --- |\n| x | missed |\n\n"
+          "## later\n\n### Targets (new)\n\n| a | b |\n| --- | --- |\n| y | met |\n\n"
+          "## after\n\ntext\n")
+    sec = performance_targets(md)
+    assert sec[0] == "## Performance: Targets (new)"
+    assert "| y | met |" in sec and "| x | missed |" not in sec and "text" not in sec
+    assert performance_targets("# nothing\n") == []
+    real = performance_targets((root / "benchmarks" / "RESULTS.md").read_text())
+    assert real and sum(ln.startswith("| ") for ln in real) >= 4
