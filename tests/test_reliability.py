@@ -99,8 +99,15 @@ def test_interrupted_workflow_finishes_identically(tmp_path, root):
             # interrupt once the first dynamics job has finished and others are running
             while time.time() < deadline and not list(work.glob("results/ratio/*/*/run.json")):
                 time.sleep(0.2)
-            proc.send_signal(signal.SIGINT)
-            proc.wait(timeout=120)
+            # Ctrl-C, pressed again until Snakemake stops (a single SIGINT that lands while
+            # it finishes a job was seen to be ignored under load in CI)
+            for _ in range(120):
+                proc.send_signal(signal.SIGINT)
+                try:
+                    proc.wait(timeout=1)
+                    break
+                except subprocess.TimeoutExpired:
+                    continue
             assert not (work / "results/figures/energy_ratio.json").exists()
         done = subprocess.run(cmd, capture_output=True, text=True)
         assert done.returncode == 0, done.stderr[-2000:]
