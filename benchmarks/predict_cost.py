@@ -107,7 +107,7 @@ def nve_fixed_cost(results: Path) -> tuple[float, int]:
 
 def relaxation_networks(cfg: dict) -> list[str]:
     """Canonical names of every network the config relaxes (scenes, products, study)."""
-    from springflow.config import study_networks
+    from springflow.products.stress_free_study import study_networks
 
     names = [n for sc in (cfg.get("scenes") or {}).values() for n in sc["networks"]]
     names += (cfg.get("shapes") or {}).get("networks", [])

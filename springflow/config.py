@@ -32,13 +32,6 @@ def merged_config(*paths) -> dict:
     return out
 
 
-def study_networks(config: dict) -> list[str]:
-    """Canonical names of the amorphous networks of the stress-free study."""
-    st = config.get("stress_free_study") or {}
-    return [networks.canonical_name({"kind": "amorphous", "n": n, "seed": s})
-            for n in st.get("sizes", []) for s in st.get("seeds", [])]
-
-
 def error_coefficient(config: dict) -> float:
     """c of the energy-error model max|dE|/E = c (omega_max dt)^2."""
     return float(section("integrator", config)["error_coefficient"])
@@ -126,7 +119,7 @@ def check_duplicate_keys(paths) -> None:
             yaml.load(fh, Loader=Loader)  # noqa: S506 - SafeLoader subclass
 
 
-def _resolve_all(key: str, names, config: dict) -> None:
+def resolve_all(key: str, names, config: dict) -> None:
     """Every name resolves, and no two name one network (an alias and its canonical name,
     two spellings of one canonical name)."""
     seen: dict[str, str] = {}
@@ -194,12 +187,13 @@ def check_limits(config: dict) -> None:
     """Refuse a network or a job whose estimated size, memory, LAMMPS time or output exceeds
     ``limits:`` (:mod:`springflow.costs`), with the estimate and the key that raises it."""
     from . import costs
+    from .products import PRODUCTS
+    from .products.base import networks_of
 
     lim = section("limits", config)
-    names = set(config.get("shapes", {}).get("networks", []))
-    names |= {n for sc in (config.get("scenes") or {}).values() for n in sc["networks"]}
-    names |= set((config.get("work_precision") or {}).get("networks", []))
-    names |= set(study_networks(config))
+    names = {n for sc in (config.get("scenes") or {}).values() for n in sc["networks"]}
+    for product in PRODUCTS.values():
+        names |= set(networks_of(product, config))
     for name in sorted(names):
         V = networks.size(networks.resolve(name, config))
         if V > lim["max_particles"]:
@@ -229,21 +223,6 @@ def check_limits(config: dict) -> None:
                                      f"limits.{key}")
 
 
-def _need_scenes(config, product, key, names, kinds, observable):
-    scenes = config.get("scenes") or {}
-    for n in names:
-        if n not in scenes:
-            raise ValueError(f"{product}.{key}: scene {n!r} is not defined under scenes "
-                             f"(defined: {sorted(scenes)})")
-        if scenes[n]["disturbance"]["kind"] not in kinds:
-            raise ValueError(f"{product}.{key}: scene {n!r} must use a {' or '.join(kinds)} "
-                             "disturbance")
-        wanted = (observable,) if isinstance(observable, str) else tuple(observable)
-        if not any(o in scenes[n]["observables"] for o in wanted):
-            raise ValueError(f"{product}.{key}: scene {n!r} must list the "
-                             f"{' or '.join(repr(o) for o in wanted)} observable")
-
-
 def check_config(config: dict) -> None:
     """Cross-key checks the JSON schema cannot express; raises ValueError naming the key.
 
@@ -259,10 +238,9 @@ def check_config(config: dict) -> None:
             networks.normalize(dict(spec), where=f"networks.{name}")
         except networks.NetworkError as exc:
             raise ValueError(str(exc)) from None
-    _resolve_all("shapes.networks", config.get("shapes", {}).get("networks", []), config)
     scenes = config.get("scenes") or {}
     for sname, sc in scenes.items():
-        _resolve_all(f"scenes.{sname}.networks", sc["networks"], config)
+        resolve_all(f"scenes.{sname}.networks", sc["networks"], config)
         for name in sc["networks"]:
             try:
                 check_scene_dt(config, sname, name)
@@ -276,63 +254,9 @@ def check_config(config: dict) -> None:
             raise ValueError(f"scenes.{sname}.disturbance: {exc}") from None
         if "dt" in sc:
             check_scene_times(sname, sc, float(sc["dt"]))
-    if sp := config.get("spectra"):
-        _need_scenes(config, "spectra", "main_scene", [sp["main_scene"]], ["uniform"],
-                     "energies")
-        _need_scenes(config, "spectra", "table_scene", [sp["table_scene"]], ["uniform"],
-                     "energies")
-        _need_scenes(config, "spectra", "breathing_scene", [sp["breathing_scene"]],
-                     ["breathing"], "rg")
-    if cp := config.get("crumpling"):
-        _need_scenes(config, "crumpling", "scenes", cp["scenes"], ["uniform"], "rg")
-        for n in cp["scenes"]:
-            hb = scenes[n].get("halt_below")
-            if hb is not None and hb >= cp["threshold"]:
-                raise ValueError(f"scenes.{n}.halt_below = {hb} must be below "
-                                 f"crumpling.threshold = {cp['threshold']}, or collapse "
-                                 "times are cut off")
-            deepest = min(cp.get("thresholds") or [cp["threshold"]])
-            if hb is not None and hb > deepest:
-                raise ValueError(f"scenes.{n}.halt_below = {hb} must be <= min("
-                                 f"crumpling.thresholds) = {deepest}: a run must go on until "
-                                 "every replica has passed the deepest threshold")
-        if check := cp.get("dt_check"):
-            name = check["scene"]
-            _need_scenes(config, "crumpling", "dt_check.scene", [name], ["uniform"], "rg")
-            if name in cp["scenes"]:
-                raise ValueError(f"crumpling.dt_check.scene = {name!r} is one of "
-                                 "crumpling.scenes: the check's runs would enter tau_c and "
-                                 "Gamma_c")
-            sc = scenes[name]
-            nets = set(networks.canonical_list(sc["networks"], config))
-            ref = [n for n in cp["scenes"] if nets & set(networks.canonical_list(
-                scenes[n]["networks"], config))]
-            if not ref:
-                raise ValueError(f"crumpling.dt_check.scene = {name!r}: none of its networks "
-                                 f"{sorted(nets)} is in a crumpling scene")
-            for n in ref:
-                for k in ("duration", "seed", "halt_below"):
-                    if scenes[n].get(k) != sc.get(k):
-                        raise ValueError(f"scenes.{name}.{k} = {sc.get(k)} must equal "
-                                         f"scenes.{n}.{k} = {scenes[n].get(k)} (the dt check "
-                                         "compares like with like but for dt)")
-        _resolve_all("crumpling.series_network", [cp["series_network"]], config)
-        nets = {networks.canonical(n, config) for sc in cp["scenes"]
-                for n in scenes[sc]["networks"]}
-        if networks.canonical(cp["series_network"], config) not in nets:
-            raise ValueError(f"crumpling.series_network {cp['series_network']!r} is not a "
-                             f"network of the crumpling scenes ({sorted(nets)})")
-    for prod, kinds in (("speeds", ["uniform"]), ("speeds_gaussian", ["gaussian"])):
-        if pc := config.get(prod):
-            _need_scenes(config, prod, "scene", [pc["scene"]], kinds, ("speeds", "velocities"))
-    if wp := config.get("work_precision"):
-        _resolve_all("work_precision.networks", wp["networks"], config)
-    if er := config.get("energy_ratio"):
-        for key, names in (("series_scene", [er["series_scene"]]),
-                           ("strain_scenes", er["strain_scenes"]),
-                           ("series_scenes", er.get("series_scenes") or []),
-                           ("window_scene", [er["window_scene"]] if er.get("window_scene")
-                            else [])):
-            # plotted against Gamma: uniform disturbances only
-            _need_scenes(config, "energy_ratio", key, names, ["uniform"], "energies")
+    from .products import PRODUCTS
+    from .products.base import check
+
+    for product in PRODUCTS.values():  # each product's own cross-key checks
+        check(product, config)
     check_limits(config)

@@ -16,21 +16,9 @@ import json
 import sys
 from pathlib import Path
 
+from .products.page import fmt, table
 
-def _fmt(x, digits: int = 4) -> str:
-    if x is None:
-        return "–"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    if isinstance(x, float):
-        return f"{x:.{digits}g}"
-    return str(x)
-
-
-def _table(head: list[str], rows: list[list]) -> list[str]:
-    out = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
-    out += ["| " + " | ".join(_fmt(c).replace("|", "\\|") for c in r) + " |" for r in rows]
-    return out + [""]
+_fmt, _table = fmt, table
 
 
 def _load(root: Path) -> tuple[dict, dict | None]:
@@ -38,12 +26,6 @@ def _load(root: Path) -> tuple[dict, dict | None]:
                 for p in sorted((root / "results" / "figures").glob("*.json"))}
     rep = root / "results" / "report" / "reproduction.json"
     return products, json.loads(rep.read_text()) if rep.is_file() else None
-
-
-def _label(net: dict) -> str:
-    from .networks import label
-
-    return label(net)
 
 
 def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity reference",
@@ -167,121 +149,14 @@ def page(root: Path, title: str = "Results of the default workflow",
     return "\n".join(lines).rstrip() + "\n"
 
 
-def _prestress(pre: dict | None) -> list[str]:
-    """Lines of one prestress comparison (stress-free against strained, one V)."""
-    if not pre:
-        return []
-    if pre.get("V") is None:
-        return [f"Prestress: {pre.get('note')}.", ""]
-    keys = [k for k in pre["comparisons"][0] if k not in ("stress_free", "strained",
-                                                           "difference", "relative", "err",
-                                                           "sigmas")] \
-        if pre["comparisons"] else []
-    return [f"Prestress at V = {pre['V']}: {pre['stress_free_network']} (stress-free) against "
-            f"{pre['strained_network']} (max strain {_fmt(pre['strained_max_strain'])}); "
-            f"{pre['effect']}.", "",
-            *_table([*keys, f"{pre['observable']} stress-free", "strained", "relative"],
-                    [[*(c[k] for k in keys), c["stress_free"], c["strained"], c["relative"]]
-                     for c in pre["comparisons"]])]
-
-
 def _products(p: dict) -> list[str]:
-    out = []
-    if "shapes" in p:
-        out += ["## Relaxed shapes (`shapes`)", "", *_table(
-            ["network", "V", "max strain", "stress-free", "out of plane max (l0)",
-             "sum of deficits / 4 pi"],
-            [[_label(r["network"]), r["V"], r["max_strain"], r["stress_free"],
-              r["out_of_plane_max"], r["total_curvature_over_4pi"]]
-             for r in p["shapes"]["networks"]])]
-    if "stress_free_study" in p:
-        out += ["## Stress-free amorphous networks (`stress_free_study`)", "", *_table(
-            ["V", "networks", "stress-free", "fraction", "95% interval"],
-            [[b["V"], b["networks"], b["stress_free"], b["fraction"],
-              f"{b['ci95_low']:.2f}–{b['ci95_high']:.2f}"]
-             for b in p["stress_free_study"]["by_V"]]),
-            "By method (each within its CPU budget per V):", "", *_table(
-            ["method", "V", "tried", "stress-free", "95% interval", "of them folded",
-             "CPU s"],
-            [[m["method"], m["V"], m["tried"], m["stress_free"],
-              f"{m['low']:.2f}–{m['high']:.2f}" if m["tried"] else "–", m.get("folded"),
-              m["cpu_seconds"]]
-             for m in p["stress_free_study"].get("methods", [])]),
-            f"Folded: R_g below {p['stress_free_study'].get('folded_rg_over_R')} of the built "
-            "sphere's (a crumpled state, not a polyhedron near the sphere).", ""]
-    if "energy_ratio" in p:
-        er = p["energy_ratio"]
-        out += ["## E_K/E_P and the bond-strain law (`energy_ratio`)", "",
-                "E_P is measured above the relaxed minimum (E_P - E_min); `raw` keeps E_min. "
-                "Predictions: the paper's V/(V-2); equipartition for the run's protocol "
-                "((V+2)/(V-2) with no momentum removed, 1 with linear and angular momentum "
-                "removed); the harmonic prediction from each replica's measured rigid-body "
-                "kinetic energy; the soft-mode crossover model (docs/methods.md).", "",
-                *_table(["network", "stress-free", "momentum removed", "Gamma",
-                         "late E_K/(E_P-E_min)", "error", "raw", "V/(V-2)", "equipartition",
-                         "rigid-body (measured K_rb)", "soft-mode crossover", "left basin"],
-                        [[_label(c["network"]), c["stress_free"], c["remove_momentum"],
-                          c["gamma"], c["late_ratio"], c["late_ratio_err"],
-                          c["late_ratio_raw"], c["paper_prediction"],
-                          c["predicted_equipartition"], c["predicted_from_rigid_body"],
-                          c["predicted_soft_modes_crossover"], c["left_basin"]]
-                         for c in er["cases"]]),
-                "Late ratio against the averaging window (from t = late_time):", "",
-                *_table(["network", "Gamma", "window (tau0)", "late ratio", "error"],
-                        [[w["name"], w["gamma"], w["window"], w["late_ratio"],
-                          w["late_ratio_err"]] for w in er.get("window_scan", [])]),
-                "What the data support, per network:", "",
-                *[f"- **{e['name']}** ({'stress-free' if e['stress_free'] else 'strained'}): "
-                  f"{e['summary']}." for e in er.get("explanation_summary", [])], "",
-                *_prestress(er.get("prestress")),
-                *_table(["network", "Gamma", "<dl^2>/l0^2 (above E_min)", "raw",
-                         "(V/2E) Gamma^2", "ratio"],
-                        [[_label(s["network"]), s["gamma"], s["mean_sq_strain"],
-                          s.get("mean_sq_strain_raw"), s["predicted"], s["ratio_to_predicted"]]
-                         for s in er["strain_law"]])]
-    if "spectra" in p:
-        out += ["## Spectra (`spectra`)", "", *_table(
-            ["network", "Gamma", "omega_M (1/tau0)", "period (tau0)"],
-            [[_label(r["network"]), r["gamma"], r["omega_M"], r["period_M"]]
-             for r in p["spectra"]["table"]]), *_table(
-            ["network", "amplitude", "omega_g (1/tau0)", "Rayleigh quotient of the breathing mode"],
-            [[_label(b["network"]), b["amplitude"], b["omega_g"],
-              b["hessian_breathing_rayleigh"]] for b in p["spectra"]["breathing"]]),
-            *_prestress(p["spectra"].get("prestress"))]
-    if "crumpling" in p:
-        cr = p["crumpling"]
-        out += ["## Crumpling (`crumpling`)", "", *_table(
-            ["network", "Gamma", "replicas", "collapsed", "KM median tau_c (tau0)", "window"],
-            [[_label(c["network"]), c["gamma"], c["replicas"], c["collapsed"],
-              c["median_tau_c"], c["window"]] for c in cr["collapse"]]), *_table(
-            ["family", "Gamma_c", "upper bound"],
-            [[f, g["gamma_c"], g["upper_bound"]] for f, g in cr["gamma_c"].items()]),
-            *[ln for v in (cr.get("prestress") or {}).values() for ln in _prestress(v)]]
-    for name in ("speeds", "speeds_gaussian"):
-        if name in p:
-            out += [f"## Speed relaxation (`{name}`)", "", *_table(
-                ["network", "disturbance", "v_p (v0)", "v_p from <v^2> (v0)",
-                 "relaxation time (tau0)"],
-                [[_label(c["network"]),
-                  f"Gamma = {c['gamma']:g}" if "gamma" in c else
-                  f"mu = {c['mu']:g}, sigma = {c['sigma']:g}",
-                  c["v_p"], c["v_p_equipartition"], c["relaxation_time"]]
-                 for c in p[name]["cases"]]),
-                *[ln for v in (p[name].get("prestress") or {}).values()
-                  for ln in _prestress(v)]]
-    if "work_precision" in p:
-        fit = p["work_precision"]["fit"]
-        out += ["## Error against timestep (`work_precision`)", "",
-                f"Exponent of the energy error in dt: {_fmt(fit['slope'])} (median over "
-                f"networks and Gamma; range {_fmt((fit.get('slope_range') or [None])[0])}–"
-                f"{_fmt((fit.get('slope_range') or [None, None])[-1])}); error / dt^2: "
-                f"{_fmt(fit.get('error_over_dt2_median'))}.", ""]
-    if "stability" in p:
-        out += ["## Stiff and extreme cases (`stability`)", "", *_table(
-            ["case", "dt (tau0)", "dt limit (tau0)", "outcome", "energy error"],
-            [[r["case"], r["dt"], r["dt_limit"], r["outcome"], r["max_rel_energy_error"]]
-             for r in p["stability"]["rows"]])]
-    return out
+    """Every product's own section of the page (its ``page(data)``), in the registry's
+    order."""
+    from .products import PRODUCTS
+    from .products.base import page_section
+
+    return [ln for name, product in PRODUCTS.items() if name in p
+            for ln in page_section(product, p[name])]
 
 
 def main(argv: list[str] | None = None) -> int:

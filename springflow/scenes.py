@@ -2,35 +2,14 @@
 
 from __future__ import annotations
 
-
-def _fmt(x: float) -> str:
-    """A value in a case label: 12 significant digits (labels of values closer than that
-    would collide and are refused by :func:`scene_cases`)."""
-    return f"{float(x):.12g}"
+from . import disturbances
 
 
 def scene_cases(scene: dict) -> dict[str, dict]:
-    """{case label: disturbance spec} of one scene.
-
-    uniform: one case per ``gamma`` (label ``gamma0.1``); gaussian: one per (mu,
-    sigma = sigma_over_mu * mu) (label ``mu0.1_sigma0.01``); breathing: one per
-    ``amplitude`` (label ``breathe0.01``).
-    """
-    d = scene["disturbance"]
-    kind = d["kind"]
-    if kind == "uniform":
-        cases = [(f"gamma{_fmt(g)}", {"kind": "uniform", "gamma": float(g)})
-                 for g in d["gamma"]]
-    elif kind == "gaussian":
-        cases = [(f"mu{_fmt(mu)}_sigma{_fmt(r * mu)}",
-                  {"kind": "gaussian", "mu": float(mu), "sigma": float(r * mu)})
-                 for mu in d["mu"] for r in d["sigma_over_mu"]]
-    elif kind == "breathing":
-        cases = [(f"breathe{_fmt(a)}", {"kind": "breathing", "amplitude": float(a)})
-                 for a in d["amplitude"]]
-    else:
-        raise ValueError(f"disturbance kind must be uniform, gaussian or breathing, "
-                         f"got {kind!r}")
+    """{case label: disturbance spec} of one scene: one case per value of its disturbance
+    block, labelled by :mod:`springflow.disturbances` (``gamma0.1``, ``mu0.1_sigma0.01``,
+    ``breathe0.01``)."""
+    cases = disturbances.cases(scene["disturbance"])
     out: dict[str, dict] = {}
     for label, spec in cases:
         if label in out:

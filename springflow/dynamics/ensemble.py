@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .disturbance import gaussian_speed, remove_rigid_motion, replica_rng, uniform
+from .. import disturbances
+from .disturbance import remove_rigid_motion, replica_rng
 
 
 @dataclass(frozen=True)
@@ -31,16 +32,8 @@ class Ensemble:
 
 
 def disturbance_velocities(n: int, disturbance: dict, rng: np.random.Generator) -> np.ndarray:
-    """Velocities of one replica for a disturbance spec {kind: uniform, gamma} or
-    {kind: gaussian, mu, sigma}."""
-    kind = disturbance.get("kind")
-    if kind == "uniform":
-        return uniform(n, float(disturbance["gamma"]), rng)
-    if kind == "gaussian":
-        return gaussian_speed(n, float(disturbance["mu"]), float(disturbance["sigma"]), rng)
-    if kind == "breathing":
-        return np.zeros((n, 3))
-    raise ValueError(f"disturbance kind must be uniform, gaussian or breathing, got {kind!r}")
+    """Velocities of one replica for a disturbance case spec (:mod:`springflow.disturbances`)."""
+    return disturbances.velocities(n, disturbance, rng)
 
 
 def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
@@ -67,12 +60,7 @@ def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
     for k in range(first_replica, first_replica + replicas):
         rng = replica_rng(seed, k)
         v = disturbance_velocities(n, disturbance, rng)
-        xk = x
-        if disturbance.get("kind") == "breathing":
-            c = x.mean(axis=0)
-            r = x - c
-            xk = x + float(disturbance["amplitude"]) * r / np.linalg.norm(r, axis=1,
-                                                                           keepdims=True)
+        xk = disturbances.displace(x, disturbance)
         if proto != "none":
             v = remove_rigid_motion(xk, v, angular=proto == "linear+angular")
         xs.append(xk)

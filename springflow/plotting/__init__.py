@@ -88,3 +88,22 @@ def network_title(net: dict, V: int) -> str:
 
     text = label(net)
     return text if "V =" in text else f"{text}, V = {V}"
+
+
+LINESTYLES = (("-", "solid"), ("--", "dashed"), (":", "dotted"), ("-.", "dash-dot"))
+
+
+def family_linestyle(family: str) -> str:
+    """The line style of a network family (:data:`springflow.networks.FAMILIES` in order:
+    regular solid, amorphous dashed; a new family takes the next style)."""
+    from ..networks import FAMILIES
+
+    return LINESTYLES[FAMILIES.index(family) % len(LINESTYLES)][0]
+
+
+def family_linestyle_key(families) -> str:
+    """"solid: regular, dashed: amorphous" for the families drawn."""
+    from ..networks import FAMILIES
+
+    return ", ".join(f"{LINESTYLES[FAMILIES.index(f) % len(LINESTYLES)][1]}: {f}"
+                     for f in sorted(set(families), key=FAMILIES.index))

@@ -5,17 +5,12 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import networks
-from . import STYLE, strain_tag
-
-FAMILY_LINESTYLE = {"regular": "-", "amorphous": "--"}
+from .. import disturbances, networks
+from . import STYLE, family_linestyle, family_linestyle_key, strain_tag
 
 
 def _case(run):
-    d = run["disturbance"]
-    if d["kind"] == "uniform":
-        return rf"$\Gamma$ = {d['gamma']:g}"
-    return rf"$\mu$ = {d['mu']:g}, $\sigma$ = {d['sigma']:g}"
+    return disturbances.label(run["disturbance"])
 
 
 def plot_speeds(results, kind):
@@ -57,17 +52,19 @@ def plot_speeds(results, kind):
         ax.legend(fontsize=5.5)
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
+    first_family = networks.family(results[0][0]["network"]) if results else None
     for run, r in results:
         if run["network"]["name"] not in names[:2]:
             continue
         fam = networks.family(run["network"])
-        ls = FAMILY_LINESTYLE[fam]
+        ls = family_linestyle(fam)
         col = f"C{cases.index(_case(run)) % 10}"
         ok = r["times"] > 0
         ax.plot(r["times"][ok], r["delta_f"][ok], ls, color=col, lw=0.9,
-                label=f"{_case(run)}" if fam == "regular" else None)
+                label=f"{_case(run)}" if fam == first_family else None)
     ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
-           title="solid: regular, dashed: amorphous")
+           title=family_linestyle_key(networks.family(run["network"]) for run, _ in results
+                                         if run["network"]["name"] in names[:2]))
     ax.legend(fontsize=6)
     if pair:
         ax = axes[4]

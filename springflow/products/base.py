@@ -109,3 +109,50 @@ def prestress_comparison(rows: list[dict], value: str, match: tuple[str, ...] = 
     return {"V": V, "stress_free_network": a_name, "strained_network": b_name,
             "strained_max_strain": strained[0]["max_strain"], "observable": value,
             "comparisons": out, "effect": effect}
+
+
+def need_scenes(config: dict, where: str, names, kinds, observable) -> None:
+    """Every scene of ``names`` (the value of config key ``where``) is defined, uses a
+    disturbance of one of ``kinds`` (:mod:`springflow.disturbances`) and records
+    ``observable`` (a name or several, one of which suffices); ValueError naming the key."""
+    from .. import disturbances
+
+    for k in kinds:
+        disturbances.kind_of({"kind": k})  # a product asking for an unregistered kind
+    scenes = config.get("scenes") or {}
+    for n in names:
+        if n not in scenes:
+            raise ValueError(f"{where}: scene {n!r} is not defined under scenes "
+                             f"(defined: {sorted(scenes)})")
+        if scenes[n]["disturbance"]["kind"] not in kinds:
+            raise ValueError(f"{where}: scene {n!r} must use a {' or '.join(kinds)} "
+                             "disturbance")
+        wanted = (observable,) if isinstance(observable, str) else tuple(observable)
+        if not any(o in scenes[n]["observables"] for o in wanted):
+            raise ValueError(f"{where}: scene {n!r} must list the "
+                             f"{' or '.join(repr(o) for o in wanted)} observable")
+
+
+def check(product: ModuleType, config: dict) -> None:
+    """The product's own config checks (its ``check(config)``), if it has any."""
+    if hasattr(product, "check"):
+        product.check(config)
+
+
+def networks_of(product: ModuleType, config: dict) -> list[str]:
+    """The networks the product builds beyond the scenes' (its ``extra_networks(config)``)."""
+    return list(product.extra_networks(config)) if hasattr(product, "extra_networks") else []
+
+
+def replica_counts(product: ModuleType, data: dict) -> dict | None:
+    """{min, max, runs} of the replicas behind a product's statistical rows (the rows under
+    its ``REPLICA_ROWS`` key), or None."""
+    key = getattr(product, "REPLICA_ROWS", None)
+    rows = (data or {}).get(key) or [] if key else []
+    reps = [r["replicas"] for r in rows if "replicas" in r]
+    return {"min": min(reps), "max": max(reps), "runs": len(reps)} if reps else None
+
+
+def page_section(product: ModuleType, data: dict) -> list[str]:
+    """The product's section of the results page (its ``page(data)``: markdown lines)."""
+    return list(product.page(data)) if hasattr(product, "page") else []

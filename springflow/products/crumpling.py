@@ -7,7 +7,8 @@ from .. import layout, networks
 from ..analysis import crumpling as cr
 from ..defaults import DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
-from .base import prestress_comparison
+from .base import need_scenes, prestress_comparison
+from .page import label, prestress, table
 
 NAME = "crumpling"
 CATEGORY = "Dynamics"
@@ -246,3 +247,71 @@ def plot(result: dict):
     return plot_crumpling(result["_series"], result["collapse"], result["_snapshots"],
                           result["threshold"], result["_snap_run"], result.get("_triangles"),
                           result.get("dt_equivalence"))
+
+REPLICA_ROWS = "collapse"
+"""The rows whose replica counts the report shows beside the statistical claims."""
+
+
+def check(config: dict) -> None:
+    from ..config import resolve_all
+
+    cp = config.get("crumpling")
+    if not cp:
+        return
+    scenes = config.get("scenes") or {}
+    need_scenes(config, "crumpling.scenes", cp["scenes"], ["uniform"], "rg")
+    deepest = min(cp.get("thresholds") or [cp["threshold"]])
+    for n in cp["scenes"]:
+        hb = scenes[n].get("halt_below")
+        if hb is not None and hb >= cp["threshold"]:
+            raise ValueError(f"scenes.{n}.halt_below = {hb} must be below "
+                             f"crumpling.threshold = {cp['threshold']}, or collapse "
+                             "times are cut off")
+        if hb is not None and hb > deepest:
+            raise ValueError(f"scenes.{n}.halt_below = {hb} must be <= min("
+                             f"crumpling.thresholds) = {deepest}: a run must go on until "
+                             "every replica has passed the deepest threshold")
+    if dt_check := cp.get("dt_check"):
+        _check_dt_check(config, cp, dt_check["scene"])
+    resolve_all("crumpling.series_network", [cp["series_network"]], config)
+    nets = {networks.canonical(n, config) for sc in cp["scenes"]
+            for n in scenes[sc]["networks"]}
+    if networks.canonical(cp["series_network"], config) not in nets:
+        raise ValueError(f"crumpling.series_network {cp['series_network']!r} is not a "
+                         f"network of the crumpling scenes ({sorted(nets)})")
+
+
+def _check_dt_check(config: dict, cp: dict, name: str) -> None:
+    """The dt check's scene runs like with like (the same networks, duration, seed and halt
+    as a crumpling scene) but for dt, and is not itself a crumpling scene."""
+    scenes = config["scenes"]
+    need_scenes(config, "crumpling.dt_check.scene", [name], ["uniform"], "rg")
+    if name in cp["scenes"]:
+        raise ValueError(f"crumpling.dt_check.scene = {name!r} is one of "
+                         "crumpling.scenes: the check's runs would enter tau_c and "
+                         "Gamma_c")
+    sc = scenes[name]
+    nets = set(networks.canonical_list(sc["networks"], config))
+    ref = [n for n in cp["scenes"] if nets & set(networks.canonical_list(
+        scenes[n]["networks"], config))]
+    if not ref:
+        raise ValueError(f"crumpling.dt_check.scene = {name!r}: none of its networks "
+                         f"{sorted(nets)} is in a crumpling scene")
+    for n in ref:
+        for k in ("duration", "seed", "halt_below"):
+            if scenes[n].get(k) != sc.get(k):
+                raise ValueError(f"scenes.{name}.{k} = {sc.get(k)} must equal "
+                                 f"scenes.{n}.{k} = {scenes[n].get(k)} (the dt check "
+                                 "compares like with like but for dt)")
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    cr = data
+    return ["## Crumpling (`crumpling`)", "", *table(
+        ["network", "Gamma", "replicas", "collapsed", "KM median tau_c (tau0)", "window"],
+        [[label(c["network"]), c["gamma"], c["replicas"], c["collapsed"],
+          c["median_tau_c"], c["window"]] for c in cr["collapse"]]), *table(
+        ["family", "Gamma_c", "upper bound"],
+        [[f, g["gamma_c"], g["upper_bound"]] for f, g in cr["gamma_c"].items()]),
+        *[ln for v in (cr.get("prestress") or {}).values() for ln in prestress(v)]]

@@ -17,6 +17,7 @@ from ..analysis.shape import (
 from ..defaults import STRESS_FREE_STRAIN
 from ..mesh.topology import coordination
 from ..records import net_spec
+from .page import label, table
 
 NAME = "shapes"
 CATEGORY = "Geometry"
@@ -101,3 +102,24 @@ def plot(result: dict):
     from ..plotting.shapes import plot_shapes
 
     return plot_shapes(result["_meshes"], result["networks"])
+
+
+def extra_networks(config: dict) -> list[str]:
+    """The networks this product builds (beyond the scenes')."""
+    return list((config.get("shapes") or {}).get("networks", []))
+
+
+def check(config: dict) -> None:
+    from ..config import resolve_all
+
+    resolve_all("shapes.networks", extra_networks(config), config)
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    return ["## Relaxed shapes (`shapes`)", "", *table(
+        ["network", "V", "max strain", "stress-free", "out of plane max (l0)",
+         "sum of deficits / 4 pi"],
+        [[label(r["network"]), r["V"], r["max_strain"], r["stress_free"],
+          r["out_of_plane_max"], r["total_curvature_over_4pi"]]
+         for r in data["networks"]])]

@@ -9,7 +9,8 @@ from .. import layout
 from ..analysis import spectra as sp
 from ..defaults import SPECTRA_DOMINANT, section
 from ..records import net_spec, network_of, provenance
-from .base import prestress_comparison
+from .base import need_scenes, prestress_comparison
+from .page import label, prestress, table
 
 NAME = "spectra"
 CATEGORY = "Dynamics"
@@ -151,3 +152,25 @@ def plot(result: dict):
 
     breathing = [{**b, "t": b["_t"], "rg": b["_rg"]} for b in result["_breathing"]]
     return plot_spectra(result["_panels"], result["table"], breathing)
+
+
+def check(config: dict) -> None:
+    sp = config.get("spectra")
+    if not sp:
+        return
+    need_scenes(config, "spectra.main_scene", [sp["main_scene"]], ["uniform"], "energies")
+    need_scenes(config, "spectra.table_scene", [sp["table_scene"]], ["uniform"], "energies")
+    need_scenes(config, "spectra.breathing_scene", [sp["breathing_scene"]], ["breathing"],
+                "rg")
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    return ["## Spectra (`spectra`)", "", *table(
+        ["network", "Gamma", "omega_M (1/tau0)", "period (tau0)"],
+        [[label(r["network"]), r["gamma"], r["omega_M"], r["period_M"]]
+         for r in data["table"]]), *table(
+        ["network", "amplitude", "omega_g (1/tau0)", "Rayleigh quotient of the breathing mode"],
+        [[label(b["network"]), b["amplitude"], b["omega_g"],
+          b["hessian_breathing_rayleigh"]] for b in data["breathing"]]),
+        *prestress(data.get("prestress"))]

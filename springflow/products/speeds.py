@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import layout
+from .. import disturbances, layout
 from ..records import net_spec, provenance
-from .base import prestress_comparison
+from .base import need_scenes, prestress_comparison
+from .page import label, prestress, table
 
 NAME = "speeds"
 CATEGORY = "Dynamics"
@@ -56,8 +57,7 @@ def speed_case(run, r: dict) -> dict:
             "delta_f_final": float(r["delta_f"][-1]),
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "run": run.path}
-    case.update({"gamma": d["gamma"]} if d["kind"] == "uniform"
-                else {"mu": d["mu"], "sigma": d["sigma"]})
+    case.update(disturbances.fields(d))
     return case
 
 
@@ -69,7 +69,7 @@ def measure(records: dict, options: dict, name: str = NAME,
     results = [(run, relaxation_from_histograms(*run.speed_histograms()) if run.has("speeds")
                 else speed_relaxation(run.universe("velocities"))) for run in runs]
     cases = [speed_case(run, r) for run, r in results]
-    match = ("gamma",) if disturbance == "uniform" else ("mu", "sigma")
+    match = disturbances.match(disturbance)
     return {"product": name, "cases": cases,
             "prestress": {v: prestress_comparison(cases, v, match)
                           for v in ("relaxation_time", "v_p")},
@@ -81,3 +81,25 @@ def plot(result: dict):
     from ..plotting.speeds import plot_speeds
 
     return plot_speeds(result["_results"], result["_disturbance"])
+
+
+REPLICA_ROWS = "cases"
+"""The rows whose replica counts the report shows beside the statistical claims."""
+
+
+def check(config: dict, name: str = NAME, disturbance: str = DISTURBANCE) -> None:
+    if pc := config.get(name):
+        need_scenes(config, f"{name}.scene", [pc["scene"]], [disturbance],
+                    ("speeds", "velocities"))
+
+
+def page(data: dict, name: str = NAME) -> list[str]:
+    """Its section of the results page."""
+    return [f"## Speed relaxation (`{name}`)", "", *table(
+        ["network", "disturbance", "v_p (v0)", "v_p from <v^2> (v0)",
+         "relaxation time (tau0)"],
+        [[label(c["network"]),
+          disturbances.describe(c),
+          c["v_p"], c["v_p_equipartition"], c["relaxation_time"]]
+         for c in data["cases"]]),
+        *[ln for v in (data.get("prestress") or {}).values() for ln in prestress(v)]]

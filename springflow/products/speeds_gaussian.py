@@ -28,3 +28,13 @@ def measure(records: dict, options: dict) -> dict:
 
 
 plot = speeds.plot
+REPLICA_ROWS = speeds.REPLICA_ROWS
+
+
+def check(config: dict) -> None:
+    speeds.check(config, NAME, DISTURBANCE)
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    return speeds.page(data, NAME)

@@ -5,6 +5,7 @@ LAMMPS run of :func:`springflow.numerics.stability_cases`, and how each failure 
 from __future__ import annotations
 
 from .. import layout
+from .page import table
 
 NAME = "stability"
 CATEGORY = "Numerics"
@@ -30,3 +31,11 @@ def plot(result: dict):
     from ..plotting.precision import plot_stability
 
     return plot_stability(result["rows"])
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    return ["## Stiff and extreme cases (`stability`)", "", *table(
+        ["case", "dt (tau0)", "dt limit (tau0)", "outcome", "energy error"],
+        [[r["case"], r["dt"], r["dt_limit"], r["outcome"], r["max_rel_energy_error"]]
+         for r in data["rows"]])]

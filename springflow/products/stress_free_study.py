@@ -4,11 +4,12 @@ stress-free, against V and the number of seven-fold vertices."""
 from __future__ import annotations
 
 from .. import layout
+from .. import networks as _networks
 from ..analysis.stats import binned_fractions, wilson_interval
-from ..config import study_networks
 from ..defaults import FOLDED_RG_OVER_R, N7_BINS, STRESS_FREE_STRAIN
 from ..records import net_spec
 from ..search import METHODS
+from .page import table
 
 NAME = "stress_free_study"
 CATEGORY = "Geometry"
@@ -18,6 +19,13 @@ CAPTION = ('Fraction of amorphous networks that relax stress-free (max strain <=
 """Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"stress_free_fraction": 1.0}
 DEFINITION = f"stress-free: max|l - l0|/l0 <= {STRESS_FREE_STRAIN:g} after relaxation"
+
+
+def study_networks(config: dict) -> list[str]:
+    """Canonical names of the amorphous networks of the stress-free study."""
+    st = config.get("stress_free_study") or {}
+    return [_networks.canonical_name({"kind": "amorphous", "n": n, "seed": s})
+            for n in st.get("sizes", []) for s in st.get("seeds", [])]
 
 
 def enabled(config: dict) -> bool:
@@ -128,3 +136,26 @@ def plot(result: dict):
 
     return plot_stress_free_study(result["networks"], result["by_V"], result["by_n7"],
                                   result["methods"])
+
+
+def extra_networks(config: dict) -> list[str]:
+    """The networks this product builds (beyond the scenes')."""
+    return study_networks(config)
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    return ["## Stress-free amorphous networks (`stress_free_study`)", "", *table(
+        ["V", "networks", "stress-free", "fraction", "95% interval"],
+        [[b["V"], b["networks"], b["stress_free"], b["fraction"],
+          f"{b['ci95_low']:.2f}–{b['ci95_high']:.2f}"]
+         for b in data["by_V"]]),
+        "By method (each within its CPU budget per V):", "", *table(
+        ["method", "V", "tried", "stress-free", "95% interval", "of them folded",
+         "CPU s"],
+        [[m["method"], m["V"], m["tried"], m["stress_free"],
+          f"{m['low']:.2f}–{m['high']:.2f}" if m["tried"] else "–", m.get("folded"),
+          m["cpu_seconds"]]
+         for m in data.get("methods", [])]),
+        f"Folded: R_g below {data.get('folded_rg_over_R')} of the built "
+        "sphere's (a crumpled state, not a polyhedron near the sphere).", ""]

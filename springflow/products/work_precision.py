@@ -8,6 +8,7 @@ from .. import layout, networks
 from ..analysis.precision import fit_slope
 from ..defaults import section
 from ..records import net_spec
+from .page import fmt
 
 NAME = "work_precision"
 CATEGORY = "Numerics"
@@ -62,3 +63,25 @@ def plot(result: dict):
     from ..plotting.precision import plot_work_precision
 
     return plot_work_precision(result["rows"], result["fit"])
+
+
+def extra_networks(config: dict) -> list[str]:
+    """The networks this product builds (beyond the scenes')."""
+    return list((config.get("work_precision") or {}).get("networks", []))
+
+
+def check(config: dict) -> None:
+    from ..config import resolve_all
+
+    if config.get("work_precision"):
+        resolve_all("work_precision.networks", extra_networks(config), config)
+
+
+def page(data: dict) -> list[str]:
+    """Its section of the results page."""
+    fit = data["fit"]
+    return ["## Error against timestep (`work_precision`)", "",
+            f"Exponent of the energy error in dt: {fmt(fit['slope'])} (median over "
+            f"networks and Gamma; range {fmt((fit.get('slope_range') or [None])[0])}–"
+            f"{fmt((fit.get('slope_range') or [None, None])[-1])}); error / dt^2: "
+            f"{fmt(fit.get('error_over_dt2_median'))}.", ""]

@@ -9,90 +9,11 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
-VERDICTS = ("agrees", "disagrees", "not measured", "not comparable")
-
-
-@dataclass(frozen=True)
-class Tolerance:
-    """How close a measurement must be to the paper's value to agree.
-
-    kind: "abs" (|m - p| <= value + 2 u), "rel" (|m - p| <= value |p| + 2 u),
-    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound).
-    """
-
-    kind: str
-    value: float
-
-    def describe(self) -> str:
-        return {"abs": f"|measured - paper| <= {self.value:g} + 2 uncertainty",
-                "rel": f"|measured - paper| <= {self.value:g} x |paper| + 2 uncertainty",
-                "log": f"|log10(measured / paper)| <= {self.value:g}",
-                "max": f"measured <= paper + {self.value:g}"}[self.kind]
-
-
-def verdict(measured: float | None, paper: float, tol: Tolerance,
-            uncertainty: float | None = None) -> tuple[str, str]:
-    """(verdict, reason): 'agrees', 'disagrees' or 'not measured'."""
-    if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
-        return "not measured", "the workflow's products hold no finite value for it"
-    u = 0.0 if uncertainty is None or not math.isfinite(uncertainty) else float(uncertainty)
-    m, p = float(measured), float(paper)
-    if tol.kind == "abs":
-        ok, dev = abs(m - p) <= tol.value + 2 * u, abs(m - p)
-    elif tol.kind == "rel":
-        ok, dev = abs(m - p) <= tol.value * abs(p) + 2 * u, abs(m - p) / abs(p)
-    elif tol.kind == "log":
-        ok = m > 0 and p > 0 and abs(math.log10(m / p)) <= tol.value
-        dev = abs(math.log10(m / p)) if m > 0 and p > 0 else float("inf")
-    elif tol.kind == "max":
-        ok, dev = m <= p + tol.value, m - p
-    else:
-        raise ValueError(f"unknown tolerance kind {tol.kind!r}")
-    if ok:
-        return "agrees", ""
-    return "disagrees", (f"measured {m:.4g} vs paper {p:.4g} (deviation {dev:.3g}) fails "
-                         f"{tol.describe()}")
-
-
-@dataclass(frozen=True)
-class Claim:
-    id: str
-    section: str
-    claim: str
-    paper_value: float
-    tolerance: Tolerance
-    product: str
-    measure: Callable[[dict], tuple[float | None, float | None, str]]
-    note: str = ""
-    readings: Callable[[dict], list[Reading]] | None = None
-    not_comparable: str = ""
-    """Why the paper's value cannot be compared with any measurement (verdict
-    ``not comparable``); its readings still compare what can be."""
-    kind: str | Callable[[dict], str] = "physics"
-    """``identity`` for a claim that holds by construction (V = 10T + 2, f = 0, the
-    curvature of a stress-free network); ``physics`` otherwise; or a function of the
-    products that decides."""
-    """More readings of the claim beside the primary one (``measure`` against
-    ``paper_value``): other definitions of the quantity, or the same measurement against
-    another prediction (e.g. the equipartition value for the run's protocol)."""
-
-
-@dataclass(frozen=True)
-class Reading:
-    """One reading of a claim: a precise definition, its measurement and the value it is
-    judged against (``reference``: the paper's value or a prediction for that reading)."""
-
-    definition: str
-    measured: float | None
-    uncertainty: float | None
-    reference: float
-    tolerance: Tolerance
-    unit: str = ""
-    reference_is: str = "paper"
+from .base import VERDICTS, Claim, Reading, Tolerance, verdict
+from .claims import CLAIMS
+from .render import to_html, to_markdown
 
 
 def _reading_row(r: Reading) -> dict:
@@ -120,27 +41,27 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
     claims = []
     for c in CLAIMS:
         try:
-            m, u, how = c.measure(products)
+            m, u, how = c.measure(products, c)
         except (KeyError, IndexError, TypeError, ValueError) as exc:
             m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
         v, reason = verdict(m, c.paper_value, c.tolerance, u)
         if c.not_comparable:
             v, reason = "not comparable", c.not_comparable
         readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
-                                         c.paper_value, c.tolerance, UNITS[c.id]))]
+                                         c.paper_value, c.tolerance, c.unit))]
         if c.not_comparable:
             readings[0].update(verdict=v, reason=reason)
         if c.readings is not None:
             try:
-                readings += [_reading_row(r) for r in c.readings(products)]
+                readings += [_reading_row(r) for r in c.readings(products, c)]
             except (KeyError, IndexError, TypeError, ValueError) as exc:
                 readings.append({"definition": "further readings", "measured_value": None,
-                                 "uncertainty": None, "unit": UNITS[c.id],
+                                 "uncertainty": None, "unit": c.unit,
                                  "reference_value": None, "reference_is": "",
                                  "tolerance": "", "verdict": "not measured",
                                  "reason": f"{type(exc).__name__}: {exc}"})
         try:
-            kind = c.kind(products) if callable(c.kind) else c.kind
+            kind = c.kind(products, c) if callable(c.kind) else c.kind
         except (KeyError, IndexError, TypeError, ValueError):
             kind = "physics"
         claims.append({"id": c.id, "section": c.section, "claim": c.claim, "kind": kind,
@@ -149,7 +70,7 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
-                       "unit": UNITS[c.id], "product": c.product, "how": how,
+                       "unit": c.unit, "product": c.product, "how": how,
                        "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
                        "verdict": v, "reason": reason, "readings": readings,
@@ -165,18 +86,15 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
 
 def _replicas(products: dict) -> dict:
     """The replica counts behind the statistical claims, per product (min and max)."""
+    from ..products import PRODUCTS
+    from ..products.base import replica_counts
+
     out = {}
-    for name, key in (("crumpling", "collapse"), ("energy_ratio", "cases"),
-                      ("speeds", "cases"), ("speeds_gaussian", "cases")):
-        rows = (products.get(name) or {}).get(key) or []
-        reps = [r["replicas"] for r in rows if "replicas" in r]
-        if reps:
-            out[name] = {"min": min(reps), "max": max(reps), "runs": len(reps)}
+    for name, product in PRODUCTS.items():
+        if (counts := replica_counts(product, products.get(name))) is not None:
+            out[name] = counts
     return out
 
-
-from .claims import CLAIMS, UNITS  # noqa: E402
-from .render import to_html, to_markdown  # noqa: E402
 
 __all__ = ["CLAIMS", "Claim", "Reading", "Tolerance", "build_report", "to_html", "to_markdown",
            "verdict", "write_report"]

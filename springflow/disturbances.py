@@ -1,0 +1,160 @@
+"""The registry of disturbance kinds: every fact about a kind of disturbance lives here.
+
+A *kind* (``uniform``, ``gaussian``, ``breathing``) knows the config keys of a scene's
+``disturbance`` block, how they expand into one case per value (its case labels), how one
+case disturbs a replica (velocities and, for ``breathing``, a displacement), the fields a
+product row carries for it, the keys two cases must share to be compared, and its label in
+figures. Nothing outside this module branches on a disturbance's kind: code asks the
+registry (:func:`cases`, :func:`velocities`, :func:`label`, ...), and an unknown kind is an
+error everywhere.
+
+To add a kind, add a :class:`DisturbanceKind` to :data:`KINDS` and its block to the
+schema's ``disturbance`` (see docs/architecture.md).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def fmt(x: float) -> str:
+    """A value in a case label: 12 significant digits (labels of values closer than that
+    would collide and are refused by :func:`cases`)."""
+    return f"{float(x):.12g}"
+
+
+def _no_displacement(x: np.ndarray, spec: dict) -> np.ndarray:
+    return x
+
+
+def _radial(x: np.ndarray, spec: dict) -> np.ndarray:
+    """Every particle moved radially (from the centroid) by ``amplitude`` l0."""
+    c = x.mean(axis=0)
+    r = x - c
+    return x + float(spec["amplitude"]) * r / np.linalg.norm(r, axis=1, keepdims=True)
+
+
+def _uniform_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
+    from .dynamics.disturbance import uniform
+
+    return uniform(n, float(spec["gamma"]), rng)
+
+
+def _gaussian_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
+    from .dynamics.disturbance import gaussian_speed
+
+    return gaussian_speed(n, float(spec["mu"]), float(spec["sigma"]), rng)
+
+
+def _zero_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
+    return np.zeros((n, 3))
+
+
+@dataclass(frozen=True)
+class DisturbanceKind:
+    """One kind of disturbance.
+
+    Attributes
+    ----------
+    kind : the ``kind`` value of a scene's ``disturbance`` block
+    expand : the block -> [(case label, case spec)], one per value
+    velocities : (n, case spec, Generator) -> (n, 3) initial velocities, v0
+    displace : (positions, case spec) -> positions of the disturbed start, l0
+    match : the case keys two runs must share to be compared (prestress comparisons)
+    label : case spec -> its label in figures (mathtext)
+    text : case spec (or a product row holding its ``match`` keys) -> plain-text label
+    """
+
+    kind: str
+    expand: Callable[[dict], list[tuple[str, dict]]]
+    velocities: Callable[[int, dict, np.random.Generator], np.ndarray]
+    match: tuple[str, ...]
+    label: Callable[[dict], str]
+    text: Callable[[dict], str]
+    displace: Callable[[np.ndarray, dict], np.ndarray] = _no_displacement
+
+    def fields(self, spec: dict) -> dict:
+        """The case's values a product row carries (its ``match`` keys)."""
+        return {k: spec[k] for k in self.match}
+
+
+KINDS: dict[str, DisturbanceKind] = {
+    k.kind: k for k in (
+        DisturbanceKind(
+            kind="uniform",
+            expand=lambda d: [(f"gamma{fmt(g)}", {"kind": "uniform", "gamma": float(g)})
+                              for g in d["gamma"]],
+            velocities=_uniform_v, match=("gamma",),
+            label=lambda s: rf"$\Gamma$ = {s['gamma']:g}",
+            text=lambda s: f"Gamma = {s['gamma']:g}"),
+        DisturbanceKind(
+            kind="gaussian",
+            expand=lambda d: [(f"mu{fmt(mu)}_sigma{fmt(r * mu)}",
+                               {"kind": "gaussian", "mu": float(mu), "sigma": float(r * mu)})
+                              for mu in d["mu"] for r in d["sigma_over_mu"]],
+            velocities=_gaussian_v, match=("mu", "sigma"),
+            label=lambda s: rf"$\mu$ = {s['mu']:g}, $\sigma$ = {s['sigma']:g}",
+            text=lambda s: f"mu = {s['mu']:g}, sigma = {s['sigma']:g}"),
+        DisturbanceKind(
+            kind="breathing",
+            expand=lambda d: [(f"breathe{fmt(a)}", {"kind": "breathing",
+                                                    "amplitude": float(a)})
+                              for a in d["amplitude"]],
+            velocities=_zero_v, displace=_radial, match=("amplitude",),
+            label=lambda s: f"radial amplitude {s['amplitude']:g} $l_0$",
+            text=lambda s: f"radial amplitude {s['amplitude']:g} l0"),
+    )
+}
+"""Every disturbance kind springflow runs, by ``kind``."""
+
+
+def kind_of(spec: dict) -> DisturbanceKind:
+    """The registered kind of a disturbance block or case spec; ValueError for any other."""
+    kind = (spec or {}).get("kind")
+    if kind not in KINDS:
+        raise ValueError(f"disturbance kind must be {', '.join(KINDS)}, got {kind!r}")
+    return KINDS[kind]
+
+
+def cases(block: dict) -> list[tuple[str, dict]]:
+    """[(case label, case spec)] of a scene's ``disturbance`` block."""
+    return kind_of(block).expand(block)
+
+
+def velocities(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
+    """Velocities of one replica of ``n`` particles for the case ``spec`` (v0)."""
+    return kind_of(spec).velocities(n, spec, rng)
+
+
+def displace(positions: np.ndarray, spec: dict) -> np.ndarray:
+    """The disturbed start's positions for the case ``spec`` (l0)."""
+    return kind_of(spec).displace(positions, spec)
+
+
+def label(spec: dict) -> str:
+    """The case's label in figures."""
+    return kind_of(spec).label(spec)
+
+
+def fields(spec: dict) -> dict:
+    """The case's values a product row carries ({gamma} or {mu, sigma} or {amplitude})."""
+    return kind_of(spec).fields(spec)
+
+
+def match(kind: str) -> tuple[str, ...]:
+    """The keys two cases of ``kind`` must share to be compared."""
+    return kind_of({"kind": kind}).match
+
+
+def describe(row: dict) -> str:
+    """Plain-text label of the disturbance of a product row (a case spec, or a row that
+    carries one kind's ``match`` keys, as the products' case rows do)."""
+    if "kind" in row and row["kind"] in KINDS:
+        return KINDS[row["kind"]].text(row)
+    for k in KINDS.values():
+        if all(key in row for key in k.match):
+            return k.text(row)
+    raise ValueError(f"no disturbance kind matches the keys {sorted(row)}")

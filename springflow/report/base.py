@@ -1,0 +1,141 @@
+"""What a claim is: its record, its readings, its tolerance and the verdict rule.
+
+A claim is one record (:class:`Claim`): the paper's words and section, the paper's value,
+its unit and tolerance, its kind, the claims it depends on, the product and the network it
+reads, how its primary reading is measured and its further readings. The claims
+themselves are data in :mod:`.claims`, one module per section of the paper.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+VERDICTS = ("agrees", "disagrees", "not measured", "not comparable")
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """How close a measurement must be to the paper's value to agree.
+
+    kind: "abs" (|m - p| <= value + 2 u), "rel" (|m - p| <= value |p| + 2 u),
+    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound).
+    """
+
+    kind: str
+    value: float
+
+    def describe(self) -> str:
+        return {"abs": f"|measured - paper| <= {self.value:g} + 2 uncertainty",
+                "rel": f"|measured - paper| <= {self.value:g} x |paper| + 2 uncertainty",
+                "log": f"|log10(measured / paper)| <= {self.value:g}",
+                "max": f"measured <= paper + {self.value:g}"}[self.kind]
+
+
+def verdict(measured: float | None, paper: float, tol: Tolerance,
+            uncertainty: float | None = None) -> tuple[str, str]:
+    """(verdict, reason): 'agrees', 'disagrees' or 'not measured'."""
+    if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
+        return "not measured", "the workflow's products hold no finite value for it"
+    u = 0.0 if uncertainty is None or not math.isfinite(uncertainty) else float(uncertainty)
+    m, p = float(measured), float(paper)
+    if tol.kind == "abs":
+        ok, dev = abs(m - p) <= tol.value + 2 * u, abs(m - p)
+    elif tol.kind == "rel":
+        ok, dev = abs(m - p) <= tol.value * abs(p) + 2 * u, abs(m - p) / abs(p)
+    elif tol.kind == "log":
+        ok = m > 0 and p > 0 and abs(math.log10(m / p)) <= tol.value
+        dev = abs(math.log10(m / p)) if m > 0 and p > 0 else float("inf")
+    elif tol.kind == "max":
+        ok, dev = m <= p + tol.value, m - p
+    else:
+        raise ValueError(f"unknown tolerance kind {tol.kind!r}")
+    if ok:
+        return "agrees", ""
+    return "disagrees", (f"measured {m:.4g} vs paper {p:.4g} (deviation {dev:.3g}) fails "
+                         f"{tol.describe()}")
+
+
+Measure = Callable[["dict", "Claim"], tuple[float | None, float | None, str]]
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One quantitative claim of the paper, as one record.
+
+    ``measure(products, claim)`` gives the primary reading (measured, uncertainty, how)
+    against ``paper_value``; ``readings(products, claim)`` the further readings. Both read
+    the claim's own fields (``network``, ``params``, ``paper_value``), so each fact is
+    stated once, here.
+    """
+
+    id: str
+    section: str
+    claim: str
+    paper_value: float
+    unit: str
+    """The unit of the paper value and the measurement (l0, tau0 = sqrt(m/k0), v0)."""
+    tolerance: Tolerance
+    product: str
+    measure: Measure
+    note: str = ""
+    readings: Callable[[dict, Claim], list[Reading]] | None = None
+    """More readings of the claim beside the primary one (``measure`` against
+    ``paper_value``): other definitions of the quantity, or the same measurement against
+    another prediction (e.g. the equipartition value for the run's protocol)."""
+    not_comparable: str = ""
+    """Why the paper's value cannot be compared with any measurement (verdict
+    ``not comparable``); its readings still compare what can be."""
+    kind: str | Callable[[dict, Claim], str] = "physics"
+    """``identity`` for a claim that holds by construction (V = 10T + 2, f = 0, the
+    curvature of a stress-free network); ``convergence`` for a value a stop criterion or
+    tolerance of the workflow fixes; ``physics`` otherwise; or a function of the products
+    that decides."""
+    network: dict | None = None
+    """The spec of the network the claim is about (its name: :attr:`network_name`)."""
+    params: dict = field(default_factory=dict)
+    """The claim's own parameters (e.g. ``gamma``), read by its measure and readings."""
+    quote: str = ""
+    """The paper's sentence, verbatim (filled by the verdicts work)."""
+    statistic: str = ""
+    """The statistic and sample the paper used."""
+    depends_on: tuple[str, ...] = ()
+    """Ids of the claims whose measurements this one reuses (not independent)."""
+
+    @property
+    def network_name(self) -> str | None:
+        """The canonical name of :attr:`network` (``regular_p7_q0``)."""
+        from ..networks import canonical_name
+
+        return None if self.network is None else canonical_name(self.network)
+
+
+GAMMA_RTOL = 1e-9
+"""Two disturbance strengths this close (relative) are one case."""
+
+
+def same_gamma(a: float, b: float) -> bool:
+    """Whether two Gamma values name the same case (the one rule of the report)."""
+    return math.isclose(float(a), float(b), rel_tol=GAMMA_RTOL, abs_tol=1e-15)
+
+
+def get(products: dict, name: str) -> dict:
+    """A product's JSON; KeyError (the claim is not measured) when it is absent."""
+    if name not in products:
+        raise KeyError(name)
+    return products[name]
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of a claim: a precise definition, its measurement and the value it is
+    judged against (``reference``: the paper's value or a prediction for that reading)."""
+
+    definition: str
+    measured: float | None
+    uncertainty: float | None
+    reference: float
+    tolerance: Tolerance
+    unit: str = ""
+    reference_is: str = "paper"

@@ -1,0 +1,159 @@
+"""Claims of the paper's Sec. III C on crumpling: the collapse time tau_c of (7,0), the
+critical strength Gamma_c of each family and the critical bond strain."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...defaults import DEFAULTS
+from ..base import Claim, Reading, Tolerance, get, same_gamma
+
+REGULAR_7_0 = {"kind": "regular", "p": 7, "q": 0}
+TAU_C_TOLERANCE = Tolerance("rel", 0.3)
+GAMMA_C_RATIO = 1.2
+STRAIN_TOLERANCE = Tolerance("abs", 0.005)
+
+
+def _collapse(p, c):
+    """The claim's network's collapse row at the claim's Gamma, or None."""
+    for row in get(p, "crumpling")["collapse"]:
+        if row["name"] == c.network_name and same_gamma(row["gamma"], c.params["gamma"]):
+            return row
+    return None
+
+
+def _tau_c(p, c):
+    row = _collapse(p, c)
+    if row is None:
+        return None, None, "not run"
+    lo, hi = row["ci_low"], row["ci_high"]
+    u = None if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(hi)) \
+        else (hi - lo) / 4
+    return row["median_tau_c"], u, (f"(7,0), Kaplan-Meier median of {row['replicas']} "
+                                    f"replicas, {row['collapsed']} collapsed within "
+                                    f"{row['window']:g}")
+
+
+def _tau_c_readings(p, c):
+    """Every reading of tau_c, each with the paper's statistic (mean over the collapsed
+    replicas) and the Kaplan-Meier median."""
+    row = _collapse(p, c)
+    if row is None or "tau_c_by_reading" not in row:
+        return []
+    paper, tol, unit = c.paper_value, c.tolerance, c.unit
+    out = []
+    for key, rd in row["tau_c_by_reading"].items():
+        plateau = rd.get("plateau", DEFAULTS["crumpling"]["plateau"])
+        what = ("the onset-to-end duration (deepest crossing minus the last time above "
+                f"{plateau:g})" if key == "onset_to_end"
+                else f"the first time R_g^2/R^2 < {key}")
+        sd = rd["sd_collapsed"] if rd["sd_collapsed"] is not None else float("nan")
+        n = max(rd["collapsed"], 1)
+        out.append(Reading(f"{what}: mean over the {rd['collapsed']} of {rd['replicas']} "
+                           "replicas collapsed (the paper's statistic)",
+                           rd["mean_collapsed"], sd / math.sqrt(n), paper, tol, unit))
+        lo, hi = rd["km_low"], rd["km_high"]
+        u = (hi - lo) / 4 if lo is not None and hi is not None and \
+            math.isfinite(lo) and math.isfinite(hi) else None
+        out.append(Reading(f"{what}: Kaplan-Meier median (censored at {rd['window']:g})",
+                           rd["km_median"], u, paper, tol, unit))
+        out.append(Reading(f"{what}: restricted mean up to {rd['window']:g}",
+                           rd["restricted_mean"], None, paper, tol, unit))
+    return out
+
+
+def _gamma_c_ratio(p, c):
+    g = get(p, "crumpling")["gamma_c"]
+    if "regular" not in g or "amorphous" not in g:
+        return None, None, ""
+    bound = " (amorphous Gamma_c is an upper bound: the ratio is a lower bound)" if g[
+        "amorphous"].get("upper_bound") else ""
+    return g["regular"]["gamma_c"] / g["amorphous"]["gamma_c"], None, (
+        f"Gamma_c regular {g['regular']['gamma_c']:.3g} / amorphous "
+        f"{g['amorphous']['gamma_c']:.3g}{bound}")
+
+
+def _gamma_c_ratio_readings(p, c):
+    rows = get(p, "crumpling").get("gamma_c_readings") or []
+    fam = {(r.get("family"), r["reading"], r["threshold"]): r for r in rows if "family" in r}
+    out = []
+    for (f, reading, thr), r in sorted(fam.items(), key=lambda x: str(x[0])):
+        if f != "regular":
+            continue
+        a = fam.get(("amorphous", reading, thr))
+        if a is None or not r["gamma_c"] or not a["gamma_c"]:
+            out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous",
+                               None, None, c.paper_value, c.tolerance, c.unit))
+            continue
+        ratio = r["gamma_c"] / a["gamma_c"]
+        u = None
+        if r.get("interval") and a.get("interval"):
+            rel = np.hypot((r["high"] - r["low"]) / 4 / r["gamma_c"],
+                           (a["high"] - a["low"]) / 4 / a["gamma_c"])
+            u = ratio * rel
+        note = "" if a["bracketed"] and r["bracketed"] else " (grid does not bracket 1/2)"
+        out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous{note}",
+                           ratio, u, c.paper_value, c.tolerance, c.unit))
+    return out
+
+
+def _critical_strain(p, c):
+    g = get(p, "crumpling")["gamma_c"].get(c.params["family"])
+    if not g:
+        return None, None, ""
+    bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
+    return float(np.sqrt(1 / 6) * g["gamma_c"]), None, (
+        f"sqrt(1/6) Gamma_c, Gamma_c = {g['gamma_c']:.3g}{bound}")
+
+
+def _critical_strain_readings(p, c):
+    """sqrt(1/6) Gamma_c under each Gamma_c reading, and the rms bond strain measured from
+    bond lengths (against the relaxed lengths) at the grid Gamma nearest Gamma_c."""
+    family, paper, tol, unit = c.params["family"], c.paper_value, c.tolerance, c.unit
+    cp = get(p, "crumpling")
+    out = []
+    for r in cp.get("gamma_c_readings") or []:
+        if r.get("family") == family and r["threshold"] == "0.5":
+            gc = r["gamma_c"]
+            out.append(Reading(f"sqrt(1/6) Gamma_c, Gamma_c from {r['reading']} (tau_c "
+                               "threshold 0.5)", None if gc is None else
+                               float(np.sqrt(1 / 6) * gc), None, paper, tol, unit))
+    g = cp["gamma_c"].get(family, {}).get("gamma_c")
+    rows = [row for row in cp["collapse"] if row["family"] == family
+            and (row.get("rms_bond_strain") or {}).get("mean") is not None]
+    if g is not None and rows:
+        near = min({row["gamma"] for row in rows}, key=lambda x: abs(x - g))
+        v = [row["rms_bond_strain"]["mean"] for row in rows if row["gamma"] == near]
+        out.append(Reading(f"rms bond strain from bond lengths against the relaxed "
+                           f"lengths, t >= 100 before collapse (R_g^2/R^2 < 0.5), "
+                           f"Gamma = {near:g} (nearest "
+                           f"Gamma_c = {g:.3g}), {len(v)} networks", float(np.mean(v)),
+                           None, paper, tol, unit))
+    else:
+        out.append(Reading("rms bond strain from bond lengths (needs the frames "
+                           "observable in the family's crumpling scenes)", None, None,
+                           paper, tol, unit))
+    return out
+
+
+CLAIMS = [
+    Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
+          1500.0, "tau0", TAU_C_TOLERANCE, "crumpling", _tau_c, readings=_tau_c_readings,
+          network=REGULAR_7_0, params={"gamma": 0.13}),
+    Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300", 300.0,
+          "tau0", TAU_C_TOLERANCE, "crumpling", _tau_c, readings=_tau_c_readings,
+          network=REGULAR_7_0, params={"gamma": 0.16}),
+    Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
+          "amorphous ones", GAMMA_C_RATIO, "1 (ratio)", Tolerance("abs", 0.1), "crumpling",
+          _gamma_c_ratio, readings=_gamma_c_ratio_readings),
+    Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
+          0.04, "1 (strain)", STRAIN_TOLERANCE, "crumpling", _critical_strain,
+          readings=_critical_strain_readings, params={"family": "amorphous"},
+          depends_on=("gamma_c_ratio",)),
+    Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
+          0.048, "1 (strain)", STRAIN_TOLERANCE, "crumpling", _critical_strain,
+          readings=_critical_strain_readings, params={"family": "regular"},
+          depends_on=("gamma_c_ratio",)),
+]

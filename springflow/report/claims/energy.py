@@ -1,0 +1,132 @@
+"""Claims of the paper's Sec. III C on energies: E_K/E_P at late times and the bond-strain
+law."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import networks
+from ..base import Claim, Reading, Tolerance, get, same_gamma
+
+RATIO_TOL = Tolerance("abs", 0.01)
+REGULAR_7_3 = {"kind": "regular", "p": 7, "q": 3}
+AMORPHOUS_1000 = {"kind": "amorphous", "n": 1000, "seed": 1}
+STRAIN_LAW_MIN_GAMMA = 0.01
+"""The primary strain-law reading pools the runs with Gamma >= this (below, harmonic)."""
+
+
+def _paper_ratio(spec: dict) -> float:
+    """The paper's late E_K/E_P, V/(V - 2), for the network of ``spec``."""
+    V = networks.size(spec)
+    return V / (V - 2)
+
+
+def _case(p, name, gamma, protocol="none"):
+    for c in get(p, "energy_ratio")["cases"]:
+        if c["name"] == name and same_gamma(c["gamma"], gamma) and \
+                c.get("remove_momentum", "none") == protocol:
+            return c
+    return None
+
+
+def _ratio(p, claim):
+    name, gamma = claim.network_name, claim.params["gamma"]
+    c = _case(p, name, gamma)
+    if c is None:
+        return None, None, ""
+    return c["late_ratio"], c["late_ratio_err"], (
+        f"{name}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)")
+
+
+def _ratio_readings(p, claim):
+    """The late ratio against each equipartition reading, momentum removed, the raw
+    ratio, the harmonic regime, and (amorphous) a stress-free network."""
+    name, gamma = claim.network_name, claim.params["gamma"]
+    c = _case(p, name, gamma)
+    if c is None:
+        return []
+    u = claim.unit
+    out = [Reading("same runs, against the equipartition value for no momentum removal "
+                   "(V + 2)/(V - 2)", c["late_ratio"], c["late_ratio_err"],
+                   c["predicted_equipartition"], RATIO_TOL, u, "equipartition, protocol"),
+           Reading("same runs, against 1 + 2 K_rb/(E0 - K_rb) from each replica's "
+                   "measured rigid-body kinetic energy", c["late_ratio"],
+                   c["late_ratio_err"], c["predicted_from_rigid_body"], RATIO_TOL, u,
+                   "per-replica harmonic prediction"),
+           Reading("raw <E_K>/<E_P> (E_P with the energy stored in the relaxed network)",
+                   c["late_ratio_raw"], c["late_ratio_err"], c["paper_prediction"],
+                   RATIO_TOL, u, "paper")]
+    nm = _case(p, name, gamma, "linear+angular")
+    if nm is not None:
+        out.append(Reading("linear and angular momentum removed, against 1 (harmonic)",
+                           nm["late_ratio"], nm["late_ratio_err"],
+                           nm["predicted_equipartition"], RATIO_TOL, u,
+                           "equipartition, protocol"))
+    own = sorted((x for x in get(p, "energy_ratio")["cases"] if x["name"] == name
+                  and x.get("remove_momentum", "none") == "none"), key=lambda x: x["gamma"])
+    if own and own[0]["gamma"] < gamma:
+        lo = own[0]
+        out.append(Reading(f"harmonic regime: Gamma = {lo['gamma']:g}, against the "
+                           "per-replica harmonic prediction", lo["late_ratio"],
+                           lo["late_ratio_err"], lo["predicted_from_rigid_body"],
+                           RATIO_TOL, u, "per-replica harmonic prediction"))
+    if networks.family(c["network"]) == "amorphous" and not c["stress_free"]:
+        sf = next((x for x in get(p, "energy_ratio")["cases"]
+                   if networks.family(x["network"]) == "amorphous" and x["stress_free"]
+                   and same_gamma(x["gamma"], gamma)
+                   and x.get("remove_momentum", "none") == "none"), None)
+        if sf is not None:
+            out.append(Reading(f"a stress-free amorphous network ({sf['name']}, V = "
+                               f"{sf['V']}), Gamma = {gamma:g}, against V/(V - 2)",
+                               sf["late_ratio"], sf["late_ratio_err"],
+                               sf["paper_prediction"], RATIO_TOL, u, "paper"))
+    return out
+
+
+def _strain_mean(rows, key="ratio_to_predicted"):
+    v = np.array([r[key] for r in rows])
+    return float(v.mean()), float(v.std() / np.sqrt(len(v))) if len(v) > 1 else None
+
+
+def _strain_law(p, c):
+    rows = [r for r in get(p, "energy_ratio")["strain_law"]
+            if r["gamma"] >= STRAIN_LAW_MIN_GAMMA]
+    m, u = _strain_mean(rows)
+    return m, u, (f"mean measured/predicted over {len(rows)} runs with Gamma >= "
+                  f"{STRAIN_LAW_MIN_GAMMA:g}, <dl^2> = 2 <E_P - E_min>/(k0 E)")
+
+
+def _strain_readings(p, c):
+    rows = get(p, "energy_ratio")["strain_law"]
+    g0 = STRAIN_LAW_MIN_GAMMA
+    tol, unit, out = c.tolerance, c.unit, []
+    for label, sel in (("every Gamma", rows),
+                       (f"Gamma < {g0:g} (harmonic regime)", [r for r in rows
+                                                             if r["gamma"] < g0]),
+                       (f"stress-free networks, Gamma >= {g0:g}",
+                        [r for r in rows if r["gamma"] >= g0 and r.get("stress_free")])):
+        if sel:
+            m, u = _strain_mean(sel)
+            out.append(Reading(f"{label}: mean measured/predicted over {len(sel)} runs", m, u,
+                               c.paper_value, tol, unit))
+    raw = [r for r in rows if r["gamma"] >= g0 and "mean_sq_strain_raw" in r]
+    if raw:
+        v = np.array([r["mean_sq_strain_raw"] / r["predicted"] for r in raw])
+        out.append(Reading(f"raw: <dl^2> from E_P with the stored prestress energy, Gamma >= "
+                           f"{g0:g}", float(v.mean()), float(v.std() / np.sqrt(len(v))),
+                           c.paper_value, tol, unit))
+    return out
+
+
+CLAIMS = [
+    Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
+          _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, "energy_ratio", _ratio,
+          readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01}),
+    Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
+          _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, "energy_ratio", _ratio,
+          readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1}),
+    Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
+          "1 (ratio)", Tolerance("abs", 0.05), "energy_ratio", _strain_law,
+          "measured/predicted ratio", readings=_strain_readings,
+          depends_on=("ek_ep_regular", "ek_ep_amorphous")),
+]

@@ -1,0 +1,38 @@
+"""Claims of the paper's Sec. II on the integrator: energy conservation at its dt."""
+
+from __future__ import annotations
+
+from ..base import Claim, Reading, Tolerance, get
+
+PAPER_DT = 1e-4
+"""The paper's timestep (tau0)."""
+
+
+def _energy_measured_at_paper_dt(p, c):
+    rows = get(p, "work_precision").get("paper_dt") or []
+    if not rows:
+        return _energy_at_paper_dt(p, c)
+    r = max(rows, key=lambda r: r["max_rel_energy_error"])
+    return r["max_rel_energy_error"], None, (
+        f"measured: {r['name']}, Gamma = {r['gamma']:g}, dt = {r['dt']:g}, {r['steps']} steps, "
+        "max|E(t) - E0|/(E0 - E_min)")
+
+
+def _energy_readings(p, c):
+    m, u, how = _energy_at_paper_dt(p, c)
+    return [Reading(f"extrapolated: {how}", m, u, c.paper_value, c.tolerance, c.unit)]
+
+
+def _energy_at_paper_dt(p, c):
+    wp = get(p, "work_precision")
+    k = wp["fit"]["error_over_dt2_median"]
+    lo, hi = min(r["dt"] for r in wp["rows"]), max(r["dt"] for r in wp["rows"])
+    return k * PAPER_DT ** 2, None, (f"{k:.3g} dt^2 at dt = 1e-4, extrapolated from dt = "
+                                     f"{lo:g}-{hi:g} (slope {wp['slope']:.3f})")
+
+
+CLAIMS = [
+    Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
+          "(1e-6 %)", 1e-8, "1 (relative)", Tolerance("log", 1.0), "work_precision",
+          _energy_measured_at_paper_dt, readings=_energy_readings),
+]

@@ -1,0 +1,148 @@
+"""Claims of the paper's Sec. III B: the bound omega_M of the kinetic-energy spectrum and
+the breathing-mode frequency omega_g."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import networks
+from ..base import Claim, Reading, Tolerance, get
+
+SMALL_GAMMA = 0.01
+"""The primary period_M reading pools Gamma <= this."""
+GAMMA_LOW, GAMMA_HIGH = 1e-6, 0.2
+"""The ends of the paper's Gamma range for "insensitive to Gamma"."""
+BREATHING_AMPLITUDE = 0.01
+"""The radial amplitude (l0) of the primary omega_g reading."""
+
+
+def _g(x: float) -> str:
+    """A Gamma in a reading's text: 0.2, 1e-6."""
+    return f"{x:g}".replace("e-0", "e-")
+
+
+def _period(p, pred):
+    t = [r for r in get(p, "spectra")["table"] if pred(r)]
+    return np.array([r["period_M"] for r in t])
+
+
+def _period_small_gamma(p, c):
+    v = _period(p, lambda r: r["gamma"] <= SMALL_GAMMA)
+    how = f"median (std) over {len(v)} networks x Gamma <= {SMALL_GAMMA:g}"
+    return float(np.median(v)), float(v.std()), how
+
+
+def _period_gamma_ratio(p, c):
+    hi = _period(p, lambda r: r["gamma"] >= GAMMA_HIGH)
+    lo = _period(p, lambda r: r["gamma"] <= GAMMA_LOW)
+    how = f"median period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)}"
+    return float(np.median(hi) / np.median(lo)), None, how
+
+
+def _cut_periods(p, pred, cut):
+    t = [r for r in get(p, "spectra")["table"] if pred(r) and "period_M_by_cut" in r]
+    return np.array([r["period_M_by_cut"][cut] for r in t if cut in r["period_M_by_cut"]])
+
+
+def _cuts(p):
+    t = get(p, "spectra")["table"]
+    return list(t[0].get("period_M_by_cut", {})) if t else []
+
+
+def _t_i_period(p, gamma_pred):
+    """2 pi / omega_M from the T_i statistics of the main spectra runs."""
+    out = []
+    for c in get(p, "spectra")["cases"]:
+        ti = c.get("omega_M_from_T_i") or {}
+        if gamma_pred(c["gamma"]) and ti.get("median"):
+            out.append((c, 2 * np.pi / ti["median"]))
+    return out
+
+
+def _period_readings(p, claim):
+    out = []
+    for cut in _cuts(p):
+        v = _cut_periods(p, lambda r: r["gamma"] <= SMALL_GAMMA, cut)
+        if len(v):
+            out.append(Reading(f"amplitude cut {cut}: median period over {len(v)} networks x "
+                               f"Gamma <= {SMALL_GAMMA:g}", float(np.median(v)),
+                               float(v.std()), claim.paper_value, claim.tolerance, claim.unit))
+    for c, per in _t_i_period(p, lambda g: g <= SMALL_GAMMA):
+        fine = "" if c["omega_M_from_T_i"].get("fine_enough") else " (sampled coarser than 0.01)"
+        out.append(Reading(f"T_i statistics: median separation of E_K maxima, {c['name']}, "
+                           f"Gamma = {c['gamma']:g}{fine}", per, None, claim.paper_value,
+                           claim.tolerance, claim.unit))
+    return out
+
+
+def _gamma_ratio_readings(p, claim):
+    out = []
+    for cut in _cuts(p):
+        hi = _cut_periods(p, lambda r: r["gamma"] >= GAMMA_HIGH, cut)
+        lo = _cut_periods(p, lambda r: r["gamma"] <= GAMMA_LOW, cut)
+        if len(hi) and len(lo):
+            out.append(Reading(f"amplitude cut {cut}: median period at Gamma = {_g(GAMMA_HIGH)} "
+                               f"over Gamma = {_g(GAMMA_LOW)}",
+                               float(np.median(hi) / np.median(lo)), None, claim.paper_value,
+                               claim.tolerance, claim.unit))
+    ti = _t_i_period(p, lambda g: True)
+    hi = [per for c, per in ti if c["gamma"] >= GAMMA_HIGH]
+    lo = [per for c, per in ti if c["gamma"] <= GAMMA_LOW]
+    if hi and lo:
+        out.append(Reading(f"T_i statistics of the main runs: period at Gamma = {_g(GAMMA_HIGH)} "
+                           f"over Gamma = {_g(GAMMA_LOW)}", float(np.median(hi) / np.median(lo)),
+                           None, claim.paper_value, claim.tolerance, claim.unit))
+    return out
+
+
+def _period_regularity_ratio(p, c):
+    am = _period(p, lambda r: networks.family(r["network"]) == "amorphous"
+                 and r["gamma"] <= SMALL_GAMMA)
+    rg = _period(p, lambda r: networks.family(r["network"]) == "regular"
+                 and r["gamma"] <= SMALL_GAMMA)
+    return float(np.median(am) / np.median(rg)), None, \
+        f"amorphous over regular, Gamma <= {SMALL_GAMMA:g}"
+
+
+def _omega_g(p, c):
+    b = sorted(get(p, "spectra")["breathing"],
+               key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
+    return (b[0]["omega_g"], None, f"{b[0]['name']}: highest peak of the R_g(t) spectrum, "
+            f"radial start of {b[0]['amplitude']:g} l0") if b else (None, None, "")
+
+
+def _omega_g_readings(p, claim):
+    out = []
+    tol, unit, ref = claim.tolerance, claim.unit, claim.paper_value
+    rows = sorted(get(p, "spectra")["breathing"], key=lambda r: r["amplitude"])
+    for b in rows:
+        out.append(Reading(f"R_g spectrum, radial amplitude {b['amplitude']:g} l0",
+                           b["omega_g"], None, ref, tol, unit))
+        if b.get("omega_from_ek_spectrum") is not None:
+            out.append(Reading(f"E_K spectrum / 2 (E_K oscillates at twice a mode frequency), "
+                               f"amplitude {b['amplitude']:g}", b["omega_from_ek_spectrum"],
+                               None, ref, tol, unit))
+    if rows and rows[0].get("hessian_radial_modes"):
+        for k, m in enumerate(rows[0]["hessian_radial_modes"]):
+            out.append(Reading(f"Hessian mode with the {k + 1}. largest overlap with a uniform "
+                               f"radial displacement (overlap {m['overlap']:.3f})",
+                               m["omega"], None, ref, tol, unit))
+    if rows and rows[0].get("hessian_breathing_rayleigh") is not None:
+        out.append(Reading("Rayleigh quotient of the uniform radial displacement",
+                           rows[0]["hessian_breathing_rayleigh"], None, ref, tol, unit))
+    return out
+
+
+CLAIMS = [
+    Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
+          "networks", 1.4, "tau0", Tolerance("abs", 0.1), "spectra", _period_small_gamma,
+          readings=_period_readings),
+    Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
+          "1 (ratio)", Tolerance("abs", 0.1), "spectra", _period_gamma_ratio,
+          readings=_gamma_ratio_readings),
+    Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
+          "1 (ratio)", Tolerance("abs", 0.1), "spectra", _period_regularity_ratio),
+    Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)", 0.86,
+          "1/tau0", Tolerance("rel", 0.1), "spectra", _omega_g, readings=_omega_g_readings,
+          network={"kind": "regular", "p": 7, "q": 0}),
+]

@@ -1,0 +1,90 @@
+"""Claims of the paper's Sec. III D and Appendix: the most probable speed and the
+relaxation of the speed distribution to Maxwell-Boltzmann."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ... import networks
+from ..base import Claim, Reading, Tolerance, get, same_gamma
+
+VP_GAMMA = 0.1
+"""The Gamma of the paper's v_p values."""
+PAPER_VP = {"regular": 15.99, "amorphous": 15.96}
+"""The paper's v_p on (10,0) and on the amorphous network at Gamma = 0.1 (no unit)."""
+RELAX_TOL = Tolerance("log", 0.3)
+
+
+def _vp(p, claim):
+    for c in get(p, "speeds")["cases"]:
+        if networks.family(c["network"]) == "regular" and same_gamma(c["gamma"], VP_GAMMA):
+            return c["v_p"], None, f"{c['name']}, Gamma = {VP_GAMMA:g}, v0 units"
+    return None, None, ""
+
+
+def _vp_readings(p, claim):
+    """Unit-free comparisons the paper's statements imply: v_p against its equipartition
+    value from the disturbance energy, and regular against amorphous."""
+    cases = [c for c in get(p, "speeds")["cases"] if same_gamma(c.get("gamma", -1), VP_GAMMA)]
+    out = []
+    for c in cases:
+        e = c.get("disturbance_energy_per_particle")
+        if e:
+            # half the disturbance energy kinetic: <v^2> = E0/V, v_p = sqrt(2 <v^2> / 3)
+            ref = math.sqrt(2 * e / 3)
+            out.append(Reading(f"{c['name']}, Gamma = {VP_GAMMA:g}: v_p / sqrt(2 E0 / 3V) "
+                               "(equipartition of the disturbance energy, half kinetic)",
+                               c["v_p"] / ref, None, 1.0, Tolerance("rel", 0.05), "1 (ratio)",
+                               "equipartition"))
+    reg = [c for c in cases if networks.family(c["network"]) == "regular"]
+    am = [c for c in cases if networks.family(c["network"]) == "amorphous"]
+    if reg and am:
+        r, a = PAPER_VP["regular"], PAPER_VP["amorphous"]
+        out.append(Reading(f"v_p regular / amorphous ({reg[0]['name']} / {am[0]['name']}), "
+                           f"Gamma = {VP_GAMMA:g}; paper {r} / {a}",
+                           reg[0]["v_p"] / am[0]["v_p"], None, r / a, Tolerance("rel", 0.02),
+                           "1 (ratio)", "paper"))
+    return out
+
+
+def _relax_time_readings(p, claim):
+    cases = get(p, claim.product)["cases"]
+    out = []
+    for key, label in (("gof_time", "the time after which a chi-square test against "
+                                    "Maxwell-Boltzmann (v_p from the kinetic energy) "
+                                    "rejects at 5% in at most 5% of the frames"),
+                       ("noise_floor_time", "the time delta_f reaches its noise floor")):
+        v = np.array([c[key] for c in cases if c.get(key) is not None], float)
+        v = v[np.isfinite(v)]
+        if len(v):
+            out.append(Reading(f"{label}: median over {len(v)} cases", float(np.median(v)),
+                               float(v.std()), claim.paper_value, claim.tolerance,
+                               claim.unit))
+        else:
+            out.append(Reading(label, None, None, claim.paper_value, claim.tolerance,
+                               claim.unit))
+    return out
+
+
+def _relax_time(p, claim):
+    v = np.array([c["relaxation_time"] for c in get(p, claim.product)["cases"]])
+    return float(np.median(v)), float(v.std()), f"median (std) over {len(v)} cases"
+
+
+CLAIMS = [
+    Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", PAPER_VP["regular"],
+          "v0 = l0/tau0", Tolerance("rel", 0.05), "speeds", _vp,
+          "the paper states no unit for v_p",
+          not_comparable="the paper's 15.99 has no unit, and no unit of this study (l0/tau0 "
+          "at Gamma = 0.1 gives v_p ~ 0.06) makes it comparable; the readings compare the "
+          "unit-free quantities its statements imply", readings=_vp_readings,
+          params={"gamma": VP_GAMMA}),
+    Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
+          "in about one tau0", 1.0, "tau0", RELAX_TOL, "speeds", _relax_time,
+          readings=_relax_time_readings),
+    Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
+          "tau0", 1.0, "tau0", RELAX_TOL, "speeds_gaussian", _relax_time,
+          readings=_relax_time_readings),
+]
