@@ -23,5 +23,5 @@ include: "workflow/rules/report.smk"
 rule all:
     input:
         all_products(),
-        "results/report/reproduction.json",
+        layout.REPORT.format(ext="json"),
     default_target: True

@@ -50,29 +50,15 @@ def check_scene_dt(config: dict, scene_name: str, network: str) -> str:
     DtRefused
         When the lower bound proves dt unstable or over the budget.
     """
-    from .stability import DtRefused, dt_for_budget, predicted_error
+    from .stability import check_dt_bounds
 
     sc = config["scenes"][scene_name]
     if "dt" not in sc:
         return "budget"
-    dt, tol, c = float(sc["dt"]), float(sc["energy_tolerance"]), error_coefficient(config)
     spec = networks.resolve(network, config)
     lower, upper = networks.omega_max_bounds(spec, max_strain=MAX_STRAIN_FOR_BOUNDS)
-    where = f"scenes.{scene_name} on {network}"
-    if dt >= 2.0 / lower:
-        raise DtRefused(f"{where}: dt = {dt:g} tau0 is beyond the velocity-Verlet stability "
-                        f"limit 2/omega_max <= {2.0 / lower:.4g} tau0 of any relaxed network "
-                        f"of unit springs (omega_max >= {lower:.4g}); dt = "
-                        f"{dt_for_budget(tol, lower, c):.3g} or less is needed for the "
-                        f"energy budget {tol:g}")
-    err = predicted_error(dt, lower, c)
-    if err > tol:
-        raise DtRefused(f"{where}: dt = {dt:g} tau0 has a predicted energy error of at least "
-                        f"{err:.2e} (omega_max >= {lower:.4g}), over the budget {tol:g}; "
-                        f"dt = {dt_for_budget(tol, lower, c):.3g} or less is needed")
-    if upper is not None and dt < 2.0 / upper and predicted_error(dt, upper, c) <= tol:
-        return "safe"
-    return "job"
+    return check_dt_bounds(float(sc["dt"]), lower, upper, float(sc["energy_tolerance"]),
+                           error_coefficient(config), where=f"scenes.{scene_name} on {network}")
 
 
 def estimated_dt(config: dict, scene_name: str, network: str) -> float:

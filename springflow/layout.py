@@ -45,6 +45,32 @@ REPORT = "results/report/reproduction.{ext}"
 CONFIGS = "results/configs/{config_hash}.yaml"
 FIGURE_EXTS = ("png", "pdf", "json")
 
+# LAMMPS working directories of the jobs (inputs, logs, dumps: never committed)
+RELAX_WORKDIR = RELAXED + "/lammps"
+SEARCH_WORKDIR = "results/search/{network}/lammps"
+METHOD_WORKDIR = "results/stress_free_methods/{method}/n{size}.lammps"
+RELAX_PATH_WORKDIR = "results/relax_paths/{network}/{path}.lammps"
+NVE_WORKDIR = "results/{scene}/{network}/{case}/lammps"
+WORK_PRECISION_WORKDIR = "results/work_precision/{network}/lammps"
+STABILITY_WORKDIR = "results/stability/lammps"
+
+BENCHMARKS = {
+    "minimize": "results/benchmarks/minimize/{network}.tsv",
+    "stress_free_search": "results/benchmarks/stress_free_search/{network}.tsv",
+    "stress_free_method": "results/benchmarks/stress_free_method/{method}_n{size}.tsv",
+    "relax_path": "results/benchmarks/relax_path/{network}/{path}.tsv",
+    "nve": "results/benchmarks/nve/{scene}/{network}/{case}.tsv",
+    "work_precision": "results/benchmarks/work_precision/{network}.tsv",
+    "stability": "results/benchmarks/stability.tsv",
+}
+"""Snakemake's ``benchmark:`` file of each LAMMPS job kind (benchmarks/predict_cost.py and
+workflow_share.py read them)."""
+
+
+def workdir(pattern: str):
+    """A rule's ``workdir`` param: ``pattern`` filled from the job's wildcards."""
+    return lambda w: pattern.format(**dict(w.items()))
+
 
 def mesh_files(names: list[str], file: str) -> list[str]:
     """``results/meshes/<net>/<file>`` of each canonical name."""

@@ -10,6 +10,7 @@ import numpy as np
 
 from .analysis.modes import largest_frequency
 from .analysis.shape import spring_energy
+from .defaults import DEFAULTS
 from .dynamics import build_ensemble
 from .lammps.runner import LammpsError
 from .relax import RelaxStrategy, relax
@@ -77,8 +78,11 @@ STABILITY_NETWORKS = {"base": {"kind": "regular", "p": 3, "q": 1},
 """The networks of the stability experiment besides the large one ((large_p, 0))."""
 
 
-def stability_cases(workdir: str, meshes: dict, budget: float = 1e-4, c: float = 0.08,
-                    large_p: int = 32, executable=None) -> list[dict]:
+def stability_cases(workdir: str, meshes: dict,
+                    budget: float = DEFAULTS["stability"]["energy_budget"],
+                    c: float = DEFAULTS["integrator"]["error_coefficient"],
+                    large_p: int = DEFAULTS["stability"]["large_p"], executable=None
+                    ) -> list[dict]:
     """The stiff and extreme cases of the ``stability`` product (see README).
 
     ``meshes``: the built networks {"base": (3,1), "smallest": (1,0), "large":

@@ -19,25 +19,30 @@ observable         LAMMPS output                               file
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
 from .analysis.energy import relative_energy_error
-from .analysis.shape import bond_strain
 from .costs import lammps_timeout
 from .defaults import DEFAULTS
 from .dynamics.ensemble import Ensemble
+from .dynamics.start import (  # noqa: F401 - re-exported: the NVE run's records
+    BASIN_TOLERANCE,
+    SPEED_BINS,
+    basin_record,
+    disturbance_energies,
+    initial_speeds,
+    speed_bin_width,
+)
 from .lammps.datafile import write_data
-from .lammps.log import halt_fired, thermo_blocks
+from .lammps.log import ProgressReporter, halt_fired, loop_time, thermo_blocks
 from .lammps.outputs import read_ave_time_vector
 from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 from .stability import check_residual
 
 OBSERVABLES = ("energies", "rg", "velocities", "frames", "speeds")
-SPEED_BINS = 64
-"""Bins of the in-LAMMPS speed histograms (``lammps_inputs/obs.speeds``), plus one over."""
 
 
 class EnergyConservationError(RuntimeError):
@@ -85,49 +90,6 @@ class NVEResult:
     extra: dict = field(default_factory=dict)
 
 
-def _loop_time(log_text: str) -> float:
-    for line in log_text.splitlines():
-        if line.startswith("Loop time of"):
-            return float(line.split()[3])
-    return float("nan")
-
-
-class ProgressReporter:
-    """Prints a line of progress (step, time, percent, energy error so far) from the
-    latest thermo row of a running NVE log, to stdout (a workflow job's log)."""
-
-    def __init__(self, steps: int, label: str = "", minimum_energy: float = 0.0):
-        self.steps, self.label, self.last = steps, label, -1
-        self.minimum_energy = minimum_energy
-
-    def __call__(self, log_text: str) -> None:
-        lines = log_text.splitlines()
-        head = max((i for i, ln in enumerate(lines) if ln.split()[:2] == ["Step", "Time"]),
-                   default=None)
-        if head is None:
-            return
-        cols = lines[head].split()
-        rows = []
-        for ln in lines[head + 1:]:
-            parts = ln.split()
-            if len(parts) != len(cols):
-                break
-            try:
-                rows.append([float(v) for v in parts])
-            except ValueError:
-                break
-        if not rows or "TotEng" not in cols or int(rows[-1][0]) == self.last:
-            return
-        step, t = int(rows[-1][0]), rows[-1][1]
-        E = [r[cols.index("TotEng")] for r in rows]
-        above = E[0] - self.minimum_energy
-        err = max(abs(e - E[0]) for e in E) / abs(above) if above else float("nan")
-        self.last = step
-        print(f"progress {self.label}: step {step} of {self.steps} "
-              f"({100.0 * step / self.steps:.1f}%), t = {t:g} tau0, energy error so far "
-              f"{err:.2e}", flush=True)
-
-
 def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
               label: str = "") -> bool:
     """Whether a run was stopped by its ``fix halt``; a run that ended early otherwise, or
@@ -146,108 +108,28 @@ def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
     return fired
 
 
-BASIN_TOLERANCE = 1e-9
-"""E_P - E_min below -BASIN_TOLERANCE x max(E_min, disturbance energy) counts as having
-left the relaxed minimum's basin (rounding of E_P is ~1e-16 of it)."""
+@dataclass(frozen=True)
+class NVERun:
+    """The specification of one NVE run: how long, what it records, how it is checked and
+    how LAMMPS is started.
 
-
-def basin_record(pe_total: np.ndarray, ep: np.ndarray | None, minimum_energy: float,
-                 disturbance: np.ndarray) -> dict:
-    """min over t of E_P - E_min per replica (``ep`` (T, R), when the run wrote per-replica
-    energies) and over the ensemble's thermo rows (``pe_total``), and whether the run went
-    below its minimum, i.e. left the relaxed minimum's basin."""
-    from .analysis.energy import above_minimum
-
-    R = len(disturbance)
-    scale = BASIN_TOLERANCE * max(minimum_energy, float(np.min(disturbance)))
-    per = None if ep is None else above_minimum(ep, minimum_energy).min(axis=0).tolist()
-    total = float(np.min(above_minimum(pe_total, R * minimum_energy)))
-    left = (min(per) < -scale) if per is not None else total < -R * scale
-    return {"min_ep_above_minimum": per, "min_ep_above_minimum_total": total,
-            "left_basin": bool(left)}
-
-
-def initial_speeds(ensemble: Ensemble, width: float) -> dict:
-    """The start's speed histogram on the bins of ``obs.speeds`` (bin floor(v/width), the
-    last one everything above) and its sum of v^2."""
-    sp = np.linalg.norm(np.asarray(ensemble.velocities, float), axis=1)
-    counts = np.bincount(np.minimum(np.floor(sp / width), SPEED_BINS).astype(int),
-                         minlength=SPEED_BINS + 1)
-    return {"speed_width": width,
-            "speeds_initial": {"counts": counts.tolist(), "sum_v2": float(np.sum(sp * sp))}}
-
-
-def speed_bin_width(ensemble: Ensemble) -> float:
-    """Bin width of the in-LAMMPS speed histograms: the 64 bins span 4 x the larger of the
-    start's largest speed (x 1.5) and 3 x the Maxwell--Boltzmann v_p of its whole energy as
-    kinetic (sqrt(2 <v^2>/3) x sqrt 2), so late and early speeds both fit; speeds above
-    land in the overflow column."""
-    v = np.linalg.norm(np.asarray(ensemble.velocities, float), axis=1)
-    vp = np.sqrt(2.0 * np.mean(v * v) / 3.0) * np.sqrt(2.0)
-    top = max(float(v.max()) * 1.5, 3.0 * vp)
-    return top / SPEED_BINS if top > 0 else 1e-3
-
-
-def disturbance_energies(ensemble: Ensemble, minimum_energy: float = 0.0,
-                         k0: float | np.ndarray = 1.0, l0: float | np.ndarray = 1.0,
-                         bond_types: np.ndarray | None = None) -> np.ndarray:
-    """(R,) each replica's start energy above its relaxed minimum, k0 l0^2: kinetic
-    energy plus spring energy minus ``minimum_energy``."""
-    R = ensemble.replicas
-    mol = np.asarray(ensemble.molecules) - 1
-    ke = np.bincount(mol, 0.5 * np.sum(np.asarray(ensemble.velocities) ** 2, axis=1),
-                     minlength=R)
-    b = np.asarray(ensemble.bonds)
-    t = np.zeros(len(b), int) if bond_types is None else np.asarray(bond_types) - 1
-    k, r0 = np.atleast_1d(np.asarray(k0, float)), np.atleast_1d(np.asarray(l0, float))
-    kb = k[t] if k.size > 1 else np.full(len(b), k[0])
-    lb = r0[t] if r0.size > 1 else np.full(len(b), r0[0])
-    dl = bond_strain(ensemble.positions, b, lb) * lb
-    pe = np.bincount(mol[b[:, 0]], 0.5 * kb * dl * dl, minlength=R)
-    return ke + pe - float(minimum_energy)
-
-
-def run_nve(
-    ensemble: Ensemble,
-    *,
-    dt: float,
-    steps: int,
-    workdir: str | os.PathLike,
-    observables: dict[str, int] | None = None,
-    velocity_log_per_decade: int = 0,
-    halt_rg: float = 0.0,
-    progress_every: int | None = None,
-    energy_tolerance: float | None = None,
-    label: str = "",
-    executable: str | None = None,
-    nprocs: int = 1,
-    timeout_factor: float = DEFAULTS["lammps"]["timeout_factor"],
-    timeout_floor_s: float = DEFAULTS["lammps"]["timeout_floor_s"],
-    progress_s: float | None = DEFAULTS["lammps"]["progress_s"],
-    k0: float | np.ndarray = 1.0,
-    l0: float | np.ndarray = 1.0,
-    bond_types: np.ndarray | None = None,
-    speed_width: float | None = None,
-    minimum_energy: float = 0.0,
-    releasable_energy: float | None = None,
-    residual_fraction: float = DEFAULTS["scene"]["residual_fraction"],
-    residual_force: float | None = None,
-) -> NVEResult:
-    """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
-
-    Parameters
+    Attributes
     ----------
-    ensemble : replicas, positions and velocities (springs k0 = l0 = 1)
     dt : timestep, tau0; steps : number of steps
     workdir : where the data file, log and outputs go
     observables : {name: every} for names in :data:`OBSERVABLES` (every in steps);
         absent names are not computed, stored or dumped at all
     velocity_log_per_decade : > 0 dumps velocities log-spaced in time instead
     halt_rg : > 0 stops the run once every replica's R_g is below it (l0)
+    progress_every : thermo cadence, steps (default: 1% of the run)
     energy_tolerance : raise :class:`EnergyConservationError` if the relative energy
         error exceeds it (message names ``label``, dt and the error)
+    label : names the run in messages
+    executable, nprocs, timeout_factor, timeout_floor_s, progress_s : how LAMMPS is
+        started and watched (:func:`springflow.lammps.runner.run_lammps`)
     k0, l0, bond_types : spring stiffness and rest length per bond type (heterogeneous
         springs), as in :func:`springflow.lammps.datafile.write_data`
+    speed_width : bin width of the in-LAMMPS speed histograms (default: from the start)
     minimum_energy : spring energy of the relaxed minimum each replica started from
         (k0 l0^2; zero for a stress-free network): energy errors are relative to the
         energy above it
@@ -256,11 +138,53 @@ def run_nve(
         refused (:class:`springflow.stability.StartRefused`) when it exceeds
         ``residual_fraction`` of the smallest replica's disturbance energy, before anything
         is written; ``residual_force`` (the minimum's largest force) goes in the message
+    """
+
+    dt: float
+    steps: int
+    workdir: str | os.PathLike
+    observables: dict[str, int] | None = None
+    velocity_log_per_decade: int = 0
+    halt_rg: float = 0.0
+    progress_every: int | None = None
+    energy_tolerance: float | None = None
+    label: str = ""
+    executable: str | None = None
+    nprocs: int = 1
+    timeout_factor: float = DEFAULTS["lammps"]["timeout_factor"]
+    timeout_floor_s: float = DEFAULTS["lammps"]["timeout_floor_s"]
+    progress_s: float | None = DEFAULTS["lammps"]["progress_s"]
+    k0: float | np.ndarray = 1.0
+    l0: float | np.ndarray = 1.0
+    bond_types: np.ndarray | None = None
+    speed_width: float | None = None
+    minimum_energy: float = 0.0
+    releasable_energy: float | None = None
+    residual_fraction: float = DEFAULTS["scene"]["residual_fraction"]
+    residual_force: float | None = None
+
+
+def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResult:
+    """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
+
+    Parameters
+    ----------
+    ensemble : replicas, positions and velocities
+    spec : the run's :class:`NVERun`; ``fields`` build one (or replace fields of
+        ``spec``): ``run_nve(ens, dt=0.01, steps=1000, workdir="run")``
 
     Raises
     ------
     LammpsError, EnergyConservationError, ValueError
     """
+    try:
+        spec = NVERun(**fields) if spec is None else replace(spec, **fields)
+    except TypeError as exc:
+        raise ValueError(f"run_nve: {exc}") from None
+    dt, steps, observables = spec.dt, spec.steps, spec.observables
+    label, minimum_energy, halt_rg = spec.label, spec.minimum_energy, spec.halt_rg
+    k0, l0, bond_types = spec.k0, spec.l0, spec.bond_types
+    velocity_log_per_decade = spec.velocity_log_per_decade
     obs = dict(observables or {})
     unknown = set(obs) - set(OBSERVABLES)
     if unknown:
@@ -274,16 +198,17 @@ def run_nve(
             raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
                              f"got {v!r}")
     dist = disturbance_energies(ensemble, minimum_energy, k0, l0, bond_types)
-    if releasable_energy is not None:
-        check_residual(releasable_energy, float(dist.min()), residual_fraction, where=label,
-                       residual_force=residual_force, stored_energy=minimum_energy)
-    workdir = Path(workdir).resolve()
+    if spec.releasable_energy is not None:
+        check_residual(spec.releasable_energy, float(dist.min()), spec.residual_fraction,
+                       where=label, residual_force=spec.residual_force,
+                       stored_energy=minimum_energy)
+    workdir = Path(spec.workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
                       molecules=ensemble.molecules, velocities=ensemble.velocities,
                       k0=k0, l0=l0, bond_types=bond_types,
                       title=f"springflow ensemble {label}")
-    progress = progress_every or max(1, steps // 100)
+    progress = spec.progress_every or max(1, steps // 100)
     variables = {
         "data": data, "prefix": f"{workdir}/", "dt": repr(float(dt)), "steps": steps,
         "comm_cutoff": ghost_cutoff(ensemble.positions, ensemble.bonds),
@@ -295,15 +220,15 @@ def run_nve(
         "speeds_cadence": obs.get("speeds", 0) if not velocity_log_per_decade else 0,
         "speeds_log": velocity_log_per_decade if "speeds" in obs else 0,
     }
-    width = float(speed_width or speed_bin_width(ensemble))
+    width = float(spec.speed_width or speed_bin_width(ensemble))
     variables["speed_width"] = repr(width)
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
-                     executable=executable, nprocs=nprocs,
-                     timeout=lammps_timeout(len(ensemble.positions) * steps, timeout_factor,
-                                            timeout_floor_s),
-                     on_progress=None if not progress_s else ProgressReporter(
+                     executable=spec.executable, nprocs=spec.nprocs,
+                     timeout=lammps_timeout(len(ensemble.positions) * steps,
+                                            spec.timeout_factor, spec.timeout_floor_s),
+                     on_progress=None if not spec.progress_s else ProgressReporter(
                          steps, label, ensemble.replicas * minimum_energy),
-                     progress_s=progress_s or 10.0)
+                     progress_s=spec.progress_s or 10.0)
     try:
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:
@@ -329,14 +254,14 @@ def run_nve(
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,
-                    loop_seconds=_loop_time(run.log_text), steps=int(th["Step"][-1]),
+                    loop_seconds=loop_time(run.log_text), steps=int(th["Step"][-1]),
                     halted=halted, disturbance_energy=dist,
                     basin=basin_record(th["PotEng"], None if ev is None else ev[:, :, 1],
                                        minimum_energy, dist),
                     speeds=initial_speeds(ensemble, width) if "speeds" in obs else {})
-    if energy_tolerance is not None and not err <= energy_tolerance:
+    if spec.energy_tolerance is not None and not err <= spec.energy_tolerance:
         raise EnergyConservationError(
             f"{label}: relative energy error {err:.3e} exceeds the tolerance "
-            f"{energy_tolerance:.1e} at dt = {dt} tau0 (LAMMPS log: {run.log}); "
+            f"{spec.energy_tolerance:.1e} at dt = {dt} tau0 (LAMMPS log: {run.log}); "
             "reduce dt (the error of velocity-Verlet scales as dt^2)", error=err)
     return res

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
-DEFAULT_ERROR_COEFFICIENT = 0.08
+from .defaults import DEFAULTS
+
+DEFAULT_ERROR_COEFFICIENT = DEFAULTS["integrator"]["error_coefficient"]
 """c in max|dE|/E ~ c (omega_max dt)^2; measured: 0.46 dt^2 on (7,0) with omega_max = 2.42."""
 
 
@@ -40,6 +42,23 @@ def dt_for_budget(budget: float, omega_max: float, c: float = DEFAULT_ERROR_COEF
     return float(min(dt, 0.2 * dt_limit(omega_max)))
 
 
+def scene_dt(scene: dict, omega_built: float | None, c: float = DEFAULT_ERROR_COEFFICIENT
+             ) -> tuple[float, bool]:
+    """The one rule for a job's timestep: (dt, chosen from the budget?).
+
+    The scene's ``dt``; for a scene without one, the largest dt whose predicted energy
+    error is half the scene's ``energy_tolerance`` on the network as built
+    (``omega_built``, from its plan job), rounded to three digits. Every dt a job runs
+    is then checked by :func:`check_dt` on the relaxed network.
+    """
+    if "dt" in scene:
+        return float(scene["dt"]), False
+    if omega_built is None:
+        raise ValueError("a scene without dt needs the network's plan (omega_max) file")
+    dt = dt_for_budget(scene["energy_tolerance"], omega_built, c)
+    return float(f"{dt:.3g}"), True
+
+
 def check_dt(dt: float, omega_max: float, budget: float | None,
              c: float = DEFAULT_ERROR_COEFFICIENT, where: str = "") -> None:
     """Refuse ``dt`` beyond the stability limit or predicted over ``budget``.
@@ -62,6 +81,34 @@ def check_dt(dt: float, omega_max: float, budget: float | None,
             raise DtRefused(f"{pre}dt = {dt:g} tau0 has a predicted energy error {err:.2e} over "
                             f"the budget {budget:g}; dt = {dt_for_budget(budget, omega_max, c):.3g}"
                             f" meets it (stability limit {lim:.4g} tau0)")
+
+
+def check_dt_bounds(dt: float, lower: float, upper: float | None, budget: float,
+                    c: float = DEFAULT_ERROR_COEFFICIENT, where: str = "") -> str:
+    """The configuration's check of a dt against bounds on omega_max (``lower`` <=
+    omega_max <= ``upper``, :func:`springflow.networks.omega_max_bounds`), building
+    nothing: "safe" (proved stable and within ``budget``) or "job" (the bounds do not
+    decide; the NVE job's :func:`check_dt` does, on the relaxed network).
+
+    Raises
+    ------
+    DtRefused
+        When the lower bound proves dt unstable or over the budget.
+    """
+    if dt >= 2.0 / lower:
+        raise DtRefused(f"{where}: dt = {dt:g} tau0 is beyond the velocity-Verlet stability "
+                        f"limit 2/omega_max <= {2.0 / lower:.4g} tau0 of any relaxed network "
+                        f"of unit springs (omega_max >= {lower:.4g}); dt = "
+                        f"{dt_for_budget(budget, lower, c):.3g} or less is needed for the "
+                        f"energy budget {budget:g}")
+    err = predicted_error(dt, lower, c)
+    if err > budget:
+        raise DtRefused(f"{where}: dt = {dt:g} tau0 has a predicted energy error of at least "
+                        f"{err:.2e} (omega_max >= {lower:.4g}), over the budget {budget:g}; "
+                        f"dt = {dt_for_budget(budget, lower, c):.3g} or less is needed")
+    if upper is not None and dt < 2.0 / upper and predicted_error(dt, upper, c) <= budget:
+        return "safe"
+    return "job"
 
 
 class StartRefused(DtRefused):

@@ -64,3 +64,47 @@ collapsed met on step 8200 with value ..."; older versions: "Fix halt condition 
 def halt_fired(log_text: str) -> bool:
     """Whether a ``fix halt`` stopped the run."""
     return HALT.search(log_text) is not None
+
+
+def loop_time(log_text: str) -> float:
+    """The "Loop time of" of a LAMMPS log, s (nan without one)."""
+    for line in log_text.splitlines():
+        if line.startswith("Loop time of"):
+            return float(line.split()[3])
+    return float("nan")
+
+
+class ProgressReporter:
+    """Prints a line of progress (step, time, percent, energy error so far) from the
+    latest thermo row of a running NVE log, to stdout (a workflow job's log)."""
+
+    def __init__(self, steps: int, label: str = "", minimum_energy: float = 0.0):
+        self.steps, self.label, self.last = steps, label, -1
+        self.minimum_energy = minimum_energy
+
+    def __call__(self, log_text: str) -> None:
+        lines = log_text.splitlines()
+        head = max((i for i, ln in enumerate(lines) if ln.split()[:2] == ["Step", "Time"]),
+                   default=None)
+        if head is None:
+            return
+        cols = lines[head].split()
+        rows = []
+        for ln in lines[head + 1:]:
+            parts = ln.split()
+            if len(parts) != len(cols):
+                break
+            try:
+                rows.append([float(v) for v in parts])
+            except ValueError:
+                break
+        if not rows or "TotEng" not in cols or int(rows[-1][0]) == self.last:
+            return
+        step, t = int(rows[-1][0]), rows[-1][1]
+        E = [r[cols.index("TotEng")] for r in rows]
+        above = E[0] - self.minimum_energy
+        err = max(abs(e - E[0]) for e in E) / abs(above) if above else float("nan")
+        self.last = step
+        print(f"progress {self.label}: step {step} of {self.steps} "
+              f"({100.0 * step / self.steps:.1f}%), t = {t:g} tau0, energy error so far "
+              f"{err:.2e}", flush=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from .. import layout, networks
 from ..analysis import crumpling as cr
-from ..defaults import DT_CHECK_MARGIN, section
+from ..defaults import DEFAULTS, DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
 from .base import need_scenes, prestress_comparison
 from .page import label, prestress, table
@@ -16,6 +16,7 @@ CAPTION = ('Crumpling transition (paper Fig. 3): R_g^2/R^2 against time, the sha
            'after, Kaplan-Meier median collapse times with 95% intervals against Gamma.')
 """Its caption in the Snakemake report (``snakemake --report``)."""
 PAPER = {"tau_c_7_0": {"0.13": 1500, "0.16": 300}, "gamma_c_regular_over_amorphous": 1.2}
+_C = DEFAULTS["crumpling"]
 GAMMA_MATCH = 1e-12
 """Two Gammas closer than this are the same (snapshot selection)."""
 
@@ -46,34 +47,18 @@ LATE = 100.0
 
 
 def rms_bond_strain(run, bonds, threshold: float) -> dict | None:
-    """rms of (l_b(t) - l_b(0))/l0 over bonds, per replica, averaged over the frames with
-    t >= LATE before the replica's R_g^2/R^2 first drops below ``threshold`` (against the
-    relaxed lengths of the start, so prestress does not count). None without frames.
+    """:func:`springflow.analysis.crumpling.rms_bond_strain` of a run's frames from LATE
+    until each replica's R_g^2/R^2 first drops below ``threshold``. None without frames.
     (The plateau is not the bound: R_g^2/R^2 fluctuates below 0.9 long before collapse.)"""
-    import numpy as np
-
     from ..trajectory import frames
 
     if not run.has("frames"):
         return None
     t_rg, y = run.rg2_over_R2()
     V, R = run["V"], run["replicas"]
-    onset = [t_rg[np.argmax(y[:, r] < threshold)] if (y[:, r] < threshold).any() else np.inf
-             for r in range(R)]
-    l_start, acc = None, [[] for _ in range(R)]
-    for t, _, x in frames(run.universe("frames"), "positions"):
-        xr = x.reshape(R, V, 3)
-        ln = np.linalg.norm(xr[:, bonds[:, 1]] - xr[:, bonds[:, 0]], axis=2)
-        if l_start is None:
-            l_start = ln
-            continue
-        for r in range(R):
-            if LATE <= t < onset[r]:
-                acc[r].append(float(np.sqrt(np.mean((ln[r] - l_start[r]) ** 2))))
-    per = [float(np.mean(a)) if a else None for a in acc]
-    ok = [v for v in per if v is not None]
-    return {"per_replica": per, "mean": float(np.mean(ok)) if ok else None,
-            "frames_used": [len(a) for a in acc], "from": LATE}
+    onset = cr.first_below(t_rg, y, threshold)
+    return cr.rms_bond_strain(((t, x.reshape(R, V, 3)) for t, _, x in
+                               frames(run.universe("frames"), "positions")), bonds, onset, LATE)
 
 
 def options(config: dict) -> dict:
@@ -140,22 +125,8 @@ READINGS_NOTE = ("tau_c_by_reading: for each threshold x, the first time R_g^2/R
                  "restricted mean (area under the KM survival curve up to the window).")
 
 
-def tau_c_readings(t, y, thresholds: list[float], plateau: float, window: float) -> dict:
-    """Every reading of tau_c for one run's replicas (keyed "0.75", ..., "onset_to_end")."""
-    out = {}
-    for thr in thresholds:
-        times, collapsed = cr.collapse_times(t, y, thr)
-        out[f"{thr:g}"] = {**cr.collapse_statistics(times, collapsed, window),
-                           "times": times.tolist(), "censored": (~collapsed).tolist()}
-    times, collapsed = cr.onset_to_end(t, y, min(thresholds), plateau)
-    out["onset_to_end"] = {**cr.collapse_statistics(times, collapsed, window),
-                           "times": times.tolist(), "censored": (~collapsed).tolist(),
-                           "plateau": plateau, "deepest": min(thresholds)}
-    return out
-
-
 def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
-                 plateau: float = 0.9, bonds=None) -> dict:
+                 plateau: float = _C["plateau"], bonds=None) -> dict:
     """Collapse times of one run's replicas under every reading and their statistics."""
     t, y = run.rg2_over_R2()
     times, collapsed = cr.collapse_times(t, y, threshold)
@@ -170,7 +141,7 @@ def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
             "left_basin": run.get("left_basin"),
             "min_ep_above_minimum_total": run.get("min_ep_above_minimum_total"),
             "tau_c": times.tolist(), "censored": (~collapsed).tolist(),
-            "tau_c_by_reading": tau_c_readings(t, y, sorted(set(thresholds or [threshold])
+            "tau_c_by_reading": cr.tau_c_readings(t, y, sorted(set(thresholds or [threshold])
                                                             | {threshold}, reverse=True),
                                                plateau, run["duration"]),
             "rms_bond_strain": None if bonds is None else rms_bond_strain(run, bonds, threshold),
@@ -197,7 +168,8 @@ def measure(records: dict, options: dict) -> dict:
     bonds = {network_of(m.meta["source"]): m.bonds for m in records.get("meshes", [])
              if "source" in m.meta}
     collapse = [collapse_row(run, threshold, options.get("thresholds"),
-                             options.get("plateau", 0.9), bonds.get(run["network"]["name"]))
+                             options.get("plateau", _C["plateau"]),
+                             bonds.get(run["network"]["name"]))
                 for run in runs]
     readings = []
     keys = list(collapse[0]["tau_c_by_reading"]) if collapse else []
@@ -208,8 +180,9 @@ def measure(records: dict, options: dict) -> dict:
     for key_name, value, rows in groups:
         windows = sorted({c["window"] for c in rows})
         for thr in keys:
-            res = cr.gamma_c_readings(rows, thr, options.get("min_replicas", 20),
-                                      options.get("bootstrap", 500))
+            res = cr.gamma_c_readings(rows, thr,
+                                      options.get("min_replicas", _C["min_replicas_interval"]),
+                                      options.get("bootstrap", _C["bootstrap"]))
             for reading, r in res.items():
                 readings.append({key_name: value, "reading": reading, "threshold": thr,
                                  "window": windows[0] if len(windows) == 1 else windows,

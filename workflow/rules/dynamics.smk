@@ -34,7 +34,7 @@ rule nve:
     params:
         scene=lambda w: job_params(config["scenes"][w.scene], w.case),
         spec=lambda w: network_spec(w.network),
-        workdir=lambda w: f"results/{w.scene}/{w.network}/{w.case}/lammps",
+        workdir=layout.workdir(layout.NVE_WORKDIR),
         executable=LAMMPS["executable"],
         nprocs=LAMMPS["nprocs"],
     resources:
@@ -46,7 +46,7 @@ rule nve:
     log:
         "logs/nve/{scene}/{network}/{case}.log",
     benchmark:
-        "results/benchmarks/nve/{scene}/{network}/{case}.tsv"
+        layout.BENCHMARKS["nve"]
     script:
         "../scripts/nve.py"
 

@@ -11,12 +11,12 @@ checkpoint stress_free_search:
         spec=lambda w: network_spec(w.network),
         relaxation=section("relaxation", config),
         search=section("stress_free_search", config),
-        workdir=lambda w: f"results/search/{w.network}/lammps",
+        workdir=layout.workdir(layout.SEARCH_WORKDIR),
         executable=LAMMPS["executable"],
     log:
         "logs/stress_free_search/{network}.log",
     benchmark:
-        "results/benchmarks/stress_free_search/{network}.tsv"
+        layout.BENCHMARKS["stress_free_search"]
     script:
         "../scripts/stress_free_search.py"
 

@@ -11,12 +11,12 @@ rule minimize:
     params:
         spec=lambda w: network_spec(w.network),
         relaxation=section("relaxation", config),
-        workdir=lambda w: f"{layout.RELAXED.format(network=w.network)}/lammps",
+        workdir=layout.workdir(layout.RELAX_WORKDIR),
         executable=LAMMPS["executable"],
     log:
         "logs/minimize/{network}.log",
     benchmark:
-        "results/benchmarks/minimize/{network}.tsv"
+        layout.BENCHMARKS["minimize"]
     script:
         "../scripts/minimize.py"
 
@@ -27,7 +27,7 @@ rule stress_free_method:
     params:
         study=section("stress_free_study", config),
         relaxation=section("relaxation", config),
-        workdir=lambda w: f"results/stress_free_methods/{w.method}/n{w.size}.lammps",
+        workdir=layout.workdir(layout.METHOD_WORKDIR),
         executable=LAMMPS["executable"],
     wildcard_constraints:
         method="[a-z_]+",
@@ -35,7 +35,7 @@ rule stress_free_method:
     log:
         "logs/stress_free_method/{method}_n{size}.log",
     benchmark:
-        "results/benchmarks/stress_free_method/{method}_n{size}.tsv"
+        layout.BENCHMARKS["stress_free_method"]
     script:
         "../scripts/stress_free_method.py"
 
@@ -49,11 +49,11 @@ rule relax_path:
     params:
         path=lambda w: relax_path_spec(w.path),
         thresholds=section("modes", config)["soft_thresholds"],
-        workdir=lambda w: f"results/relax_paths/{w.network}/{w.path}.lammps",
+        workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
         executable=LAMMPS["executable"],
     log:
         "logs/relax_path/{network}/{path}.log",
     benchmark:
-        "results/benchmarks/relax_path/{network}/{path}.tsv"
+        layout.BENCHMARKS["relax_path"]
     script:
         "../scripts/relax_path.py"

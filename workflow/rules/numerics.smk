@@ -12,12 +12,12 @@ rule work_precision_network:
     params:
         spec=lambda w: network_spec(w.network),
         sweep=section("work_precision", config),
-        workdir=lambda w: f"results/work_precision/{w.network}/lammps",
+        workdir=layout.workdir(layout.WORK_PRECISION_WORKDIR),
         executable=LAMMPS["executable"],
     log:
         "logs/work_precision/{network}.log",
     benchmark:
-        "results/benchmarks/work_precision/{network}.tsv"
+        layout.BENCHMARKS["work_precision"]
     script:
         "../scripts/work_precision_network.py"
 
@@ -41,11 +41,11 @@ rule stability_cases:
     params:
         options=section("stability", config),
         meshes=stability_meshes(),
-        workdir="results/stability/lammps",
+        workdir=layout.STABILITY_WORKDIR,
         executable=LAMMPS["executable"],
     log:
         "logs/stability_cases.log",
     benchmark:
-        "results/benchmarks/stability.tsv"
+        layout.BENCHMARKS["stability"]
     script:
         "../scripts/stability_cases.py"

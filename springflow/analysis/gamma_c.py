@@ -1,0 +1,205 @@
+"""Gamma_c, the critical disturbance strength of crumpling: where half the replicas collapse
+within the window (logistic fit) and where tau_c(Gamma) diverges (1/tau_c extrapolated to
+zero), with bootstrap intervals over replicas."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+from ..defaults import DEFAULTS
+
+
+def critical_gamma(gammas: np.ndarray, fraction_collapsed: np.ndarray) -> float:
+    """Gamma_c: the smallest Gamma at which at least half of the replicas collapse within the
+    window, interpolated linearly in Gamma between the bracketing values (nan if never)."""
+    g = np.asarray(gammas, float)
+    f = np.asarray(fraction_collapsed, float)
+    order = np.argsort(g)
+    g, f = g[order], f[order]
+    idx = np.flatnonzero(f >= 0.5)
+    if len(idx) == 0:
+        return float("nan")
+    i = idx[0]
+    if i == 0:
+        return float(g[0])
+    return float(g[i - 1] + (0.5 - f[i - 1]) * (g[i] - g[i - 1]) / (f[i] - f[i - 1]))
+
+
+def fraction_collapsed_within(rows: list[dict], window_fraction: float
+                              ) -> tuple[list[float], list[float]]:
+    """(Gammas, fraction of replicas collapsed by ``window_fraction`` x each run's window)
+    over ``rows`` of collapse records (``gamma``, ``replicas``, ``tau_c``, ``censored``,
+    ``window``), pooling the rows of one Gamma."""
+    gs = sorted({c["gamma"] for c in rows})
+    f = []
+    for g in gs:
+        sel = [c for c in rows if c["gamma"] == g]
+        n = sum(c["replicas"] for c in sel)
+        k = sum(sum(1 for tc, cen in zip(c["tau_c"], c["censored"], strict=True)
+                    if not cen and tc <= window_fraction * c["window"]) for c in sel)
+        f.append(k / n)
+    return gs, f
+
+
+def gamma_c_by_window(rows: list[dict], fractions=(0.25, 0.5, 1.0)) -> dict:
+    """Gamma_c (:func:`critical_gamma`) of pooled collapse records for windows cut to each
+    fraction; ``upper_bound`` when half collapse already at the lowest Gamma (full window)."""
+    out, f = {}, []
+    for frac in fractions:
+        gs, f = fraction_collapsed_within(rows, frac)
+        out[f"{frac:g}"] = critical_gamma(gs, f)
+    return {"gamma_c": out["1"], "by_window_fraction": out,
+            "upper_bound": bool(f and f[0] >= 0.5)}
+
+
+def _logistic_fit(g: np.ndarray, k: np.ndarray, n: np.ndarray) -> float:
+    """Maximum-likelihood midpoint of p(Gamma) = 1/(1 + exp(-(Gamma - Gamma_c)/w))
+    for k of n collapsed at each Gamma (nan if the data do not bracket 1/2)."""
+    from scipy import optimize, special
+
+    f = k / n
+    if not (f.min() <= 0.5 <= f.max() and f.min() < f.max()):
+        return float("nan")  # the grid does not bracket the transition
+    span = g.max() - g.min()
+
+    def nll(p):
+        gc, logw = p
+        w = np.exp(logw)
+        u = (g - gc) / w
+        z = np.clip(u, -50, 50)
+        lp = -np.logaddexp(0, -z)
+        lq = -np.logaddexp(0, z)
+        # d(-log L)/dz = n sigma(z) - k; z = (Gamma - Gamma_c)/w, zero slope where clipped
+        dz = (n * special.expit(z) - k) * (np.abs(u) < 50)
+        return -np.sum(k * lp + (n - k) * lq), np.array([-dz.sum() / w, -(dz * z).sum()])
+
+    start = [float(np.interp(0.5, np.sort(f), g[np.argsort(f)])), np.log(span / 10)]
+    # the analytic gradient: a bootstrap of a few hundred fits per reading takes seconds
+    res = optimize.minimize(nll, start, jac=True, method="BFGS", options={"gtol": 1e-9})
+    gc = float(res.x[0])
+    return gc if g.min() - span <= gc <= g.max() + span else float("nan")
+
+
+def _logistic_fits(g: np.ndarray, k: np.ndarray, n: np.ndarray,
+                   max_iter: int = 100) -> np.ndarray:
+    """:func:`_logistic_fit` of many samples at once, (B, G) counts ``k`` of ``n`` (G,):
+    Newton's method on the concave log-likelihood of logit p = b0 + b1 (Gamma - mean)/span
+    (the same maximum, Gamma_c = mean - b0 span / b1), with step halving; a sample where it
+    does not converge to b1 > 0 (separated data) is fitted by :func:`_logistic_fit`."""
+    from scipy import special
+
+    k = np.atleast_2d(np.asarray(k, float))
+    f = k / n
+    fmin, fmax = f.min(axis=1), f.max(axis=1)
+    ok = (fmin <= 0.5) & (0.5 <= fmax) & (fmin < fmax)
+    gm, span = g.mean(), g.max() - g.min()
+    u = (g - gm) / span
+    X = np.stack([np.ones_like(u), u], axis=1)  # (G, 2)
+
+    def loglik(th, kk=k):
+        z = th @ X.T
+        return (kk * z - n * np.logaddexp(0, z)).sum(axis=1)
+
+    start = np.array([float(np.interp(0.5, np.sort(fi), g[np.argsort(fi)])) for fi in f])
+    th = np.stack([(gm - start) * 10 / span, np.full(len(k), 10.0)], axis=1)
+    ll = loglik(th)
+    converged = np.zeros(len(k), bool)
+    for _ in range(max_iter):
+        p = special.expit(th @ X.T)
+        grad = (k - n * p) @ X  # (B, 2)
+        W = n * p * (1 - p)
+        # (the tiny ridge keeps separated samples, p -> 0 or 1 everywhere, solvable; they
+        # do not converge and are refitted below)
+        H = np.einsum("bg,gi,gj->bij", W, X, X) + 1e-12 * n.max() * np.eye(2)
+        step = np.linalg.solve(H, grad[:, :, None])[:, :, 0]
+        t = np.ones(len(k))
+        new = th + step
+        lnew = loglik(new)
+        for _ in range(30):  # halve the steps that lower the likelihood
+            worse = lnew < ll - 1e-12 * np.abs(ll)
+            if not worse.any():
+                break
+            t[worse] /= 2
+            new[worse] = th[worse] + t[worse, None] * step[worse]
+            lnew[worse] = loglik(new[worse], k[worse])
+        converged = np.abs(new - th).max(axis=1) < 1e-11 * (1 + np.abs(th).max(axis=1))
+        th, ll = new, lnew
+        if converged[ok].all():
+            break
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gc = gm - th[:, 0] * span / th[:, 1]
+    good = ok & converged & (th[:, 1] > 0) & np.isfinite(gc)
+    out = np.full(len(k), np.nan)
+    inside = good & (g.min() - span <= gc) & (gc <= g.max() + span)
+    out[inside] = gc[inside]
+    for b in np.flatnonzero(ok & ~good):
+        out[b] = _logistic_fit(g, k[b], n)
+    return out
+
+
+def _divergence_fit(g: np.ndarray, tau: np.ndarray) -> float:
+    """Gamma where a straight line through 1/tau_c against Gamma reaches zero (nan with
+    fewer than two finite points or a non-positive slope)."""
+    ok = np.isfinite(tau) & (tau > 0)
+    if ok.sum() < 2:
+        return float("nan")
+    fit = stats.linregress(g[ok], 1.0 / tau[ok])
+    if not fit.slope > 0:
+        return float("nan")
+    return float(-fit.intercept / fit.slope)
+
+
+def gamma_c_readings(rows: list[dict], threshold: str,
+                     min_replicas: int = DEFAULTS["crumpling"]["min_replicas_interval"],
+                     bootstrap: int = DEFAULTS["crumpling"]["bootstrap"],
+                     seed: int = 0) -> dict[str, dict]:
+    """Gamma_c of pooled collapse records (``gamma``, ``tau_c_by_reading[threshold]`` with
+    ``times``, ``censored``) under two readings: ``half_collapsed`` (logistic fit of the
+    fraction collapsed within the window) and ``divergence`` (where 1/tau_c, the mean over
+    collapsed replicas, extrapolates to zero). Intervals are percentile bootstraps over
+    replicas (resampled within each Gamma) when every Gamma has at least ``min_replicas``
+    replicas; otherwise the value is a point estimate (``interval: false``)."""
+    gs = np.array(sorted({r["gamma"] for r in rows}), float)
+    per = []
+    for g in gs:
+        t, c = [], []
+        for r in rows:
+            if r["gamma"] == g:
+                rd = r["tau_c_by_reading"][threshold]
+                t += list(rd["times"])
+                c += [not x for x in rd["censored"]]
+        per.append((np.array(t, float), np.array(c, bool)))
+    n = np.array([len(t) for t, _ in per], float)
+
+    def tau_of(samples):
+        return np.array([t[c].mean() if c.any() and c.mean() >= 0.5 else np.nan
+                         for t, c in samples])
+
+    k0 = np.array([c.sum() for _, c in per], float)
+    point = (_logistic_fit(gs, k0, n), _divergence_fit(gs, tau_of(per)))
+    interval = bool(len(gs) and n.min() >= min_replicas)
+    lows, highs = [None, None], [None, None]
+    if interval:
+        rng = np.random.default_rng(seed)
+        ks, div = np.empty((bootstrap, len(gs))), np.empty(bootstrap)
+        for i in range(bootstrap):
+            res = []
+            for t, c in per:
+                idx = rng.integers(0, len(t), len(t))
+                res.append((t[idx], c[idx]))
+            ks[i] = [c.sum() for _, c in res]
+            div[i] = _divergence_fit(gs, tau_of(res))
+        # every resample's logistic fit at once (the same maximum as _logistic_fit's)
+        b = np.stack([_logistic_fits(gs, ks, n), div], axis=1)
+        for j in range(2):
+            col = b[:, j][np.isfinite(b[:, j])]
+            if len(col) >= 0.9 * bootstrap:
+                lows[j], highs[j] = (float(v) for v in np.percentile(col, [2.5, 97.5]))
+    fk = [float(c.mean()) if len(c) else float("nan") for _, c in per]
+    return {name: {"gamma_c": None if not np.isfinite(point[j]) else float(point[j]),
+                   "low": lows[j], "high": highs[j], "interval": interval and lows[j] is not None,
+                   "replicas_per_gamma": n.tolist(), "gammas": gs.tolist(),
+                   "fraction_collapsed": fk,
+                   "bracketed": bool(fk and min(fk) < 0.5 <= max(fk))}
+            for j, name in enumerate(("half_collapsed", "divergence"))}

@@ -1,0 +1,131 @@
+"""The NVE stage: one (scene, network, case) ensemble run in LAMMPS and its record."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+
+from ..config import error_coefficient
+from ..defaults import STRESS_FREE_STRAIN, section, with_scene_defaults
+from ..io import sha256, write_json
+from ..provenance import keep_config, provenance
+from ..records import rel
+from .files import read_relaxed
+
+
+def scene_timestep(scene: dict, plan_json: str | None, config: dict) -> tuple[float, bool]:
+    """(dt, chosen from the budget?) of a job (:func:`springflow.stability.scene_dt`, with
+    omega_max as built from the network's plan job)."""
+    from ..stability import scene_dt
+
+    omega = None if plan_json is None else \
+        json.loads(Path(plan_json).read_text())["omega_max_built"]
+    return scene_dt(scene, omega, error_coefficient(config))
+
+
+def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable,
+             lammps: dict, executable: str | None, nprocs: int):
+    """The :class:`springflow.simulate.NVERun` of one scene job on the measured ``start``
+    (:class:`springflow.dynamics.start.Start`)."""
+    from ..scenes import cadence_steps
+    from ..simulate import NVERun
+
+    halt, thermo = scene.get("halt_below"), scene.get("thermo_every")
+    return NVERun(
+        dt=dt, steps=int(round(float(scene["duration"]) / dt)), workdir=workdir,
+        observables={k: cadence_steps(v, dt) for k, v in (scene.get("observables")
+                                                          or {}).items()},
+        velocity_log_per_decade=int(scene["velocity_log_per_decade"]),
+        halt_rg=float(np.sqrt(halt) * start.R) if halt else 0.0,
+        progress_every=cadence_steps(thermo, dt) if thermo else None,
+        energy_tolerance=float(scene["energy_tolerance"]), label=label,
+        executable=executable, nprocs=nprocs, minimum_energy=start.energy,
+        # refuses an unfinished relaxation (StartRefused) before writing anything
+        releasable_energy=releasable, residual_fraction=float(scene["residual_fraction"]),
+        residual_force=start.residual_force,
+        **{k: lammps[k] for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
+
+
+def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
+                    relaxed_data: str, relax_json: str, out_json: str, workdir: str,
+                    config: dict, plan_json: str | None = None,
+                    executable: str | None = None, nprocs: int = 1) -> dict:
+    """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
+
+    ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
+    (see :func:`springflow.scenes.job_params`).
+    """
+    from ..analysis.energy import protocol
+    from ..dynamics.ensemble import build_ensemble
+    from ..dynamics.start import measure_start, replica_start_energies
+    from ..simulate import run_nve
+    from ..stability import check_dt, dt_limit, predicted_error
+
+    scene = with_scene_defaults(scene)
+    disturbance = scene["disturbance"]
+    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json)
+    # the start as LAMMPS will read it, measured here (never copied from relax.json);
+    # the releasable energy needs a minimization, run once by the relax job on this very
+    # file (read_relaxed checked its checksum)
+    start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0])
+    releasable = relax_rec.get("releasable_energy")
+    proto = protocol(scene["remove_momentum"])
+    dt, from_budget = scene_timestep(scene, plan_json, config)
+    ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
+                         int(scene["replicas"]), int(scene["seed"]),
+                         remove_momentum=proto)
+    label = f"scene {scene_name}, network {network}, {case}"
+    c = error_coefficient(config)
+    check_dt(dt, start.omega_max, float(scene["energy_tolerance"]), c, where=label)
+    run = nve_spec(scene, dt, workdir, label, start, releasable, section("lammps", config),
+                   executable, nprocs)
+    shutil.rmtree(workdir, ignore_errors=True)
+    res = run_nve(ens, run)
+    ek0, k_rb = replica_start_energies(ens)
+    residual = "ok" if releasable is not None else \
+        "not checked: the relax record has no releasable_energy"
+    halt, steps = scene.get("halt_below"), run.steps
+    rec = {
+        "scene": scene_name, "case": case,
+        "network": {"name": network, **spec}, "V": start.V, "E": int(len(relaxed.bonds)),
+        "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
+        "remove_momentum": proto,
+        "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
+        "R": start.R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
+        "omega_max": start.omega_max, "dt_limit": dt_limit(start.omega_max),
+        "predicted_energy_error": predicted_error(dt, start.omega_max, c),
+        "dt_from_budget": from_budget,
+        "observables_every_steps": run.observables,
+        "files": {k: rel(v) for k, v in res.files.items()},
+        "data": rel(res.data), "log": rel(res.log),
+        "max_rel_energy_error": res.max_rel_energy_error,
+        "energy_tolerance": float(scene["energy_tolerance"]),
+        "initial_kinetic_energy": ek0,
+        "rigid_body_kinetic_energy": [sum(k) for k in k_rb],
+        "rigid_body_kinetic_linear_angular": [list(k) for k in k_rb],
+        "disturbance_energy": res.disturbance_energy.tolist(),
+        "minimum_energy": start.energy,
+        "residual_energy": start.energy,
+        "residual_force_max": start.residual_force,
+        "releasable_energy": releasable,
+        "residual_check": residual,
+        **res.basin, **res.speeds,
+        "max_strain": start.max_strain,
+        "stress_free": bool(start.max_strain <= STRESS_FREE_STRAIN),
+        "residual_over_disturbance": start.energy / max(np.mean(ek0), 1e-300),
+        "energy_error_definition": "max|E(t) - E0| / (E0 - E_min), E_min = replicas x "
+                                   "minimum_energy (the relaxed data file's spring energy)",
+        "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
+        "provenance": {**provenance(config, res.lammps_version),
+                       "lammps_command": " ".join(res.command),
+                       "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
+                       "atom_steps_per_second": ens.positions.shape[0] * res.steps
+                       / res.loop_seconds if res.loop_seconds > 0 else None,
+                       "relaxation": rel(relax_json)},
+    }
+    write_json(out_json, rec)
+    keep_config(config)
+    return rec

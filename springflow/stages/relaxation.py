@@ -1,0 +1,171 @@
+"""The relaxation stages: relax a built network, the seed search, the stress-free methods
+and the relaxation paths (LAMMPS minimizations)."""
+
+from __future__ import annotations
+
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import networks
+from ..analysis.shape import bond_strain, spring_energy
+from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section
+from ..io import sha256, write_json
+from ..lammps.datafile import write_data
+from ..provenance import keep_config, provenance
+from .files import load_built
+
+
+def relax_strategy(relaxation: dict) -> tuple:
+    """(RelaxStrategy, its options as plain values, the relaxation section with defaults)
+    of a config's ``relaxation`` section (``accept_unconverged`` is a workflow choice, not a
+    strategy field)."""
+    from ..relax import RelaxStrategy
+
+    relaxation = {**DEFAULTS["relaxation"], **relaxation}
+    opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
+    opts["compressions"] = tuple(opts["compressions"])
+    return RelaxStrategy(**opts), opts, relaxation
+
+
+def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
+                 workdir: str, config: dict, executable: str | None = None) -> dict:
+    """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
+    with the configured relaxation; writes the seeds tried and the one found."""
+    from dataclasses import replace
+
+    from ..search import find_stress_free
+
+    strategy, opts, _ = relax_strategy(relaxation)
+    strategy = replace(strategy, multistart_max_V=None)
+    shutil.rmtree(workdir, ignore_errors=True)
+    rec = find_stress_free(int(spec["n"]), int(search["max_seeds"]),
+                           float(search["cpu_budget_s"]), strategy, workdir,
+                           executable=executable)
+    rec = {"network": {"name": name, **spec}, **rec,
+           "strategy": {**opts, "compressions": list(strategy.compressions)},
+           "provenance": provenance(config)}
+    write_json(out_json, rec)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rec
+
+
+def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: str,
+                 workdir: str, config: dict, executable: str | None = None) -> list[dict]:
+    """One method of the stress-free study on networks of ``n`` particles
+    (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
+    from ..search import method_rows
+
+    shutil.rmtree(workdir, ignore_errors=True)
+    rows = method_rows(method, n, list(study["seeds"]), study["methods"][method],
+                       relax_strategy(relaxation)[0], float(study["cpu_budget_s"]), workdir,
+                       executable=executable)
+    write_json(out_json, {"method": method, "V": n, "rows": rows,
+                          "options": study["methods"][method],
+                          "cpu_budget_s": float(study["cpu_budget_s"]),
+                          "provenance": provenance(config)})
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rows
+
+
+def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
+                     workdir: str, config: dict, thresholds: list[float],
+                     executable: str | None = None) -> dict:
+    """One relaxation path of a network (the paper's steepest descent beside cg): relaxed
+    from the built network with ``path``'s minimizer alone (no polish, no multi-start) to
+    its dl_c, and what it reached: max strain, out-of-plane deviation, soft Hessian modes."""
+    import warnings
+
+    from ..analysis.modes import hessian, normal_modes, soft_mode_counts
+    from ..analysis.shape import out_of_plane
+    from ..mesh.topology import coordination
+    from ..relax import RelaxationWarning, RelaxStrategy, relax
+
+    mesh = load_built(npz, topology_json)
+    strategy = RelaxStrategy(dl_c=float(path["dl_c"]), minimizer=path["minimizer"],
+                             polish=None, starts=0,
+                             maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
+    shutil.rmtree(workdir, ignore_errors=True)
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RelaxationWarning)
+        res = relax(mesh, strategy, workdir, executable=executable, probe=False)
+    wall = time.perf_counter() - t0
+    x = res.positions
+    z = coordination(mesh.bonds, mesh.V)
+    w2 = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds),
+                      H=hessian(x, mesh.bonds)).omega2
+    oop = out_of_plane(x, np.flatnonzero(z == 5)) if networks.icosahedral(
+        networks.resolve(name, config)) else None
+    rec = {"network": name, "minimizer": path["minimizer"], "dl_c": float(path["dl_c"]),
+           "reached_dl_c": res.reached, "max_dl_lammps": res.max_dl,
+           "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
+           "residual_energy": spring_energy(x, mesh.bonds),
+           "iterations": res.iterations, "stop": res.attempts[0]["stop"],
+           "out_of_plane_max": None if oop is None else oop.max,
+           "out_of_plane_mean": None if oop is None else oop.mean,
+           "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
+           "provenance": provenance(config, res.lammps_version)}
+    write_json(out_json, rec)
+    shutil.rmtree(workdir, ignore_errors=True)
+    return rec
+
+
+def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: str,
+                info_out: str, relaxation: dict, workdir: str, config: dict,
+                executable: str | None = None) -> dict:
+    """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
+
+    Raises
+    ------
+    RuntimeError
+        If dl_c was not reached and ``relaxation['accept_unconverged']`` is false; the
+        message gives the value reached.
+    """
+    from ..relax import relax
+
+    mesh = load_built(npz, topology_json)
+    strategy, opts, relaxation = relax_strategy(relaxation)
+    shutil.rmtree(workdir, ignore_errors=True)
+    t0 = time.perf_counter()
+    lmp = section("lammps", config)
+    res = relax(mesh, strategy, workdir, executable=executable,
+                timeout_factor=lmp["timeout_factor"], timeout_floor_s=lmp["timeout_floor_s"],
+                on_unreached="warn" if relaxation["accept_unconverged"] else "ignore")
+    wall = time.perf_counter() - t0
+    if not res.reached and not relaxation["accept_unconverged"]:
+        raise RuntimeError(
+            f"network {name}: minimization did not reach max|l - l0| < {strategy.dl_c:.1e}; "
+            f"best reached {res.max_dl:.3e} l0 after {len(res.attempts)} attempt(s). "
+            "Raise relaxation.starts/maxiter, or set relaxation.accept_unconverged: true "
+            "to report strained minima")
+    write_data(data_out, res.positions, mesh.bonds, title=f"springflow relaxed {name}")
+    strain = bond_strain(res.positions, mesh.bonds)
+    record = {
+        "network": {"name": name, **spec},
+        "V": mesh.V, "E": mesh.E, "F": mesh.F,
+        "dl_c": strategy.dl_c,
+        "reached_dl_c": res.reached,
+        "max_dl_lammps": res.max_dl,
+        "max_strain": float(np.abs(strain).max()),
+        "residual_energy": spring_energy(res.positions, mesh.bonds),
+        "stress_free": bool(np.abs(strain).max() <= STRESS_FREE_STRAIN),
+        "residual_force_max": res.residual_force_max,
+        "force_free": res.force_free,
+        "releasable_energy": res.releasable_energy,
+        "probe": res.probe,
+        "minimizer": res.minimizer,
+        "iterations": res.iterations,
+        "best_attempt": res.best_attempt,
+        "attempts": res.attempts,
+        "strategy": {**opts, "compressions": list(strategy.compressions)},
+        "checksums": {Path(data_out).name: sha256(data_out)},
+        "provenance": {**provenance(config, res.lammps_version),
+                       "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
+                       "workdir": str(workdir)},
+    }
+    keep_config(config)
+    write_json(info_out, record)
+    return record
