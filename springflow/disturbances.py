@@ -60,6 +60,7 @@ class DisturbanceKind:
     Attributes
     ----------
     kind : the ``kind`` value of a scene's ``disturbance`` block
+    keys : the block's keys (each a list of values; the schema's block states the same)
     expand : the block -> [(case label, case spec)], one per value
     velocities : (n, case spec, Generator) -> (n, 3) initial velocities, v0
     displace : (positions, case spec) -> positions of the disturbed start, l0
@@ -69,6 +70,7 @@ class DisturbanceKind:
     """
 
     kind: str
+    keys: tuple[str, ...]
     expand: Callable[[dict], list[tuple[str, dict]]]
     velocities: Callable[[int, dict, np.random.Generator], np.ndarray]
     match: tuple[str, ...]
@@ -84,14 +86,14 @@ class DisturbanceKind:
 KINDS: dict[str, DisturbanceKind] = {
     k.kind: k for k in (
         DisturbanceKind(
-            kind="uniform",
+            kind="uniform", keys=("gamma",),
             expand=lambda d: [(f"gamma{fmt(g)}", {"kind": "uniform", "gamma": float(g)})
                               for g in d["gamma"]],
             velocities=_uniform_v, match=("gamma",),
             label=lambda s: rf"$\Gamma$ = {s['gamma']:g}",
             text=lambda s: f"Gamma = {s['gamma']:g}"),
         DisturbanceKind(
-            kind="gaussian",
+            kind="gaussian", keys=("mu", "sigma_over_mu"),
             expand=lambda d: [(f"mu{fmt(mu)}_sigma{fmt(r * mu)}",
                                {"kind": "gaussian", "mu": float(mu), "sigma": float(r * mu)})
                               for mu in d["mu"] for r in d["sigma_over_mu"]],
@@ -99,7 +101,7 @@ KINDS: dict[str, DisturbanceKind] = {
             label=lambda s: rf"$\mu$ = {s['mu']:g}, $\sigma$ = {s['sigma']:g}",
             text=lambda s: f"mu = {s['mu']:g}, sigma = {s['sigma']:g}"),
         DisturbanceKind(
-            kind="breathing",
+            kind="breathing", keys=("amplitude",),
             expand=lambda d: [(f"breathe{fmt(a)}", {"kind": "breathing",
                                                     "amplitude": float(a)})
                               for a in d["amplitude"]],

@@ -22,19 +22,6 @@ def path_label(path: dict) -> str:
     return f"{path['minimizer']}_dl{path['dl_c']:g}"
 
 
-def relax_path_files(config: dict) -> list[str]:
-    """One record per (network, relaxation path) of ``shapes.relaxation_paths``."""
-    rp = (config.get("shapes") or {}).get("relaxation_paths") or {}
-    nets = networks.canonical_list(rp.get("networks") or [], config)
-    return [RELAX_PATH.format(network=n, path=path_label(p)) for n in nets
-            for p in rp.get("paths") or []]
-
-
-def method_files(config: dict) -> list[str]:
-    """The rows of every (method, V) the stress-free study runs beyond its own networks."""
-    st = config.get("stress_free_study") or {}
-    return [METHOD.format(method=m, size=v) for m in (st.get("methods") or {})
-            for v in st.get("method_sizes") or []]
 PLAN = "results/plan/{network}/omega_max.json"
 MODES = "results/modes/{network}/modes.json"
 RUN = "results/{scene}/{network}/{case}/run.json"

@@ -83,3 +83,40 @@ def test_replica_seeds_are_independent_of_ensemble_size():
 def test_bad_disturbance_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_disturbance_registry_is_the_schema_and_expands_every_kind(root):
+    """One registry of disturbance kinds: the schema's blocks state its keys; each kind
+    expands into labelled cases, disturbs a replica and labels it; other kinds refused."""
+    import yaml
+
+    from springflow import disturbances
+
+    schema = yaml.safe_load((root / "workflow/schemas/config.schema.yaml").read_text())
+    block = schema["properties"]["scenes"]["additionalProperties"]["properties"]["disturbance"]
+    assert block["properties"]["kind"]["enum"] == list(disturbances.KINDS)
+    then = {b["if"]["properties"]["kind"]["const"]: b["then"] for b in block["allOf"]}
+    for kind, dk in disturbances.KINDS.items():
+        assert set(then[kind]["required"]) == set(dk.keys), kind
+        assert set(then[kind]["properties"]) - {"kind"} == set(dk.keys), kind
+
+    x = np.random.default_rng(0).normal(size=(12, 3))
+    rng = np.random.default_rng(1)
+    cases = disturbances.cases({"kind": "gaussian", "mu": [0.1], "sigma_over_mu": [0.0, 0.5]})
+    assert [c[0] for c in cases] == ["mu0.1_sigma0", "mu0.1_sigma0.05"]
+    v = disturbances.velocities(12, cases[0][1], rng)
+    assert np.allclose(np.linalg.norm(v, axis=1), 0.1)  # sigma 0: every speed mu
+    (label, spec), = disturbances.cases({"kind": "breathing", "amplitude": [0.02]})
+    assert label == "breathe0.02"
+    assert not disturbances.velocities(12, spec, rng).any()
+    r0 = np.linalg.norm(x - x.mean(0), axis=1)
+    r1 = np.linalg.norm(disturbances.displace(x, spec) - x.mean(0), axis=1)
+    assert np.allclose(r1 - r0, 0.02)
+    (label, spec), = disturbances.cases({"kind": "uniform", "gamma": [0.1]})
+    assert disturbances.fields(spec) == {"gamma": 0.1}
+    assert disturbances.describe({"gamma": 0.1, "name": "x"}) == "Gamma = 0.1"
+    assert disturbances.describe({"mu": 0.1, "sigma": 0.01}) == "mu = 0.1, sigma = 0.01"
+    assert np.array_equal(disturbances.displace(x, spec), x)
+    with pytest.raises(ValueError, match="disturbance kind must be uniform, gaussian, "
+                                         "breathing, got 'kick'"):
+        disturbances.cases({"kind": "kick", "gamma": [1]})

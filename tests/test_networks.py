@@ -88,3 +88,36 @@ def test_stressfree_kind_is_named_sized_and_built_only_from_its_search():
         networks.build(spec)
     with pytest.raises(networks.NetworkError, match="seed"):
         networks.normalize({"kind": "stressfree", "n": 200, "seed": 3})
+
+
+def test_schema_network_kinds_are_the_registry(root):
+    """The schema's if/then block of each kind states exactly the registry's parameters,
+    their minimums and nothing else; its kind enum is the registry's kinds."""
+    import yaml
+
+    schema = yaml.safe_load((root / "workflow/schemas/config.schema.yaml").read_text())
+    spec = schema["properties"]["networks"]["additionalProperties"]
+    assert spec["properties"]["kind"]["enum"] == list(networks.KINDS)
+    blocks = {b["if"]["properties"]["kind"]["const"]: b["then"] for b in spec["allOf"]}
+    assert set(blocks) == set(networks.KINDS)
+    for kind, nk in networks.KINDS.items():
+        then = blocks[kind]
+        assert set(then["required"]) == set(nk.params), kind
+        assert then["additionalProperties"] is False, kind
+        props = {k: v for k, v in then["properties"].items() if k != "kind"}
+        assert set(props) == set(nk.params), kind
+        for p, minimum in nk.params.items():
+            assert props[p]["type"] == "integer", (kind, p)
+            assert props[p]["minimum"] == minimum, (kind, p)
+
+
+def test_a_new_family_needs_no_plotting_edit(monkeypatch):
+    """Line styles and their key come from the registry's families, so a family the
+    figures have never seen gets the next style instead of a KeyError."""
+    from springflow.plotting import family_linestyle, family_linestyle_key
+
+    monkeypatch.setattr(networks, "FAMILIES", (*networks.FAMILIES, "crystalline"))
+    assert family_linestyle("regular") == "-" and family_linestyle("amorphous") == "--"
+    assert family_linestyle("crystalline") == ":"
+    assert family_linestyle_key(["amorphous", "regular", "crystalline"]) == \
+        "solid: regular, dashed: amorphous, dotted: crystalline"

@@ -41,3 +41,33 @@ def test_markdown_and_html_carry_units_commands_and_rendered_emphasis():
     assert "<em>Geometry and dynamics of spring networks of spherical topology</em>" in html
     assert "<strong>not measured</strong>" in html and "**" not in html
     assert "<code>snakemake --cores 2 results/figures/shapes.json</code>" in html
+
+
+def test_every_claim_is_one_complete_record():
+    """Each claim states its unit, product, kind and dependencies itself: ids unique, the
+    product registered, dependencies existing claims, the network a buildable spec."""
+    from springflow import networks
+    from springflow.products import PRODUCTS
+
+    ids = [c.id for c in CLAIMS]
+    assert len(ids) == len(set(ids))
+    for c in CLAIMS:
+        assert c.unit and c.section and c.claim, c.id
+        assert c.product in PRODUCTS, c.id
+        assert set(c.depends_on) <= set(ids) - {c.id}, c.id
+        assert callable(c.kind) or c.kind in ("physics", "identity", "convergence"), c.id
+        if c.network is not None:
+            assert c.network_name == networks.canonical_name(networks.normalize(c.network))
+
+
+def test_claims_read_their_paper_values_from_their_products():
+    """A paper value the product module states is the claim's (written once)."""
+    from springflow.products import PRODUCTS
+
+    by_id = {c.id: c for c in CLAIMS}
+    crumpling = PRODUCTS["crumpling"].PAPER
+    assert by_id["tau_c_013"].paper_value == crumpling["tau_c_7_0"]["0.13"]
+    assert by_id["tau_c_016"].paper_value == crumpling["tau_c_7_0"]["0.16"]
+    assert by_id["gamma_c_ratio"].paper_value == crumpling["gamma_c_regular_over_amorphous"]
+    assert by_id["max_strain_7_0"].paper_value == PRODUCTS["shapes"].PAPER["max_strain_7_0"]
+    assert by_id["ek_ep_regular"].paper_value == 792 / 790  # V/(V - 2) of (7,3)

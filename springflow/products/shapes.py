@@ -37,7 +37,22 @@ def inputs(config: dict) -> dict[str, list[str]]:
     return {"relax": layout.relaxed_files(names, "relax.json"),
             "mesh": layout.mesh_files(names, "mesh.npz"),
             "data": layout.relaxed_files(names, "minimized.data"),
-            "paths": layout.relax_path_files(config)}
+            "paths": relax_path_files(config)}
+
+
+def relax_path_files(config: dict) -> list[str]:
+    """One record per (network, relaxation path) of ``shapes.relaxation_paths``."""
+    rp = (config.get("shapes") or {}).get("relaxation_paths") or {}
+    nets = networks.canonical_list(rp.get("networks") or [], config)
+    return [layout.RELAX_PATH.format(network=n, path=layout.path_label(p)) for n in nets
+            for p in rp.get("paths") or []]
+
+
+def relax_path_spec(config: dict, label: str) -> dict | None:
+    """The relaxation path of ``shapes.relaxation_paths`` with file label ``label`` (None
+    when none has it)."""
+    paths = (config.get("shapes") or {}).get("relaxation_paths", {}).get("paths", [])
+    return next((p for p in paths if layout.path_label(p) == label), None)
 
 
 def options(config: dict) -> dict:

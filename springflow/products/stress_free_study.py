@@ -38,7 +38,14 @@ def inputs(config: dict) -> dict[str, list[str]]:
             "topo": layout.mesh_files(names, "topology.json"),
             "data": layout.relaxed_files(names, "minimized.data"),
             "mesh": layout.mesh_files(names, "mesh.npz"),
-            "methods": layout.method_files(config)}
+            "methods": method_files(config)}
+
+
+def method_files(config: dict) -> list[str]:
+    """The rows of every (method, V) the stress-free study runs beyond its own networks."""
+    st = config.get("stress_free_study") or {}
+    return [layout.METHOD.format(method=m, size=v) for m in (st.get("methods") or {})
+            for v in st.get("method_sizes") or []]
 
 
 def options(config: dict) -> dict:

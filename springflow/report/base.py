@@ -120,6 +120,17 @@ def same_gamma(a: float, b: float) -> bool:
     return math.isclose(float(a), float(b), rel_tol=GAMMA_RTOL, abs_tol=1e-15)
 
 
+def paper(product: str, *keys: str) -> float:
+    """The paper's value as its product module states it (``PAPER[key][...]`` of
+    :data:`springflow.products.PRODUCTS`), so each paper value is written once."""
+    from ..products import PRODUCTS
+
+    value = PRODUCTS[product].PAPER
+    for k in keys:
+        value = value[k]
+    return float(value)
+
+
 def get(products: dict, name: str) -> dict:
     """A product's JSON; KeyError (the claim is not measured) when it is absent."""
     if name not in products:

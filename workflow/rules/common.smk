@@ -29,9 +29,13 @@ def network_spec(name):
 
 
 def relax_path_spec(label):
-    """The relaxation path of shapes.relaxation_paths with file label ``label``."""
-    paths = (config.get("shapes") or {}).get("relaxation_paths", {}).get("paths", [])
-    return next(p for p in paths if layout.path_label(p) == label)
+    """The relaxation path with file label ``label`` (the product that declares
+    relaxation paths has a ``relax_path_spec``)."""
+    for product in PRODUCTS.values():
+        if hasattr(product, "relax_path_spec"):
+            if (spec := product.relax_path_spec(config, label)) is not None:
+                return spec
+    raise ValueError(f"no relaxation path is labelled {label!r}")
 
 
 def search_input(name):

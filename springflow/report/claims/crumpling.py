@@ -8,17 +8,19 @@ import math
 import numpy as np
 
 from ...defaults import DEFAULTS
-from ..base import Claim, Reading, Tolerance, get, same_gamma
+from ..base import Claim, Reading, Tolerance, get, paper, same_gamma
 
 REGULAR_7_0 = {"kind": "regular", "p": 7, "q": 0}
 TAU_C_TOLERANCE = Tolerance("rel", 0.3)
-GAMMA_C_RATIO = 1.2
 STRAIN_TOLERANCE = Tolerance("abs", 0.005)
+
+PRODUCT = "crumpling"
+"""The product the claims of this section read."""
 
 
 def _collapse(p, c):
     """The claim's network's collapse row at the claim's Gamma, or None."""
-    for row in get(p, "crumpling")["collapse"]:
+    for row in get(p, PRODUCT)["collapse"]:
         if row["name"] == c.network_name and same_gamma(row["gamma"], c.params["gamma"]):
             return row
     return None
@@ -65,7 +67,7 @@ def _tau_c_readings(p, c):
 
 
 def _gamma_c_ratio(p, c):
-    g = get(p, "crumpling")["gamma_c"]
+    g = get(p, PRODUCT)["gamma_c"]
     if "regular" not in g or "amorphous" not in g:
         return None, None, ""
     bound = " (amorphous Gamma_c is an upper bound: the ratio is a lower bound)" if g[
@@ -76,7 +78,7 @@ def _gamma_c_ratio(p, c):
 
 
 def _gamma_c_ratio_readings(p, c):
-    rows = get(p, "crumpling").get("gamma_c_readings") or []
+    rows = get(p, PRODUCT).get("gamma_c_readings") or []
     fam = {(r.get("family"), r["reading"], r["threshold"]): r for r in rows if "family" in r}
     out = []
     for (f, reading, thr), r in sorted(fam.items(), key=lambda x: str(x[0])):
@@ -100,7 +102,7 @@ def _gamma_c_ratio_readings(p, c):
 
 
 def _critical_strain(p, c):
-    g = get(p, "crumpling")["gamma_c"].get(c.params["family"])
+    g = get(p, PRODUCT)["gamma_c"].get(c.params["family"])
     if not g:
         return None, None, ""
     bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
@@ -112,7 +114,7 @@ def _critical_strain_readings(p, c):
     """sqrt(1/6) Gamma_c under each Gamma_c reading, and the rms bond strain measured from
     bond lengths (against the relaxed lengths) at the grid Gamma nearest Gamma_c."""
     family, paper, tol, unit = c.params["family"], c.paper_value, c.tolerance, c.unit
-    cp = get(p, "crumpling")
+    cp = get(p, PRODUCT)
     out = []
     for r in cp.get("gamma_c_readings") or []:
         if r.get("family") == family and r["threshold"] == "0.5":
@@ -140,20 +142,23 @@ def _critical_strain_readings(p, c):
 
 CLAIMS = [
     Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
-          1500.0, "tau0", TAU_C_TOLERANCE, "crumpling", _tau_c, readings=_tau_c_readings,
-          network=REGULAR_7_0, params={"gamma": 0.13}),
-    Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300", 300.0,
-          "tau0", TAU_C_TOLERANCE, "crumpling", _tau_c, readings=_tau_c_readings,
-          network=REGULAR_7_0, params={"gamma": 0.16}),
+          paper_value=paper(PRODUCT, "tau_c_7_0", "0.13"), unit="tau0",
+          tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
+          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.13}),
+    Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300",
+          paper_value=paper(PRODUCT, "tau_c_7_0", "0.16"), unit="tau0",
+          tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
+          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.16}),
     Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
-          "amorphous ones", GAMMA_C_RATIO, "1 (ratio)", Tolerance("abs", 0.1), "crumpling",
-          _gamma_c_ratio, readings=_gamma_c_ratio_readings),
+          "amorphous ones", paper_value=paper(PRODUCT, "gamma_c_regular_over_amorphous"),
+          unit="1 (ratio)", tolerance=Tolerance("abs", 0.1), product=PRODUCT,
+          measure=_gamma_c_ratio, readings=_gamma_c_ratio_readings),
     Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
-          0.04, "1 (strain)", STRAIN_TOLERANCE, "crumpling", _critical_strain,
+          0.04, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "amorphous"},
           depends_on=("gamma_c_ratio",)),
     Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
-          0.048, "1 (strain)", STRAIN_TOLERANCE, "crumpling", _critical_strain,
+          0.048, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "regular"},
           depends_on=("gamma_c_ratio",)),
 ]

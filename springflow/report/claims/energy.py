@@ -14,6 +14,9 @@ AMORPHOUS_1000 = {"kind": "amorphous", "n": 1000, "seed": 1}
 STRAIN_LAW_MIN_GAMMA = 0.01
 """The primary strain-law reading pools the runs with Gamma >= this (below, harmonic)."""
 
+PRODUCT = "energy_ratio"
+"""The product the claims of this section read."""
+
 
 def _paper_ratio(spec: dict) -> float:
     """The paper's late E_K/E_P, V/(V - 2), for the network of ``spec``."""
@@ -22,7 +25,7 @@ def _paper_ratio(spec: dict) -> float:
 
 
 def _case(p, name, gamma, protocol="none"):
-    for c in get(p, "energy_ratio")["cases"]:
+    for c in get(p, PRODUCT)["cases"]:
         if c["name"] == name and same_gamma(c["gamma"], gamma) and \
                 c.get("remove_momentum", "none") == protocol:
             return c
@@ -62,7 +65,7 @@ def _ratio_readings(p, claim):
                            nm["late_ratio"], nm["late_ratio_err"],
                            nm["predicted_equipartition"], RATIO_TOL, u,
                            "equipartition, protocol"))
-    own = sorted((x for x in get(p, "energy_ratio")["cases"] if x["name"] == name
+    own = sorted((x for x in get(p, PRODUCT)["cases"] if x["name"] == name
                   and x.get("remove_momentum", "none") == "none"), key=lambda x: x["gamma"])
     if own and own[0]["gamma"] < gamma:
         lo = own[0]
@@ -71,7 +74,7 @@ def _ratio_readings(p, claim):
                            lo["late_ratio_err"], lo["predicted_from_rigid_body"],
                            RATIO_TOL, u, "per-replica harmonic prediction"))
     if networks.family(c["network"]) == "amorphous" and not c["stress_free"]:
-        sf = next((x for x in get(p, "energy_ratio")["cases"]
+        sf = next((x for x in get(p, PRODUCT)["cases"]
                    if networks.family(x["network"]) == "amorphous" and x["stress_free"]
                    and same_gamma(x["gamma"], gamma)
                    and x.get("remove_momentum", "none") == "none"), None)
@@ -89,7 +92,7 @@ def _strain_mean(rows, key="ratio_to_predicted"):
 
 
 def _strain_law(p, c):
-    rows = [r for r in get(p, "energy_ratio")["strain_law"]
+    rows = [r for r in get(p, PRODUCT)["strain_law"]
             if r["gamma"] >= STRAIN_LAW_MIN_GAMMA]
     m, u = _strain_mean(rows)
     return m, u, (f"mean measured/predicted over {len(rows)} runs with Gamma >= "
@@ -97,7 +100,7 @@ def _strain_law(p, c):
 
 
 def _strain_readings(p, c):
-    rows = get(p, "energy_ratio")["strain_law"]
+    rows = get(p, PRODUCT)["strain_law"]
     g0 = STRAIN_LAW_MIN_GAMMA
     tol, unit, out = c.tolerance, c.unit, []
     for label, sel in (("every Gamma", rows),
@@ -120,13 +123,13 @@ def _strain_readings(p, c):
 
 CLAIMS = [
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
-          _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, "energy_ratio", _ratio,
+          _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
           readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01}),
     Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
-          _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, "energy_ratio", _ratio,
+          _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
           readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1}),
     Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.05), "energy_ratio", _strain_law,
+          "1 (ratio)", Tolerance("abs", 0.05), PRODUCT, _strain_law,
           "measured/predicted ratio", readings=_strain_readings,
           depends_on=("ek_ep_regular", "ek_ep_amorphous")),
 ]

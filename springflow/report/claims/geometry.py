@@ -8,17 +8,22 @@ import math
 import numpy as np
 
 from ... import networks
-from ..base import Claim, Reading, Tolerance, get
+from ..base import Claim, Reading, Tolerance, get, paper
 
 REGULAR_7_0 = {"kind": "regular", "p": 7, "q": 0}
 REGULAR_10_0 = {"kind": "regular", "p": 10, "q": 0}
+
+PRODUCT = "shapes"
+"""The product the claims of this section read."""
+STUDY = "stress_free_study"
+"""The stress-free study product (the amorphous networks beyond shapes')."""
 
 
 def _rows(p, name, key="networks"):
     return get(p, name)[key]
 
 
-def _row(p, name, product="shapes"):
+def _row(p, name, product=PRODUCT):
     for r in _rows(p, product):
         if r.get("name") == name:
             return r
@@ -26,7 +31,7 @@ def _row(p, name, product="shapes"):
 
 
 def _f_regular(p, c):
-    rows = [r for r in _rows(p, "shapes") if networks.family(r["network"]) == "regular"]
+    rows = [r for r in _rows(p, PRODUCT) if networks.family(r["network"]) == "regular"]
     bad = [3 * r["V"] - 6 - r["E"] for r in rows]
     vt = [r["V"] - 10 * (r["network"]["p"] ** 2 + r["network"]["p"] * r["network"]["q"]
                          + r["network"]["q"] ** 2) - 2 for r in rows]
@@ -35,15 +40,15 @@ def _f_regular(p, c):
 
 
 def _f_amorphous(p, c):
-    rows = get(p, "stress_free_study")["networks"]
-    shapes = [r for r in _rows(p, "shapes") if networks.family(r["network"]) == "amorphous"]
+    rows = get(p, STUDY)["networks"]
+    shapes = [r for r in _rows(p, PRODUCT) if networks.family(r["network"]) == "amorphous"]
     vals = [3 * r["V"] - 6 - r["E"] for r in shapes]
     how = f"{len(shapes)} amorphous networks of shapes ({len(rows)} more in the study)"
     return float(max(abs(v) for v in vals)), 0.0, how
 
 
 def _stress_free_fraction(p, c):
-    rows = get(p, "stress_free_study")["networks"]
+    rows = get(p, STUDY)["networks"]
     k = sum(r["stress_free"] for r in rows)
     sizes = sorted({r["V"] for r in rows})
     return k / len(rows), None, f"{k} of {len(rows)} amorphous networks (V = {sizes})"
@@ -83,7 +88,7 @@ def _path_readings(key, tol):
     """The claim's quantity along each relaxation path of ``shapes.relaxation_paths``."""
     def f(p, c):
         out = []
-        for r in get(p, "shapes").get("relaxation_paths") or []:
+        for r in get(p, PRODUCT).get("relaxation_paths") or []:
             if r["network"] != c.network_name:
                 continue
             soft = ", ".join(f"{v} below {k}" for k, v in r["soft_modes"].items())
@@ -103,28 +108,35 @@ def stress_free_identity(p, c):
 
 CLAIMS = [
     Claim("V_and_f", "II, III A", "Caspar-Klug networks have V = 10T + 2 and f = 3V - 6 - E = 0",
-          0.0, "count", Tolerance("abs", 0.0), "shapes", _f_regular, kind="identity"),
+          0.0, "count", Tolerance("abs", 0.0), PRODUCT, _f_regular, kind="identity"),
     Claim("f_amorphous", "III A", "f = 0 for any closed triangulation (amorphous networks)",
-          0.0, "count", Tolerance("abs", 0.0), "shapes", _f_amorphous, kind="identity"),
+          0.0, "count", Tolerance("abs", 0.0), PRODUCT, _f_amorphous, kind="identity"),
     Claim("amorphous_stress_free", "III A", "all amorphous networks relax to stress-free "
-          "polyhedra (max|l - l0| ~ 1e-10)", 1.0, "fraction", Tolerance("abs", 0.0),
-          "stress_free_study", _stress_free_fraction,
-          "fraction of amorphous networks with max strain <= 1e-9"),
+          "polyhedra (max|l - l0| ~ 1e-10)",
+          paper_value=paper(STUDY, "stress_free_fraction"), unit="fraction",
+          tolerance=Tolerance("abs", 0.0), product=STUDY, measure=_stress_free_fraction,
+          note="fraction of amorphous networks with max strain <= 1e-9"),
     Claim("max_strain_10_0", "III A", "(10,0) relaxes with max spring deformation ~1e-10 l0",
-          1e-10, "l0", Tolerance("max", 9e-10), "shapes", _shape_value("max_strain"),
-          network=REGULAR_10_0),
+          paper_value=paper(PRODUCT, "max_strain_10_0"), unit="l0",
+          tolerance=Tolerance("max", 9e-10), product=PRODUCT,
+          measure=_shape_value("max_strain"), network=REGULAR_10_0),
     Claim("max_strain_7_0", "III A", "(7,0) relaxes with max spring deformation ~1e-6 l0 at "
-          "dl_c = 1e-7 and below at 1e-10", 1e-6, "l0", Tolerance("max", 0.0), "shapes",
-          _shape_value("max_strain"), network=REGULAR_7_0,
+          "dl_c = 1e-7 and below at 1e-10",
+          paper_value=paper(PRODUCT, "max_strain_7_0"), unit="l0",
+          tolerance=Tolerance("max", 0.0), product=PRODUCT,
+          measure=_shape_value("max_strain"), network=REGULAR_7_0,
           readings=_path_readings("max_strain", Tolerance("max", 0.0))),
     Claim("out_of_plane_7_0", "III A", "the largest deviation of (7,0) from its reference "
-          "triangles is about 10% of l0", 0.10, "l0", Tolerance("abs", 0.03), "shapes",
-          _shape_value("out_of_plane_max"), network=REGULAR_7_0,
+          "triangles is about 10% of l0",
+          paper_value=paper(PRODUCT, "out_of_plane_7_0"), unit="l0",
+          tolerance=Tolerance("abs", 0.03), product=PRODUCT,
+          measure=_shape_value("out_of_plane_max"), network=REGULAR_7_0,
           readings=_path_readings("out_of_plane_max", Tolerance("abs", 0.03))),
     Claim("disclination_curvature", "III A", "the Gaussian curvature at each disclination of "
           "(7,0) is very close to pi/3", math.pi / 3, "rad", Tolerance("rel", 1e-3),
-          "shapes", _disclination_curvature, network=REGULAR_7_0),
+          PRODUCT, _disclination_curvature, network=REGULAR_7_0),
     Claim("total_curvature", "III A", "the curvature sums to 4 pi within 1.6e-3 %",
-          1.6e-5, "1 (relative)", Tolerance("max", 0.0), "shapes", _total_curvature_dev,
+          paper_value=paper(PRODUCT, "total_curvature_deviation"), unit="1 (relative)",
+          tolerance=Tolerance("max", 0.0), product=PRODUCT, measure=_total_curvature_dev,
           network=REGULAR_7_0),
 ]

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
-from ..base import Claim, Reading, Tolerance, get
+from ..base import Claim, Reading, Tolerance, get, paper
 
 PAPER_DT = 1e-4
 """The paper's timestep (tau0)."""
 
+PRODUCT = "work_precision"
+"""The product the claims of this section read."""
+
 
 def _energy_measured_at_paper_dt(p, c):
-    rows = get(p, "work_precision").get("paper_dt") or []
+    rows = get(p, PRODUCT).get("paper_dt") or []
     if not rows:
         return _energy_at_paper_dt(p, c)
     r = max(rows, key=lambda r: r["max_rel_energy_error"])
@@ -24,7 +27,7 @@ def _energy_readings(p, c):
 
 
 def _energy_at_paper_dt(p, c):
-    wp = get(p, "work_precision")
+    wp = get(p, PRODUCT)
     k = wp["fit"]["error_over_dt2_median"]
     lo, hi = min(r["dt"] for r in wp["rows"]), max(r["dt"] for r in wp["rows"])
     return k * PAPER_DT ** 2, None, (f"{k:.3g} dt^2 at dt = 1e-4, extrapolated from dt = "
@@ -33,6 +36,7 @@ def _energy_at_paper_dt(p, c):
 
 CLAIMS = [
     Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
-          "(1e-6 %)", 1e-8, "1 (relative)", Tolerance("log", 1.0), "work_precision",
-          _energy_measured_at_paper_dt, readings=_energy_readings),
+          "(1e-6 %)", paper_value=paper(PRODUCT, "energy_error_at_dt_1e-4"),
+          unit="1 (relative)", tolerance=Tolerance("log", 1.0), product=PRODUCT,
+          measure=_energy_measured_at_paper_dt, readings=_energy_readings),
 ]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import networks
-from ..base import Claim, Reading, Tolerance, get
+from ..base import Claim, Reading, Tolerance, get, paper
 
 SMALL_GAMMA = 0.01
 """The primary period_M reading pools Gamma <= this."""
@@ -15,6 +15,9 @@ GAMMA_LOW, GAMMA_HIGH = 1e-6, 0.2
 BREATHING_AMPLITUDE = 0.01
 """The radial amplitude (l0) of the primary omega_g reading."""
 
+PRODUCT = "spectra"
+"""The product the claims of this section read."""
+
 
 def _g(x: float) -> str:
     """A Gamma in a reading's text: 0.2, 1e-6."""
@@ -22,7 +25,7 @@ def _g(x: float) -> str:
 
 
 def _period(p, pred):
-    t = [r for r in get(p, "spectra")["table"] if pred(r)]
+    t = [r for r in get(p, PRODUCT)["table"] if pred(r)]
     return np.array([r["period_M"] for r in t])
 
 
@@ -40,19 +43,19 @@ def _period_gamma_ratio(p, c):
 
 
 def _cut_periods(p, pred, cut):
-    t = [r for r in get(p, "spectra")["table"] if pred(r) and "period_M_by_cut" in r]
+    t = [r for r in get(p, PRODUCT)["table"] if pred(r) and "period_M_by_cut" in r]
     return np.array([r["period_M_by_cut"][cut] for r in t if cut in r["period_M_by_cut"]])
 
 
 def _cuts(p):
-    t = get(p, "spectra")["table"]
+    t = get(p, PRODUCT)["table"]
     return list(t[0].get("period_M_by_cut", {})) if t else []
 
 
 def _t_i_period(p, gamma_pred):
     """2 pi / omega_M from the T_i statistics of the main spectra runs."""
     out = []
-    for c in get(p, "spectra")["cases"]:
+    for c in get(p, PRODUCT)["cases"]:
         ti = c.get("omega_M_from_T_i") or {}
         if gamma_pred(c["gamma"]) and ti.get("median"):
             out.append((c, 2 * np.pi / ti["median"]))
@@ -105,7 +108,7 @@ def _period_regularity_ratio(p, c):
 
 
 def _omega_g(p, c):
-    b = sorted(get(p, "spectra")["breathing"],
+    b = sorted(get(p, PRODUCT)["breathing"],
                key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
     return (b[0]["omega_g"], None, f"{b[0]['name']}: highest peak of the R_g(t) spectrum, "
             f"radial start of {b[0]['amplitude']:g} l0") if b else (None, None, "")
@@ -114,7 +117,7 @@ def _omega_g(p, c):
 def _omega_g_readings(p, claim):
     out = []
     tol, unit, ref = claim.tolerance, claim.unit, claim.paper_value
-    rows = sorted(get(p, "spectra")["breathing"], key=lambda r: r["amplitude"])
+    rows = sorted(get(p, PRODUCT)["breathing"], key=lambda r: r["amplitude"])
     for b in rows:
         out.append(Reading(f"R_g spectrum, radial amplitude {b['amplitude']:g} l0",
                            b["omega_g"], None, ref, tol, unit))
@@ -135,14 +138,15 @@ def _omega_g_readings(p, claim):
 
 CLAIMS = [
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
-          "networks", 1.4, "tau0", Tolerance("abs", 0.1), "spectra", _period_small_gamma,
+          "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_small_gamma,
           readings=_period_readings),
     Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.1), "spectra", _period_gamma_ratio,
+          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_gamma_ratio,
           readings=_gamma_ratio_readings),
     Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.1), "spectra", _period_regularity_ratio),
-    Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)", 0.86,
-          "1/tau0", Tolerance("rel", 0.1), "spectra", _omega_g, readings=_omega_g_readings,
+          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_regularity_ratio),
+    Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)",
+          paper(PRODUCT, "omega_g_7_0"),
+          "1/tau0", Tolerance("rel", 0.1), PRODUCT, _omega_g, readings=_omega_g_readings,
           network={"kind": "regular", "p": 7, "q": 0}),
 ]

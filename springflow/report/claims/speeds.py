@@ -16,9 +16,12 @@ PAPER_VP = {"regular": 15.99, "amorphous": 15.96}
 """The paper's v_p on (10,0) and on the amorphous network at Gamma = 0.1 (no unit)."""
 RELAX_TOL = Tolerance("log", 0.3)
 
+PRODUCT = "speeds"
+"""The product the claims of Sec. III D read (the Appendix's: ``speeds_gaussian``)."""
+
 
 def _vp(p, claim):
-    for c in get(p, "speeds")["cases"]:
+    for c in get(p, PRODUCT)["cases"]:
         if networks.family(c["network"]) == "regular" and same_gamma(c["gamma"], VP_GAMMA):
             return c["v_p"], None, f"{c['name']}, Gamma = {VP_GAMMA:g}, v0 units"
     return None, None, ""
@@ -27,7 +30,7 @@ def _vp(p, claim):
 def _vp_readings(p, claim):
     """Unit-free comparisons the paper's statements imply: v_p against its equipartition
     value from the disturbance energy, and regular against amorphous."""
-    cases = [c for c in get(p, "speeds")["cases"] if same_gamma(c.get("gamma", -1), VP_GAMMA)]
+    cases = [c for c in get(p, PRODUCT)["cases"] if same_gamma(c.get("gamma", -1), VP_GAMMA)]
     out = []
     for c in cases:
         e = c.get("disturbance_energy_per_particle")
@@ -75,14 +78,14 @@ def _relax_time(p, claim):
 
 CLAIMS = [
     Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", PAPER_VP["regular"],
-          "v0 = l0/tau0", Tolerance("rel", 0.05), "speeds", _vp,
+          "v0 = l0/tau0", Tolerance("rel", 0.05), PRODUCT, _vp,
           "the paper states no unit for v_p",
           not_comparable="the paper's 15.99 has no unit, and no unit of this study (l0/tau0 "
           "at Gamma = 0.1 gives v_p ~ 0.06) makes it comparable; the readings compare the "
           "unit-free quantities its statements imply", readings=_vp_readings,
           params={"gamma": VP_GAMMA}),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
-          "in about one tau0", 1.0, "tau0", RELAX_TOL, "speeds", _relax_time,
+          "in about one tau0", 1.0, "tau0", RELAX_TOL, PRODUCT, _relax_time,
           readings=_relax_time_readings),
     Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
           "tau0", 1.0, "tau0", RELAX_TOL, "speeds_gaussian", _relax_time,
