@@ -7,6 +7,13 @@ min_version("8.20")
 
 configfile: "config.yaml"
 
+from springflow.configfiles import check_config_files, check_schema, guard
+
+# config errors as one line (no traceback): first what could hang or mislead a walk of the
+# values (alias bombs, repeated keys), then the schema (key path first), then Snakemake's
+# own validation, which fills the defaults
+guard(check_config_files, workflow.configfiles)
+guard(check_schema, config, f"{workflow.basedir}/workflow/schemas/config.schema.yaml")
 validate(config, "workflow/schemas/config.schema.yaml")
 
 report: "workflow/report/workflow.rst"

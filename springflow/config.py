@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import networks
+from .configfiles import check_config_files  # noqa: F401 - the config's first check
 from .defaults import MAX_STRAIN_FOR_BOUNDS, section
 
 
@@ -79,30 +80,6 @@ def config_hash(config: dict) -> str:
     """Short SHA-256 of the configuration (key order independent)."""
     blob = json.dumps(config, sort_keys=True, default=str).encode()
     return hashlib.sha256(blob).hexdigest()[:16]
-
-
-def check_duplicate_keys(paths) -> None:
-    """Raise ValueError if a YAML config file repeats a key in one mapping (YAML loaders
-    silently keep the last one, so a duplicated network or scene would vanish)."""
-    import yaml
-
-    class Loader(yaml.SafeLoader):
-        pass
-
-    def construct(loader, node, deep=False):
-        seen = set()
-        for key_node, _ in node.value:
-            key = loader.construct_object(key_node, deep=deep)
-            if key in seen:
-                raise ValueError(f"{node.start_mark.name}: duplicate key {key!r} at line "
-                                 f"{key_node.start_mark.line + 1}")
-            seen.add(key)
-        return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
-
-    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct)
-    for p in paths:
-        with open(p) as fh:
-            yaml.load(fh, Loader=Loader)  # noqa: S506 - SafeLoader subclass
 
 
 def resolve_all(key: str, names, config: dict) -> None:

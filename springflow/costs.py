@@ -67,3 +67,13 @@ def minimize_atom_steps(V: int, maxiter: int, anneal_steps: int = 0) -> float:
     """Upper bound of a minimization's work in atom-steps: LAMMPS allows 10 force
     evaluations per iteration (maxeval = 10 maxiter), plus the annealing steps."""
     return float(V) * (10 * maxiter + anneal_steps)
+
+
+def timeouts(lammps: dict | None) -> dict:
+    """{timeout_factor, timeout_floor_s} of a ``lammps`` config section (defaults filled in),
+    the keyword arguments every LAMMPS-running function takes."""
+    from .defaults import section
+
+    lmp = section("lammps", {"lammps": lammps or {}})
+    return {"timeout_factor": float(lmp["timeout_factor"]),
+            "timeout_floor_s": float(lmp["timeout_floor_s"])}

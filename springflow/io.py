@@ -18,10 +18,44 @@ def current_umask() -> int:
     return mask
 
 
+class OutsideWorkdir(OSError):
+    """A relative path of the workflow that a symbolic link leads out of the working
+    directory: springflow neither deletes nor writes there."""
+
+
+def check_inside(path: str | os.PathLike) -> Path:
+    """``path``, refused (:class:`OutsideWorkdir`, naming it and where it leads) when it is
+    relative, as every path of the workflow is, and a symbolic link on the way leads out of
+    the working directory. Absolute paths (an API user's own choice) are not checked."""
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    root = Path.cwd().resolve()
+    real = (root / path).resolve()
+    if real != root and root not in real.parents:
+        raise OutsideWorkdir(f"{path}: a symbolic link leads it to {real}, outside the "
+                             f"working directory {root}; springflow does not delete or "
+                             "write there (remove the link)")
+    return path
+
+
+def remove_tree(path: str | os.PathLike) -> None:
+    """Delete a job's working directory (if any) after :func:`check_inside`; a symbolic link
+    itself is removed, never followed."""
+    import shutil
+
+    path = check_inside(path)
+    if path.is_symlink():
+        path.unlink()
+    elif path.exists():
+        shutil.rmtree(path, ignore_errors=True)
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; move it into place only on success."""
-    path = Path(path)
+    """Yield a temporary path beside ``path``; move it into place only on success (a
+    relative ``path`` must stay inside the working directory: :func:`check_inside`)."""
+    path = check_inside(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)

@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from . import costs
 from .defaults import DEFAULTS
+from .io import check_inside
 from .lammps.datafile import read_data, write_data
 from .lammps.log import halt_fired, stopping_criteria, thermo_blocks
 from .lammps.runner import ghost_cutoff, run_lammps
@@ -77,7 +77,7 @@ def minimize(
         raise ValueError(f"dl_c must be a positive number, got {dl_c!r}")
     if not isinstance(maxiter, int) or maxiter < 1:
         raise ValueError(f"maxiter must be a positive integer, got {maxiter!r}")
-    workdir = Path(workdir)
+    workdir = check_inside(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     data_in = write_data(workdir / f"{tag}.data", positions, bonds)
     data_out = workdir / f"{tag}.out.data"

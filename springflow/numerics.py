@@ -3,7 +3,6 @@ LAMMPS runs of error against dt and of the stiff and extreme cases."""
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +11,8 @@ from .analysis.modes import largest_frequency
 from .analysis.shape import spring_energy
 from .defaults import DEFAULTS
 from .dynamics import build_ensemble
-from .lammps.runner import LammpsError
+from .io import remove_tree
+from .lammps.runner import LammpsError, LammpsTimeout
 from .relax import RelaxStrategy, relax
 from .simulate import EnergyConservationError, run_nve
 from .stability import (
@@ -26,7 +26,8 @@ from .stability import (
 
 def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.ndarray,
                         gammas: list[float], dts: list[float], duration: float,
-                        thermo_every: float, workdir: str, executable=None) -> list[dict]:
+                        thermo_every: float, workdir: str, executable=None,
+                        timeouts: dict | None = None) -> list[dict]:
     """Max relative energy error and LAMMPS loop time for every (Gamma, dt)."""
     rows = []
     omega = largest_frequency(positions, bonds)
@@ -36,7 +37,7 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
         for dt in dts:
             steps = int(round(duration / dt))
             wd = Path(workdir) / f"gamma{g:g}_dt{dt:g}"
-            shutil.rmtree(wd, ignore_errors=True)
+            remove_tree(wd)
             row = {"network": spec, "name": name, "V": len(positions), "gamma": g, "dt": dt,
                    "steps": steps, "dt_limit": dt_limit(omega)}
             try:
@@ -44,11 +45,13 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
                 res = run_nve(ens, dt=dt, steps=steps, workdir=wd,
                               progress_every=max(1, int(round(thermo_every / dt))),
                               label=f"work-precision {name}", executable=executable,
-                              minimum_energy=e_min)
+                              minimum_energy=e_min, **(timeouts or {}))
                 row.update(max_rel_energy_error=res.max_rel_energy_error,
                            loop_seconds=res.loop_seconds,
                            atom_steps_per_second=len(positions) * steps / res.loop_seconds,
                            outcome="ok")
+            except LammpsTimeout:
+                raise
             except (DtRefused, LammpsError) as exc:
                 row.update(max_rel_energy_error=None, loop_seconds=None,
                            atom_steps_per_second=None, outcome="refused or blew up",
@@ -68,6 +71,8 @@ def _case(row: dict, fn) -> dict:
     except EnergyConservationError as exc:
         row.update(outcome="over budget", detected_by=f"measured energy error: {exc}",
                    max_rel_energy_error=exc.error)
+    except LammpsTimeout:
+        raise
     except LammpsError as exc:
         row.update(outcome="blew up", detected_by=f"run failure: {exc}")
     return row
@@ -81,17 +86,18 @@ STABILITY_NETWORKS = {"base": {"kind": "regular", "p": 3, "q": 1},
 def stability_cases(workdir: str, meshes: dict,
                     budget: float = DEFAULTS["stability"]["energy_budget"],
                     c: float = DEFAULTS["integrator"]["error_coefficient"],
-                    large_p: int = DEFAULTS["stability"]["large_p"], executable=None
-                    ) -> list[dict]:
+                    large_p: int = DEFAULTS["stability"]["large_p"], executable=None,
+                    timeouts: dict | None = None) -> list[dict]:
     """The stiff and extreme cases of the ``stability`` product (see README).
 
     ``meshes``: the built networks {"base": (3,1), "smallest": (1,0), "large":
     (large_p, 0)} (:data:`STABILITY_NETWORKS`).
     """
     work = Path(workdir)
-    shutil.rmtree(work, ignore_errors=True)
+    remove_tree(work)
     base = meshes["base"]
-    relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31").positions
+    relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31", executable,
+                    **(timeouts or {})).positions
     rows = []
 
     # every start is a relaxed regular network or a deformation of one; regular networks
@@ -107,7 +113,8 @@ def stability_cases(workdir: str, meshes: dict,
         res = run_nve(ens, dt=dt, steps=steps, workdir=work / tag, energy_tolerance=tol,
                       progress_every=max(1, steps // 400), label=tag, k0=k0,
                       bond_types=types, executable=executable,
-                      minimum_energy=minimum_energy, releasable_energy=releasable)
+                      minimum_energy=minimum_energy, releasable_energy=releasable,
+                      **(timeouts or {}))
         return {"max_rel_energy_error": res.max_rel_energy_error, "steps": steps}
 
     def row(case, network, k0, gamma, dt, omega):
@@ -162,8 +169,8 @@ def stability_cases(workdir: str, meshes: dict,
                           dts, oms), lambda: nve("squeezed", squeezed, base.bonds, dts)))
     # tiny Gamma on a network relaxed only to dl_c = 1e-3: the unfinished relaxation
     # would release more energy than the disturbance brings
-    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose",
-                  on_unreached="ignore")
+    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose", executable,
+                  on_unreached="ignore", **(timeouts or {}))
     res_e = spring_energy(loose.positions, base.bonds)
     dist_e = 0.5 * base.V * 1e-12
     r = row("Gamma=1e-6 on a network relaxed to dl_c=1e-3", net31, 1.0, 1e-6, dt1, om1)

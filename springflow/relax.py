@@ -29,7 +29,7 @@ import numpy as np
 
 from .analysis.shape import residual_force_max, spring_energy
 from .defaults import DEFAULTS
-from .lammps.runner import LammpsError
+from .lammps.runner import LammpsError, LammpsTimeout
 from .mesh.base import Mesh
 from .minimize import MINIMIZERS, MinimizeResult, minimize  # noqa: F401 - its one step
 
@@ -212,7 +212,7 @@ def relax(
                                  {"executable": executable, "timeout_factor": timeout_factor,
                                   "timeout_floor_s": timeout_floor_s})
         except LammpsError as exc:
-            if k == 0:
+            if k == 0 or isinstance(exc, LammpsTimeout):
                 raise
             record.append({"tag": f"attempt{k}", "error": str(exc)})
             continue

@@ -33,7 +33,7 @@ class SearchFailed(RuntimeError):
 
 
 def _try(n: int, seed: int, strategy: RelaxStrategy, workdir: Path, executable=None,
-         mesh=None) -> dict:
+         mesh=None, timeouts: dict | None = None) -> dict:
     from .mesh.amorphous import amorphous
 
     t0 = time.process_time()
@@ -42,7 +42,8 @@ def _try(n: int, seed: int, strategy: RelaxStrategy, workdir: Path, executable=N
     hist = topology(mesh).coordination_histogram
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RelaxationWarning)
-        res = relax(mesh, strategy, workdir / f"seed{seed}", executable=executable, probe=False)
+        res = relax(mesh, strategy, workdir / f"seed{seed}", executable=executable, probe=False,
+                    **(timeouts or {}))
     strain = float(np.abs(bond_strain(res.positions, mesh.bonds)).max())
     lammps_s = sum(a.get("wall_seconds", 0.0) for a in res.attempts)
     return {"seed": int(seed), "n7": int(hist.get(7, 0)),
@@ -58,7 +59,7 @@ def _try(n: int, seed: int, strategy: RelaxStrategy, workdir: Path, executable=N
 
 def find_stress_free(n: int, seeds: int, cpu_budget_s: float, strategy: RelaxStrategy,
                      workdir: str | Path, executable: str | None = None,
-                     first_seed: int = 1) -> dict:
+                     first_seed: int = 1, timeouts: dict | None = None) -> dict:
     """The first seed in ``first_seed``, ``first_seed + 1``, ... whose amorphous network of
     ``n`` particles relaxes stress-free (max strain <= 1e-9) with ``strategy`` to a
     polyhedron near the sphere (not folded: R_g at least FOLDED_RG_OVER_R of the built
@@ -80,7 +81,7 @@ def find_stress_free(n: int, seeds: int, cpu_budget_s: float, strategy: RelaxStr
     for seed in range(first_seed, first_seed + seeds):
         if spent >= cpu_budget_s:
             break
-        row = _try(n, seed, strategy, workdir, executable)
+        row = _try(n, seed, strategy, workdir, executable, timeouts=timeouts)
         row["folded"] = bool(row["rg_over_R"] < FOLDED_RG_OVER_R)
         tried.append(row)
         spent += row["cpu_seconds"]
@@ -122,7 +123,7 @@ def method_strategy(base: RelaxStrategy, method: str, options: dict) -> RelaxStr
 
 def method_rows(method: str, n: int, seeds: list[int], options: dict,
                 base: RelaxStrategy, cpu_budget_s: float, workdir: str | Path,
-                executable: str | None = None) -> list[dict]:
+                executable: str | None = None, timeouts: dict | None = None) -> list[dict]:
     """Networks of ``n`` particles tried by ``method`` within ``cpu_budget_s``, one row each.
 
     ``defect_selected`` builds ``options['pool']`` seeds (from the largest of ``seeds``
@@ -147,7 +148,7 @@ def method_rows(method: str, n: int, seeds: list[int], options: dict,
     for s, mesh in order:
         if spent >= cpu_budget_s:
             break
-        row = _try(n, s, strategy, workdir, executable, mesh)
+        row = _try(n, s, strategy, workdir, executable, mesh, timeouts)
         rows.append({**row, "method": method, "V": n})
         spent += row["cpu_seconds"]
     return rows

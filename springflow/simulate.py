@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 
@@ -36,6 +35,7 @@ from .dynamics.start import (  # noqa: F401 - re-exported: the NVE run's records
     initial_speeds,
     speed_bin_width,
 )
+from .io import check_inside
 from .lammps.datafile import write_data
 from .lammps.log import ProgressReporter, halt_fired, loop_time, thermo_blocks
 from .lammps.outputs import read_ave_time_vector
@@ -202,7 +202,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         check_residual(spec.releasable_energy, float(dist.min()), spec.residual_fraction,
                        where=label, residual_force=spec.residual_force,
                        stored_energy=minimum_energy)
-    workdir = Path(spec.workdir).resolve()
+    workdir = check_inside(spec.workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
                       molecules=ensemble.molecules, velocities=ensemble.velocities,

@@ -8,7 +8,7 @@ import pytest
 from snakemake.utils import validate
 from test_workflow import SMALL
 
-from springflow.config import check_config, check_duplicate_keys
+from springflow.config import check_config, check_config_files
 
 SCHEMA = "workflow/schemas/config.schema.yaml"
 
@@ -133,4 +133,4 @@ def test_duplicate_keys_rejected(tmp_path):
     p = tmp_path / "c.yaml"
     p.write_text("networks:\n  a: {kind: regular, p: 1, q: 0}\n  a: {kind: regular, p: 2, q: 0}\n")
     with pytest.raises(ValueError, match="duplicate key 'a' at line 3"):
-        check_duplicate_keys([p])
+        check_config_files([p])

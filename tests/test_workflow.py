@@ -289,6 +289,42 @@ def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
     assert jobs.get("nve") == "2" and "minimize" not in jobs, jobs
 
 
+def _scheduled(proc) -> dict[str, int]:
+    return {k: int(v) for k, v in re.findall(r"^(\w+)\s+(\d+)$", proc.stdout + proc.stderr,
+                                             re.M)}
+
+
+def test_every_config_value_a_job_reads_is_a_rule_param(small_run, root):
+    """integrator.error_coefficient decides the budget scene's dt and every NVE job's dt
+    check, and the stability cases' refusals: changing it schedules exactly those jobs (and
+    what reads them), no build, relaxation, modes or work-precision job. The LAMMPS
+    timeouts reach every LAMMPS job kind, and no other."""
+    def dry(patch):
+        cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+        for k, v in patch.items():
+            cfg[k] = {**cfg.get(k, {}), **v}
+        alt = small_run / "config_param.yaml"
+        alt.write_text(yaml.safe_dump(cfg))
+        proc = snakemake(small_run, root, "-n", "--configfile", str(alt))
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        return _scheduled(proc)
+
+    nve_jobs = sum(len(networks.canonical_list(sc["networks"], SMALL)) *
+                   len(sc["disturbance"].get("gamma") or sc["disturbance"].get("amplitude")
+                       or sc["disturbance"]["mu"]) for sc in SMALL["scenes"].values())
+    jobs = dry({"integrator": {"error_coefficient": 0.09}})
+    assert jobs.get("nve") == nve_jobs and jobs.get("stability_cases") == 1, jobs
+    for stage in ("build_mesh", "minimize", "modes", "plan", "relax_path",
+                  "work_precision_network", "stress_free_method", "stress_free_search"):
+        assert stage not in jobs, (stage, jobs)
+    jobs = dry({"lammps": {"timeout_floor_s": 500.0}})
+    for stage in ("nve", "minimize", "relax_path", "work_precision_network",
+                  "stability_cases", "stress_free_method"):
+        assert jobs.get(stage), (stage, jobs)
+    for stage in ("build_mesh", "modes", "plan"):
+        assert stage not in jobs, (stage, jobs)
+
+
 def test_rerun_has_nothing_to_do(small_run, root):
     assert (small_run / "results/report/reproduction.json").is_file()
     proc = snakemake(small_run, root, "-n")
@@ -299,7 +335,8 @@ def test_rerun_has_nothing_to_do(small_run, root):
 @pytest.mark.parametrize("patch,message", [
     ({"networks": {"bad": {"kind": "regular", "p": 0, "q": 0}}}, "0 is less than the minimum of 1"),
     ({"networks": {"bad": {"kind": "amorphous", "n": 10}}}, "'seed' is a required property"),
-    ({"networks": {"bad": {"kind": "regular", "p": 2, "q": 1, "n": 5}}}, "'n' was unexpected"),
+    ({"networks": {"bad": {"kind": "regular", "p": 2, "q": 1, "n": 5}}},
+     "networks.bad.n: unknown key"),
     ({"relaxation": {"dl_c": -1.0}}, "dl_c"),
     ({"unknown_key": 1}, "unknown_key"),
     ({"shapes": {"networks": ["missing_net"]}}, "missing_net"),

@@ -17,9 +17,16 @@ def hessian(positions: np.ndarray, bonds: np.ndarray, k0: float | np.ndarray = 1
     Per bond with unit vector n and length l the 3x3 block is
     k0 [n n^T + (1 - l0/l)(I - n n^T)]; the second term (tension) vanishes at rest length.
     Units: k0 (per unit mass: the eigenvalues are omega^2 in tau0^-2 for m = 1).
+
+    Raises
+    ------
+    ValueError
+        Naming the argument: positions not (V, 3) finite, bonds empty or out of range,
+        k0 or l0 not positive (:func:`springflow.mesh.base.check_springs`).
     """
-    x = np.asarray(positions, float)
-    b = np.asarray(bonds)
+    from ..mesh.base import check_springs
+
+    x, b = check_springs(positions, bonds, k0, l0)
     d = x[b[:, 1]] - x[b[:, 0]]
     ln = np.linalg.norm(d, axis=1)
     n = d / ln[:, None]

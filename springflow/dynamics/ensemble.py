@@ -53,8 +53,9 @@ def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
     proto = protocol(remove_momentum)
     if not isinstance(replicas, int) or replicas < 1:
         raise ValueError(f"replicas must be a positive integer, got {replicas!r}")
-    x = np.asarray(positions, float)
-    b = np.asarray(bonds)
+    from ..mesh.base import check_springs
+
+    x, b = check_springs(positions, bonds)
     n = len(x)
     xs, vs, seeds = [], [], []
     for k in range(first_replica, first_replica + replicas):

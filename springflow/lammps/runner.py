@@ -29,6 +29,11 @@ class LammpsError(RuntimeError):
         self.log = log
 
 
+class LammpsTimeout(LammpsError):
+    """A LAMMPS run killed at its timeout: the machine or the job is at fault, not the
+    physics, so experiments that record a failed run as an outcome re-raise it."""
+
+
 class LammpsNotFound(RuntimeError):
     """No LAMMPS executable could be found."""
 
@@ -214,6 +219,7 @@ def run_lammps(
     cmd += ["-in", str(script), "-log", str(log), "-screen", "none", "-nocite"]
     for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]
+    sweep_shared_memory()  # what killed runs before this one left behind
     t0 = time.perf_counter()
     # its own process group (a timeout ends the launcher and its ranks together), and a
     # parent-death signal: if this process dies (its job killed), LAMMPS dies with it
@@ -234,7 +240,7 @@ def run_lammps(
             except subprocess.TimeoutExpired as exc:
                 if deadline is not None and time.monotonic() >= deadline:
                     _kill_group(proc)
-                    raise LammpsError(
+                    raise LammpsTimeout(
                         f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
                         "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s if "
                         "the machine is busy)", log) from exc
@@ -243,6 +249,8 @@ def run_lammps(
     except BaseException:
         _kill_group(proc)
         raise
+    finally:
+        sweep_shared_memory(proc.pid)
     proc = subprocess.CompletedProcess(cmd, proc.returncode, stdout, stderr)
     wall = time.perf_counter() - t0
     text = log.read_text(errors="replace") if log.is_file() else ""
@@ -263,6 +271,46 @@ def run_lammps(
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
     warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
     return LammpsRun(cmd, log, text, wall, warnings)
+
+
+SHM_DIR = Path("/dev/shm")
+"""Where MPICH keeps the shared-memory segment of each process (``mpich_shm_<pid hex>_*``):
+removed by MPICH at a clean exit, left behind by a killed one."""
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def sweep_shared_memory(pid: int | None = None) -> list[str]:
+    """Remove MPICH shared-memory segments a LAMMPS process left behind: that of ``pid``
+    (a run this process started and that has ended), and every one of this user's whose
+    process is no longer alive (runs killed with their job, whose parent could not clean
+    up). Segments of live processes are never touched. Returns the removed paths."""
+    removed = []
+    if not SHM_DIR.is_dir():
+        return removed
+    uid = os.getuid()
+    for f in SHM_DIR.glob("mpich_shm_*"):
+        parts = f.name.split("_")
+        try:
+            owner = int(parts[2], 16)
+            mine = f.stat().st_uid == uid
+        except (IndexError, ValueError, OSError):
+            continue
+        if mine and (owner == pid or (owner != pid and not _alive(owner))):
+            try:
+                f.unlink()
+                removed.append(str(f))
+            except OSError:
+                pass
+    return removed
 
 
 def die_with_parent() -> None:

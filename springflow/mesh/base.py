@@ -22,6 +22,34 @@ def check_l0(l0: float) -> float:
     return float(l0)
 
 
+def check_springs(positions, bonds, k0=1.0, l0=1.0) -> tuple[np.ndarray, np.ndarray]:
+    """(positions (V, 3) float, bonds (E, 2) int) of a spring network given to an API,
+    refused with a ValueError naming the argument: positions finite, at least one bond,
+    every bond joining two different particles in 0..V-1, k0 and l0 positive and finite
+    (scalars or one per bond)."""
+    x = np.asarray(positions, float)
+    if x.ndim != 2 or x.shape[1] != 3:
+        raise ValueError(f"positions must have shape (V, 3), got {x.shape}")
+    if not np.isfinite(x).all():
+        raise ValueError("positions contain NaN or inf")
+    b = np.asarray(bonds)
+    if b.ndim != 2 or b.shape[1] != 2 or len(b) == 0:
+        raise ValueError(f"bonds must be a non-empty (E, 2) array of particle indices, got "
+                         f"shape {b.shape}")
+    if not np.issubdtype(b.dtype, np.integer):
+        raise ValueError(f"bonds must hold integer particle indices, got {b.dtype}")
+    if b.min() < 0 or b.max() >= len(x):
+        raise ValueError(f"bonds index particles {int(b.min())}..{int(b.max())} outside "
+                         f"0..{len(x) - 1}")
+    if (b[:, 0] == b[:, 1]).any():
+        raise ValueError("bonds join a particle to itself")
+    for name, v in (("k0", k0), ("l0", l0)):
+        a = np.asarray(v, float)
+        if not (np.isfinite(a).all() and (a > 0).all()):
+            raise ValueError(f"{name} must be positive and finite, got {v!r}")
+    return x, b
+
+
 def _frozen(a: np.ndarray, dtype) -> np.ndarray:
     out = np.array(a, dtype=dtype, copy=True)
     out.setflags(write=False)

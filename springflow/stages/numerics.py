@@ -5,22 +5,22 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import networks
-from ..config import error_coefficient
+from .. import costs, networks
 from ..io import write_json
 from .files import load_built, read_relaxed
 
 
 def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,
                          workdir: str, out_json: str,
-                         executable: str | None = None) -> list[dict]:
+                         lammps: dict | None = None) -> list[dict]:
     """The work-precision sweep of one relaxed network (every Gamma x dt), as rows."""
     from ..numerics import work_precision_rows
 
     d = read_relaxed(data, relax_json)[0]
     rows = work_precision_rows(name, spec, d.positions, d.bonds, sweep["gamma"], sweep["dt"],
                                sweep["duration"], sweep["thermo_every"], workdir,
-                               executable=executable)
+                               executable=(lammps or {}).get("executable"),
+                               timeouts=costs.timeouts(lammps))
     write_json(out_json, {"rows": rows})
     return rows
 
@@ -34,7 +34,7 @@ def stability_networks(large_p: int) -> dict[str, str]:
 
 
 def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_json: str,
-                    config: dict, executable: str | None = None) -> list[dict]:
+                    error_coefficient: float, lammps: dict | None = None) -> list[dict]:
     """The stiff and extreme cases of the stability experiment, as rows; ``meshes``
     {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)."""
     from ..numerics import stability_cases
@@ -43,7 +43,8 @@ def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_jso
              for k, v in meshes.items()}
     rows = stability_cases(workdir, built,
                            budget=options["energy_budget"],
-                           c=error_coefficient(config), large_p=options["large_p"],
-                           executable=executable)
+                           c=error_coefficient, large_p=options["large_p"],
+                           executable=(lammps or {}).get("executable"),
+                           timeouts=costs.timeouts(lammps))
     write_json(out_json, {"rows": rows})
     return rows

@@ -3,31 +3,30 @@
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
 
-from ..config import error_coefficient
-from ..defaults import STRESS_FREE_STRAIN, section, with_scene_defaults
-from ..io import sha256, write_json
+from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
+from ..io import remove_tree, sha256, write_json
 from ..provenance import keep_config, provenance
 from ..records import rel
 from .files import read_relaxed
 
 
-def scene_timestep(scene: dict, plan_json: str | None, config: dict) -> tuple[float, bool]:
+def scene_timestep(scene: dict, plan_json: str | None, error_coefficient: float
+                   ) -> tuple[float, bool]:
     """(dt, chosen from the budget?) of a job (:func:`springflow.stability.scene_dt`, with
-    omega_max as built from the network's plan job)."""
+    omega_max as built from the network's plan job and the error model's coefficient)."""
     from ..stability import scene_dt
 
     omega = None if plan_json is None else \
         json.loads(Path(plan_json).read_text())["omega_max_built"]
-    return scene_dt(scene, omega, error_coefficient(config))
+    return scene_dt(scene, omega, error_coefficient)
 
 
 def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable,
-             lammps: dict, executable: str | None, nprocs: int):
+             lammps: dict):
     """The :class:`springflow.simulate.NVERun` of one scene job on the measured ``start``
     (:class:`springflow.dynamics.start.Start`)."""
     from ..scenes import cadence_steps
@@ -42,7 +41,8 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
         halt_rg=float(np.sqrt(halt) * start.R) if halt else 0.0,
         progress_every=cadence_steps(thermo, dt) if thermo else None,
         energy_tolerance=float(scene["energy_tolerance"]), label=label,
-        executable=executable, nprocs=nprocs, minimum_energy=start.energy,
+        executable=lammps.get("executable"), nprocs=int(lammps.get("nprocs", 1)),
+        minimum_energy=start.energy,
         # refuses an unfinished relaxation (StartRefused) before writing anything
         releasable_energy=releasable, residual_fraction=float(scene["residual_fraction"]),
         residual_force=start.residual_force,
@@ -52,11 +52,15 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
 def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
                     relaxed_data: str, relax_json: str, out_json: str, workdir: str,
                     config: dict, plan_json: str | None = None,
-                    executable: str | None = None, nprocs: int = 1) -> dict:
+                    lammps: dict | None = None,
+                    error_coefficient: float = DEFAULTS["integrator"]["error_coefficient"]
+                    ) -> dict:
     """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
 
     ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
-    (see :func:`springflow.scenes.job_params`).
+    (see :func:`springflow.scenes.job_params`); ``lammps`` the lammps section and
+    ``error_coefficient`` the error model's c (both rule params, so that changing them
+    reruns the job); ``config`` is only recorded (provenance).
     """
     from ..analysis.energy import protocol
     from ..dynamics.ensemble import build_ensemble
@@ -73,16 +77,16 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0])
     releasable = relax_rec.get("releasable_energy")
     proto = protocol(scene["remove_momentum"])
-    dt, from_budget = scene_timestep(scene, plan_json, config)
+    lammps = section("lammps", {"lammps": lammps or {}})
+    c = float(error_coefficient)
+    dt, from_budget = scene_timestep(scene, plan_json, c)
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
                          int(scene["replicas"]), int(scene["seed"]),
                          remove_momentum=proto)
     label = f"scene {scene_name}, network {network}, {case}"
-    c = error_coefficient(config)
     check_dt(dt, start.omega_max, float(scene["energy_tolerance"]), c, where=label)
-    run = nve_spec(scene, dt, workdir, label, start, releasable, section("lammps", config),
-                   executable, nprocs)
-    shutil.rmtree(workdir, ignore_errors=True)
+    run = nve_spec(scene, dt, workdir, label, start, releasable, lammps)
+    remove_tree(workdir)
     res = run_nve(ens, run)
     ek0, k_rb = replica_start_energies(ens)
     residual = "ok" if releasable is not None else \

@@ -3,16 +3,15 @@ and the relaxation paths (LAMMPS minimizations)."""
 
 from __future__ import annotations
 
-import shutil
 import time
 from pathlib import Path
 
 import numpy as np
 
-from .. import networks
+from .. import costs, networks
 from ..analysis.shape import bond_strain, spring_energy
-from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section
-from ..io import sha256, write_json
+from ..defaults import DEFAULTS, STRESS_FREE_STRAIN
+from ..io import remove_tree, sha256, write_json
 from ..lammps.datafile import write_data
 from ..provenance import keep_config, provenance
 from .files import load_built
@@ -31,7 +30,7 @@ def relax_strategy(relaxation: dict) -> tuple:
 
 
 def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
-                 workdir: str, config: dict, executable: str | None = None) -> dict:
+                 workdir: str, config: dict, lammps: dict | None = None) -> dict:
     """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
     with the configured relaxation; writes the seeds tried and the one found."""
     from dataclasses import replace
@@ -40,39 +39,41 @@ def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search:
 
     strategy, opts, _ = relax_strategy(relaxation)
     strategy = replace(strategy, multistart_max_V=None)
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     rec = find_stress_free(int(spec["n"]), int(search["max_seeds"]),
                            float(search["cpu_budget_s"]), strategy, workdir,
-                           executable=executable)
+                           executable=(lammps or {}).get("executable"),
+                           timeouts=costs.timeouts(lammps))
     rec = {"network": {"name": name, **spec}, **rec,
            "strategy": {**opts, "compressions": list(strategy.compressions)},
            "provenance": provenance(config)}
     write_json(out_json, rec)
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     return rec
 
 
 def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: str,
-                 workdir: str, config: dict, executable: str | None = None) -> list[dict]:
+                 workdir: str, config: dict, lammps: dict | None = None) -> list[dict]:
     """One method of the stress-free study on networks of ``n`` particles
     (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
     from ..search import method_rows
 
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     rows = method_rows(method, n, list(study["seeds"]), study["methods"][method],
                        relax_strategy(relaxation)[0], float(study["cpu_budget_s"]), workdir,
-                       executable=executable)
+                       executable=(lammps or {}).get("executable"),
+                       timeouts=costs.timeouts(lammps))
     write_json(out_json, {"method": method, "V": n, "rows": rows,
                           "options": study["methods"][method],
                           "cpu_budget_s": float(study["cpu_budget_s"]),
                           "provenance": provenance(config)})
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     return rows
 
 
 def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
                      workdir: str, config: dict, thresholds: list[float],
-                     executable: str | None = None) -> dict:
+                     lammps: dict | None = None) -> dict:
     """One relaxation path of a network (the paper's steepest descent beside cg): relaxed
     from the built network with ``path``'s minimizer alone (no polish, no multi-start) to
     its dl_c, and what it reached: max strain, out-of-plane deviation, soft Hessian modes."""
@@ -87,11 +88,12 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
     strategy = RelaxStrategy(dl_c=float(path["dl_c"]), minimizer=path["minimizer"],
                              polish=None, starts=0,
                              maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RelaxationWarning)
-        res = relax(mesh, strategy, workdir, executable=executable, probe=False)
+        res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
+                    probe=False, **costs.timeouts(lammps))
     wall = time.perf_counter() - t0
     x = res.positions
     z = coordination(mesh.bonds, mesh.V)
@@ -109,13 +111,13 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
            "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
            "provenance": provenance(config, res.lammps_version)}
     write_json(out_json, rec)
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     return rec
 
 
 def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: str,
                 info_out: str, relaxation: dict, workdir: str, config: dict,
-                executable: str | None = None) -> dict:
+                lammps: dict | None = None) -> dict:
     """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
 
     Raises
@@ -128,12 +130,11 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
 
     mesh = load_built(npz, topology_json)
     strategy, opts, relaxation = relax_strategy(relaxation)
-    shutil.rmtree(workdir, ignore_errors=True)
+    remove_tree(workdir)
     t0 = time.perf_counter()
-    lmp = section("lammps", config)
-    res = relax(mesh, strategy, workdir, executable=executable,
-                timeout_factor=lmp["timeout_factor"], timeout_floor_s=lmp["timeout_floor_s"],
-                on_unreached="warn" if relaxation["accept_unconverged"] else "ignore")
+    res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
+                on_unreached="warn" if relaxation["accept_unconverged"] else "ignore",
+                **costs.timeouts(lammps))
     wall = time.perf_counter() - t0
     if not res.reached and not relaxation["accept_unconverged"]:
         raise RuntimeError(

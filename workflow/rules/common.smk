@@ -11,10 +11,11 @@ from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
 
-sfc.check_duplicate_keys(workflow.configfiles)
-sfc.check_config(config)
+guard(sfc.check_config, config)
 
+# every config value a job uses is a param of its rule (changing it reruns that job)
 LAMMPS = section("lammps", config)
+ERROR_COEFFICIENT = sfc.error_coefficient(config)
 
 # the jobs record which config files they ran with (springflow.provenance)
 os.environ["SPRINGFLOW_CONFIG_FILES"] = os.pathsep.join(str(f) for f in workflow.configfiles)

@@ -35,8 +35,8 @@ rule nve:
         scene=lambda w: job_params(config["scenes"][w.scene], w.case),
         spec=lambda w: network_spec(w.network),
         workdir=layout.workdir(layout.NVE_WORKDIR),
-        executable=LAMMPS["executable"],
-        nprocs=LAMMPS["nprocs"],
+        lammps=LAMMPS,
+        error_coefficient=ERROR_COEFFICIENT,
     resources:
         tasks=LAMMPS["nprocs"],
         mem_mb=lambda w: costs.nve_memory_mb(networks.size(network_spec(w.network)),

@@ -12,7 +12,7 @@ checkpoint stress_free_search:
         relaxation=section("relaxation", config),
         search=section("stress_free_search", config),
         workdir=layout.workdir(layout.SEARCH_WORKDIR),
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     log:
         "logs/stress_free_search/{network}.log",
     benchmark:

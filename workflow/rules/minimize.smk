@@ -12,7 +12,7 @@ rule minimize:
         spec=lambda w: network_spec(w.network),
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.RELAX_WORKDIR),
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     log:
         "logs/minimize/{network}.log",
     benchmark:
@@ -28,7 +28,7 @@ rule stress_free_method:
         study=section("stress_free_study", config),
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.METHOD_WORKDIR),
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     wildcard_constraints:
         method="[a-z_]+",
         size="[0-9]+",
@@ -50,7 +50,7 @@ rule relax_path:
         path=lambda w: relax_path_spec(w.path),
         thresholds=section("modes", config)["soft_thresholds"],
         workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     log:
         "logs/relax_path/{network}/{path}.log",
     benchmark:

@@ -13,7 +13,7 @@ rule work_precision_network:
         spec=lambda w: network_spec(w.network),
         sweep=section("work_precision", config),
         workdir=layout.workdir(layout.WORK_PRECISION_WORKDIR),
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     log:
         "logs/work_precision/{network}.log",
     benchmark:
@@ -40,9 +40,10 @@ rule stability_cases:
         rows=layout.STABILITY_ROWS,
     params:
         options=section("stability", config),
+        error_coefficient=ERROR_COEFFICIENT,
         meshes=stability_meshes(),
         workdir=layout.STABILITY_WORKDIR,
-        executable=LAMMPS["executable"],
+        lammps=LAMMPS,
     log:
         "logs/stability_cases.log",
     benchmark:

@@ -10,7 +10,7 @@ w = sm.wildcards
 rec = run_scene_files(
     w.scene, sm.params.scene, w.network, sm.params.spec, w.case, sm.input.data,
     sm.input.relax, sm.output.run, sm.params.workdir, sm.config,
-    plan_json=sm.input.get("plan"), executable=sm.params.executable,
-    nprocs=sm.params.nprocs)
+    plan_json=sm.input.get("plan"), lammps=sm.params.lammps,
+    error_coefficient=sm.params.error_coefficient)
 print(f"{w.scene}/{w.network}/{w.case}: {rec['steps_run']} steps, "
       f"energy error {rec['max_rel_energy_error']:.2e}")

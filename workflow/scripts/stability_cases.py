@@ -7,4 +7,4 @@ from springflow.stages import stability_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 stability_files(sm.params.options, sm.params.meshes, sm.params.workdir, sm.output.rows,
-                sm.config, executable=sm.params.executable)
+                sm.params.error_coefficient, lammps=sm.params.lammps)

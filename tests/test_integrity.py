@@ -1,0 +1,154 @@
+"""Integrity of the workflow's files and processes: API arguments refused like config
+values, no deletion or write through a symbolic link out of the working directory, every
+LAMMPS job kind stopped by the configured timeouts, no MPICH shared-memory segment left
+behind by a killed LAMMPS."""
+
+import glob
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from springflow import stages
+from springflow.analysis.modes import largest_frequency, normal_modes
+from springflow.dynamics import build_ensemble
+from springflow.io import OutsideWorkdir, atomic_path, remove_tree
+from springflow.lammps.runner import LammpsError, LammpsTimeout, run_lammps
+from springflow.mesh import regular
+
+ICO = {"kind": "regular", "p": 1, "q": 0}
+
+
+@pytest.mark.parametrize("call,message", [
+    (lambda m: largest_frequency(m.positions, m.bonds, k0=-1.0),
+     r"k0 must be positive and finite, got -1.0"),
+    (lambda m: largest_frequency(m.positions, m.bonds, l0=0.0),
+     r"l0 must be positive and finite, got 0.0"),
+    (lambda m: normal_modes(m.positions, m.bonds[:0]),
+     r"bonds must be a non-empty \(E, 2\) array of particle indices, got shape \(0, 2\)"),
+    (lambda m: normal_modes(m.positions, m.bonds + 100),
+     r"bonds index particles 100..\d+ outside 0..11"),
+    (lambda m: build_ensemble(m.positions, m.bonds + 5, {"kind": "uniform", "gamma": 0.1},
+                              1, 1), r"bonds index particles 5..16 outside 0..11"),
+    (lambda m: build_ensemble(m.positions, np.c_[m.bonds[:, 0], m.bonds[:, 0]],
+                              {"kind": "uniform", "gamma": 0.1}, 1, 1),
+     r"bonds join a particle to itself"),
+    (lambda m: largest_frequency(m.positions[:, :2], m.bonds),
+     r"positions must have shape \(V, 3\), got \(12, 2\)"),
+])
+def test_api_arguments_are_refused_naming_them(call, message):
+    with pytest.raises(ValueError, match=message):
+        call(regular(1, 0))
+
+
+def test_no_delete_or_write_through_a_link_out_of_the_workdir(tmp_path, monkeypatch):
+    outside = tmp_path / "precious"
+    outside.mkdir()
+    (outside / "keep.txt").write_text("mine")
+    work = tmp_path / "work"
+    (work / "results" / "relaxed").mkdir(parents=True)
+    os.symlink(outside, work / "results" / "relaxed" / "regular_p1_q0")
+    monkeypatch.chdir(work)
+    target = Path("results/relaxed/regular_p1_q0/lammps")
+    with pytest.raises(OutsideWorkdir, match=r"results/relaxed/regular_p1_q0/lammps: a "
+                                             r"symbolic link leads it to .*precious"):
+        remove_tree(target)
+    with pytest.raises(OutsideWorkdir, match="outside the working directory"):
+        with atomic_path("results/relaxed/regular_p1_q0/relax.json") as tmp:
+            tmp.write_text("{}")
+    assert (outside / "keep.txt").read_text() == "mine"
+    assert sorted(p.name for p in outside.iterdir()) == ["keep.txt"]
+    # a link inside the working directory is fine, and a linked work dir is removed as
+    # a link, never followed
+    (work / "elsewhere").mkdir()
+    (work / "elsewhere" / "x").write_text("x")
+    os.symlink(work / "elsewhere", work / "results" / "inner")
+    remove_tree("results/inner")
+    assert not (work / "results" / "inner").exists()
+    assert (work / "elsewhere" / "x").is_file()
+
+
+def _hanging_lmp(tmp_path: Path) -> str:
+    exe = tmp_path / "fake-lmp"
+    exe.write_text("#!/bin/sh\nexec sleep 307\n")
+    exe.chmod(0o755)
+    return str(exe)
+
+
+@pytest.fixture
+def built(tmp_path, monkeypatch, lmp):
+    """A built and a relaxed (1,0), relative paths as the workflow has them."""
+    monkeypatch.chdir(tmp_path)
+    mesh = "results/meshes/regular_p1_q0"
+    stages.build_mesh_files("regular_p1_q0", ICO, f"{mesh}/network.data", f"{mesh}/mesh.npz",
+                            f"{mesh}/topology.json")
+    rel = "results/relaxed/regular_p1_q0"
+    stages.relax_files("regular_p1_q0", ICO, f"{mesh}/mesh.npz", f"{mesh}/topology.json",
+                       f"{rel}/minimized.data", f"{rel}/relax.json", {"dl_c": 1e-10},
+                       f"{rel}/lammps", {})
+    return {"npz": f"{mesh}/mesh.npz", "topology": f"{mesh}/topology.json",
+            "data": f"{rel}/minimized.data", "relax": f"{rel}/relax.json"}
+
+
+def test_every_lammps_job_kind_obeys_the_configured_timeout(built, tmp_path):
+    lammps = {"executable": _hanging_lmp(tmp_path), "timeout_factor": 1e-9,
+              "timeout_floor_s": 2.0}
+    b = built
+    jobs = {
+        "minimize": lambda: stages.relax_files(
+            "regular_p1_q0", ICO, b["npz"], b["topology"], "out/min.data", "out/relax.json",
+            {"dl_c": 1e-10}, "work/minimize", {}, lammps=lammps),
+        "stress_free_search": lambda: stages.search_files(
+            "stressfree_n20", {"kind": "stressfree", "n": 20}, "out/search.json",
+            {"dl_c": 1e-10}, {"max_seeds": 1, "cpu_budget_s": 60.0}, "work/search", {},
+            lammps=lammps),
+        "stress_free_method": lambda: stages.method_files(
+            "long_anneal", 20, {"seeds": [1], "methods": {"long_anneal": {}},
+                                "cpu_budget_s": 60.0},
+            {"dl_c": 1e-10}, "out/method.json", "work/method", {}, lammps=lammps),
+        "relax_path": lambda: stages.relax_path_files(
+            "regular_p1_q0", b["npz"], b["topology"], {"minimizer": "sd", "dl_c": 1e-5},
+            "out/path.json", "work/path", {"networks": {}}, [1e-6], lammps=lammps),
+        "nve": lambda: stages.run_scene_files(
+            "s", {"disturbance": {"kind": "uniform", "gamma": 0.1}, "replicas": 1,
+                  "duration": 1.0, "dt": 0.01, "energy_tolerance": 1e-3,
+                  "observables": {"energies": 0.1}},
+            "regular_p1_q0", ICO, "gamma0.1", b["data"], b["relax"], "out/run.json",
+            "work/nve", {}, lammps=lammps),
+        "work_precision": lambda: stages.work_precision_files(
+            "regular_p1_q0", ICO, b["data"], b["relax"],
+            {"gamma": [0.01], "dt": [0.01], "duration": 1.0, "thermo_every": 0.1},
+            "work/wp", "out/rows.json", lammps=lammps),
+        "stability": lambda: stages.stability_files(
+            {"energy_budget": 1e-4, "large_p": 2}, {"base": b["npz"]}, "work/stability",
+            "out/stability.json", 0.08, lammps=lammps),
+    }
+    for kind, job in jobs.items():
+        t0 = time.monotonic()
+        with pytest.raises(LammpsTimeout, match="killed after its 2 s timeout"):
+            job()
+            pytest.fail(f"{kind}: not stopped")
+        assert time.monotonic() - t0 < 60, kind
+        assert not Path("out").exists() or not any(Path("out").iterdir()), kind
+
+
+def test_a_killed_lammps_leaves_no_shared_memory_segment(tmp_path):
+    """A real LAMMPS (MPICH) killed at its timeout: its /dev/shm segment is removed."""
+    if not Path("/dev/shm").is_dir():
+        pytest.skip("no /dev/shm on this machine")
+    script = tmp_path / "in.sleep"
+    script.write_text("shell sleep 300\n")
+    before = set(glob.glob("/dev/shm/mpich_shm_*"))
+    with pytest.raises(LammpsError, match="killed after its 3 s timeout"):
+        run_lammps(script, {}, tmp_path / "sleep.log", cwd=tmp_path, timeout=3.0)
+    new = set(glob.glob("/dev/shm/mpich_shm_*")) - before
+
+    def alive(path):
+        try:
+            os.kill(int(path.split("_")[2], 16), 0)
+            return True
+        except ProcessLookupError:
+            return False
+    assert not [p for p in new if not alive(p)], new
