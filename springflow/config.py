@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -107,6 +108,33 @@ def check_path(path: Path) -> None:
                          "without spaces (snakemake --directory)")
 
 
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+"""A network or scene name (a directory of the results tree): the whole name, so that a
+trailing newline or space, which the schema's pattern lets through, is refused."""
+MIN_THERMO_ROWS = 10
+"""A run's energy check needs at least this many thermo rows (a cadence as long as the run
+leaves only its two ends)."""
+
+
+def check_names(config: dict) -> None:
+    """Network and scene names are whole words of letters, digits, ``_ . -``."""
+    for section_name in ("networks", "scenes"):
+        for name in config.get(section_name) or {}:
+            if not NAME.fullmatch(str(name)):
+                raise ValueError(f"{section_name}.{name!r}: a name must be letters, digits, "
+                                 "'_', '.' and '-' only (it names a directory of the "
+                                 "results), starting with a letter or digit")
+
+
+def check_thermo(where: str, every, duration: float) -> None:
+    """A thermo cadence leaves at least :data:`MIN_THERMO_ROWS` rows in the run."""
+    if every is not None and float(every) * MIN_THERMO_ROWS > float(duration):
+        raise ValueError(f"{where}.thermo_every = {every} leaves fewer than "
+                         f"{MIN_THERMO_ROWS} thermo rows in the duration {duration} "
+                         "(the energy check would see only the run's ends); make it at most "
+                         f"{float(duration) / MIN_THERMO_ROWS:g}")
+
+
 def check_finite(config, where: str = "") -> None:
     """Refuse NaN and infinities anywhere in the config (JSON-schema comparisons with NaN
     are all false, so the schema's ranges let them through), naming the key."""
@@ -196,6 +224,7 @@ def check_config(config: dict) -> None:
 
     check_finite(config)
     check_path(Path.cwd())
+    check_names(config)
     for name, spec in (config.get("networks") or {}).items():
         try:
             networks.normalize(dict(spec), where=f"networks.{name}")
@@ -217,6 +246,7 @@ def check_config(config: dict) -> None:
             raise ValueError(f"scenes.{sname}.disturbance: {exc}") from None
         if "dt" in sc:
             check_scene_times(sname, sc, float(sc["dt"]))
+        check_thermo(f"scenes.{sname}", sc.get("thermo_every"), sc["duration"])
     from .products import PRODUCTS
     from .products.base import check
 

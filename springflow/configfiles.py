@@ -142,7 +142,12 @@ def check_schema(config: dict, schema_path: str | Path) -> None:
     import yaml
 
     schema = yaml.safe_load(Path(schema_path).read_text())
-    cls = jsonschema.validators.validator_for(schema)
+    base = jsonschema.validators.validator_for(schema)
+    # an integer is written as one: JSON Schema counts 1.0 as an integer, but LAMMPS ranks,
+    # replicas and seeds given as 1.0 would fail in the job, not here
+    strict = base.TYPE_CHECKER.redefine(
+        "integer", lambda checker, x: isinstance(x, int) and not isinstance(x, bool))
+    cls = jsonschema.validators.extend(base, type_checker=strict)
     error = jsonschema.exceptions.best_match(cls(schema).iter_errors(config))
     if error is not None:
         raise ValueError(schema_message(error))

@@ -38,17 +38,33 @@ def log_to(path: str) -> None:
     logging.basicConfig(stream=fh, level=logging.INFO)
     signal.signal(signal.SIGTERM, _terminate)
     _end_with_parent()
-    previous = sys.excepthook
 
     def hook(kind, value, tb):
-        try:
-            previous(kind, value, tb)
-            fh.flush()
-        except OSError:
-            pass
         import traceback
 
-        original.write("".join(traceback.format_exception(kind, value, tb)))
-        original.flush()
+        if _user_error(value):  # one line naming the file or key, no traceback
+            text = f"error: {value}\n"
+        else:
+            text = "".join(traceback.format_exception(kind, value, tb))
+        for stream in (fh, original):
+            try:
+                stream.write(text)
+                stream.flush()
+            except OSError:
+                pass
 
     sys.excepthook = hook
+
+
+def _user_error(exc: BaseException) -> bool:
+    """Whether ``exc`` is an error of the inputs, not of springflow: a file its manifest does
+    not vouch for, a path a link leads out of the working directory, a refused timestep or
+    start (each message names the file or key and what to do)."""
+    from .io import CorruptFile, OutsideWorkdir
+
+    names = {"DtRefused", "StartRefused", "EnergyConservationError", "LammpsTimeout",
+             "LammpsNotFound"}
+    # OSError: a read-only results folder, an input deleted while the job ran (the
+    # message names the file)
+    return isinstance(exc, (CorruptFile, OutsideWorkdir, OSError)) or \
+        type(exc).__name__ in names

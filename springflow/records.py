@@ -9,7 +9,6 @@ read from the files on first use. A test builds the same objects from arrays
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
@@ -52,10 +51,13 @@ class Run(Record):
         self._universes = dict(universes or {})
 
     def _checked(self, path: str) -> str:
-        """``path``, after checking it against the checksum the NVE job recorded."""
-        from .io import verify
+        """``path``, vouched for by the NVE job's manifest (a run made in memory, for
+        tests, has none to check)."""
+        if self.path is None:
+            return path
+        from .integrity import checked
 
-        verify(path, self, self.path or "run.json")
+        checked(path)
         return path
 
     def _vector(self, key: str):
@@ -112,7 +114,7 @@ class Run(Record):
             # complete, so open_universe need not parse the last frame to prove it
             self._universes[kind] = open_universe(
                 self._checked(self["data"]), self._checked(self["files"][kind]), self["dt"],
-                verified=self.get("checksums") is not None)
+                verified=self.path is not None)
         return self._universes[kind]
 
     def has(self, observable: str) -> bool:
@@ -120,45 +122,48 @@ class Run(Record):
             observable in self.get("files", {})
 
 
-def load(path: str | os.PathLike):
+def load(path: str | os.PathLike, config: dict | None = None):
     """One stage output: ``run.json`` -> :class:`Run`, other ``.json`` -> :class:`Record`,
     ``.npz`` -> :class:`~springflow.mesh.base.Mesh`, ``.data`` -> relaxed positions
-    (:class:`~springflow.lammps.datafile.DataFile`).
+    (:class:`~springflow.lammps.datafile.DataFile`); every one vouched for by the manifest
+    of the job that wrote it, its identity checked against the path and, given, the config
+    (:func:`springflow.integrity.checked`).
 
     Raises
     ------
     ValueError
-        A JSON file that does not parse, naming the file.
+        A file its manifest does not vouch for (:class:`springflow.io.CorruptFile`), or a
+        JSON file that does not parse, naming the file.
     """
+    from .integrity import checked, read_json
+
     p = Path(path)
     if p.suffix == ".json":
-        try:
-            data = json.loads(p.read_text())
-        except ValueError as exc:
-            raise ValueError(f"{p}: not a valid JSON record ({exc})") from None
+        data = read_json(p, config)
         return Run(data, p) if p.name == "run.json" else Record(data, p)
     if p.suffix == ".npz":
         from .mesh.io import load_mesh
 
-        mesh = load_mesh(p)
+        mesh = load_mesh(checked(p, config))
         mesh.meta["source"] = rel(p)  # which network it is (results/meshes/<net>/mesh.npz)
         return mesh
     if p.suffix == ".data":
         from .lammps.datafile import read_data
 
-        return read_data(p)
+        return read_data(checked(p, config))
     raise ValueError(f"{p}: no reader for this kind of stage output")
 
 
-def load_all(inputs: dict[str, list[str]]) -> dict[str, list]:
-    """{group: [loaded object]} of a product's declared inputs; each file read once."""
+def load_all(inputs: dict[str, list[str]], config: dict | None = None) -> dict[str, list]:
+    """{group: [loaded object]} of a product's declared inputs (:func:`load`, each checked
+    against its manifest and, given, the config); each file read once."""
     cache: dict[str, object] = {}
     out = {}
     for group, paths in inputs.items():
         out[group] = []
         for p in paths:
             if p not in cache:
-                cache[p] = load(p)
+                cache[p] = load(p, config)
             out[group].append(cache[p])
     return out
 
@@ -172,7 +177,10 @@ def provenance(runs: list[Run]) -> list[dict]:
     """The provenance rows of a product's runs."""
     return [{"run": r.path, "dt": r["dt"], "max_rel_energy_error": r["max_rel_energy_error"],
              "lammps_version": r["provenance"]["lammps_version"],
-             "config_hash": r["provenance"]["config_hash"], "seeds": r["seeds"]} for r in runs]
+             "config_hash": r["provenance"]["config_hash"], "seeds": r["seeds"],
+             # output cadences a budget dt rounded to whole steps (asked, run), if any
+             **({"cadences_rounded": r["cadences_rounded"]} if r.get("cadences_rounded")
+                else {})} for r in runs]
 
 
 def net_spec(record: dict) -> dict:

@@ -22,10 +22,24 @@ _fmt, _table = fmt, table
 
 
 def _load(root: Path) -> tuple[dict, dict | None]:
-    products = {p.stem: json.loads(p.read_text())
+    """(product JSONs, report) of a finished run, each vouched for by its manifest. A run
+    without its report, or missing a product its report lists, is refused: the page would
+    be incomplete without saying so."""
+    from .integrity import read_json
+
+    rep_path = root / "results" / "report" / "reproduction.json"
+    if not rep_path.is_file():
+        raise ValueError(f"{rep_path}: no reproduction report; run the workflow "
+                         "(snakemake --cores 2) to the end first")
+    rep = read_json(rep_path)
+    missing = [name for name in rep.get("products") or {}
+               if not (root / "results" / "figures" / f"{name}.json").is_file()]
+    if missing:
+        raise ValueError(f"{root / 'results' / 'figures'}: the products {missing} of the "
+                         "report are missing; run the workflow to the end first")
+    products = {p.stem: read_json(p)
                 for p in sorted((root / "results" / "figures").glob("*.json"))}
-    rep = root / "results" / "report" / "reproduction.json"
-    return products, json.loads(rep.read_text()) if rep.is_file() else None
+    return products, rep
 
 
 def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity reference",
@@ -169,7 +183,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--performance", type=Path, default=None,
                     help="benchmarks/RESULTS.md: repeat its last targets table")
     args = ap.parse_args(argv)
-    text = page(args.workdir, args.title, args.reference, args.performance)
+    try:
+        text = page(args.workdir, args.title, args.reference, args.performance)
+    except (OSError, ValueError) as exc:
+        print(f"results_page: {exc}", file=sys.stderr)
+        return 2
+    except (KeyError, TypeError) as exc:
+        print(f"results_page: a product JSON or report under {args.workdir / 'results'} "
+              f"lacks {exc} (made by another springflow version? rerun the workflow)",
+              file=sys.stderr)
+        return 2
     if args.out is None:
         sys.stdout.write(text)
     else:

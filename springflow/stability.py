@@ -46,17 +46,21 @@ def scene_dt(scene: dict, omega_built: float | None, c: float = DEFAULT_ERROR_CO
              ) -> tuple[float, bool]:
     """The one rule for a job's timestep: (dt, chosen from the budget?).
 
-    The scene's ``dt``; for a scene without one, the largest dt whose predicted energy
-    error is half the scene's ``energy_tolerance`` on the network as built
-    (``omega_built``, from its plan job), rounded to three digits. Every dt a job runs
-    is then checked by :func:`check_dt` on the relaxed network.
+    The scene's ``dt``; for a scene without one, the largest dt that divides the scene's
+    ``duration`` into whole steps and whose predicted energy error is at most half the
+    scene's ``energy_tolerance`` on the network as built (``omega_built``, from its plan
+    job), so the duration is never rounded. Every dt a job runs is then checked by
+    :func:`check_dt` on the relaxed network.
     """
+    import math
+
     if "dt" in scene:
         return float(scene["dt"]), False
     if omega_built is None:
         raise ValueError("a scene without dt needs the network's plan (omega_max) file")
-    dt = dt_for_budget(scene["energy_tolerance"], omega_built, c)
-    return float(f"{dt:.3g}"), True
+    budget_dt = dt_for_budget(scene["energy_tolerance"], omega_built, c)
+    duration = float(scene["duration"])
+    return duration / math.ceil(duration / budget_dt - 1e-9), True
 
 
 def check_dt(dt: float, omega_max: float, budget: float | None,

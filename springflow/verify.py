@@ -1,56 +1,76 @@
-"""Check every file of a results tree against the checksum its writer recorded.
+"""Check every file of a results tree against the manifest of the job that wrote it.
 
     python -m springflow.verify [results]
 
-The build, relaxation and NVE jobs record the SHA-256 of the files they write that other
-jobs read (``topology.json``, ``relax.json``, ``run.json``: ``checksums``); the readers
-check them. This walks a whole tree, so a damaged file that no job would read again (a
-build's ``network.data``) is found too. Exit status 1 if any file differs or is missing.
+Every stage job, product and the report write a manifest beside their record
+(``*.manifest.json``, :mod:`springflow.integrity`) with the SHA-256 of every file they
+wrote and the job's identity. This walks the whole tree given, resolving every path
+against that tree only (never the current directory): each file a manifest lists must
+match it, each manifest's identity must be that of its place in the tree (stage and
+wildcards from the path), and each file no manifest lists is unverifiable. Snakemake's own
+files (``benchmarks/``) and the kept configs (``configs/``, named by their hash) are not
+springflow's records. Exit status 1 if any file differs, is missing, is of another job or
+is unverifiable.
 """
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
-from .io import sha256
+from .integrity import SUFFIX, check_bytes, read_manifest, stage_of
+from .io import CorruptFile
 
-RECORDS = ("topology.json", "relax.json", "run.json")
+NOT_RECORDS = ("benchmarks", "configs")
+"""Directories of a results tree that hold no job outputs of springflow's."""
 
 
 def verify_tree(root: str | Path) -> tuple[int, list[str]]:
-    """(files checked, problems) over every record under ``root``."""
-    checked, problems = 0, []
-    for name in RECORDS:
-        for rec_path in sorted(Path(root).rglob(name)):
+    """(files checked, problems) over every file under ``root`` (a ``results`` folder)."""
+    root = Path(root)
+    checked, problems, covered = 0, [], set()
+    for m in sorted(root.rglob("*" + SUFFIX)):
+        covered.add(m.resolve())
+        try:
+            data = read_manifest(m)
+        except CorruptFile as exc:
+            problems.append(str(exc))
+            continue
+        record = m.parent / data.get("record", "")
+        found = stage_of(record)
+        if found is not None:
+            stage, w = found
+            have = data.get("identity") or {}
+            bad = [f"{k} {have.get(k)!r}, expected {v!r}" for k, v in
+                   {"stage": stage, **w}.items() if have.get(k) != v]
+            if bad:
+                problems.append(f"{m}: the manifest of another job ({'; '.join(bad)})")
+        for rel, entry in data["files"].items():
+            path = m.parent / rel
+            covered.add(path.resolve())
+            checked += 1
             try:
-                rec = json.loads(rec_path.read_text())
-            except ValueError as exc:
-                problems.append(f"{rec_path}: not valid JSON ({exc})")
-                continue
-            base = rec_path.parent
-            files = {Path(p).name: p for p in [*(rec.get("files") or {}).values(),
-                                               rec.get("data") or ""] if p}
-            for fname, digest in (rec.get("checksums") or {}).items():
-                # run records name their files relative to the working directory
-                path = Path(files[fname]) if fname in files else base / fname
-                if not path.is_absolute() and not path.exists():
-                    path = Path(root).parent / path
-                checked += 1
-                if not path.is_file():
-                    problems.append(f"{path}: missing (recorded in {rec_path})")
-                elif sha256(path) != digest:
-                    problems.append(f"{path}: changed after it was written (recorded in "
-                                    f"{rec_path})")
+                check_bytes(path, m, entry)
+            except CorruptFile as exc:
+                problems.append(str(exc))
+    skip = [(root / d).resolve() for d in NOT_RECORDS]
+    for f in sorted(p for p in root.rglob("*") if p.is_file()):
+        r = f.resolve()
+        if r in covered or any(s in r.parents for s in skip):
+            continue
+        problems.append(f"{f}: no manifest lists it (unverifiable: not written by a "
+                        "springflow job, or written by an older springflow)")
     return checked, problems
 
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     root = Path(args[0] if args else "results")
+    if not root.is_dir():
+        print(f"springflow.verify: {root}: no such results folder", file=sys.stderr)
+        return 2
     checked, problems = verify_tree(root)
-    print("\n".join(problems) if problems else f"{checked} files match their checksums")
+    print("\n".join(problems) if problems else f"{checked} files match their manifests")
     return 1 if problems else 0
 
 

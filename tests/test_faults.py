@@ -104,6 +104,12 @@ def test_garbage_record_names_the_file(tmp_path):
     bad = tmp_path / "results" / "x" / "run.json"
     bad.parent.mkdir(parents=True)
     bad.write_text('{"V": 12, "files": ')
+    with pytest.raises(ValueError, match=f"{bad}: no manifest lists it"):
+        load(bad)  # never trusted without its manifest
+    from springflow.integrity import write_manifest
+
+    write_manifest(bad, [], {"stage": "nve", "scene": "results", "network": "x",
+                             "case": "run.json"})
     with pytest.raises(ValueError, match=f"{bad}: not a valid JSON record"):
         load(bad)
 

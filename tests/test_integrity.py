@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from springflow import stages
+from springflow import integrity, stages
 from springflow.analysis.modes import largest_frequency, normal_modes
 from springflow.dynamics import build_ensemble
 from springflow.io import OutsideWorkdir, atomic_path, remove_tree
@@ -19,6 +19,7 @@ from springflow.lammps.runner import LammpsError, LammpsTimeout, run_lammps
 from springflow.mesh import regular
 
 ICO = {"kind": "regular", "p": 1, "q": 0}
+CONFIG = {"networks": {}, "relaxation": {"dl_c": 1e-10}}
 
 
 @pytest.mark.parametrize("call,message", [
@@ -82,12 +83,15 @@ def built(tmp_path, monkeypatch, lmp):
     """A built and a relaxed (1,0), relative paths as the workflow has them."""
     monkeypatch.chdir(tmp_path)
     mesh = "results/meshes/regular_p1_q0"
+    net = {"network": "regular_p1_q0"}
     stages.build_mesh_files("regular_p1_q0", ICO, f"{mesh}/network.data", f"{mesh}/mesh.npz",
-                            f"{mesh}/topology.json")
+                            f"{mesh}/topology.json",
+                            identity=integrity.identity("build", CONFIG, **net))
     rel = "results/relaxed/regular_p1_q0"
     stages.relax_files("regular_p1_q0", ICO, f"{mesh}/mesh.npz", f"{mesh}/topology.json",
-                       f"{rel}/minimized.data", f"{rel}/relax.json", {"dl_c": 1e-10},
-                       f"{rel}/lammps", {})
+                       f"{rel}/minimized.data", f"{rel}/relax.json", CONFIG["relaxation"],
+                       f"{rel}/lammps", CONFIG,
+                       identity=integrity.identity("minimize", CONFIG, **net))
     return {"npz": f"{mesh}/mesh.npz", "topology": f"{mesh}/topology.json",
             "data": f"{rel}/minimized.data", "relax": f"{rel}/relax.json"}
 

@@ -319,10 +319,12 @@ def test_every_config_value_a_job_reads_is_a_rule_param(small_run, root):
         assert stage not in jobs, (stage, jobs)
     jobs = dry({"lammps": {"timeout_floor_s": 500.0}})
     for stage in ("nve", "minimize", "relax_path", "work_precision_network",
-                  "stability_cases", "stress_free_method"):
+                  "stability_cases", "stress_free_method", "stress_free_search"):
         assert jobs.get(stage), (stage, jobs)
-    for stage in ("build_mesh", "modes", "plan"):
-        assert stage not in jobs, (stage, jobs)
+    # builds run no LAMMPS: only the searched network's, whose seed comes from its search
+    searched = [n for n, s in SMALL["networks"].items() if s["kind"] == "stressfree"]
+    assert jobs.get("build_mesh") == len(searched), jobs
+    assert jobs.get("plan", 0) <= len(searched), jobs
 
 
 def test_rerun_has_nothing_to_do(small_run, root):

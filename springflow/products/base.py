@@ -49,16 +49,19 @@ def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: 
     """Read the records, measure, plot, and write ``png``, ``pdf`` and ``out_json``
     (each atomically, the JSON with the provenance block of ``config``). Returns the JSON
     part of the result."""
+    from ..integrity import params_hash, write_manifest
     from ..plotting import save_figure
     from ..provenance import keep_config, lammps_versions, provenance
 
-    records = rec.load_all(inputs)
+    records = rec.load_all(inputs, config)
     result = product.measure(records, options)
     save_figure(figure(product, result), png, pdf)
     data = {**public(result), "provenance": provenance(config, lammps_versions(records))}
     if config is not None:
         keep_config(config)
     write_json(out_json, data)
+    write_manifest(out_json, [png, pdf], {"stage": "product", "product": product.NAME,
+                                          "params": params_hash(options)})
     return data
 
 

@@ -233,6 +233,12 @@ def check(config: dict) -> None:
         return
     scenes = config.get("scenes") or {}
     need_scenes(config, "crumpling.scenes", cp["scenes"], ["uniform"], "rg")
+    thresholds = [cp["threshold"], *section("crumpling", config)["thresholds"]]
+    plateau = section("crumpling", config)["plateau"]
+    if plateau <= max(thresholds):
+        raise ValueError(f"crumpling.plateau = {plateau} must be above every threshold "
+                         f"(largest {max(thresholds)}): the onset-to-end duration starts at "
+                         "the last time above the plateau, before the collapse")
     deepest = min(cp.get("thresholds") or [cp["threshold"]])
     for n in cp["scenes"]:
         hb = scenes[n].get("halt_below")

@@ -230,6 +230,29 @@ def check(config: dict) -> None:
                         else [])):
         # plotted against Gamma: uniform disturbances only
         need_scenes(config, f"energy_ratio.{key}", names, ["uniform"], "energies")
+    o = section("energy_ratio", config)
+    scenes = config["scenes"]
+    used = {n for n in [o["series_scene"], *o["strain_scenes"], *(o["series_scenes"] or []),
+                        *([o["window_scene"]] if o.get("window_scene") else [])]}
+    for n in sorted(used):
+        sc = scenes[n]
+        every = float(sc["observables"]["energies"])
+        if o["late_time"] >= sc["duration"]:
+            raise ValueError(f"energy_ratio.late_time = {o['late_time']} is not before the end "
+                             f"of scene {n!r} (duration {sc['duration']}): no late window")
+        samples = int((sc["duration"] - o["late_time"]) / every)
+        if o["blocks"] > samples:
+            raise ValueError(f"energy_ratio.blocks = {o['blocks']} is more than the "
+                             f"{samples} energy samples of scene {n!r} after late_time "
+                             f"{o['late_time']} (cadence {every}): fewer blocks, or a finer "
+                             "cadence")
+    if o.get("window_scene"):
+        every = float(scenes[o["window_scene"]]["observables"]["energies"])
+        for w in o["windows"]:
+            if w < o["blocks"] * every:
+                raise ValueError(f"energy_ratio.windows: {w} is shorter than blocks x the "
+                                 f"energy cadence of scene {o['window_scene']!r} "
+                                 f"({o['blocks']} x {every})")
 
 
 def page(data: dict) -> list[str]:

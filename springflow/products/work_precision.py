@@ -71,10 +71,12 @@ def extra_networks(config: dict) -> list[str]:
 
 
 def check(config: dict) -> None:
-    from ..config import resolve_all
+    from ..config import check_thermo, resolve_all
 
     if config.get("work_precision"):
+        wp = section("work_precision", config)
         resolve_all("work_precision.networks", extra_networks(config), config)
+        check_thermo("work_precision", wp["thermo_every"], wp["duration"])
 
 
 def page(data: dict) -> list[str]:

@@ -7,7 +7,6 @@ rendering to markdown and html is :mod:`.render`.
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -29,8 +28,18 @@ def _reading_row(r: Reading) -> dict:
 
 
 def _load(product_jsons: dict[str, str]) -> dict:
-    return {k: json.loads(Path(v).read_text()) for k, v in product_jsons.items()
-            if Path(v).is_file()}
+    """The product JSONs that exist, each vouched for by its product's manifest."""
+    from ..integrity import read_json
+    from ..io import CorruptFile
+
+    out = {}
+    for k, v in product_jsons.items():
+        if Path(v).is_file():
+            out[k] = read_json(v)
+            if not isinstance(out[k], dict):
+                raise CorruptFile(f"{v}: not a product record (a JSON "
+                                  f"{type(out[k]).__name__}, not an object)")
+    return out
 
 
 def build_report(product_jsons: dict[str, str], products: dict | None = None) -> dict:
@@ -121,4 +130,7 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
         with atomic_path(path) as tmp:
             tmp.write_text(content)
     write_json(out_json, rep)
+    from ..integrity import write_manifest
+
+    write_manifest(out_json, [md, html], {"stage": "report"})
     return rep

@@ -6,13 +6,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from .. import costs, networks
+from ..integrity import write_manifest
 from ..io import write_json
 from .files import load_built, read_relaxed
 
 
 def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,
                          workdir: str, out_json: str,
-                         lammps: dict | None = None) -> list[dict]:
+                         lammps: dict | None = None, identity: dict | None = None
+                         ) -> list[dict]:
     """The work-precision sweep of one relaxed network (every Gamma x dt), as rows."""
     from ..numerics import work_precision_rows
 
@@ -22,6 +24,7 @@ def work_precision_files(name: str, spec: dict, data: str, relax_json: str, swee
                                executable=(lammps or {}).get("executable"),
                                timeouts=costs.timeouts(lammps))
     write_json(out_json, {"rows": rows})
+    write_manifest(out_json, [workdir], identity)
     return rows
 
 
@@ -34,7 +37,8 @@ def stability_networks(large_p: int) -> dict[str, str]:
 
 
 def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_json: str,
-                    error_coefficient: float, lammps: dict | None = None) -> list[dict]:
+                    error_coefficient: float, lammps: dict | None = None,
+                    identity: dict | None = None) -> list[dict]:
     """The stiff and extreme cases of the stability experiment, as rows; ``meshes``
     {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)."""
     from ..numerics import stability_cases
@@ -47,4 +51,5 @@ def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_jso
                            executable=(lammps or {}).get("executable"),
                            timeouts=costs.timeouts(lammps))
     write_json(out_json, {"rows": rows})
+    write_manifest(out_json, [workdir], identity)
     return rows

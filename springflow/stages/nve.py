@@ -2,26 +2,25 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
+from ..integrity import read_json, write_manifest
 from ..io import remove_tree, sha256, write_json
 from ..provenance import keep_config, provenance
 from ..records import rel
 from .files import read_relaxed
 
 
-def scene_timestep(scene: dict, plan_json: str | None, error_coefficient: float
-                   ) -> tuple[float, bool]:
+def scene_timestep(scene: dict, plan_json: str | None, error_coefficient: float,
+                   config: dict | None = None) -> tuple[float, bool]:
     """(dt, chosen from the budget?) of a job (:func:`springflow.stability.scene_dt`, with
     omega_max as built from the network's plan job and the error model's coefficient)."""
     from ..stability import scene_dt
 
-    omega = None if plan_json is None else \
-        json.loads(Path(plan_json).read_text())["omega_max_built"]
+    omega = None if plan_json is None else read_json(plan_json, config)["omega_max_built"]
     return scene_dt(scene, omega, error_coefficient)
 
 
@@ -53,8 +52,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                     relaxed_data: str, relax_json: str, out_json: str, workdir: str,
                     config: dict, plan_json: str | None = None,
                     lammps: dict | None = None,
-                    error_coefficient: float = DEFAULTS["integrator"]["error_coefficient"]
-                    ) -> dict:
+                    error_coefficient: float = DEFAULTS["integrator"]["error_coefficient"],
+                    identity: dict | None = None) -> dict:
     """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
 
     ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
@@ -70,7 +69,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
 
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
-    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json)
+    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json, config)
     # the start as LAMMPS will read it, measured here (never copied from relax.json);
     # the releasable energy needs a minimization, run once by the relax job on this very
     # file (read_relaxed checked its checksum)
@@ -79,7 +78,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     proto = protocol(scene["remove_momentum"])
     lammps = section("lammps", {"lammps": lammps or {}})
     c = float(error_coefficient)
-    dt, from_budget = scene_timestep(scene, plan_json, c)
+    dt, from_budget = scene_timestep(scene, plan_json, c, config)
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
                          int(scene["replicas"]), int(scene["seed"]),
                          remove_momentum=proto)
@@ -103,6 +102,12 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "predicted_energy_error": predicted_error(dt, start.omega_max, c),
         "dt_from_budget": from_budget,
         "observables_every_steps": run.observables,
+        # what the scene asked for, as the whole steps run (a budget dt rounds cadences)
+        "observables_every": {k: v * dt for k, v in run.observables.items()},
+        "cadences_rounded": {k: {"asked": float(scene["observables"][k]), "run": v * dt}
+                             for k, v in run.observables.items()
+                             if abs(v * dt - float(scene["observables"][k]))
+                             > 1e-9 * float(scene["observables"][k])},
         "files": {k: rel(v) for k, v in res.files.items()},
         "data": rel(res.data), "log": rel(res.log),
         "max_rel_energy_error": res.max_rel_energy_error,
@@ -131,5 +136,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                        "relaxation": rel(relax_json)},
     }
     write_json(out_json, rec)
+    write_manifest(out_json, [workdir], identity, known={
+        p: rec["checksums"][Path(p).name] for p in [*res.files.values(), res.data]})
     keep_config(config)
     return rec

@@ -11,6 +11,7 @@ import numpy as np
 from .. import costs, networks
 from ..analysis.shape import bond_strain, spring_energy
 from ..defaults import DEFAULTS, STRESS_FREE_STRAIN
+from ..integrity import write_manifest
 from ..io import remove_tree, sha256, write_json
 from ..lammps.datafile import write_data
 from ..provenance import keep_config, provenance
@@ -30,7 +31,8 @@ def relax_strategy(relaxation: dict) -> tuple:
 
 
 def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
-                 workdir: str, config: dict, lammps: dict | None = None) -> dict:
+                 workdir: str, config: dict, lammps: dict | None = None,
+                 identity: dict | None = None) -> dict:
     """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
     with the configured relaxation; writes the seeds tried and the one found."""
     from dataclasses import replace
@@ -48,12 +50,14 @@ def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search:
            "strategy": {**opts, "compressions": list(strategy.compressions)},
            "provenance": provenance(config)}
     write_json(out_json, rec)
+    write_manifest(out_json, [], identity)
     remove_tree(workdir)
     return rec
 
 
 def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: str,
-                 workdir: str, config: dict, lammps: dict | None = None) -> list[dict]:
+                 workdir: str, config: dict, lammps: dict | None = None,
+                 identity: dict | None = None) -> list[dict]:
     """One method of the stress-free study on networks of ``n`` particles
     (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
     from ..search import method_rows
@@ -67,13 +71,14 @@ def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: s
                           "options": study["methods"][method],
                           "cpu_budget_s": float(study["cpu_budget_s"]),
                           "provenance": provenance(config)})
+    write_manifest(out_json, [], identity)
     remove_tree(workdir)
     return rows
 
 
 def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
                      workdir: str, config: dict, thresholds: list[float],
-                     lammps: dict | None = None) -> dict:
+                     lammps: dict | None = None, identity: dict | None = None) -> dict:
     """One relaxation path of a network (the paper's steepest descent beside cg): relaxed
     from the built network with ``path``'s minimizer alone (no polish, no multi-start) to
     its dl_c, and what it reached: max strain, out-of-plane deviation, soft Hessian modes."""
@@ -84,7 +89,7 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
     from ..mesh.topology import coordination
     from ..relax import RelaxationWarning, RelaxStrategy, relax
 
-    mesh = load_built(npz, topology_json)
+    mesh = load_built(npz, topology_json, config)
     strategy = RelaxStrategy(dl_c=float(path["dl_c"]), minimizer=path["minimizer"],
                              polish=None, starts=0,
                              maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
@@ -111,13 +116,14 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
            "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
            "provenance": provenance(config, res.lammps_version)}
     write_json(out_json, rec)
+    write_manifest(out_json, [], identity)
     remove_tree(workdir)
     return rec
 
 
 def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: str,
                 info_out: str, relaxation: dict, workdir: str, config: dict,
-                lammps: dict | None = None) -> dict:
+                lammps: dict | None = None, identity: dict | None = None) -> dict:
     """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
 
     Raises
@@ -128,7 +134,7 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
     """
     from ..relax import relax
 
-    mesh = load_built(npz, topology_json)
+    mesh = load_built(npz, topology_json, config)
     strategy, opts, relaxation = relax_strategy(relaxation)
     remove_tree(workdir)
     t0 = time.perf_counter()
@@ -169,4 +175,5 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
     }
     keep_config(config)
     write_json(info_out, record)
+    write_manifest(info_out, [data_out, workdir], identity)
     return record

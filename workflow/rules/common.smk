@@ -5,7 +5,7 @@
 import os
 
 import springflow.config as sfc
-from springflow import layout, networks
+from springflow import integrity, layout, networks
 from springflow.defaults import section
 from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
@@ -23,6 +23,12 @@ os.environ["SPRINGFLOW_CONFIG_FILES"] = os.pathsep.join(str(f) for f in workflow
 
 wildcard_constraints:
     network="|".join(k.pattern.pattern for k in networks.KINDS.values()),
+
+
+def job_identity(stage):
+    """A rule's ``identity`` param: what its job records in its manifest (stage, wildcards,
+    the hash of its parameters; springflow.integrity), computed as every reader expects."""
+    return lambda w: integrity.identity(stage, config, **dict(w.items()))
 
 
 def network_spec(name):

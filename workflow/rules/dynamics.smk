@@ -35,6 +35,7 @@ rule nve:
         scene=lambda w: job_params(config["scenes"][w.scene], w.case),
         spec=lambda w: network_spec(w.network),
         workdir=layout.workdir(layout.NVE_WORKDIR),
+        identity=job_identity("nve"),
         lammps=LAMMPS,
         error_coefficient=ERROR_COEFFICIENT,
     resources:
@@ -62,6 +63,7 @@ rule modes:
     params:
         thresholds=section("modes", config)["soft_thresholds"],
         quartic_below=section("modes", config)["quartic_below"],
+        identity=job_identity("modes"),
     log:
         "logs/modes/{network}.log",
     script:

@@ -11,6 +11,7 @@ checkpoint stress_free_search:
         spec=lambda w: network_spec(w.network),
         relaxation=section("relaxation", config),
         search=section("stress_free_search", config),
+        identity=job_identity("search"),
         workdir=layout.workdir(layout.SEARCH_WORKDIR),
         lammps=LAMMPS,
     log:
@@ -30,6 +31,7 @@ rule build_mesh:
         info=f"{layout.MESH}/topology.json",
     params:
         spec=lambda w: network_spec(w.network),
+        identity=job_identity("build"),
     log:
         "logs/build_mesh/{network}.log",
     script:
@@ -42,6 +44,8 @@ rule plan:
         topology=f"{layout.MESH}/topology.json",
     output:
         json=layout.PLAN,
+    params:
+        identity=job_identity("plan"),
     log:
         "logs/plan/{network}.log",
     script:

@@ -12,6 +12,7 @@ rule minimize:
         spec=lambda w: network_spec(w.network),
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.RELAX_WORKDIR),
+        identity=job_identity("minimize"),
         lammps=LAMMPS,
     log:
         "logs/minimize/{network}.log",
@@ -28,6 +29,7 @@ rule stress_free_method:
         study=section("stress_free_study", config),
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.METHOD_WORKDIR),
+        identity=job_identity("method"),
         lammps=LAMMPS,
     wildcard_constraints:
         method="[a-z_]+",
@@ -50,6 +52,7 @@ rule relax_path:
         path=lambda w: relax_path_spec(w.path),
         thresholds=section("modes", config)["soft_thresholds"],
         workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
+        identity=job_identity("relax_path"),
         lammps=LAMMPS,
     log:
         "logs/relax_path/{network}/{path}.log",

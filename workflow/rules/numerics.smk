@@ -13,6 +13,7 @@ rule work_precision_network:
         spec=lambda w: network_spec(w.network),
         sweep=section("work_precision", config),
         workdir=layout.workdir(layout.WORK_PRECISION_WORKDIR),
+        identity=job_identity("work_precision"),
         lammps=LAMMPS,
     log:
         "logs/work_precision/{network}.log",
@@ -43,6 +44,7 @@ rule stability_cases:
         error_coefficient=ERROR_COEFFICIENT,
         meshes=stability_meshes(),
         workdir=layout.STABILITY_WORKDIR,
+        identity=job_identity("stability"),
         lammps=LAMMPS,
     log:
         "logs/stability_cases.log",

@@ -7,4 +7,5 @@ from springflow.stages import build_mesh_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 build_mesh_files(sm.wildcards.network, sm.params.spec, sm.output.data, sm.output.mesh,
-                 sm.output.info, sm.input.search or None)
+                 sm.output.info, sm.input.search or None,
+                 identity=sm.params.identity)

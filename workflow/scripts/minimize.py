@@ -8,6 +8,7 @@ from springflow.stages import relax_files  # noqa: E402
 sm = snakemake  # noqa: F821
 rec = relax_files(sm.wildcards.network, sm.params.spec, sm.input.mesh, sm.input.topology,
                   sm.output.data, sm.output.info, sm.params.relaxation, sm.params.workdir,
-                  sm.config, lammps=sm.params.lammps)
+                  sm.config, lammps=sm.params.lammps,
+                  identity=sm.params.identity)
 print(f"{sm.wildcards.network}: max|l-l0| = {rec['max_strain']:.3e} l0 "
       f"({rec['minimizer']}, {rec['iterations']} iterations, stress_free={rec['stress_free']})")

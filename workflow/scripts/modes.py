@@ -7,4 +7,4 @@ from springflow.stages import modes_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 modes_files(sm.input.mesh, sm.input.topology, sm.input.data, sm.input.relax, sm.output.json,
-            sm.params.thresholds, sm.params.quartic_below)
+            sm.params.thresholds, sm.params.quartic_below, identity=sm.params.identity)

@@ -11,6 +11,6 @@ rec = run_scene_files(
     w.scene, sm.params.scene, w.network, sm.params.spec, w.case, sm.input.data,
     sm.input.relax, sm.output.run, sm.params.workdir, sm.config,
     plan_json=sm.input.get("plan"), lammps=sm.params.lammps,
-    error_coefficient=sm.params.error_coefficient)
+    error_coefficient=sm.params.error_coefficient, identity=sm.params.identity)
 print(f"{w.scene}/{w.network}/{w.case}: {rec['steps_run']} steps, "
       f"energy error {rec['max_rel_energy_error']:.2e}")

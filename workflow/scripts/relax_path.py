@@ -8,4 +8,4 @@ from springflow.stages import relax_path_files  # noqa: E402
 sm = snakemake  # noqa: F821
 relax_path_files(sm.wildcards.network, sm.input.mesh, sm.input.topology, sm.params.path,
                  sm.output.json, sm.params.workdir, sm.config, sm.params.thresholds,
-                 lammps=sm.params.lammps)
+                 lammps=sm.params.lammps, identity=sm.params.identity)

@@ -7,4 +7,5 @@ from springflow.stages import stability_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 stability_files(sm.params.options, sm.params.meshes, sm.params.workdir, sm.output.rows,
-                sm.params.error_coefficient, lammps=sm.params.lammps)
+                sm.params.error_coefficient, lammps=sm.params.lammps,
+                identity=sm.params.identity)

@@ -7,4 +7,5 @@ from springflow.stages import search_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 search_files(sm.wildcards.network, sm.params.spec, sm.output.json, sm.params.relaxation,
-             sm.params.search, sm.params.workdir, sm.config, lammps=sm.params.lammps)
+             sm.params.search, sm.params.workdir, sm.config, lammps=sm.params.lammps,
+             identity=sm.params.identity)

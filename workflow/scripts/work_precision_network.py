@@ -8,4 +8,4 @@ from springflow.stages import work_precision_files  # noqa: E402
 sm = snakemake  # noqa: F821
 work_precision_files(sm.wildcards.network, sm.params.spec, sm.input.data, sm.input.relax,
                      sm.params.sweep, sm.params.workdir, sm.output.rows,
-                     lammps=sm.params.lammps)
+                     lammps=sm.params.lammps, identity=sm.params.identity)

@@ -1,0 +1,223 @@
+"""One integrity rule for every file a stage writes and a stage or product reads.
+
+The writer of a job's outputs records, after them, a manifest beside its record
+(``run.json`` -> ``run.manifest.json``): the SHA-256 and size of every file the job wrote
+(paths relative to the manifest, so a tree can be moved or checked from anywhere) and the
+job's identity: its stage, its wildcards (network, scene, case, ...) and the hash of its own
+parameters (:func:`stage_params`, the same function the rule's parameters come from). A
+record's own checksum cannot live inside it; the manifest holds it.
+
+Every reader goes through :func:`checked`: it finds the manifest that lists the file, and
+refuses (:class:`springflow.io.CorruptFile`, naming the file and the mismatch) a file whose
+bytes differ, a file no manifest lists, and, given the config, a manifest whose identity is
+not the one the file's path and the config call for (a record copied from another network
+or case, or written with other parameters). A file without a manifest is refused, never
+trusted.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+from pathlib import Path
+
+from .io import CorruptFile, atomic_path, sha256
+
+SUFFIX = ".manifest.json"
+FORMAT = 1
+
+
+def manifest_of(record: str | os.PathLike) -> Path:
+    """The manifest of a job whose record is ``record`` (``run.json`` -> ``run.manifest.json``)."""
+    p = Path(record)
+    return p.with_name(p.name[:-len(p.suffix)] + SUFFIX if p.suffix else p.name + SUFFIX)
+
+
+def params_hash(params) -> str:
+    """SHA-256 (16 hex digits) of a job's parameters, key order independent."""
+    blob = json.dumps(params, sort_keys=True, default=str).encode()
+    return hashlib.sha256(blob).hexdigest()[:16]
+
+
+def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = None,
+                   known: dict | None = None) -> Path:
+    """Record the SHA-256 of ``record`` and of every path in ``files`` (the job's other
+    outputs; directories: every file under them) with the job's ``identity``. Written last,
+    atomically: a job interrupted before it has no manifest, so its outputs are refused.
+    ``known``: {path: sha256} the job computed already (large dumps are hashed once)."""
+    record = Path(record)
+    known = {Path(k).resolve(): v for k, v in (known or {}).items()}
+    base = manifest_of(record).parent
+    paths: list[Path] = [record]
+    for f in files:
+        f = Path(f)
+        paths += sorted(p for p in f.rglob("*") if p.is_file()) if f.is_dir() else [f]
+    entries = {}
+    for p in dict.fromkeys(paths):
+        rel = os.path.relpath(p, base)
+        digest = known.get(p.resolve()) or sha256(p)
+        entries[rel] = {"sha256": digest, "bytes": p.stat().st_size}
+    data = {"format": FORMAT, "record": os.path.relpath(record, base),
+            "identity": identity or {}, "files": entries}
+    out = manifest_of(record)
+    with atomic_path(out) as tmp:
+        tmp.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+    return out
+
+
+def read_manifest(path: str | os.PathLike) -> dict:
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text())
+    except (OSError, ValueError) as exc:
+        raise CorruptFile(f"{p}: not a readable manifest ({exc})") from None
+    if not isinstance(data, dict) or not isinstance(data.get("files"), dict):
+        raise CorruptFile(f"{p}: not a springflow manifest")
+    return data
+
+
+def find_manifest(path: str | os.PathLike) -> tuple[Path, dict, str]:
+    """(manifest path, manifest, the file's entry name) of the manifest that lists ``path``:
+    looked for in the file's directory and the two above it."""
+    p = Path(path)
+    d = p.parent
+    for _ in range(3):
+        for m in sorted(d.glob("*" + SUFFIX)):
+            data = read_manifest(m)
+            rel = os.path.relpath(p, d)
+            if rel in data["files"]:
+                return m, data, rel
+        if d.parent == d:
+            break
+        d = d.parent
+    raise CorruptFile(f"{p}: no manifest lists it (written by an older springflow, by hand, "
+                      "or its job did not finish): delete it and rerun the workflow, which "
+                      "makes it again with its manifest")
+
+
+def check_bytes(path: str | os.PathLike, manifest: Path, entry: dict) -> None:
+    p = Path(path)
+    if not p.is_file():
+        raise CorruptFile(f"{p}: missing (listed in {manifest})")
+    if p.stat().st_size != entry["bytes"] or sha256(p) != entry["sha256"]:
+        raise CorruptFile(f"{p} was changed after it was written (its sha256 differs from "
+                          f"the one in {manifest}): delete it and rerun the workflow")
+
+
+def checked(path: str | os.PathLike, config: dict | None = None) -> Path:
+    """``path``, after its manifest has vouched for it: its bytes are those its job wrote
+    and, with ``config``, the job is the one the path and the config call for
+    (:func:`expected_identity`). Raises :class:`springflow.io.CorruptFile` otherwise."""
+    m, data, rel = find_manifest(path)
+    check_bytes(path, m, data["files"][rel])
+    record = m.parent / data["record"]
+    found = stage_of(record)
+    if found is not None:  # a file of the workflow's layout: its job must be the path's
+        stage, w = found
+        want = expected_identity(record, config) if config else {"stage": stage, **w}
+        have = data.get("identity") or {}
+        bad = [f"{k} {have.get(k)!r}, expected {v!r}" for k, v in want.items()
+               if have.get(k) != v]
+        if bad:
+            raise CorruptFile(f"{path}: its manifest {m} is of another job ("
+                              f"{'; '.join(bad)}): the file was copied from elsewhere or "
+                              "made with other parameters; delete it and rerun")
+    return Path(path)
+
+
+def read_json(path: str | os.PathLike, config: dict | None = None):
+    """A JSON record after :func:`checked`, naming the file if it does not parse."""
+    p = checked(path, config)
+    try:
+        return json.loads(p.read_text())
+    except ValueError as exc:
+        raise CorruptFile(f"{p}: not a valid JSON record ({exc})") from None
+
+
+# --- which job wrote a path, and with which parameters -----------------------------------
+
+def _pattern(template: str) -> re.Pattern:
+    parts = re.split(r"(\{\w+\})", template)
+    rx = "".join(f"(?P<{p[1:-1]}>[^/]+)" if p.startswith("{") else re.escape(p)
+                 for p in parts)
+    return re.compile(rf"(?:^|.*/){rx}$")
+
+
+def _records() -> list[tuple[str, re.Pattern]]:
+    from . import layout
+
+    return [(stage, _pattern(t)) for stage, t in (
+        ("build", layout.MESH + "/topology.json"), ("minimize", layout.RELAXED + "/relax.json"),
+        ("plan", layout.PLAN), ("modes", layout.MODES), ("search", layout.SEARCH),
+        ("method", layout.METHOD), ("relax_path", layout.RELAX_PATH),
+        ("work_precision", layout.WORK_PRECISION_ROWS), ("stability", layout.STABILITY_ROWS),
+        ("nve", layout.RUN), ("product", layout.FIGURE.format(product="{product}", ext="json")))]
+
+
+def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:
+    """(stage, wildcards) of a job record by its path (:mod:`springflow.layout`), or None."""
+    s = Path(record).as_posix()
+    for stage, rx in _records():
+        if m := rx.match(s):
+            return stage, m.groupdict()
+    return None
+
+
+def stage_params(stage: str, config: dict, **w) -> dict:
+    """The parameters a job of ``stage`` with wildcards ``w`` computes its outputs from:
+    the rule's parameters and the stage's identity come from here."""
+    from . import networks
+    from .defaults import section
+    from .scenes import job_params
+
+    def spec():
+        return networks.resolve(w["network"], config)
+
+    if stage in ("build", "plan"):
+        return {"spec": spec()}
+    if stage == "minimize":
+        return {"spec": spec(), "relaxation": section("relaxation", config)}
+    if stage == "modes":
+        return {"modes": section("modes", config)}
+    if stage == "search":
+        return {"spec": spec(), "relaxation": section("relaxation", config),
+                "search": section("stress_free_search", config)}
+    if stage == "method":
+        return {"study": section("stress_free_study", config),
+                "relaxation": section("relaxation", config)}
+    if stage == "relax_path":
+        from .products import PRODUCTS
+
+        path = next((s for p in PRODUCTS.values() if hasattr(p, "relax_path_spec")
+                     if (s := p.relax_path_spec(config, w["path"])) is not None), None)
+        return {"path": path, "thresholds": section("modes", config)["soft_thresholds"]}
+    if stage == "work_precision":
+        return {"spec": spec(), "sweep": section("work_precision", config)}
+    if stage == "stability":
+        return {"options": section("stability", config),
+                "error_coefficient": section("integrator", config)["error_coefficient"]}
+    if stage == "nve":
+        return {"scene": job_params(config["scenes"][w["scene"]], w["case"]), "spec": spec(),
+                "error_coefficient": section("integrator", config)["error_coefficient"]}
+    raise ValueError(f"unknown stage {stage!r}")
+
+
+def identity(stage: str, config: dict, **w) -> dict:
+    """The identity a job records in its manifest: stage, wildcards, parameter hash."""
+    return {"stage": stage, **{k: str(v) for k, v in w.items()},
+            "params": params_hash(stage_params(stage, config, **w))}
+
+
+def expected_identity(record: str | os.PathLike, config: dict) -> dict | None:
+    """The identity the job behind ``record`` must have under ``config`` (None for a path
+    outside the workflow's layout, e.g. an API user's own run)."""
+    found = stage_of(record)
+    if found is None:
+        return None
+    stage, w = found
+    try:
+        return identity(stage, config, **w)
+    except (KeyError, StopIteration, ValueError):
+        return {"stage": stage, **w}  # the config no longer has this job: wildcards only
