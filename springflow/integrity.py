@@ -1,7 +1,7 @@
 """One integrity rule for every file a stage writes and a stage or product reads.
 
 The writer of a job's outputs records, after them, a manifest beside its record
-(``run.json`` -> ``run.manifest.json``): the SHA-256 and size of every file the job wrote
+(``run.json`` -> ``run.json.sha256``, JSON): the SHA-256 and size of every file the job wrote
 (paths relative to the manifest, so a tree can be moved or checked from anywhere) and the
 job's identity: its stage, its wildcards (network, scene, case, ...) and the hash of its own
 parameters (:func:`stage_params`, the same function the rule's parameters come from). A
@@ -25,14 +25,16 @@ from pathlib import Path
 
 from .io import CorruptFile, atomic_path, sha256
 
-SUFFIX = ".manifest.json"
+SUFFIX = ".sha256"
+"""A manifest is its record's name with this suffix (JSON inside; not ``*.json``, so that
+globs for records and products do not take manifests for them)."""
 FORMAT = 1
 
 
 def manifest_of(record: str | os.PathLike) -> Path:
-    """The manifest of a job whose record is ``record`` (``run.json`` -> ``run.manifest.json``)."""
+    """The manifest of a job whose record is ``record`` (``run.json`` -> ``run.json.sha256``)."""
     p = Path(record)
-    return p.with_name(p.name[:-len(p.suffix)] + SUFFIX if p.suffix else p.name + SUFFIX)
+    return p.with_name(p.name + SUFFIX)
 
 
 def params_hash(params) -> str:

@@ -3,7 +3,7 @@
     python -m springflow.verify [results]
 
 Every stage job, product and the report write a manifest beside their record
-(``*.manifest.json``, :mod:`springflow.integrity`) with the SHA-256 of every file they
+(``<record>.sha256``, :mod:`springflow.integrity`) with the SHA-256 of every file they
 wrote and the job's identity. This walks the whole tree given, resolving every path
 against that tree only (never the current directory): each file a manifest lists must
 match it, each manifest's identity must be that of its place in the tree (stage and

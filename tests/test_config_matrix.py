@@ -14,6 +14,9 @@ SCHEMA = "workflow/schemas/config.schema.yaml"
 
 
 def _check(cfg, root):
+    from springflow.configfiles import check_schema
+
+    check_schema(cfg, root / SCHEMA)  # what the Snakefile runs first: one line, key first
     validate(cfg, str(root / SCHEMA))
     check_config(cfg)
 
@@ -39,14 +42,16 @@ BAD = [
     ("networks.amorphous_small.n", 3, "3 is less than the minimum of 4"),
     ("networks.amorphous_small.seed", -2, "-2 is less than the minimum of 0"),
     ("networks.amorphous_small.seed", _DELETE, "'seed' is a required property"),
-    ("networks.ico.n", 10, "'n' was unexpected"),
+    ("networks.ico.n", 10, r"networks.ico.n: unknown key \(allowed here: kind, p, q\)"),
     ("networks.../escape", {"kind": "regular", "p": 1, "q": 0}, "does not match"),
     ("relaxation.dl_c", 0.0, "0.0 is less than or equal to the minimum of 0"),
     ("relaxation.minimizer", "newton", "'newton' is not one of"),
     ("relaxation.maxiter", 0, "0 is less than the minimum of 1"),
     ("relaxation.starts", -1, "-1 is less than the minimum of 0"),
     ("relaxation.compressions", [], "should be non-empty"),
-    ("relaxation.colour", "red", "'colour' was unexpected"),
+    ("relaxation.colour", "red", "relaxation.colour: unknown key"),
+    ("relaxation.dl_cc", 1e-10, "relaxation.dl_cc: unknown key; did you mean 'dl_c'"),
+    ("relaxation.dl_c", "1e-3", "YAML 1.1 reads '1e-3' as a string"),
     ("shapes.networks", ["nowhere"], "unknown network 'nowhere'"),
     ("shapes.networks", ["ico", "ico"], "has non-unique elements"),
     ("scenes.ratio.replicas", 0, "0 is less than the minimum of 1"),
@@ -58,7 +63,7 @@ BAD = [
     ("scenes.ratio.disturbance.gamma", [0.1, 0.1], "has non-unique elements"),
     ("scenes.ratio.disturbance.kind", "thermal", "'thermal' is not one of"),
     ("scenes.ratio.networks", ["ghost"], "scenes.ratio.networks: unknown network 'ghost'"),
-    ("scenes.ratio.observables.pressure", 1.0, "'pressure' was unexpected"),
+    ("scenes.ratio.observables.pressure", 1.0, "scenes.ratio.observables.pressure: unknown key"),
     ("scenes.ratio.observables.energies", 0.001, "is shorter than dt"),
     ("scenes.ratio.energy_tolerance", _DELETE, "'energy_tolerance' is a required property"),
     ("scenes.speed_g.disturbance.sigma_over_mu", [-0.1], "-0.1 is less than the minimum"),
@@ -72,6 +77,19 @@ BAD = [
     ("work_precision.dt", [0.01], "is too short|should be non-empty|minItems"),
     ("lammps.nprocs", 0, "0 is less than the minimum of 1"),
     ("lammps.nprocs", 5000, "5000 is greater than the maximum of 1024"),
+    # integrity issue: refused at dry-run time, naming the key
+    ("lammps.nprocs", 1.0, r"lammps.nprocs = 1.0: 1.0 is not of type 'integer'"),
+    ("scenes.ratio.replicas", 2.0, r"scenes.ratio.replicas = 2.0: 2.0 is not of type"),
+    ("scenes.ratio.thermo_every", 5.0, r"scenes.ratio.thermo_every = 5.0 leaves fewer than "
+                                       r"10 thermo rows"),
+    ("work_precision.thermo_every", 1.0, "work_precision.thermo_every = 1.0 leaves fewer"),
+    ("energy_ratio.late_time", 30.0, r"energy_ratio.late_time = 30.0 is not before the end "
+                                     r"of scene 'ratio'"),
+    ("energy_ratio.blocks", 1000, r"energy_ratio.blocks = 1000 is more than the 150 energy "
+                                  r"samples of scene 'ratio'"),
+    ("energy_ratio.windows", [0.2, 10.0], r"energy_ratio.windows: 0.2 is shorter than "
+                                          r"blocks x the energy cadence"),
+    ("crumpling.plateau", 0.4, r"crumpling.plateau = 0.4 must be above every threshold"),
     # second round (reliability issue): labels, duplicates, canonical names
     ("scenes.ratio.disturbance.gamma", [0.1, 0.1000000000001], "share the case label"),
     ("energy_ratio.strain_scenes", ["ratio", "ratio"], "has non-unique elements"),
@@ -101,13 +119,13 @@ BAD = [
     ("scenes.ratio", {**SMALL["scenes"]["ratio"], "replicas": 10000, "duration": 2.0e5},
      "LAMMPS time .* is over limits.max_job_hours"),
     ("scenes.ratio", {**SMALL["scenes"]["ratio"], "networks": ["regular_p5_q0"],
-                      "replicas": 10000, "duration": 1.0},
+                      "replicas": 10000, "duration": 10.0},
      "estimated memory 5.09e\\+04 MB per job is over limits.max_job_memory_mb"),
     # cadences and durations that are not whole numbers of steps
     ("scenes.ratio.observables.energies", 0.03, "is not a whole number of steps of dt = 0.02"),
     ("scenes.ratio.duration", 20.01, "duration = 20.01 is not a whole number of steps"),
     ("scenes.ratio.observables.energies", 40.0, "is longer than the duration"),
-    ("unknown_top", 1, "'unknown_top' was unexpected"),
+    ("unknown_top", 1, "unknown_top: unknown key"),
 ]
 
 
@@ -134,3 +152,24 @@ def test_duplicate_keys_rejected(tmp_path):
     p.write_text("networks:\n  a: {kind: regular, p: 1, q: 0}\n  a: {kind: regular, p: 2, q: 0}\n")
     with pytest.raises(ValueError, match="duplicate key 'a' at line 3"):
         check_config_files([p])
+
+
+def test_a_name_with_a_trailing_newline_is_refused(root):
+    """The schema's name pattern lets a trailing newline through (``$``); the config check
+    takes whole names only (it would create ``results/ratio\\n/``)."""
+    cfg = copy.deepcopy(SMALL)
+    cfg["scenes"]["ratio\n"] = cfg["scenes"]["ratio_long"]
+    with pytest.raises(ValueError, match=r"scenes.'ratio\\n': a name must be letters"):
+        _check(cfg, root)
+
+
+def test_a_budget_dt_divides_the_duration():
+    """A scene without dt runs a whole number of steps of its duration, within the budget."""
+    from springflow.stability import dt_for_budget, predicted_error, scene_dt
+
+    scene = {"duration": 5.0, "energy_tolerance": 1e-4}
+    dt, budget = scene_dt(scene, 2.246, 0.08)
+    assert budget and dt <= dt_for_budget(1e-4, 2.246, 0.08)
+    n = 5.0 / dt
+    assert abs(n - round(n)) < 1e-9 and round(n) * dt == pytest.approx(5.0, rel=1e-15)
+    assert predicted_error(dt, 2.246, 0.08) <= 0.5e-4

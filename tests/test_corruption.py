@@ -108,7 +108,7 @@ CASES = {
     "modes.json field": (f"results/modes/{NET}/modes.json",
                          lambda p: _edit_json(p, lambda d: d.update(omega_max=9.0)),
                          "energy_ratio", "modes.json"),
-    "run manifest deleted": (RUN.replace("run.json", "run.manifest.json"),
+    "run manifest deleted": (RUN + ".sha256",
                              lambda p: p.unlink(), "energy_ratio", "run.json"),
 }
 

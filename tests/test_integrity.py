@@ -156,3 +156,86 @@ def test_a_killed_lammps_leaves_no_shared_memory_segment(tmp_path):
         except ProcessLookupError:
             return False
     assert not [p for p in new if not alive(p)], new
+
+
+def test_results_page_refuses_an_incomplete_run(tmp_path, capsys):
+    from springflow import results_page
+    from springflow.integrity import write_manifest
+    from springflow.io import write_json
+
+    fig = tmp_path / "results" / "figures"
+    write_json(fig / "shapes.json", {"networks": []})
+    write_manifest(fig / "shapes.json", [], {"stage": "product", "product": "shapes"})
+    assert results_page.main([str(tmp_path)]) == 2
+    assert "no reproduction report; run the workflow" in capsys.readouterr().err
+    rep = tmp_path / "results" / "report" / "reproduction.json"
+    write_json(rep, {"claims": [], "counts": {}, "products": {
+        "shapes": "results/figures/shapes.json", "spectra": "results/figures/spectra.json"}})
+    write_manifest(rep, [], {"stage": "report"})
+    assert results_page.main([str(tmp_path)]) == 2
+    assert "the products ['spectra'] of the report are missing" in capsys.readouterr().err
+    write_json(rep, {"claims": [], "counts": {}, "products": {
+        "shapes": "results/figures/shapes.json"}})
+    write_manifest(rep, [], {"stage": "report"})
+    (fig / "shapes.json").write_text("[]")
+    assert results_page.main([str(tmp_path)]) == 2
+    assert "shapes.json was changed after it was written" in capsys.readouterr().err
+
+
+def test_the_report_refuses_a_product_that_is_not_a_record(tmp_path, monkeypatch):
+    from springflow.integrity import write_manifest
+    from springflow.io import CorruptFile, write_json
+    from springflow.report import write_report
+
+    monkeypatch.chdir(tmp_path)
+    write_json("shapes.json", [])
+    write_manifest("shapes.json", [], {"stage": "product"})
+    with pytest.raises(CorruptFile, match="shapes.json: not a product record"):
+        write_report({"shapes": "shapes.json"}, "r.md", "r.html", "r.json")
+    assert not Path("r.json").exists()
+
+
+def test_a_record_of_another_network_is_refused(tmp_path, monkeypatch):
+    """A relax record (with its manifest) copied into another network's folder: its
+    manifest names the other network, and the checked read refuses it, naming both."""
+    from springflow.integrity import checked, write_manifest
+    from springflow.io import CorruptFile, write_json
+
+    monkeypatch.chdir(tmp_path)
+    src = Path("results/relaxed/regular_p2_q0/relax.json")
+    write_json(src, {"V": 42})
+    write_manifest(src, [], integrity.identity("minimize", CONFIG, network="regular_p2_q0"))
+    dst = Path("results/relaxed/regular_p1_q0")
+    dst.mkdir(parents=True)
+    for f in ("relax.json", "relax.json.sha256"):
+        (dst / f).write_bytes((src.parent / f).read_bytes())
+    checked(src, CONFIG)
+    with pytest.raises(CorruptFile, match=r"relax.json: its manifest .* is of another job "
+                                          r"\(network 'regular_p2_q0', expected "
+                                          r"'regular_p1_q0'"):
+        checked(dst / "relax.json", CONFIG)
+    # other parameters than the config's: refused too
+    other = {**CONFIG, "relaxation": {"dl_c": 1e-8}}
+    with pytest.raises(CorruptFile, match="params"):
+        checked(src, other)
+
+
+@pytest.mark.parametrize("error", [
+    "from springflow.io import CorruptFile; raise CorruptFile('results/x.json: changed')",
+    "raise PermissionError(13, 'Permission denied', 'results/figures/shapes.png')",
+    "raise FileNotFoundError(2, 'No such file or directory', 'results/relaxed/a/relax.json')",
+])
+def test_a_job_ends_a_user_error_in_one_line(tmp_path, error):
+    """What a job script does first (springflow.joblog.log_to): a user error (a corrupt
+    file, a read-only results folder, an input deleted while it ran) ends in one line
+    naming the file, no traceback, in the job's log and on Snakemake's output."""
+    import subprocess
+    import sys
+
+    log = tmp_path / "job.log"
+    code = f"from springflow.joblog import log_to\nlog_to({str(log)!r})\n{error}\n"
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode != 0
+    lines = log.read_text().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "results/" in lines[0]
+    assert "Traceback" not in proc.stderr and proc.stderr.strip() == lines[0]
