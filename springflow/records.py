@@ -114,7 +114,7 @@ class Run(Record):
             # complete, so open_universe need not parse the last frame to prove it
             self._universes[kind] = open_universe(
                 self._checked(self["data"]), self._checked(self["files"][kind]), self["dt"],
-                verified=self.path is not None)
+                verified=self.path is not None, shifted=True)  # analyses use distances
         return self._universes[kind]
 
     def has(self, observable: str) -> bool:

@@ -3,8 +3,12 @@
 Notes
 -----
 MDAnalysis's LAMMPS dump reader needs positions in every dump (the velocity dump carries
-them), translates each frame's box to the origin (a rigid shift: distances, R_g and
-speeds are unchanged), and gives ``ts.time = step * dt``: pass the timestep in tau0.
+them), reads coordinates as float32 and translates each frame's box to the origin (with
+shrink-wrapped boundaries a different shift in every frame: false translations between
+frames). :func:`open_universe` adds each frame's box corner back (positions as in the dump,
+to float32), unless a caller whose analyses are translation invariant asks for the shifted
+frames. :func:`read_frames` gives the dump's own numbers exactly (float64), and the
+extended-XYZ export is made from them. ``ts.time = step * dt``: pass the timestep in tau0.
 No unit conversion is applied to dumps (LAMMPS lj units are read as they are).
 """
 
@@ -18,12 +22,15 @@ import numpy as np
 
 
 def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
-                  verified: bool = False):
+                  verified: bool = False, shifted: bool = False):
     """MDAnalysis Universe of a springflow ensemble data file and one of its dumps.
 
-    ``verified``: the dump's bytes were checked against the checksum its NVE job recorded
-    after LAMMPS finished (:meth:`springflow.records.Run.universe`), so it is complete and
-    its last frame is not parsed again to prove it (seconds for a 60-replica dump).
+    Positions are the dump's (each frame's box corner, which MDAnalysis subtracts, added
+    back), in MDAnalysis's float32; ``shifted``: keep MDAnalysis's per-frame translation
+    to the origin (for analyses that only use distances). ``verified``: the dump's bytes
+    were checked against its NVE job's manifest after LAMMPS finished
+    (:meth:`springflow.records.Run.universe`), so it is complete and its last frame is
+    not parsed again to prove it (seconds for a 60-replica dump).
 
     Raises
     ------
@@ -43,7 +50,71 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
             u.trajectory[0]
     except (ValueError, IndexError, OSError, EOFError) as exc:
         raise ValueError(f"dump {dump} could not be read (truncated or corrupt?): {exc}") from exc
+    if not shifted:
+        u.trajectory.add_transformations(_BoxCorner(dump, u.trajectory._offsets))
     return u
+
+
+class _BoxCorner:
+    """MDAnalysis transformation: add back the box corner (xlo, ylo, zlo) of the frame
+    that the LAMMPS dump reader subtracted."""
+
+    def __init__(self, dump, offsets):
+        self.dump, self.offsets = str(dump), list(offsets)
+        self.parallelizable = False
+
+    def __call__(self, ts):
+        ts.positions += _box_lo(self.dump, self.offsets[ts.frame]).astype(np.float32)
+        return ts
+
+
+def _box_lo(dump: str, offset: int) -> np.ndarray:
+    """The lower box bounds of the frame that starts at byte ``offset`` of a dump."""
+    with open(dump, "rb") as fh:
+        fh.seek(offset)
+        for line in fh:
+            if line.startswith(b"ITEM: BOX BOUNDS"):
+                return np.array([float(next(fh).split()[0]) for _ in range(3)])
+    raise ValueError(f"{dump}: no box bounds after byte {offset}")
+
+
+def read_frames(dump: str | os.PathLike) -> Iterator[dict]:
+    """The frames of a LAMMPS custom dump exactly as written (float64, rows sorted by
+    ``id``): dicts with ``step``, ``box_lo``, ``box_hi`` (3,) and one array per column
+    (``id``, ``mol``, ``type`` as int; ``x``, ``y``, ``z``, ``vx``, ... as float64).
+
+    Raises
+    ------
+    ValueError
+        A frame cut short or a malformed header, naming the dump.
+    """
+    with open(dump) as fh:
+        while True:
+            line = fh.readline()
+            if not line:
+                return
+            try:
+                if not line.startswith("ITEM: TIMESTEP"):
+                    raise ValueError(f"expected ITEM: TIMESTEP, got {line.strip()!r}")
+                step = int(fh.readline())
+                fh.readline()  # ITEM: NUMBER OF ATOMS
+                n = int(fh.readline())
+                fh.readline()  # ITEM: BOX BOUNDS
+                bounds = np.array([[float(v) for v in fh.readline().split()[:2]]
+                                   for _ in range(3)])
+                cols = fh.readline().split()[2:]
+                rows = [fh.readline().split() for _ in range(n)]
+                if any(len(r) != len(cols) for r in rows):
+                    raise ValueError(f"the frame of step {step} is cut short")
+                table = np.array(rows, dtype=float).reshape(n, len(cols))
+            except (ValueError, IndexError) as exc:
+                raise ValueError(f"{dump}: {exc}") from None
+            order = np.argsort(table[:, cols.index("id")]) if "id" in cols else slice(None)
+            frame = {"step": step, "box_lo": bounds[:, 0], "box_hi": bounds[:, 1]}
+            for k, c in enumerate(cols):
+                v = table[order, k]
+                frame[c] = v.astype(int) if c in ("id", "mol", "type") else v
+            yield frame
 
 
 def _check_frame_complete(dump, offset: int, n_atoms: int) -> None:
@@ -86,28 +157,31 @@ def export_extxyz(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
                   out: str | os.PathLike, replica: int | None = None) -> int:
     """Write the frames of a dump as extended XYZ (ASE), one replica or all of them.
 
-    Positions as in the dump (l0), each frame's ``time`` (tau0) and ``replica`` in its info,
-    velocities (l0/tau0) where the dump has them, the molecule id (replica + 1) as an array.
+    Positions as in the dump (l0; exact to extended XYZ's 8 decimals, no frame shifted),
+    each frame's box as its cell (corner ``celldisp``), ``time`` (tau0) and ``replica`` in
+    its info, velocities (l0/tau0) where the dump has them, the molecule id (replica + 1)
+    as the ``molecule`` array.
     Opens in OVITO, VMD, ASE and most viewers. Returns the number of frames written.
     """
     from ase import Atoms
     from ase.io import write
 
-    u = open_universe(data, dump, dt)
-    sel = u.atoms if replica is None else u.select_atoms(f"resid {int(replica) + 1}")
-    if len(sel) == 0:
-        raise ValueError(f"replica {replica} is not in {dump} "
-                         f"(replicas 0..{int(u.atoms.resids.max()) - 1})")
+    open_universe(data, dump, dt)  # the data file and dump agree, the dump is complete
     frames_out = []
-    for ts in u.trajectory:
-        atoms = Atoms(symbols=["X"] * len(sel), positions=sel.positions.astype(float),
-                      cell=ts.dimensions[:3], pbc=False)
-        atoms.info["time"] = float(ts.time)
+    for f in read_frames(dump):
+        sel = slice(None) if replica is None else f["mol"] == int(replica) + 1
+        if replica is not None and not sel.any():
+            raise ValueError(f"replica {replica} is not in {dump} "
+                             f"(replicas 0..{int(f['mol'].max()) - 1})")
+        x = np.column_stack([f["x"], f["y"], f["z"]])[sel]
+        atoms = Atoms(symbols=["X"] * len(x), positions=x, pbc=False,
+                      cell=np.diag(f["box_hi"] - f["box_lo"]), celldisp=f["box_lo"])
+        atoms.info["time"] = f["step"] * float(dt)
         if replica is not None:
             atoms.info["replica"] = int(replica)
-        atoms.arrays["molecule"] = sel.resids.astype(int)
-        if ts.has_velocities:
-            atoms.set_velocities(sel.velocities.astype(float))
+        atoms.arrays["molecule"] = f["mol"][sel]
+        if "vx" in f:
+            atoms.set_velocities(np.column_stack([f["vx"], f["vy"], f["vz"]])[sel])
         frames_out.append(atoms)
     from .io import atomic_path
 

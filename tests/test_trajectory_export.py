@@ -8,7 +8,7 @@ from ase.io import read
 from springflow.dynamics import build_ensemble
 from springflow.mesh import regular
 from springflow.simulate import run_nve
-from springflow.trajectory import export_extxyz, open_universe
+from springflow.trajectory import export_extxyz, open_universe, read_frames
 
 pytestmark = pytest.mark.lammps
 
@@ -21,6 +21,51 @@ def run(tmp_path_factory):
                    observables={"frames": 50, "velocities": 50})
 
 
+def _parse(dump) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """(step, molecule ids, positions) of every frame, by reading the dump's text: the
+    source itself, not a second reader."""
+    out = []
+    for block in open(dump).read().split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        step, n = int(lines[0]), int(lines[2])
+        cols = lines[7].split()[2:]
+        rows = sorted((ln.split() for ln in lines[8:8 + n]), key=lambda r: int(r[0]))
+        x = np.array([[float(r[cols.index(c)]) for c in "xyz"] for r in rows])
+        out.append((step, np.array([int(r[cols.index("mol")]) for r in rows]), x))
+    return out
+
+
+@pytest.fixture(scope="module")
+def moving(tmp_path_factory):
+    """A run long and strong enough that LAMMPS re-wraps the shrink-wrapped box."""
+    m = regular(2, 0)
+    ens = build_ensemble(m.positions, m.bonds, {"kind": "uniform", "gamma": 0.5}, 2, 1)
+    return run_nve(ens, dt=0.01, steps=4000, workdir=tmp_path_factory.mktemp("moving"),
+                   observables={"frames": 500})
+
+
+def test_positions_are_the_dumps_own_frame_by_frame(moving, tmp_path):
+    """No frame is shifted: open_universe (float32), read_frames (exact) and the extended
+    XYZ export (8 decimals) give the dump's x y z, checked against its text."""
+    run = moving
+    text = _parse(run.files["frames"])
+    box_lo = [f["box_lo"] for f in read_frames(run.files["frames"])]
+    assert len({tuple(b) for b in box_lo}) > 1  # shrink-wrapped: the box moves
+    u = open_universe(run.data, run.files["frames"], 0.01)
+    for (step, mol, x), _ts, f in zip(text, u.trajectory, read_frames(run.files["frames"]),
+                                      strict=True):
+        np.testing.assert_allclose(u.atoms.positions, x, rtol=2e-7, atol=2e-6)
+        assert f["step"] == step and np.array_equal(f["mol"], mol)
+        assert np.array_equal(np.column_stack([f["x"], f["y"], f["z"]]), x)  # bitwise
+    n = export_extxyz(run.data, run.files["frames"], 0.01, tmp_path / "all.xyz")
+    frames = read(tmp_path / "all.xyz", index=":")
+    assert n == len(frames) == len(text)
+    for atoms, (step, mol, x) in zip(frames, text, strict=True):
+        np.testing.assert_allclose(atoms.get_positions(), x, rtol=0, atol=5.1e-9)
+        assert np.array_equal(atoms.arrays["molecule"], mol)  # the replica, for ASE
+        assert atoms.info["time"] == pytest.approx(step * 0.01)
+
+
 def test_ase_and_mdanalysis_read_the_same_positions(run):
     frames = read(run.files["frames"], index=":", format="lammps-dump-text")
     u = open_universe(run.data, run.files["frames"], 0.01)
@@ -28,7 +73,7 @@ def test_ase_and_mdanalysis_read_the_same_positions(run):
     for atoms, _ts in zip(frames, u.trajectory, strict=True):
         x_mda = u.atoms.positions.astype(float)
         x_ase = atoms.get_positions()
-        # MDAnalysis shifts each frame's box to the origin: the same up to that translation
+        # ASE's reader may place the box differently: the same up to one translation
         shift = x_ase - x_mda
         np.testing.assert_allclose(shift - shift[0], 0.0, atol=1e-4)
         np.testing.assert_allclose(x_ase - x_ase[0], x_mda - x_mda[0], atol=1e-4)
