@@ -3,6 +3,7 @@ LAMMPS runs of error against dt and of the stiff and extreme cases."""
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -60,7 +61,31 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
     return rows
 
 
-def _case(row: dict, fn) -> dict:
+BLEW_UP_ERROR = 1.0
+"""A relative energy error above this is an integration that blew up (the energy above the
+minimum more than doubled or vanished), not one over its budget."""
+
+
+def classify(dt: float, dt_limit_: float, error: float | None, budget: float) -> tuple[str, str]:
+    """(outcome, advice) of a run from its dt against the stability limit 2/omega_max and
+    its measured relative energy error: beyond the limit velocity-Verlet is unstable, the
+    error grows without bound and a smaller error budget does not help; within it the
+    error scales as dt^2."""
+    beyond = dt >= dt_limit_
+    if beyond or (error is not None and error > BLEW_UP_ERROR):
+        return "blew up", (f"dt = {dt:g} is beyond the stability limit 2/omega_max = "
+                           f"{dt_limit_:.4g}: take dt below it (the error does not scale "
+                           "as dt^2 there)" if beyond else
+                           f"energy error {error:.3g}: unstable although dt = {dt:g} is "
+                           f"below 2/omega_max = {dt_limit_:.4g}; check the start (strain, "
+                           "forces) and the springs")
+    if error is not None and error > budget:
+        return "over budget", (f"reduce dt: below the stability limit the error scales as "
+                               f"dt^2 (dt x {(budget / error) ** 0.5:.2g} meets {budget:g})")
+    return "ok", ""
+
+
+def _case(row: dict, fn, budget: float = 1e-4) -> dict:
     try:
         out = fn()
         row.update(out)
@@ -75,6 +100,16 @@ def _case(row: dict, fn) -> dict:
         raise
     except LammpsError as exc:
         row.update(outcome="blew up", detected_by=f"run failure: {exc}")
+    if row["outcome"] == "refused":
+        row["advice"] = "none needed: the check before the run refused it"
+        return row
+    outcome, advice = classify(row["dt"], row["dt_limit"], row.get("max_rel_energy_error"),
+                               budget)
+    if row["outcome"] == "blew up" and outcome != "blew up":  # LAMMPS failed below the limit
+        advice = "the run failed below the stability limit: see how it was detected"
+    else:
+        row["outcome"] = outcome
+    row["advice"] = advice
     return row
 
 
@@ -99,6 +134,7 @@ def stability_cases(workdir: str, meshes: dict,
     relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31", executable,
                     **(timeouts or {})).positions
     rows = []
+    case = functools.partial(_case, budget=budget)
 
     # every start is a relaxed regular network or a deformation of one; regular networks
     # relax stress-free, so their minimum energy is 0 (measured where relaxed)
@@ -131,7 +167,7 @@ def stability_cases(workdir: str, meshes: dict,
                                  ("1.2 x limit, run anyway", 1.2 * dt_limit(om), True),
                                  ("0.5 x limit", 0.5 * dt_limit(om), True)):
             r = row(f"stiff k0={k0:g}, {label}", net31, k0, 0.1, dt, om)
-            rows.append(_case(r, lambda dt=dt, force=force, k0=k0, label=label: nve(
+            rows.append(case(r, lambda dt=dt, force=force, k0=k0, label=label: nve(
                 f"k{k0:g}_{label.replace(' ', '_').replace(',', '')}", relaxed, base.bonds,
                 dt, k0=k0, force=force)))
     rng = np.random.default_rng(3)
@@ -142,30 +178,30 @@ def stability_cases(workdir: str, meshes: dict,
         dt_ok = float(f"{dt_for_budget(budget, om, c):.3g}")
         r = row(f"heterogeneous k ratio {ratio:g} (10% stiff)", net31, [1.0, ratio], 0.1,
                 dt_ok, om)
-        rows.append(_case(r, lambda types=types, ratio=ratio, dt_ok=dt_ok: nve(
+        rows.append(case(r, lambda types=types, ratio=ratio, dt_ok=dt_ok: nve(
             f"het{ratio:g}", relaxed, base.bonds, dt_ok, k0=[1.0, ratio], types=types)))
     om1 = largest_frequency(relaxed, base.bonds)
     dt1 = float(f"{dt_for_budget(budget, om1, c):.3g}")
     for g in (1e-6, 1.0, 3.0):
         r = row(f"disturbance Gamma={g:g}", net31, 1.0, g, dt1, om1)
-        rows.append(_case(r, lambda g=g: nve(f"gamma{g:g}", relaxed, base.bonds, dt1,
+        rows.append(case(r, lambda g=g: nve(f"gamma{g:g}", relaxed, base.bonds, dt1,
                                              gamma=g)))
     ico = meshes["smallest"]
     omi = largest_frequency(ico.positions, ico.bonds)
     dti = float(f"{dt_for_budget(budget, omi, c):.3g}")
-    rows.append(_case(row("smallest network (1,0)", {"kind": "regular", "p": 1, "q": 0}, 1.0,
+    rows.append(case(row("smallest network (1,0)", {"kind": "regular", "p": 1, "q": 0}, 1.0,
                           0.1, dti, omi),
                       lambda: nve("ico", ico.positions, ico.bonds, dti)))
     big = meshes["large"]
     omb = largest_frequency(big.positions, big.bonds)
     dtb = float(f"{dt_for_budget(budget, omb, c):.3g}")
-    rows.append(_case(row(f"large network ({large_p},0), V={big.V}, unrelaxed (prestressed)",
+    rows.append(case(row(f"large network ({large_p},0), V={big.V}, unrelaxed (prestressed)",
                           {"kind": "regular", "p": large_p, "q": 0}, 1.0, 0.1, dtb, omb),
                       lambda: nve("large", big.positions, big.bonds, dtb, duration=2.0)))
     squeezed = 0.7 * relaxed
     oms = largest_frequency(squeezed, base.bonds)
     dts = float(f"{dt_for_budget(budget, oms, c):.3g}")
-    rows.append(_case(row("strongly prestressed start (compressed to 0.7)", net31, 1.0, 0.1,
+    rows.append(case(row("strongly prestressed start (compressed to 0.7)", net31, 1.0, 0.1,
                           dts, oms), lambda: nve("squeezed", squeezed, base.bonds, dts)))
     # tiny Gamma on a network relaxed only to dl_c = 1e-3: the unfinished relaxation
     # would release more energy than the disturbance brings
@@ -177,7 +213,7 @@ def stability_cases(workdir: str, meshes: dict,
     r.update(residual_over_disturbance=res_e / dist_e,
              releasable_over_disturbance=loose.releasable_energy / dist_e,
              residual_force_max=loose.residual_force_max)
-    rows.append(_case(r, lambda: nve("loose", loose.positions, base.bonds, dt1, gamma=1e-6,
+    rows.append(case(r, lambda: nve("loose", loose.positions, base.bonds, dt1, gamma=1e-6,
                                      minimum_energy=res_e,
                                      releasable=loose.releasable_energy)))
     return rows

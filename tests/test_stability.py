@@ -47,3 +47,16 @@ def test_dt_from_budget_meets_budget_on_a_real_run(tmp_path, k0):
     res = run_nve(ens, dt=dt, steps=int(10 / np.sqrt(k0) / dt), workdir=tmp_path / "nve",
                   energy_tolerance=budget, progress_every=1, k0=k0)
     assert res.max_rel_energy_error <= budget
+
+
+def test_outcome_classes_follow_the_stability_limit():
+    """Beyond 2/omega_max a run blew up whatever its error (and dt^2 advice would be
+    wrong there); an error above 1 blew up; over the budget within the limit: dt^2."""
+    from springflow.numerics import classify
+
+    out, advice = classify(1.2, 1.0, 4.7e2, 1e-4)
+    assert out == "blew up" and "beyond the stability limit" in advice and "dt^2" in advice
+    assert classify(0.5, 1.0, 4.0e73, 1e-4)[0] == "blew up"
+    out, advice = classify(0.5, 1.0, 4e-4, 1e-4)
+    assert out == "over budget" and "dt x 0.5 meets 0.0001" in advice
+    assert classify(0.1, 1.0, 1e-6, 1e-4) == ("ok", "")

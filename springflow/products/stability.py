@@ -36,6 +36,8 @@ def plot(result: dict):
 def page(data: dict) -> list[str]:
     """Its section of the results page."""
     return ["## Stiff and extreme cases (`stability`)", "", *table(
-        ["case", "dt (tau0)", "dt limit (tau0)", "outcome", "energy error"],
-        [[r["case"], r["dt"], r["dt_limit"], r["outcome"], r["max_rel_energy_error"]]
+        ["case", "dt (tau0)", "dt limit (tau0)", "outcome", "energy error", "detected by",
+         "advice"],
+        [[r["case"], r["dt"], r["dt_limit"], r["outcome"], r["max_rel_energy_error"],
+          str(r.get("detected_by", "")).split(":")[0], r.get("advice", "")]
          for r in data["rows"]])]
