@@ -46,6 +46,7 @@ _EXPORTS = {
     "normal_modes": "springflow.analysis.modes",
     "dt_for_budget": "springflow.stability",
     "dt_limit": "springflow.stability",
+    "runs": "springflow.runtable",
 }
 """Public name -> the module that defines it."""
 

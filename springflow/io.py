@@ -18,6 +18,13 @@ def current_umask() -> int:
     return mask
 
 
+def without_workdir(text: str) -> str:
+    """``text`` (a message that may name files by absolute path, as LAMMPS errors do) with
+    the working directory's path removed: results hold no absolute machine path."""
+    root = str(Path.cwd().resolve())
+    return str(text).replace(root + os.sep, "").replace(root, ".")
+
+
 class OutsideWorkdir(OSError):
     """A relative path of the workflow that a symbolic link leads out of the working
     directory: springflow neither deletes nor writes there."""

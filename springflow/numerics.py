@@ -12,7 +12,7 @@ from .analysis.modes import largest_frequency
 from .analysis.shape import spring_energy
 from .defaults import DEFAULTS
 from .dynamics import build_ensemble
-from .io import remove_tree
+from .io import remove_tree, without_workdir
 from .lammps.runner import LammpsError, LammpsTimeout
 from .relax import RelaxStrategy, relax
 from .simulate import EnergyConservationError, run_nve
@@ -56,7 +56,7 @@ def work_precision_rows(name: str, spec: dict, positions: np.ndarray, bonds: np.
             except (DtRefused, LammpsError) as exc:
                 row.update(max_rel_energy_error=None, loop_seconds=None,
                            atom_steps_per_second=None, outcome="refused or blew up",
-                           reason=str(exc)[:300])
+                           reason=without_workdir(exc)[:300])
             rows.append(row)
     return rows
 
@@ -92,14 +92,16 @@ def _case(row: dict, fn, budget: float = 1e-4) -> dict:
         row.setdefault("outcome", "ok")
         row.setdefault("detected_by", "energy error within the budget")
     except DtRefused as exc:
-        row.update(outcome="refused", detected_by=f"check before the run: {exc}")
+        row.update(outcome="refused",
+                   detected_by=f"check before the run: {without_workdir(exc)}")
     except EnergyConservationError as exc:
-        row.update(outcome="over budget", detected_by=f"measured energy error: {exc}",
+        row.update(outcome="over budget",
+                   detected_by=f"measured energy error: {without_workdir(exc)}",
                    max_rel_energy_error=exc.error)
     except LammpsTimeout:
         raise
     except LammpsError as exc:
-        row.update(outcome="blew up", detected_by=f"run failure: {exc}")
+        row.update(outcome="blew up", detected_by=f"run failure: {without_workdir(exc)}")
     if row["outcome"] == "refused":
         row["advice"] = "none needed: the check before the run refused it"
         return row

@@ -41,7 +41,9 @@ def provenance(config: dict | None, lammps_version: str | list | None = None) ->
     """The provenance block: ``springflow_version``, ``commit``, ``dirty``, ``config_hash``,
     ``config_file``, ``lammps_version``, ``date`` (UTC, ISO 8601)."""
     commit, dirty = source_state()
-    files = [f for f in os.environ.get(CONFIG_FILES_ENV, "").split(os.pathsep) if f]
+    from .records import rel
+
+    files = [rel(f) for f in os.environ.get(CONFIG_FILES_ENV, "").split(os.pathsep) if f]
     return {"springflow_version": __version__, "commit": commit, "dirty": dirty,
             "config_hash": None if config is None else config_hash(config),
             "config_file": files or None, "lammps_version": lammps_version,

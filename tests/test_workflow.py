@@ -606,3 +606,41 @@ def test_no_figure_has_overlapping_text(small_run, monkeypatch):
             if w > 0.5 and h > 0.5:
                 problems.append(f"{name}: {wa} {ta!r} overlaps {wb} {tb!r}")
     assert not problems, "\n".join(problems)
+
+
+def test_the_runs_table_lists_every_run(small_run):
+    """springflow.runs(workdir): one row per run.json, numbers from the run records
+    themselves and from the jobs' benchmarks; the CLI writes the same as CSV."""
+    import csv
+
+    import springflow
+
+    table = springflow.runs(small_run)
+    records = sorted((small_run / "results").glob("*/*/*/run.json"))
+    assert len(table) == len(records) > 10
+    rows = table.to_dict("records") if hasattr(table, "to_dict") else table
+    by_run = {r["run"]: r for r in rows}
+    for p in records:
+        rec = json.loads(p.read_text())
+        r = by_run[str(p.relative_to(small_run))]
+        assert (r["scene"], r["case"], r["dt"], r["replicas"]) == (
+            rec["scene"], rec["case"], rec["dt"], rec["replicas"])
+        assert r["max_rel_energy_error"] == rec["max_rel_energy_error"]
+        assert r["job_seconds"] is not None and r["job_seconds"] > 0
+    out = small_run / "runs.csv"
+    proc = subprocess.run([sys.executable, "-m", "springflow.runtable", str(small_run),
+                           "--csv", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert len(list(csv.DictReader(out.open()))) == len(records)
+
+
+def test_no_record_holds_an_absolute_machine_path(small_run):
+    """Every record, manifest, product and report of a run names files relative to the
+    working directory (LAMMPS's own logs, which echo its commands, aside)."""
+    root = str(small_run.resolve())
+    found = []
+    for p in (small_run / "results").rglob("*"):
+        if p.is_file() and p.suffix in (".json", ".md", ".html", ".sha256", ".yaml", ".csv"):
+            if root in p.read_text(errors="replace"):
+                found.append(str(p.relative_to(small_run)))
+    assert not found, found

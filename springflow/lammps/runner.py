@@ -313,6 +313,17 @@ def sweep_shared_memory(pid: int | None = None) -> list[str]:
     return removed
 
 
+def portable_command(cmd: list[str]) -> str:
+    """A LAMMPS command line as a record keeps it: no absolute machine path (the
+    executable by name, the input scripts as ``lammps_inputs/``, the working directory's
+    files relative to it)."""
+    from ..io import without_workdir
+
+    parts = [Path(cmd[0]).name, *cmd[1:]] if cmd else []
+    text = " ".join(parts).replace(str(INPUTS_DIR), "lammps_inputs")
+    return without_workdir(text)
+
+
 def die_with_parent() -> None:
     """In a child before exec: ask the kernel to SIGKILL it when its parent thread ends
     (Linux ``prctl(PR_SET_PDEATHSIG)``; elsewhere nothing)."""

@@ -9,6 +9,7 @@ import numpy as np
 from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
 from ..integrity import read_json, write_manifest
 from ..io import remove_tree, sha256, write_json
+from ..lammps.runner import portable_command
 from ..provenance import keep_config, provenance
 from ..records import rel
 from .files import read_relaxed
@@ -129,7 +130,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                                    "minimum_energy (the relaxed data file's spring energy)",
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
         "provenance": {**provenance(config, res.lammps_version),
-                       "lammps_command": " ".join(res.command),
+                       "lammps_command": portable_command(res.command),
                        "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
                        "atom_steps_per_second": ens.positions.shape[0] * res.steps
                        / res.loop_seconds if res.loop_seconds > 0 else None,

@@ -1,0 +1,118 @@
+"""A table of every NVE run of a results tree, to query rather than open JSON files.
+
+    python -m springflow.runtable [WORKDIR] [--csv runs.csv]
+
+One row per run (``results/<scene>/<network>/<case>/run.json``, each vouched for by its
+manifest): scene, network, case, V, replicas, dt, steps, energy error against its
+tolerance, halt, stress, LAMMPS and job timings (the job's Snakemake benchmark, where it
+has one), and the run's path. :func:`runs` returns a pandas DataFrame where pandas is
+installed (it comes with the SLURM executor plugin), else the rows as a list of dicts.
+"""
+
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+COLUMNS = ("scene", "network", "case", "V", "replicas", "dt", "dt_from_budget", "steps",
+           "steps_run", "halted", "max_rel_energy_error", "energy_tolerance", "status",
+           "stress_free", "max_strain", "loop_seconds", "lammps_wall_seconds",
+           "atom_steps_per_second", "job_seconds", "job_cpu_seconds", "job_max_rss_mb",
+           "run")
+
+
+def _benchmark(path: Path) -> dict:
+    """The job's Snakemake benchmark (seconds, CPU time, peak memory), if any."""
+    if not path.is_file():
+        return {}
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh, delimiter="\t"))
+    if not rows:
+        return {}
+    r = rows[-1]
+
+    def num(k):
+        try:
+            return float(r[k])
+        except (KeyError, ValueError):
+            return None
+    return {"job_seconds": num("s"), "job_cpu_seconds": num("cpu_time"),
+            "job_max_rss_mb": num("max_rss")}
+
+
+def run_rows(workdir: str | Path = ".") -> list[dict]:
+    """The rows of every run under ``workdir/results``, sorted by scene, network, case."""
+    from . import layout
+    from .integrity import read_json
+
+    root = Path(workdir)
+    rows = []
+    for p in sorted((root / "results").glob("*/*/*/run.json")):
+        rec = read_json(p)
+        scene, network, case = p.parts[-4], p.parts[-3], p.parts[-2]
+        prov = rec.get("provenance") or {}
+        err, tol = rec.get("max_rel_energy_error"), rec.get("energy_tolerance")
+        bench = root / layout.BENCHMARKS["nve"].format(scene=scene, network=network,
+                                                       case=case)
+        rows.append({
+            "scene": scene, "network": network, "case": case, "V": rec.get("V"),
+            "replicas": rec.get("replicas"), "dt": rec.get("dt"),
+            "dt_from_budget": rec.get("dt_from_budget"), "steps": rec.get("steps"),
+            "steps_run": rec.get("steps_run"), "halted": rec.get("halted"),
+            "max_rel_energy_error": err, "energy_tolerance": tol,
+            "status": "ok" if err is not None and tol is not None and err <= tol
+            else "over tolerance",
+            "stress_free": rec.get("stress_free"), "max_strain": rec.get("max_strain"),
+            "loop_seconds": prov.get("loop_seconds"),
+            "lammps_wall_seconds": prov.get("wall_seconds"),
+            "atom_steps_per_second": prov.get("atom_steps_per_second"),
+            **{k: None for k in ("job_seconds", "job_cpu_seconds", "job_max_rss_mb")},
+            **_benchmark(bench), "run": str(p.relative_to(root))})
+    return rows
+
+
+def runs(workdir: str | Path = "."):
+    """Every run of a results tree as a pandas DataFrame (columns :data:`COLUMNS`), or as
+    a list of dicts where pandas is not installed."""
+    rows = run_rows(workdir)
+    try:
+        import pandas as pd
+    except ImportError:
+        return rows
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def write_csv(rows: list[dict], out: str | Path) -> None:
+    from .io import atomic_path
+
+    with atomic_path(out) as tmp, open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(COLUMNS))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("workdir", nargs="?", default=".", type=Path)
+    ap.add_argument("--csv", type=Path, default=None, help="write the table as CSV here")
+    args = ap.parse_args(argv)
+    try:
+        rows = run_rows(args.workdir)
+    except (OSError, ValueError) as exc:
+        print(f"springflow.runtable: {exc}", file=sys.stderr)
+        return 2
+    if args.csv:
+        write_csv(rows, args.csv)
+        print(f"wrote {len(rows)} runs to {args.csv}")
+    else:
+        w = csv.DictWriter(sys.stdout, fieldnames=list(COLUMNS))
+        w.writeheader()
+        w.writerows(rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
