@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 from .products.page import fmt, table
+from .report.render import kinds_line
 
 _fmt, _table = fmt, table
 
@@ -136,6 +137,7 @@ def page(root: Path, title: str = "Results of the default workflow",
         lines += ["## Reproduction verdicts", "",
                   f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, not measured: "
                   f"{c['not measured']}, not comparable: {c.get('not comparable', 0)}.", "",
+                  *kinds_line(rep),
                   *_table(["claim", "kind", "paper", "measured", "uncertainty", "unit",
                            "verdict", "readings agreeing"],
                           [[f"{x['id']}: {x['claim']}", x.get("kind", "physics"),

@@ -71,3 +71,33 @@ def test_claims_read_their_paper_values_from_their_products():
     assert by_id["gamma_c_ratio"].paper_value == crumpling["gamma_c_regular_over_amorphous"]
     assert by_id["max_strain_7_0"].paper_value == PRODUCTS["shapes"].PAPER["max_strain_7_0"]
     assert by_id["ek_ep_regular"].paper_value == 792 / 790  # V/(V - 2) of (7,3)
+
+
+def test_every_claim_quotes_the_paper_verbatim(root):
+    """Each claim's quote stands in the paper's .tex (line breaks read as spaces), with
+    the statistic the paper used; a quote that is not the paper's fails the check."""
+    from springflow.report.base import quote_in
+
+    texts = [p.read_text() for p in (root.parent / "shared" / "paper").glob("*.tex")]
+    if not texts:
+        pytest.skip("the paper's .tex is not beside the project (../shared/paper)")
+    for c in CLAIMS:
+        assert c.quote and quote_in(c.quote, texts), c.id
+        assert c.statistic, c.id
+    assert not quote_in("the collapse time is about 1500 for every network", texts)
+    assert not quote_in("", texts)
+
+
+def test_kinds_and_dependencies_are_counted_apart():
+    from springflow.report import build_report
+
+    by_id = {c.id: c for c in CLAIMS}
+    assert by_id["max_strain_7_0"].kind == "convergence"
+    assert by_id["max_strain_10_0"].kind == "convergence"
+    assert set(by_id["strain_law"].depends_on) == {"ek_ep_regular", "ek_ep_amorphous"}
+    assert by_id["critical_strain_regular"].depends_on == ("gamma_c_ratio",)
+    rep = build_report({})
+    assert set(rep["counts_by_kind"]) == {"physics", "identity", "convergence",
+                                          "physics_independent"}
+    c = next(x for x in rep["claims"] if x["id"] == "strain_law")
+    assert c["depends_on"] and c["quote"] and c["statistic"]

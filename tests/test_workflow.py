@@ -366,7 +366,7 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         assert {"id", "section", "claim", "paper_value", "measured_value", "uncertainty",
                 "product", "verdict", "reason"} <= set(c)
         tol = Tolerance(c["tolerance"]["kind"], c["tolerance"]["value"])
-        assert c["kind"] in ("identity", "physics")
+        assert c["kind"] in ("identity", "physics", "convergence")
         if c["verdict"] == "not comparable":
             assert c["reason"] and c["id"] == "v_p"
         else:

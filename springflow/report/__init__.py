@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .base import VERDICTS, Claim, Reading, Tolerance, verdict
+from .base import KINDS, VERDICTS, Claim, Reading, Tolerance, verdict
 from .claims import CLAIMS
 from .render import to_html, to_markdown
 
@@ -80,6 +80,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
                        "unit": c.unit, "product": c.product, "how": how,
+                       "quote": c.quote, "statistic": c.statistic,
+                       "depends_on": list(c.depends_on),
                        "note": c.note,
                        "command": f"snakemake --cores 2 results/figures/{c.product}.json",
                        "verdict": v, "reason": reason, "readings": readings,
@@ -88,7 +90,11 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
     counts = {k: sum(c["verdict"] == k for c in claims) for k in VERDICTS}
     by_kind = {kind: {k: sum(c["verdict"] == k for c in claims if c["kind"] == kind)
                       for k in VERDICTS}
-               for kind in ("physics", "identity")}
+               for kind in KINDS}
+    # a claim that reuses another's measurement is not an independent agreement
+    by_kind["physics_independent"] = {
+        k: sum(c["verdict"] == k for c in claims if c["kind"] == "physics"
+               and not c["depends_on"]) for k in VERDICTS}
     return {"claims": claims, "counts": counts, "counts_by_kind": by_kind,
             "products": product_jsons, "replicas": _replicas(products)}
 

@@ -111,6 +111,23 @@ class Claim:
         return None if self.network is None else canonical_name(self.network)
 
 
+KINDS = ("physics", "identity", "convergence")
+"""The kinds of claim, counted apart: ``physics`` (a measurement that could disagree),
+``identity`` (holds by construction), ``convergence`` (a value a stop criterion or
+tolerance of the workflow fixes)."""
+
+
+def _words(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def quote_in(quote: str, texts) -> bool:
+    """Whether ``quote`` stands verbatim in one of ``texts`` (the paper's .tex sources),
+    line breaks and runs of spaces read as one space."""
+    q = _words(quote)
+    return bool(q) and any(q in _words(t) for t in texts)
+
+
 GAMMA_RTOL = 1e-9
 """Two disturbance strengths this close (relative) are one case."""
 

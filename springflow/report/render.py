@@ -13,14 +13,21 @@ def _provenance_line(p: dict | None) -> list[str]:
             f"{p.get('config_hash')}); LAMMPS {p.get('lammps_version')}; {p.get('date')}.", ""]
 
 
-def _kinds(rep: dict) -> list[str]:
+def kinds_line(rep: dict) -> list[str]:
     k = rep.get("counts_by_kind")
     if not k:
         return []
     ph, idn = k["physics"], k["identity"]
+    cv = k.get("convergence") or {"agrees": 0, "disagrees": 0}
+    ind = k.get("physics_independent")
+    dep = "" if ind is None else (
+        f" ({ind['agrees']} of the agreements and {ind['disagrees']} of the disagreements "
+        "independent: the others reuse another claim's measurement)")
     return [f"Physics claims: {ph['agrees']} agree, {ph['disagrees']} disagree, "
-            f"{ph['not measured']} not measured. Identities of the construction (counted "
-            f"apart): {idn['agrees']} agree, {idn['disagrees']} disagree.", ""]
+            f"{ph['not measured']} not measured{dep}. Identities of the construction (counted "
+            f"apart): {idn['agrees']} agree, {idn['disagrees']} disagree. Convergence checks "
+            f"(values a stop criterion or tolerance of the workflow fixes, counted apart): "
+            f"{cv['agrees']} agree, {cv['disagrees']} disagree.", ""]
 
 
 def _replica_line(rep: dict) -> list[str]:
@@ -40,7 +47,7 @@ def to_markdown(rep: dict) -> str:
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
              f"not measured: {rep['counts']['not measured']}, not comparable: "
              f"{rep['counts'].get('not comparable', 0)}.", "",
-             *_kinds(rep), *_replica_line(rep),
+             *kinds_line(rep), *_replica_line(rep),
              *_provenance_line(rep.get("provenance")),
              "| id | kind | section | claim | paper | measured | uncertainty | unit | verdict "
              "| reason | command |",

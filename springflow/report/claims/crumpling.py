@@ -144,21 +144,41 @@ CLAIMS = [
     Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.13"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
-          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.13}),
+          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.13},
+          quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
+                 "decreases from $1500$ to $300$."),
+          statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
+                    "process\""),
     Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300",
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.16"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
-          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.16}),
+          readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.16},
+          quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
+                 "decreases from $1500$ to $300$."),
+          statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
+                    "process\""),
     Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
           "amorphous ones", paper_value=paper(PRODUCT, "gamma_c_regular_over_amorphous"),
           unit="1 (ratio)", tolerance=Tolerance("abs", 0.1), product=PRODUCT,
-          measure=_gamma_c_ratio, readings=_gamma_c_ratio_readings),
+          measure=_gamma_c_ratio, readings=_gamma_c_ratio_readings,
+          quote=("$\\Gamma_c$ for regular spring networks is larger by $20\\%$ compared with "
+                 "that for amorphous spring networks."),
+          statistic="where tau_c(Gamma) diverges (the red vertical lines), networks of "
+                    "identical V"),
     Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
           0.04, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "amorphous"},
-          depends_on=("gamma_c_ratio",)),
+          depends_on=("gamma_c_ratio",),
+          quote=("we obtain the critical values: $\\sqrt{\\langle \\Delta \\ell^2 "
+                 "\\rangle_c}/\\ell_0 \\approx 4\\%$ and $4.8\\%$ for amorphous and regular "
+                 "spring networks, respectively."),
+          statistic="sqrt(1/6) Gamma_c (Eq. ell)"),
     Claim("critical_strain_regular", "III C", "critical rms bond strain ~4.8% (regular)",
           0.048, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "regular"},
-          depends_on=("gamma_c_ratio",)),
+          depends_on=("gamma_c_ratio",),
+          quote=("we obtain the critical values: $\\sqrt{\\langle \\Delta \\ell^2 "
+                 "\\rangle_c}/\\ell_0 \\approx 4\\%$ and $4.8\\%$ for amorphous and regular "
+                 "spring networks, respectively."),
+          statistic="sqrt(1/6) Gamma_c (Eq. ell)"),
 ]

@@ -124,12 +124,24 @@ def _strain_readings(p, c):
 CLAIMS = [
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
           _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
-          readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01}),
+          readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01},
+          quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
+                 "(typically $t > 10$), regardless of the disturbance strength, the "
+                 "regularity and the size of the spring networks."),
+          statistic="E_K/E_P in time of one run each (Fig. 4), against V/(V - 2) (Eq. therm)"),
     Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
           _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
-          readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1}),
+          readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1},
+          quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
+                 "(typically $t > 10$), regardless of the disturbance strength, the "
+                 "regularity and the size of the spring networks."),
+          statistic="E_K/E_P in time of one run each (Fig. 4), against V/(V - 2) (Eq. therm)"),
     Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
           "1 (ratio)", Tolerance("abs", 0.05), PRODUCT, _strain_law,
           "measured/predicted ratio", readings=_strain_readings,
-          depends_on=("ek_ep_regular", "ek_ep_amorphous")),
+          depends_on=("ek_ep_regular", "ek_ep_amorphous"),
+          quote=("Equation~(\\ref{ell}) establishes the relation between the mean squared "
+                 "bond strain and the disturbance strength $\\Gamma$ for the system in "
+                 "equilibrium."),
+          statistic="<dl^2>/l0^2 = (V/2E) Gamma^2 in equilibrium"),
 ]

@@ -38,5 +38,9 @@ CLAIMS = [
     Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
           "(1e-6 %)", paper_value=paper(PRODUCT, "energy_error_at_dt_1e-4"),
           unit="1 (relative)", tolerance=Tolerance("log", 1.0), product=PRODUCT,
-          measure=_energy_measured_at_paper_dt, readings=_energy_readings),
+          measure=_energy_measured_at_paper_dt, readings=_energy_readings,
+          quote=("Specifically, for the typical spring network system consisting of about "
+                 "1000 particles, the relative variation of the total energy is at the order "
+                 "$10^{-6}\\%$ during ten million simulation steps."),
+          statistic="one run of about 1000 particles, 1e7 steps at dt = 1e-4"),
 ]

@@ -139,14 +139,27 @@ def _omega_g_readings(p, claim):
 CLAIMS = [
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
           "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_small_gamma,
-          readings=_period_readings),
+          readings=_period_readings,
+          quote=("The period corresponding to the maximum frequency $\\omega_M$ is in the "
+                 "range of $1.4\\pm 0.1$."),
+          statistic="the range over (7,q) and amorphous networks of identical V, Gamma in "
+                    "[1e-6, 0.2]"),
     Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
           "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_gamma_ratio,
-          readings=_gamma_ratio_readings),
+          readings=_gamma_ratio_readings,
+          quote=("The value of the maximum frequency is insensitive to the disturbance "
+                 "strength $\\Gamma$."),
+          statistic="the spectral bound over Gamma = 1e-6 to 0.2"),
     Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_regularity_ratio),
+          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_regularity_ratio,
+          quote=("Here, we emphasize that this dominant frequency is independent of the "
+                 "regularity of the spring network"),
+          statistic="regular against amorphous networks of identical V"),
     Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)",
           paper(PRODUCT, "omega_g_7_0"),
           "1/tau0", Tolerance("rel", 0.1), PRODUCT, _omega_g, readings=_omega_g_readings,
-          network={"kind": "regular", "p": 7, "q": 0}),
+          network={"kind": "regular", "p": 7, "q": 0},
+          quote=("The resulting eigenfrequency is $\\omega_g=0.86$ for the case of $(7, "
+                 "0)$ configuration."),
+          statistic="one run of (7,0) from a uniform radial displacement"),
 ]

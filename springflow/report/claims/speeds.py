@@ -83,11 +83,21 @@ CLAIMS = [
           not_comparable="the paper's 15.99 has no unit, and no unit of this study (l0/tau0 "
           "at Gamma = 0.1 gives v_p ~ 0.06) makes it comparable; the readings compare the "
           "unit-free quantities its statements imply", readings=_vp_readings,
-          params={"gamma": VP_GAMMA}),
+          params={"gamma": VP_GAMMA},
+          quote=("$v_p=15.99$ and $15.96$ in Figs.~\\ref{v}(b) and \\ref{v}(c), "
+                 "respectively."),
+          statistic="a Maxwell-Boltzmann fit of the late speed distribution, Gamma = 0.1"),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
           "in about one tau0", 1.0, "tau0", RELAX_TOL, PRODUCT, _relax_time,
-          readings=_relax_time_readings),
+          readings=_relax_time_readings,
+          quote=("Figure~\\ref{v}(d) shows the rapid relaxation of the speed distribution to "
+                 "the Maxwell-Boltzmann distribution in about one characteristic time."),
+          statistic="delta f(t) of regular and amorphous networks, Gamma in [0.001, 0.2]"),
     Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
           "tau0", 1.0, "tau0", RELAX_TOL, "speeds_gaussian", _relax_time,
-          readings=_relax_time_readings),
+          readings=_relax_time_readings,
+          quote=("Both Fig.~\\ref{gaussian} and Fig.~\\ref{v}(d) show that the initial speed "
+                 "distributions rapidly decay to the equilibrium Maxwell-Boltzmann "
+                 "distribution in about one characteristic time."),
+          statistic="delta f(t) from Gaussian-speed starts, sigma = 10% and 25% of mu"),
 ]
