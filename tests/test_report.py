@@ -101,3 +101,27 @@ def test_kinds_and_dependencies_are_counted_apart():
                                           "physics_independent"}
     c = next(x for x in rep["claims"] if x["id"] == "strain_law")
     assert c["depends_on"] and c["quote"] and c["statistic"]
+
+
+def test_the_report_opens_with_a_summary_in_words():
+    """Disagreements named with their reasons in words and the readings under which they
+    agree; replica counts beside each statistical verdict; few replicas flagged."""
+    from springflow.report import build_report, to_markdown, verdict
+
+    v, reason = verdict(149.0, 300.0, Tolerance("rel", 0.3), 10.0)
+    assert v == "disagrees" and reason == ("measured 149, paper 300: off by 50.3%, more "
+                                           "than 30% and twice its uncertainty 10")
+    products = {"speeds": {"cases": [{"replicas": 4, "relaxation_time": 0.45,
+                                      "gof_time": 1.0, "noise_floor_time": 1.1,
+                                      "network": {"kind": "regular", "p": 10, "q": 0},
+                                      "name": "regular_p10_q0", "gamma": 0.1, "v_p": 0.06}]}}
+    rep = build_report({}, products)
+    md = to_markdown(rep)
+    head = md[:md.index("## Claim by claim")]
+    assert "## Summary" in head
+    assert "- **relaxation_uniform** (the speed distribution relaxes to Maxwell-Boltzmann " \
+           "in about one tau0): measured 0.45, paper 1: a factor 2.22 apart" in head
+    assert "Agrees under 2 other reading(s)" in head
+    assert "Its product's runs have as few as 4 replicas." in head
+    row = next(ln for ln in md.splitlines() if ln.startswith("| relaxation_uniform |"))
+    assert "| 4 (few) |" in row

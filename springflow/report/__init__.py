@@ -87,6 +87,11 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "verdict": v, "reason": reason, "readings": readings,
                        "readings_agreeing": [r["definition"] for r in readings
                                              if r["verdict"] == "agrees"]})
+    replicas = _replicas(products)
+    for c in claims:  # the replicas behind each statistical verdict, beside it
+        r = replicas.get(c["product"])
+        c["replicas"] = None if r is None else {"min": r["min"], "max": r["max"]}
+        c["few_replicas"] = bool(r is not None and r["min"] < FEW_REPLICAS)
     counts = {k: sum(c["verdict"] == k for c in claims) for k in VERDICTS}
     by_kind = {kind: {k: sum(c["verdict"] == k for c in claims if c["kind"] == kind)
                       for k in VERDICTS}
@@ -96,7 +101,11 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
         k: sum(c["verdict"] == k for c in claims if c["kind"] == "physics"
                and not c["depends_on"]) for k in VERDICTS}
     return {"claims": claims, "counts": counts, "counts_by_kind": by_kind,
-            "products": product_jsons, "replicas": _replicas(products)}
+            "products": product_jsons, "replicas": replicas}
+
+
+FEW_REPLICAS = 10
+"""A statistical verdict resting on fewer replicas per run than this is flagged beside it."""
 
 
 def _replicas(products: dict) -> dict:

@@ -53,8 +53,24 @@ def verdict(measured: float | None, paper: float, tol: Tolerance,
         raise ValueError(f"unknown tolerance kind {tol.kind!r}")
     if ok:
         return "agrees", ""
-    return "disagrees", (f"measured {m:.4g} vs paper {p:.4g} (deviation {dev:.3g}) fails "
-                         f"{tol.describe()}")
+    return "disagrees", human_reason(m, p, tol, u, dev)
+
+
+def human_reason(m: float, p: float, tol: Tolerance, u: float, dev: float) -> str:
+    """Why a measurement disagrees, in words: by how much, against what allowance."""
+    unc = f" and twice its uncertainty {u:.2g}" if u > 0 else " (no uncertainty estimated)"
+    if tol.kind == "abs":
+        allowed = f"the tolerance {tol.value:.3g}{unc}" if tol.value > 0 else \
+            f"an exact match{unc}" if u > 0 else "an exact match"
+        return f"measured {m:.4g}, paper {p:.4g}: off by {dev:.3g}, more than {allowed}"
+    if tol.kind == "rel":
+        return (f"measured {m:.4g}, paper {p:.4g}: off by {100 * dev:.3g}%, more than "
+                f"{100 * tol.value:.3g}%{unc}")
+    if tol.kind == "log":
+        return (f"measured {m:.4g}, paper {p:.4g}: a factor {10 ** dev:.3g} apart, more "
+                f"than the factor {10 ** tol.value:.3g} allowed")
+    return (f"measured {m:.4g} is above the paper's bound {p:.4g}"
+            + (f" by more than {tol.value:.3g}" if tol.value else ""))
 
 
 Measure = Callable[["dict", "Claim"], tuple[float | None, float | None, str]]

@@ -39,6 +39,42 @@ def _replica_line(rep: dict) -> list[str]:
     return ["Replicas per run behind the statistical claims: " + ", ".join(parts) + ".", ""]
 
 
+def _replicas_cell(c: dict) -> str:
+    r = c.get("replicas")
+    if not r:
+        return "–"
+    text = f"{r['min']}" if r["min"] == r["max"] else f"{r['min']}–{r['max']}"
+    return text + (" (few)" if c.get("few_replicas") else "")
+
+
+def summary(rep: dict) -> list[str]:
+    """The report in plain words, first: which physics claims reproduce, which do not and
+    by how much, and under which of their readings, if any, they do."""
+    claims = rep["claims"]
+    phys = [c for c in claims if c.get("kind", "physics") == "physics"]
+    agree = [c["id"] for c in phys if c["verdict"] == "agrees"]
+    lines = ["## Summary", "",
+             f"Of {len(phys)} physics claims, {len(agree)} reproduce under the primary "
+             f"reading: {', '.join(agree) or 'none'}.", ""]
+    bad = [c for c in phys if c["verdict"] == "disagrees"]
+    if bad:
+        lines += ["Do not reproduce under the primary reading:", ""]
+        for c in bad:
+            other = [r for r in (c.get("readings_agreeing") or []) if
+                     not r.startswith("primary")]
+            alt = (f" Agrees under {len(other)} other reading(s), e.g. \"{other[0]}\"."
+                   if other else " No listed reading agrees.")
+            few = (f" Its product's runs have as few as {c['replicas']['min']} replicas."
+                   if c.get("few_replicas") else "")
+            dep = f" Reuses {', '.join(c['depends_on'])}." if c.get("depends_on") else ""
+            lines.append(f"- **{c['id']}** ({c['claim']}): {c['reason']}.{alt}{few}{dep}")
+        lines.append("")
+    rest = [c["id"] for c in phys if c["verdict"] in ("not measured", "not comparable")]
+    if rest:
+        lines += [f"Not measured or not comparable: {', '.join(rest)}.", ""]
+    return lines
+
+
 def to_markdown(rep: dict) -> str:
     lines = ["# Reproduction report", "",
              "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
@@ -49,9 +85,11 @@ def to_markdown(rep: dict) -> str:
              f"{rep['counts'].get('not comparable', 0)}.", "",
              *kinds_line(rep), *_replica_line(rep),
              *_provenance_line(rep.get("provenance")),
+             *summary(rep),
+             "## Claim by claim", "",
              "| id | kind | section | claim | paper | measured | uncertainty | unit | verdict "
-             "| reason | command |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| replicas | reason | command |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
     def fmt(x):
         return "–" if x is None else f"{x:.4g}"
@@ -66,7 +104,7 @@ def to_markdown(rep: dict) -> str:
                      f"{cell(c['claim'])} | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
-                     f"{cell(why + note)} | `{c['command']}` |")
+                     f"{_replicas_cell(c)} | {cell(why + note)} | `{c['command']}` |")
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
         lines += ["", "## Readings", "",
