@@ -644,3 +644,15 @@ def test_no_record_holds_an_absolute_machine_path(small_run):
             if root in p.read_text(errors="replace"):
                 found.append(str(p.relative_to(small_run)))
     assert not found, found
+
+
+def test_the_html_report_colours_verdicts_and_links_every_figure(small_run):
+    import html as html_lib
+
+    page = (small_run / "results/report/reproduction.html").read_text()
+    assert "<h2>Summary</h2>" in page and "<ul>" in page
+    assert "class='agrees'" in page and "td.disagrees{" in page
+    links = re.findall(r"href='([^']+)'", page)
+    assert links
+    for href in links:  # every figure link resolves from the report's folder
+        assert (small_run / "results/report" / html_lib.unescape(href)).is_file(), href

@@ -88,8 +88,8 @@ def to_markdown(rep: dict) -> str:
              *summary(rep),
              "## Claim by claim", "",
              "| id | kind | section | claim | paper | measured | uncertainty | unit | verdict "
-             "| replicas | reason | command |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| replicas | reason | figure | command |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
     def fmt(x):
         return "–" if x is None else f"{x:.4g}"
@@ -104,7 +104,8 @@ def to_markdown(rep: dict) -> str:
                      f"{cell(c['claim'])} | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
-                     f"{_replicas_cell(c)} | {cell(why + note)} | `{c['command']}` |")
+                     f"{_replicas_cell(c)} | {cell(why + note)} | "
+                     f"[{c['product']}](../figures/{c['product']}.png) | `{c['command']}` |")
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
         lines += ["", "## Readings", "",
@@ -135,6 +136,7 @@ def to_html(md_table: str) -> str:
         t = html.escape(text)
         t = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", t)
         t = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", t)
+        t = re.sub(r"\[([^\]]+)\]\(([^)\s]+)\)", r"<a href='\2'>\1</a>", t)
         return re.sub(r"`(.+?)`", r"<code>\1</code>", t)
 
     def table(block: list[str]) -> str:
@@ -142,11 +144,15 @@ def to_html(md_table: str) -> str:
         cells = [[inline(c.strip().replace("\\|", "|"))
                   for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
         head = "".join(f"<th>{c}</th>" for c in cells[0])
-        body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>"
-                       for r in cells[1:])
+        def td(c):
+            m = re.fullmatch(r"<strong>(agrees|disagrees|not measured|not comparable)"
+                             r"</strong>", c)
+            return f"<td class='{m.group(1).replace(' ', '-')}'>{c}</td>" if m else \
+                f"<td>{c}</td>"
+        body = "".join("<tr>" + "".join(td(c) for c in r) + "</tr>" for r in cells[1:])
         return f"<table><tr>{head}</tr>{body}</table>"
 
-    parts, block = [], []
+    parts, block, items = [], [], []
     for ln in md_table.splitlines() + [""]:
         if ln.startswith("|"):
             block.append(ln)
@@ -154,6 +160,12 @@ def to_html(md_table: str) -> str:
         if block:
             parts.append(table(block))
             block = []
+        if ln.startswith("- "):
+            items.append(f"<li>{inline(ln[2:])}</li>")
+            continue
+        if items:
+            parts.append(f"<ul>{''.join(items)}</ul>")
+            items = []
         if ln.startswith("## "):
             parts.append(f"<h2>{inline(ln[3:])}</h2>")
         elif ln.startswith("# "):
@@ -161,7 +173,11 @@ def to_html(md_table: str) -> str:
         elif ln:
             parts.append(f"<p>{inline(ln)}</p>")
     return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
-            "</title><style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
-            "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 6px;"
-            "font-size:13px;vertical-align:top}</style></head><body>"
+            "</title><style>body{font-family:sans-serif;max-width:1400px;margin:auto;"
+            "padding:0 1em;line-height:1.35}table{border-collapse:collapse;width:100%}"
+            "td,th{border:1px solid #bbb;padding:3px 6px;font-size:13px;vertical-align:top;"
+            "overflow-wrap:anywhere}th{background:#f2f2f2}td:nth-child(4){min-width:16em}"
+            "td.agrees{background:#e3f4e3}td.disagrees{background:#fbe0e0}"
+            "td.not-measured,td.not-comparable{background:#eeeeee}"
+            "code{font-size:11px}li{margin:.3em 0}</style></head><body>"
             f"{''.join(parts)}</body></html>\n")
