@@ -224,3 +224,23 @@ def test_chi_square_against_maxwell_boltzmann_is_calibrated_and_rejects_a_shell(
     assert gof_time(t, pv, 0.05) == 13.0
     df = np.where(t < 5, 1.0 / (1 + t), 0.01)
     assert noise_floor_time(t, df) == 5.0
+
+
+def test_duration_mean_is_the_mean_or_an_honest_restricted_mean():
+    """Exponential durations of mean 100: without censoring the mean and sd of all; cut at
+    a window of 80 the restricted mean E[min(T, 80)] = 100 (1 - exp(-0.8)), censored
+    count said, never the mean of the collapsed ones alone (which would be biased low)."""
+    from springflow.analysis.crumpling import duration_mean
+
+    rng = np.random.default_rng(5)
+    t = rng.exponential(100.0, 20000)
+    d = duration_mean(t, np.ones_like(t, bool), 1e9)
+    assert d["complete"] and d["statistic"] == "mean"
+    assert d["mean"] == pytest.approx(100.0, rel=0.03) and d["sd"] == pytest.approx(100.0,
+                                                                                    rel=0.05)
+    collapsed = t < 80.0
+    d = duration_mean(np.minimum(t, 80.0), collapsed, 80.0)
+    assert not d["complete"] and d["censored"] == int((~collapsed).sum())
+    assert d["statistic"] == "restricted mean up to 80"
+    assert d["mean"] == pytest.approx(100.0 * (1 - np.exp(-0.8)), rel=0.02)
+    assert t[collapsed].mean() < 0.8 * d["mean"]  # the biased statistic it avoids

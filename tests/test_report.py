@@ -125,3 +125,28 @@ def test_the_report_opens_with_a_summary_in_words():
     assert "Its product's runs have as few as 4 replicas." in head
     row = next(ln for ln in md.splitlines() if ln.startswith("| relaxation_uniform |"))
     assert "| 4 (few) |" in row
+
+
+def test_tau_c_primary_is_the_papers_mean_duration_with_censoring_said():
+    """tau_c = "the duration of the collapse process" with the paper's statistic: the
+    mean over replicas of the time to the deepest threshold; censored replicas give the
+    restricted mean and are counted, never dropped."""
+    from springflow.report import build_report
+
+    def row(gamma, times, censored, window=2000.0):
+        rd = {"times": times, "censored": censored, "window": window}
+        return {"name": "regular_p7_q0", "gamma": gamma, "family": "regular",
+                "network": {"kind": "regular", "p": 7, "q": 0}, "replicas": len(times),
+                "collapsed": sum(not x for x in censored), "window": window,
+                "median_tau_c": 1.0, "ci_low": None, "ci_high": None,
+                "tau_c_by_reading": {"0.5": rd, "0.25": rd, "onset_to_end": rd}}
+    products = {"crumpling": {"collapse": [
+        row(0.16, [280.0, 300.0, 320.0], [False, False, False]),
+        row(0.13, [1000.0, 1500.0, 2000.0], [False, False, True])], "gamma_c": {}}}
+    rep = build_report({}, products)
+    by = {c["id"]: c for c in rep["claims"]}
+    assert by["tau_c_016"]["measured_value"] == pytest.approx(300.0)
+    assert by["tau_c_016"]["uncertainty"] == pytest.approx(20.0 / 3 ** 0.5)
+    assert by["tau_c_016"]["verdict"] == "agrees"
+    assert by["tau_c_013"]["measured_value"] == pytest.approx(1500.0)  # 2000 for the censored
+    assert "1 of 3 censored at the window: a lower bound" in by["tau_c_013"]["how"]

@@ -263,3 +263,25 @@ def tau_c_readings(t, y, thresholds: list[float], plateau: float, window: float)
                            "times": times.tolist(), "censored": (~collapsed).tolist(),
                            "plateau": plateau, "deepest": min(thresholds)}
     return out
+
+
+def duration_mean(times: np.ndarray, collapsed: np.ndarray, window: float) -> dict:
+    """The paper's statistic of a collapse duration over replicas, honest about censoring.
+
+    Every replica collapsed within ``window``: the mean and standard deviation over all of
+    them (the paper's error bars), ``complete``. Some did not: the mean of
+    min(tau_c, window), which is the restricted mean (the area under the Kaplan--Meier
+    survival curve up to the window, censoring being at the window's end only), with its
+    standard deviation and the censored count; never the mean over the collapsed ones as if
+    they were all. ``sem``: the standard error of the mean.
+    """
+    t = np.asarray(times, float)
+    c = np.asarray(collapsed, bool)
+    n = len(t)
+    capped = np.where(c, t, float(window))
+    sd = float(capped.std(ddof=1)) if n > 1 else float("nan")
+    return {"statistic": "mean" if c.all() else f"restricted mean up to {window:g}",
+            "mean": float(capped.mean()) if n else float("nan"), "sd": sd,
+            "sem": sd / np.sqrt(n) if n > 1 else float("nan"),
+            "replicas": int(n), "censored": int((~c).sum()), "complete": bool(c.all()),
+            "window": float(window)}

@@ -26,16 +26,37 @@ def _collapse(p, c):
     return None
 
 
+def _deepest(row: dict) -> str | None:
+    keys = [k for k in (row.get("tau_c_by_reading") or {}) if k != "onset_to_end"]
+    return min(keys, key=float) if keys else None
+
+
 def _tau_c(p, c):
+    """The paper's tau_c, "the duration of the collapse process", with its statistic
+    (mean and standard deviation of 60 runs): the time from the disturbance until
+    R_g^2/R^2 has passed the deepest threshold (the end of the collapse, the network
+    crumpled), averaged over the replicas; where some replicas have not collapsed within
+    the window, the restricted mean, said so with the censored count."""
+    from ...analysis.crumpling import duration_mean
+
     row = _collapse(p, c)
     if row is None:
         return None, None, "not run"
-    lo, hi = row["ci_low"], row["ci_high"]
-    u = None if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(hi)) \
-        else (hi - lo) / 4
-    return row["median_tau_c"], u, (f"(7,0), Kaplan-Meier median of {row['replicas']} "
-                                    f"replicas, {row['collapsed']} collapsed within "
-                                    f"{row['window']:g}")
+    key = _deepest(row)
+    if key is None:  # a product without the readings: its Kaplan-Meier median
+        lo, hi = row["ci_low"], row["ci_high"]
+        u = None if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(
+            hi)) else (hi - lo) / 4
+        return row["median_tau_c"], u, (f"(7,0), Kaplan-Meier median of {row['replicas']} "
+                                        f"replicas, {row['collapsed']} collapsed within "
+                                        f"{row['window']:g}")
+    rd = row["tau_c_by_reading"][key]
+    d = duration_mean(rd["times"], [not x for x in rd["censored"]], rd["window"])
+    cens = (f"; {d['censored']} of {d['replicas']} censored at the window: a lower bound"
+            if d["censored"] else "")
+    return d["mean"], d["sem"], (
+        f"(7,0), {d['statistic']} (sd {d['sd']:.3g}) over {d['replicas']} replicas of the "
+        f"time until R_g^2/R^2 < {key} (the end of the collapse){cens}")
 
 
 def _tau_c_readings(p, c):
