@@ -7,16 +7,21 @@ Parsing a config builds nothing: network names resolve through the registry
 
 from __future__ import annotations
 
-import hashlib
-import json
-import re
 from pathlib import Path
 
 import numpy as np
 
 from . import networks
+from .checks import (  # noqa: F401 - the checks products use, re-exported
+    MIN_THERMO_ROWS,
+    NAME,
+    check_names,
+    check_thermo,
+    resolve_all,
+)
 from .configfiles import check_config_files  # noqa: F401 - the config's first check
 from .defaults import MAX_STRAIN_FOR_BOUNDS, section
+from .integrity import params_hash as config_hash  # noqa: F401 - one hash of settings
 
 
 def merged_config(*paths) -> dict:
@@ -77,27 +82,6 @@ def estimated_dt(config: dict, scene_name: str, network: str) -> float:
     return dt_for_budget(sc["energy_tolerance"], upper, error_coefficient(config))
 
 
-def config_hash(config: dict) -> str:
-    """Short SHA-256 of the configuration (key order independent)."""
-    blob = json.dumps(config, sort_keys=True, default=str).encode()
-    return hashlib.sha256(blob).hexdigest()[:16]
-
-
-def resolve_all(key: str, names, config: dict) -> None:
-    """Every name resolves, and no two name one network (an alias and its canonical name,
-    two spellings of one canonical name)."""
-    seen: dict[str, str] = {}
-    for name in names:
-        try:
-            canon = networks.canonical(name, config)
-        except networks.NetworkError as exc:
-            raise ValueError(f"{key}: {exc}") from None
-        if canon in seen:
-            raise ValueError(f"{key}: {seen[canon]!r} and {name!r} are one network ({canon}); "
-                             "list it once")
-        seen[canon] = name
-
-
 def check_path(path: Path) -> None:
     """Refuse a working directory whose path holds white space: the LAMMPS input scripts
     name files by path, and LAMMPS splits input lines at spaces."""
@@ -106,33 +90,6 @@ def check_path(path: Path) -> None:
                          "space: LAMMPS splits its input lines at spaces and could not read "
                          "the files of the runs; move the project or run it from a path "
                          "without spaces (snakemake --directory)")
-
-
-NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
-"""A network or scene name (a directory of the results tree): the whole name, so that a
-trailing newline or space, which the schema's pattern lets through, is refused."""
-MIN_THERMO_ROWS = 10
-"""A run's energy check needs at least this many thermo rows (a cadence as long as the run
-leaves only its two ends)."""
-
-
-def check_names(config: dict) -> None:
-    """Network and scene names are whole words of letters, digits, ``_ . -``."""
-    for section_name in ("networks", "scenes"):
-        for name in config.get(section_name) or {}:
-            if not NAME.fullmatch(str(name)):
-                raise ValueError(f"{section_name}.{name!r}: a name must be letters, digits, "
-                                 "'_', '.' and '-' only (it names a directory of the "
-                                 "results), starting with a letter or digit")
-
-
-def check_thermo(where: str, every, duration: float) -> None:
-    """A thermo cadence leaves at least :data:`MIN_THERMO_ROWS` rows in the run."""
-    if every is not None and float(every) * MIN_THERMO_ROWS > float(duration):
-        raise ValueError(f"{where}.thermo_every = {every} leaves fewer than "
-                         f"{MIN_THERMO_ROWS} thermo rows in the duration {duration} "
-                         "(the energy check would see only the run's ends); make it at most "
-                         f"{float(duration) / MIN_THERMO_ROWS:g}")
 
 
 def check_finite(config, where: str = "") -> None:

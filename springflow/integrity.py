@@ -38,7 +38,8 @@ def manifest_of(record: str | os.PathLike) -> Path:
 
 
 def params_hash(params) -> str:
-    """SHA-256 (16 hex digits) of a job's parameters, key order independent."""
+    """SHA-256 (16 hex digits) of a job's parameters, key order independent (also the
+    config hash: :func:`springflow.config.config_hash`)."""
     blob = json.dumps(params, sort_keys=True, default=str).encode()
     return hashlib.sha256(blob).hexdigest()[:16]
 
@@ -189,12 +190,8 @@ def stage_params(stage: str, config: dict, **w) -> dict:
     if stage == "method":
         return {"study": section("stress_free_study", config),
                 "relaxation": section("relaxation", config)}
-    if stage == "relax_path":
-        from .products import PRODUCTS
-
-        path = next((s for p in PRODUCTS.values() if hasattr(p, "relax_path_spec")
-                     if (s := p.relax_path_spec(config, w["path"])) is not None), None)
-        return {"path": path, "thresholds": section("modes", config)["soft_thresholds"]}
+    if stage == "relax_path":  # the path label names its minimizer and dl_c
+        return {"path": w["path"], "thresholds": section("modes", config)["soft_thresholds"]}
     if stage == "work_precision":
         return {"spec": spec(), "sweep": section("work_precision", config)}
     if stage == "stability":

@@ -13,7 +13,7 @@ from pathlib import Path
 import yaml
 
 from . import __version__
-from .config import config_hash
+from .integrity import params_hash as config_hash
 from .layout import CONFIGS
 
 CONFIG_FILES_ENV = "SPRINGFLOW_CONFIG_FILES"

@@ -226,7 +226,7 @@ REPLICA_ROWS = "collapse"
 
 
 def check(config: dict) -> None:
-    from ..config import resolve_all
+    from ..checks import resolve_all
 
     cp = config.get("crumpling")
     if not cp:

@@ -125,7 +125,7 @@ def extra_networks(config: dict) -> list[str]:
 
 
 def check(config: dict) -> None:
-    from ..config import resolve_all
+    from ..checks import resolve_all
 
     resolve_all("shapes.networks", extra_networks(config), config)
 

@@ -71,7 +71,7 @@ def extra_networks(config: dict) -> list[str]:
 
 
 def check(config: dict) -> None:
-    from ..config import check_thermo, resolve_all
+    from ..checks import check_thermo, resolve_all
 
     if config.get("work_precision"):
         wp = section("work_precision", config)
