@@ -17,6 +17,7 @@ trusted.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -71,6 +72,18 @@ def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = 
 
 
 def read_manifest(path: str | os.PathLike) -> dict:
+    """A manifest, parsed once per version of the file (a product reads many files that
+    one manifest lists)."""
+    p = Path(path)
+    try:
+        st = p.stat()
+    except OSError as exc:
+        raise CorruptFile(f"{p}: not a readable manifest ({exc})") from None
+    return _parsed(str(p.resolve()), st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=256)
+def _parsed(path: str, mtime_ns: int, size: int) -> dict:
     p = Path(path)
     try:
         data = json.loads(p.read_text())
@@ -148,6 +161,7 @@ def _pattern(template: str) -> re.Pattern:
     return re.compile(rf"(?:^|.*/){rx}$")
 
 
+@functools.lru_cache(maxsize=1)
 def _records() -> list[tuple[str, re.Pattern]]:
     from . import layout
 

@@ -129,26 +129,3 @@ def sha256(path: str | os.PathLike) -> str:
 
 class CorruptFile(ValueError):
     """A file whose bytes differ from the checksum its writer recorded."""
-
-
-def verify(path: str | os.PathLike, record: dict, record_name: str = "its record") -> None:
-    """Check ``path`` against the checksum its writer recorded in ``record['checksums']``
-    (keyed by file name). Records without checksums are not checked.
-
-    Raises
-    ------
-    CorruptFile
-        Naming the file, both checksums, the record and how to make it again.
-    """
-    sums = record.get("checksums")
-    if sums is None:
-        return
-    name = Path(path).name
-    if name not in sums:
-        raise CorruptFile(f"{path}: {record_name} records no checksum for it")
-    actual = sha256(path)
-    if actual != sums[name]:
-        raise CorruptFile(f"{path} was changed after it was written (sha256 {actual[:16]}..., "
-                          f"{record_name} recorded {sums[name][:16]}...): it is truncated or "
-                          "corrupt. Delete it and the record beside it; Snakemake then "
-                          "makes both again")

@@ -16,10 +16,8 @@ import json
 import sys
 from pathlib import Path
 
-from .products.page import fmt, table
+from .products.page import table
 from .report.render import kinds_line
-
-_fmt, _table = fmt, table
 
 
 def _load(root: Path) -> tuple[dict, dict | None]:
@@ -83,7 +81,7 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
             *cost,
             f"This run: {cr['agrees']} agree, {cr['disagrees']} disagree; the reference: "
             f"{cf['agrees']} agree, {cf['disagrees']} disagree.", "",
-            *_table(["claim", "paper", "this run", "verdict", "replicas",
+            *table(["claim", "paper", "this run", "verdict", "replicas",
                      "reference", "verdict", "replicas"], rows),
             f"Disagreements that survive at the paper's statistics: "
             f"{', '.join(survive) or 'none'}.", "",
@@ -130,7 +128,7 @@ def page(root: Path, title: str = "Results of the default workflow",
     prov = (rep or {}).get("provenance") or next(
         (p.get("provenance") for p in products.values() if p.get("provenance")), None)
     if prov:
-        lines += ["## Provenance", "", *_table(["key", "value"], [
+        lines += ["## Provenance", "", *table(["key", "value"], [
             [k, ", ".join(v) if isinstance(v, list) else v] for k, v in prov.items()])]
     if rep:
         c = rep["counts"]
@@ -138,7 +136,7 @@ def page(root: Path, title: str = "Results of the default workflow",
                   f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, not measured: "
                   f"{c['not measured']}, not comparable: {c.get('not comparable', 0)}.", "",
                   *kinds_line(rep),
-                  *_table(["claim", "kind", "paper", "measured", "uncertainty", "unit",
+                  *table(["claim", "kind", "paper", "measured", "uncertainty", "unit",
                            "verdict", "readings agreeing"],
                           [[f"{x['id']}: {x['claim']}", x.get("kind", "physics"),
                             x["paper_value"], x["measured_value"], x["uncertainty"],
@@ -149,7 +147,7 @@ def page(root: Path, title: str = "Results of the default workflow",
         more = [x for x in rep["claims"] if len(x.get("readings") or []) > 1]
         if more:
             lines += ["Readings (each claim's definitions and predictions, each judged):", "",
-                      *_table(["claim", "reading", "against", "reference", "measured",
+                      *table(["claim", "reading", "against", "reference", "measured",
                                "uncertainty", "verdict"],
                               [[x["id"], r["definition"], r["reference_is"],
                                 r["reference_value"], r["measured_value"], r["uncertainty"],

@@ -77,13 +77,6 @@ def _total_curvature_dev(p, c):
         "(7,0): |sum of the 12 disclinations' angle deficits / 4 pi - 1| (the paper's sum)")
 
 
-def _curvature_readings(p, c):
-    r = _row(p, c.network_name)
-    return [Reading("sum over every vertex (4 pi for any closed polyhedron, Gauss-Bonnet)",
-                    abs(r["total_curvature_over_4pi"] - 1.0), None, c.paper_value,
-                    Tolerance("max", 0.0), c.unit, "paper")]
-
-
 def _path_readings(key, tol):
     """The claim's quantity along each relaxation path of ``shapes.relaxation_paths``."""
     def f(p, c):
