@@ -81,6 +81,12 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         tmp.unlink(missing_ok=True)
 
 
+def write_text(path: str | os.PathLike, text: str) -> None:
+    """Write ``text`` atomically."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+
+
 def write_json(path: str | os.PathLike, data) -> None:
     """Write ``data`` as indented, strict JSON atomically: NaN and inf (a value the data do
     not determine, such as a median beyond the window) become null."""

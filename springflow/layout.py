@@ -30,7 +30,7 @@ STABILITY_ROWS = "results/stability/rows.json"
 FIGURE = "results/figures/{product}.{ext}"
 REPORT = "results/report/reproduction.{ext}"
 CONFIGS = "results/configs/{config_hash}.yaml"
-FIGURE_EXTS = ("png", "pdf", "json")
+FIGURE_EXTS = ("png", "pdf", "json", "caption.md")
 
 # LAMMPS working directories of the jobs (inputs, logs, dumps: never committed)
 RELAX_WORKDIR = RELAXED + "/lammps"

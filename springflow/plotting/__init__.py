@@ -54,6 +54,20 @@ def readable_log_axis(axis) -> None:
     axis.set_minor_formatter(NullFormatter())
 
 
+def caption(ax, text: str) -> None:
+    """What panel ``ax`` shows, in words, for the product's caption file (symbols defined,
+    markers and shading explained); :func:`panel_letters` puts its letter before it."""
+    ax._springflow_caption = text
+
+
+def panel_captions(fig) -> list[tuple[str, str]]:
+    """(letter, caption) of every lettered panel, in letter order ("" where a panel has
+    none)."""
+    out = [(ax.get_title(loc="left"), getattr(ax, "_springflow_caption", ""))
+           for ax in fig.axes if ax.get_title(loc="left")]
+    return sorted(out)
+
+
 def panel_letters(fig) -> None:
     """Letter the panels (a), (b), ... in reading order, in each panel's left title slot;
     colorbars, insets and hidden axes are not panels. Removes axes left empty."""
@@ -66,7 +80,9 @@ def panel_letters(fig) -> None:
             ax.remove()  # an empty panel
             continue
         panels.append(ax)
-    pos = [(ax.get_position().y1, ax.get_position().x0) for ax in panels]
+    fig.canvas.draw()  # the laid-out positions (subfigures place their panels at draw)
+    h = fig.bbox.height
+    pos = [(ax.get_window_extent().y1 / h, ax.get_window_extent().x0) for ax in panels]
     order = sorted(range(len(panels)), key=lambda i: (-round(pos[i][0], 2), pos[i][1]))
     for k, i in enumerate(order):
         panels[i].set_title(f"({chr(ord('a') + k)})", loc="left", fontweight="bold")

@@ -6,11 +6,20 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE, network_title, strain_tag
+from . import STYLE, caption, network_title, strain_tag
+
+
+def _adjacent_segments(g: np.ndarray, grid: list[float]) -> list[slice]:
+    """Runs of consecutive points of ``g`` (sorted) that are neighbours on ``grid`` (the
+    Gammas of the panel): a line joins two points only where no Gamma between them was
+    run for another network and skipped for this one."""
+    pos = [grid.index(x) for x in g]
+    cuts = [0] + [k for k in range(1, len(pos)) if pos[k] != pos[k - 1] + 1] + [len(pos)]
+    return [slice(a, b) for a, b in zip(cuts[:-1], cuts[1:], strict=True)]
 
 
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None,
-                   dt_eq=None):
+                   dt_eq=None, gamma_c=None):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
     gs = fig.add_gridspec(2, 12)
@@ -31,6 +40,10 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g^2/R^2$",
            title=f"{name}: replica 0 bold, others thin (dotted: snapshot times)")
     ax.legend(fontsize=6, ncol=2)
+    caption(ax, f"R_g²/R² of {name} against time t (τ0) for every disturbance Γ (colour): "
+                "replica 0 bold, the others thin; R is the radius of gyration of the relaxed, "
+                f"undisturbed network. Dashed: the collapse threshold {threshold:g}; dotted "
+                "verticals: the times of the snapshots beside.")
     from matplotlib import colors
 
     from .shapes import draw_surface
@@ -51,11 +64,15 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         a3.set_box_aspect((1, 1, 1))
         a3.set_axis_off()
         a3.set_title(rf"t = {ts:.0f} $\tau_0$, $\Gamma$ = {snap_run['disturbance']['gamma']:g}")
+        caption(a3, f"Replica 0 of {name} at Γ = {snap_run['disturbance']['gamma']:g}, "
+                    f"t = {ts:.0f} τ0: the triangulated surface, centred"
+                    + (" (before the collapse)." if k == 0 else " (after the collapse)."))
     width = 4 if dt_eq and dt_eq.get("per_gamma") else 6
     for k, fam in enumerate(sorted(networks.FAMILIES)):
         ax = fig.add_subplot(gs[1, width * k:width * (k + 1)])
         rows = [c for c in collapse if c["family"] == fam]
         names = list(dict.fromkeys(c["name"] for c in rows))
+        grid = sorted({c["gamma"] for c in rows})
         censored_shown = False
         for j, name in enumerate(names):
             sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
@@ -68,18 +85,32 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             lo_plot = np.where(np.isnan(lo), med, lo)
             ok = ~np.isnan(med)
             ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
-                        fmt="o-", ms=3, capsize=2, color=f"C{j}",
+                        fmt="o", ms=3, capsize=2, color=f"C{j}",
                         label=network_title(sel[0]["network"], sel[0]["V"])
                         + strain_tag(sel[0]))
+            for seg in _adjacent_segments(g[ok], grid):
+                ax.plot(g[ok][seg], med[ok][seg], "-", lw=0.9, color=f"C{j}")
             cen = ~ok
             if cen.any():
                 ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")
                 censored_shown = True
         if censored_shown:
             ax.plot([], [], "v", color="0.4", mfc="none", label="no median within the window")
+        gc = (gamma_c or {}).get(fam) or {}
+        if gc.get("gamma_c") is not None:
+            ax.axvline(gc["gamma_c"], color="k", ls="--", lw=0.8,
+                       label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
+                             + (", upper bound)" if gc.get("upper_bound") else ")"))
         ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0$)",
                ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI", title=f"{fam} networks")
         ax.legend(fontsize=6)
+        caption(ax, f"Collapse time τ_c (first crossing of R_g²/R² = {threshold:g}) of the "
+                    f"{fam} networks against Γ: Kaplan-Meier median over the replicas with its "
+                    "95% interval (replicas not collapsed within the window are censored; an "
+                    "interval reaching the window's end is open). Open triangles at the "
+                    "window's length: fewer than half collapsed, no median. Lines join only "
+                    "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c, the Γ at "
+                    "which half of the family's replicas collapse within the window.")
     if width == 4:
         plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
     return fig
@@ -113,3 +144,8 @@ def plot_dt_check(ax, dt_eq) -> None:
            ylabel=rf"$\bar\tau_c$(dt = {dts[0]:g}) / $\bar\tau_c$(dt = {dts[1]:g})",
            title=title)
     ax.legend(fontsize=6)
+    caption(ax, f"Timestep check: ratio of the restricted mean collapse times at dt = "
+                f"{dts[0]:g} and dt = {dts[1]:g} (same starts) per Γ with its 90% bootstrap "
+                f"interval; shaded: the ±{m:.0%} equivalence margin (a TOST: equivalent when "
+                "the interval lies inside). Filled: both arms at least half collapsed; open "
+                "squares: fewer (the window bounds the means).")

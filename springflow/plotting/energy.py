@@ -5,7 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import STYLE, network_title, readable_log_axis
+from . import STYLE, caption, network_title, readable_log_axis
 
 
 def _label(net: dict, V: int) -> str:
@@ -13,9 +13,10 @@ def _label(net: dict, V: int) -> str:
 
 
 def _short(name: str, rows: list[dict]) -> str:
+    """A network's human label with its size and state: "(7,3), V = 792, stress-free"."""
     r = next(x for x in rows if x["name"] == name)
     sf = "stress-free" if r.get("stress_free") else f"strained {100 * r['max_strain']:.2g}%"
-    return f"{name} ({sf})"
+    return f"{network_title(r['network'], r['V'])}, {sf}"
 
 
 def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
@@ -27,12 +28,11 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     against the averaging window."""
     plt.rcParams.update(STYLE)
     names = list(dict.fromkeys(run["network"]["name"] for run, *_ in series))
-    ncol = max(len(names), 3)
-    fig, grid = plt.subplots(2, ncol, figsize=(3.6 * ncol, 6.8), constrained_layout=True,
-                             squeeze=False)
-    axes = list(grid[0][:len(names)]) + list(grid[1][:3])
-    for ax in list(grid[0][len(names):]) + list(grid[1][3:]):
-        ax.set_visible(False)
+    ncol = max(len(names), 4)
+    fig = plt.figure(figsize=(3.6 * ncol, 7.4), constrained_layout=True)
+    top, bottom = fig.subfigures(2, 1)  # one row per network, one of four summaries
+    axes = list(np.atleast_1d(top.subplots(1, max(len(names), 1)))[:len(names)]) \
+        + list(bottom.subplots(1, 4))
     colours = plt.get_cmap("viridis")
     gammas = sorted({c["gamma"] for c in cases})
     for ax, name in zip(axes, names, strict=False):
@@ -48,15 +48,8 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
             ax.plot(t[ok], ratio[ok], color=col, lw=0.5, label=rf"$\Gamma$ = {g:g}")
         case = next(c for c in cases if c["name"] == name)
         V = case["V"]
-        ax.axhline(1.0, color="r", lw=0.8, label="1")
-        ax.axhline(V / (V - 2), color="k", ls="--", lw=0.8, label="V/(V-2) (paper)")
-        ax.axhline((V + 2) / (V - 2), color="C1", ls="-.", lw=0.8,
-                   label="(V+2)/(V-2) (no removal)")
-        for k, (thr, pred) in enumerate(case["predicted_ratio_soft_modes"].items()):
-            if abs(pred - V / (V - 2)) > 1e-12:
-                ax.axhline(pred, color="0.4", ls=":", lw=0.9 + 0.3 * k,
-                           label=f"soft modes (ω² < {thr}) quartic")
-        ax.axvspan(late_time, t[-1], color="0.9", zorder=0)
+        ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: panel h)")
+        ax.axvspan(late_time, t[-1], color="0.9", zorder=0, label="late window")
         own = [c for c in cases if c["name"] == name]
         for j, c in enumerate(own):
             ax.errorbar(t[-1] * 1.15, c["late_ratio"], yerr=c["late_ratio_err"], fmt="o",
@@ -68,8 +61,18 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
             f"strained, max strain {100 * case['max_strain']:.2g}%"
         ax.set(xscale="log", xlabel=r"time $t$ ($\tau_0$)",
                ylabel=r"$E_K/(E_P - E_{\min})$",
-               title=f"{_label(case['network'], V)}\n{sf}", ylim=(0.8, 1.3))
-        ax.legend(fontsize=6, loc="lower right", ncol=2, framealpha=0.9)
+               title=f"{_label(case['network'], V)}\n{sf}".replace(" (", "\n("),
+               ylim=(0.8, 1.3))
+        caption(ax, f"E_K/(E_P − E_min) of {_label(case['network'], V)} ({sf}) against "
+                    "time, the mean over replicas, one colour per Γ (E_min: the relaxed "
+                    "network's energy). Shaded: the late window the late means are taken "
+                    f"over (t ≥ {late_time:g} τ0); points at the right edge: those late means "
+                    "with their block-averaged standard errors. Red: 1; the equipartition "
+                    "references are told apart in (h).")
+    if names:  # the same Gamma colours in every panel: one legend, under the top row
+        handles, labels = axes[0].get_legend_handles_labels()
+        top.legend(handles, labels, loc="outside lower center", ncol=len(labels),
+                   fontsize=7, frameon=False)
     ax = axes[len(names)]
     snames = list(dict.fromkeys(s["name"] for s in strain))
     for k, name in enumerate(snames):
@@ -90,35 +93,91 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     readable_log_axis(ax.xaxis)
     readable_log_axis(ax.yaxis)
     ax.legend(fontsize=6.5)
+    caption(ax, "Late-time mean squared bond strain ⟨Δℓ²⟩/ℓ0² the disturbance adds (E_P "
+                "above E_min), against Γ, one marker per network (standard errors over "
+                "replicas); line: the equipartition law (V/2E) Γ² with each network's V and "
+                "number of springs E.")
     _gamma_panel(axes[len(names) + 1], gamma_scan)
     _window_panel(axes[len(names) + 2], window_scan)
+    _references_panel(axes[len(names) + 3], cases)
     return fig
+
+
+def _references_panel(ax, cases):
+    """The late ratio of the harmonic cases (Gamma <= 1e-3) beside each network's three
+    references, 1, V/(V-2) and (V+2)/(V-2), on an axis where they are told apart."""
+    names = list(dict.fromkeys(c["name"] for c in cases))
+    refs = (("1", lambda V: 1.0, "r", "-"), ("V/(V-2) (paper)", lambda V: V / (V - 2), "k", "--"),
+            ("(V+2)/(V-2) (no momentum removal)", lambda V: (V + 2) / (V - 2), "C1", "-."))
+    for k, name in enumerate(names):
+        c0 = next(c for c in cases if c["name"] == name)
+        for lab, f, col, ls in refs:
+            ax.plot([k - 0.35, k + 0.35], [f(c0["V"])] * 2, color=col, ls=ls, lw=1.2,
+                    label=lab if k == 0 else None)
+        low = sorted((c for c in cases if c["name"] == name and c["gamma"] <= 1e-3),
+                     key=lambda c: (c["remove_momentum"], c["gamma"]))
+        for j, c in enumerate(low):
+            mk = next(m for p, m, _ in PROTOCOLS if p == c["remove_momentum"])
+            ax.errorbar(k - 0.2 + 0.4 * j / max(1, len(low) - 1), c["late_ratio"],
+                        yerr=c["late_ratio_err"], fmt=mk, ms=3, capsize=2, color="C0")
+    ax.plot([], [], "o", color="C0", label="late mean, Γ ≤ 1e-3")
+    _protocol_key(ax, {c["remove_momentum"] for c in cases})
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels([network_title(next(c for c in cases if c["name"] == n)["network"],
+                                      next(c for c in cases if c["name"] == n)["V"])
+                        .replace(", ", "\n").replace(" (", "\n(") for n in names],
+                       fontsize=6)
+    ax.set(ylabel=r"late $E_K/(E_P - E_{\min})$", title="equipartition references",
+           xlim=(-0.6, len(names) - 0.4))
+    ax.legend(fontsize=6)
+    caption(ax, "The harmonic cases (Γ ≤ 1e-3) on a scale that separates the three "
+                "equipartition references of each network: 1 (red), V/(V−2) (the paper's, "
+                "dashed) and (V+2)/(V−2) (dash-dot: the start's rigid-body kinetic energy kept, "
+                "never shared with the springs). "
+                "Markers: the momentum-removal protocol, as in (f).")
+
+
+PROTOCOLS = (("none", "o", "-"), ("linear", "s", "--"), ("linear+angular", "^", ":"))
+"""Momentum removal protocol: marker and line style."""
+
+
+def _protocol_key(ax, protocols) -> None:
+    """Legend entries for the markers of the momentum-removal protocols drawn."""
+    for proto, mk, ls in PROTOCOLS:
+        if proto in protocols:
+            ax.plot([], [], mk, ls=ls, color="0.35", ms=3.5, lw=0.7,
+                    label=f"momentum removed: {proto}")
 
 
 def _gamma_panel(ax, rows):
     names = list(dict.fromkeys(r["name"] for r in rows))
     for k, name in enumerate(names):
-        for proto, mk, ls in (("none", "o", "-"), ("linear", "s", "--"),
-                              ("linear+angular", "^", ":")):
+        for proto, mk, ls in PROTOCOLS:
             sel = sorted((r for r in rows if r["name"] == name and r["remove_momentum"] == proto),
                          key=lambda r: r["gamma"])
             if not sel:
                 continue
             g = [r["gamma"] for r in sel]
             ax.errorbar(g, [r["late_ratio"] for r in sel], yerr=[r["late_ratio_err"] for r in sel],
-                        fmt=mk, color=f"C{k}", ms=3.5, capsize=2, ls="none",
-                        label=f"{_short(name, rows)}, removed: {proto}")
+                        fmt=mk, color=f"C{k}", ms=3.5, capsize=2, ls="none")
             ax.plot(g, [r["predicted_from_rigid_body"] for r in sel], ls=ls, color=f"C{k}",
                     lw=0.7)
             ax.plot(g, [r["predicted_soft_modes_crossover"] for r in sel], ls=ls,
                     color=f"C{k}", lw=1.6, alpha=0.35)
+        ax.plot([], [], "s", color=f"C{k}", label=_short(name, rows))
     ax.set(xscale="log", xlabel=r"disturbance $\Gamma$ ($\ell_0/\tau_0$)",
            ylabel=r"late $E_K/(E_P - E_{\min})$", title="late ratio against Γ")
     if rows:
         readable_log_axis(ax.xaxis)
-    ax.plot([], [], color="0.3", lw=0.7, label="line: rigid-body share (harmonic)")
+    _protocol_key(ax, {r["remove_momentum"] for r in rows})
+    ax.plot([], [], color="0.3", lw=0.7, label="thin line: rigid-body share (harmonic)")
     ax.plot([], [], color="0.3", lw=1.6, alpha=0.35, label="band: soft-mode crossover")
     ax.legend(fontsize=5.5, loc="upper left")
+    caption(ax, "Late E_K/(E_P − E_min) against Γ per network (colour) and momentum-removal "
+                "protocol (marker: none, linear, linear+angular), standard errors from block "
+                "averages. Thin lines: the harmonic prediction with the kinetic energy the "
+                "rigid-body motion keeps under each protocol; faint bands: the "
+                "prediction with the soft modes below the crossover counted as quartic.")
 
 
 def _window_panel(ax, rows):
@@ -129,7 +188,8 @@ def _window_panel(ax, rows):
         ax.errorbar([r["window"] for r in sel], [r["late_ratio"] for r in sel],
                     yerr=[r["late_ratio_err"] for r in sel], fmt="o-", ms=3, capsize=2,
                     color=f"C{k}", lw=0.8,
-                    label=f"{_short(name, rows)}, Γ = {g:g}, removed: {proto}")
+                    label=f"{_short(name, rows)}, Γ = {g:g}"
+                          + ("" if proto == "none" else f", removed: {proto}"))
     ax.set(xscale="log", xlabel=r"averaging window ($\tau_0$, from the late-time start)",
            ylabel=r"late $E_K/(E_P - E_{\min})$", title="late ratio against the window")
     if keys:
@@ -137,3 +197,6 @@ def _window_panel(ax, rows):
         ax.legend(fontsize=5.5)
     else:
         ax.text(0.5, 0.5, "no window scene", ha="center", transform=ax.transAxes)
+    caption(ax, "Late E_K/(E_P − E_min) of the long runs against the averaging window "
+                "(from the late-time start): a ratio that still drifts with the window is not "
+                "converged.")

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE, readable_log_axis
+from . import STYLE, caption, readable_log_axis
 
 
 def plot_work_precision(rows, fit):
@@ -41,6 +41,12 @@ def plot_work_precision(rows, fit):
     for ax in axes:
         readable_log_axis(ax.xaxis)
         readable_log_axis(ax.yaxis)
+    caption(axes[0], "Maximum relative energy error max|E(t) − E0|/(E0 − E_min) of NVE runs "
+                     "against the timestep dt, per network (colour) and Γ (marker), E_min "
+                     "the relaxed network's energy; dashed: the median fit of C dt² with the "
+                     "measured log-log slope.")
+    caption(axes[1], "The same runs' errors against the LAMMPS loop time (wall seconds): the "
+                     "cost of a precision.")
     return fig
 
 
@@ -71,4 +77,10 @@ def plot_stability(rows):
     ax.legend(handles=[Patch(color=c, label=k) for k, c in OUTCOME_COLOURS.items()
                        if any(r["outcome"] == k for r in rows)],
               fontsize=7, loc="lower right")
+    caption(ax, "Each stiff or extreme case (row) at its timestep over the velocity-Verlet "
+                "stability limit 2/ω_max (dashed: 1), coloured by outcome: ok, refused "
+                "(before running), over budget (energy error above the budget, within the "
+                "limit) or blew up (dt beyond the limit, or an error above 1 or not finite); "
+                "the measured "
+                "energy error beside.")
     return fig

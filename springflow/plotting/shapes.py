@@ -11,7 +11,7 @@ from .. import networks
 from ..analysis.shape import out_of_plane
 from ..mesh.base import Mesh
 from ..mesh.topology import coordination
-from . import STYLE, network_title
+from . import STYLE, caption, network_title
 
 DEFECT_COLOURS = {4: "#2ca02c", 5: "#d62728", 7: "#1f77b4", 8: "#17becf"}
 DEFECT_LABELS = {4: "4-fold", 5: "5-fold", 7: "7-fold", 8: "8-fold"}
@@ -65,21 +65,35 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
         draw_surface(ax, x, tri, face_c, eye)
         outward = x / np.linalg.norm(x, axis=1, keepdims=True)
         front = outward @ eye > 0.1
-        for zz, col in DEFECT_COLOURS.items():
-            sel = (z == zz) & front
-            if sel.any():
-                ax.scatter(*(1.02 * x[sel]).T, s=14, c=col, depthshade=False,
-                           label=DEFECT_LABELS[zz], edgecolors="k", linewidths=0.3)
+        for zz, col in DEFECT_COLOURS.items():  # every disclination: behind the surface open
+            for sel, face, tag in (((z == zz) & front, col, ""),
+                                   ((z == zz) & ~front, "none", ", behind")):
+                if sel.any():
+                    ax.scatter(*(1.02 * x[sel]).T, s=14 if face != "none" else 10,
+                               facecolors=face, edgecolors=col if face == "none" else "k",
+                               linewidths=0.6 if face == "none" else 0.3, depthshade=False,
+                               label=DEFECT_LABELS[zz] + tag)
         r = np.abs(x).max()
         ax.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
         ax.set_box_aspect((1, 1, 1))
         ax.view_init(*view)
         ax.set_axis_off()
         ax.set_title(_title(row))
-        handles, labels = ax.get_legend_handles_labels()
-        if handles:
-            ax.legend(handles, labels, loc="lower left", frameon=False, ncol=2,
-                      handletextpad=0.2, columnspacing=0.6)
+        caption(ax, f"{network_title(row['network'], row['V'])}, relaxed to its lowest-energy "
+                    "shape (max strain in the title; stress-free: ≤ 1e-9). "
+                    + ("Faces coloured by their particles' mean distance from the plane of "
+                       "the icosahedral reference triangle (colour bar). "
+                       if networks.icosahedral(row["network"]) else "Faces grey. ")
+                    + "Disclinations marked by coordination (5-fold red, 7-fold blue); "
+                      "those behind the surface open.")
+    key = {}  # one legend for every panel: each kind of marker once
+    for ax in fig.axes:
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            key.setdefault(lab, h)
+    if key:
+        order = sorted(key, key=lambda lab: (int(lab.split("-")[0]), "behind" in lab))
+        fig.legend([key[k] for k in order], order, loc="lower left", ncol=2, frameon=False,
+                   bbox_to_anchor=(0.01, 0.0))
     if any(networks.icosahedral(r["network"]) for r in rows):
         sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
         cax = fig.add_axes([0.3, 0.04, 0.4, 0.025])

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE, strain_tag
+from . import STYLE, caption, strain_tag
 
 
 def _plain_log_ticks(axis) -> None:
@@ -25,8 +25,11 @@ def plot_spectra(panels, table, breathing):
     Gamma, and the breathing mode."""
     plt.rcParams.update(STYLE)
     nrow = len(panels) + 1
-    fig, axes = plt.subplots(nrow, 4, figsize=(13, 2.9 * nrow), constrained_layout=True)
-    axes = np.atleast_2d(axes)
+    fig = plt.figure(figsize=(13, 2.9 * nrow), constrained_layout=True)
+    gs = fig.add_gridspec(nrow, 4)
+    axes = [[fig.add_subplot(gs[r, c]) for c in range(4)] for r in range(nrow - 1)]
+    axes.append([fig.add_subplot(gs[-1, :2]), fig.add_subplot(gs[-1, 2]),
+                 fig.add_subplot(gs[-1, 3])])
     for row, (run, t, ek, spec, dom, wM, tmax, T) in zip(axes, panels, strict=False):
         g = run["disturbance"]["gamma"]
         lab = rf"$\Gamma$ = {g:g}, {networks.label(run['network'])}"
@@ -38,6 +41,8 @@ def plot_spectra(panels, table, breathing):
         z = (t >= 100) & (t <= 110)
         ins.plot(t[z], ek[z], lw=0.7)
         ins.tick_params(labelsize=6)
+        caption(ax, f"Kinetic energy E_K(t) of {lab.replace('$', '').replace(chr(92), '')} "
+                    "(one replica) over the first 200 τ0; inset: 100 ≤ t ≤ 110.")
         ax = row[1]
         ax.semilogy(spec.omega, spec.amplitude + 1e-300, lw=0.5, label=r"$t\in[0,1000]$")
         amp_d = np.interp(dom, spec.omega, spec.amplitude)
@@ -46,18 +51,24 @@ def plot_spectra(panels, table, breathing):
         ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel=r"$|\mathrm{FT}\,E_K|$ ($k_0\ell_0^2$)",
                xlim=(0, 1.5 * wM))
         ax.legend(fontsize=6)
+        caption(ax, "Fourier amplitude of E_K(t) over t ∈ [0, 1000]; green dots: the dominant "
+                    "frequencies of t ∈ [0, 200]; red: ω_M, the highest-frequency peak of the "
+                    "spectrum above the amplitude cut (the bound of the spectrum), with its "
+                    "period 2π/ω_M.")
         ax = row[2]
         ax.plot(tmax, T, ".", ms=1.5)
         ax.axhline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
         ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$T_i$ ($\tau_0$)", yscale="log")
         _plain_log_ticks(ax.yaxis)
-        ax.legend(fontsize=6)
+        caption(ax, "T_i: the separations of adjacent maxima of E_K(t), against the "
+                    "time of the maximum; red: 2π/ω_M.")
         ax = row[3]
         ax.hist(T, bins=np.logspace(np.log10(max(T.min(), 1e-3)), np.log10(T.max()), 60))
         ax.axvline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
         ax.set(xscale="log", xlabel=r"$T_i$ ($\tau_0$)", ylabel="count")
         _plain_log_ticks(ax.xaxis)
         ax.legend(fontsize=6)
+        caption(ax, "Histogram of the T_i on the left (log bins); red: 2π/ω_M.")
     last = axes[-1]
     ax = last[0]
     names = list(dict.fromkeys(r["name"] for r in table))
@@ -74,6 +85,8 @@ def plot_spectra(panels, table, breathing):
     ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
     ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")
     ax.legend(fontsize=6)
+    caption(ax, "The period 2π/ω_M of every network (x) and Γ (colour); shaded: the paper's "
+                "1.4 ± 0.1 τ0.")
     ax = last[1]
     for b in breathing:
         ax.plot(b["t"], b["rg"], lw=0.7,
@@ -81,6 +94,9 @@ def plot_spectra(panels, table, breathing):
                       f"ω_g = {b['omega_g']:.3f}")
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g$ ($\ell_0$)", title="breathing mode")
     ax.legend(fontsize=6)
+    caption(ax, "Radius of gyration R_g(t) after a radial (breathing) displacement of the "
+                "relaxed network by the amplitude given (ℓ0); ω_g: the dominant frequency of "
+                "R_g(t).")
     ax = last[2]
     for k, b in enumerate(breathing):
         hw = b.get("hessian_omegas") or []
@@ -101,6 +117,10 @@ def plot_spectra(panels, table, breathing):
                         for b in breathing],
            title="ω_g and modes")
     ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
-    ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.03, 0.5))  # beside, in (l)
-    last[3].axis("off")
+    ax.legend(fontsize=6)
+    caption(ax, "The readings of ω_g per breathing run (x): the measured R_g frequency (red), "
+                "the Rayleigh quotient of the radial displacement on the Hessian (open "
+                "square), half the E_K line (cross), the Hessian modes with the largest "
+                "overlap with a radial motion (triangles, size: overlap) and the lowest "
+                "Hessian frequencies (bars); dotted: the paper's 0.86.")
     return fig

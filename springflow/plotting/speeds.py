@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import disturbances, networks
-from . import STYLE, family_linestyle, family_linestyle_key, strain_tag
+from . import STYLE, caption, family_linestyle, family_linestyle_key, strain_tag
 
 
 def _case(run):
@@ -17,8 +17,21 @@ def plot_speeds(results, kind):
     plt.rcParams.update(STYLE)
     names = list(dict.fromkeys(run["network"]["name"] for run, _ in results))
     pair = names[2:]  # further networks: the prestress comparison at one V
-    fig, axes = plt.subplots(1, 5 if pair else 4, figsize=(17.5 if pair else 14, 3.3),
-                             constrained_layout=True)
+    # the start, one late panel per network (at most two), delta_f, the prestress pair:
+    # three in a row, two over two, or three over two (near the page's aspect)
+    n = 2 + min(len(names), 2) + bool(pair)
+    if n == 5:
+        fig = plt.figure(figsize=(11, 7.2), constrained_layout=True)
+        gs = fig.add_gridspec(2, 6)
+        axes = [fig.add_subplot(gs[0, 2 * k:2 * k + 2]) for k in range(3)] \
+            + [fig.add_subplot(gs[1, :3]), fig.add_subplot(gs[1, 3:])]
+    else:
+        fig = plt.figure(figsize=(8.5, 7.0) if n == 4 else (11, 3.8),
+                         constrained_layout=True)
+        gs = fig.add_gridspec(*((2, 2) if n == 4 else (1, n)))
+        axes = [fig.add_subplot(gs[k // gs.ncols, k % gs.ncols]) for k in range(n)]
+    axes = axes[:1 + min(len(names), 2)] + [None] * (2 - min(len(names), 2)) \
+        + axes[1 + min(len(names), 2):]
     # pick the middle disturbance for the distribution panels
     keys = sorted({_case(run) for run, _ in results})
     pick = keys[len(keys) // 2]
@@ -34,7 +47,9 @@ def plot_speeds(results, kind):
                      label=f"{networks.label(run['network'])}, t = 0")
             ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
                     title=f"initial\n{pick}")
-            ax0.legend(fontsize=6)
+            ax0.legend(fontsize=7)
+            caption(ax0, f"The speed distribution f(v) of every particle of every replica at "
+                         f"t = 0 ({pick}).")
         # every disturbance of this network, in units of its fitted v_p: all fall on one
         # Maxwell-Boltzmann curve if each has relaxed to one
         ax = axes[1 + k]
@@ -49,7 +64,10 @@ def plot_speeds(results, kind):
                 label="Maxwell-Boltzmann")
         ax.set(xlabel=r"$v/v_p$", ylabel=r"$v_p\,f(v)$",
                title=f"{networks.label(run['network'])}\nlate, every disturbance")
-        ax.legend(fontsize=5.5)
+        ax.legend(fontsize=7)
+        caption(ax, f"{networks.label(run['network'])}: the late speed distributions of every "
+                    "disturbance in units of each one's fitted most probable speed v_p; dashed: "
+                    "the Maxwell-Boltzmann distribution (all curves fall on it once relaxed).")
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
     first_family = networks.family(results[0][0]["network"]) if results else None
@@ -65,7 +83,11 @@ def plot_speeds(results, kind):
     ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
            title=family_linestyle_key(networks.family(run["network"]) for run, _ in results
                                          if run["network"]["name"] in names[:2]))
-    ax.legend(fontsize=6)
+    ax.legend(fontsize=7)
+    caption(ax, "δf(t) = ∫(f_t − f0)² dv / ∫f0² dv, the distance of the speed distribution at "
+                "time t from the Maxwell-Boltzmann fit f0 to the last frames, per disturbance "
+                "(colour); the line style tells the network family. Its fall to a noise floor "
+                "(set by the number of particles x replicas) is the relaxation.")
     if pair:
         ax = axes[4]
         for k, name in enumerate(pair):
@@ -81,5 +103,8 @@ def plot_speeds(results, kind):
                         if _case(run) == cases[0] else None)
         ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
                title="prestress at one V (colours: as left)")
-        ax.legend(fontsize=6)
+        ax.legend(fontsize=7)
+        caption(ax, "δf(t) of a stress-free and a strained amorphous network of one V "
+                    "(line style), colours the disturbances as in the panel on the left: the "
+                    "effect of prestress alone.")
     return fig

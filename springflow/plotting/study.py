@@ -5,8 +5,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..defaults import STRESS_FREE_STRAIN
-from . import STYLE
+from ..defaults import FOLDED_RG_OVER_R, STRESS_FREE_STRAIN
+from . import STYLE, caption
 
 
 def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict],
@@ -22,12 +22,16 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
         f = np.array([g["fraction"] for g in groups])
         err = np.array([[g["fraction"] - g["ci95_low"] for g in groups],
                         [g["ci95_high"] - g["fraction"] for g in groups]])
-        ax.errorbar(xs, f, yerr=err, fmt="o-", capsize=3, label="stress-free fraction (95% CI)")
+        ax.errorbar(xs, f, yerr=err, fmt="o-", capsize=3,
+                    label="after multi-start\n(method multistart in d)")
         for g in groups:
             ax.annotate(f"{g['stress_free']}/{g['networks']}", (g[key], g["fraction"]),
                         textcoords="offset points", xytext=(4, 4), fontsize=7)
         ax.set(xlabel=xlabel, ylabel="fraction stress-free", ylim=(-0.05, 1.1))
-        ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
+        ax.legend(loc="upper right", fontsize=7)
+        caption(ax, f"Fraction of the amorphous networks that relax stress-free (max strain ≤ "
+                    f"{STRESS_FREE_STRAIN:g}) after the multi-start search, against {xlabel}, "
+                    "with 95% Wilson intervals; labels: stress-free/networks.")
     ax = axes[2]
     n7 = np.array([r["n7"] for r in rows])
     s = np.array([max(r["max_strain"], 1e-16) for r in rows])
@@ -40,6 +44,10 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
            ylabel=r"max$|\ell-\ell_0|/\ell_0$")
     fig.colorbar(sc, ax=ax, label="V")
     ax.legend(loc="center right", fontsize=7)
+    caption(ax, "Residual max strain max|ℓ − ℓ0|/ℓ0 of every network against its number of "
+                "seven-fold vertices: after the multi-start search (filled, colour V) and by "
+                "direct minimization of the built network (open grey); dashed: the "
+                "stress-free threshold.")
     ax = axes[3]
     names = list(dict.fromkeys(m["method"] for m in methods))
     sizes = sorted({m["V"] for m in methods})
@@ -58,7 +66,7 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                     color=f"C{k}", label=f"{name} ({cpu:.0f} CPU-s)")
         for xi, m in zip(x, sel, strict=True):
             ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
-                        textcoords="offset points", xytext=(0, 2), ha="center",
+                        textcoords="offset points", xytext=(0, 2 + 7 * (k % 2)), ha="center",
                         fontsize=5.5, color=f"C{k}")
             if m.get("folded"):  # open marker: the stress-free ones that are not folded
                 ax.plot([xi], [m["stress_free_spherical"] / m["tried"]], "os^Dv"[k % 5],
@@ -69,4 +77,12 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
            title="by method (95% Wilson)")
     ax.plot([], [], "o", mfc="none", color="0.4", label="open: not folded only")
     ax.legend(fontsize=6, loc="lower left")
+    caption(ax, "Each stress-free method's success rate against V (95% Wilson intervals; "
+                "labels: stress-free/tried; CPU seconds in the legend). Open markers: the "
+                f"rate counting only unfolded stress-free states (R_g/R ≥ {FOLDED_RG_OVER_R:g}, "
+                "R_g of the relaxed state over that of the built network on its sphere; a "
+                "folded state "
+                "is stress-free but not a sphere-like polyhedron). Direct: one descent from "
+                "the built network, which is why it can differ from (a), which is "
+                "multi-start.")
     return fig

@@ -2,7 +2,8 @@
 
 The registry :data:`PRODUCTS` drives the workflow's product rules and its ``all`` target,
 the reproduction report's list of products and the Snakemake report's captions (each
-module's ``CAPTION``, rendered by ``workflow/report/product.rst``). To add a product, see
+module's ``CAPTION`` and its panels' captions, :func:`springflow.plotting.caption`, which
+the product's job writes to ``<product>.caption.md``). To add a product, see
 docs/architecture.md.
 """
 

@@ -17,6 +17,7 @@ A product is a module of :mod:`springflow.products` with
 
 from __future__ import annotations
 
+from pathlib import Path
 from types import ModuleType
 
 from .. import records as rec
@@ -36,32 +37,63 @@ def public(result: dict) -> dict:
 
 
 def figure(product: ModuleType, result: dict):
-    """The product's figure, its panels lettered (a), (b), ... and empty panels removed."""
+    """The product's figure, its panels lettered (a), (b), ... and empty panels removed,
+    its legends moved off the data (:func:`springflow.plotting.legends.settle_legends`)."""
     from ..plotting import panel_letters
+    from ..plotting.legends import settle_legends
 
     fig = product.plot(result)
     panel_letters(fig)
+    settle_legends(fig)
     return fig
 
 
+def internal_names(config: dict | None) -> set[str]:
+    """The names the config and the results' paths give its networks (never drawn)."""
+    from .. import networks
+
+    nets = (config or {}).get("networks") or {}
+    return set(nets) | {networks.canonical(n, config) for n in nets}
+
+
+def caption_text(product: ModuleType, fig) -> str:
+    """The product's caption file: its ``CAPTION``, then one line per panel. Plain text
+    that reads as markdown and as reStructuredText (the Snakemake report renders it)."""
+    from ..plotting import panel_captions
+
+    lines = [product.CAPTION, ""]
+    lines += [f"- **{letter}** {text}" for letter, text in panel_captions(fig)]
+    return "\n".join(lines) + "\n"
+
+
 def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: str,
-         pdf: str, out_json: str, config: dict | None = None) -> dict:
-    """Read the records, measure, plot, and write ``png``, ``pdf`` and ``out_json``
-    (each atomically, the JSON with the provenance block of ``config``). Returns the JSON
-    part of the result."""
+         pdf: str, out_json: str, config: dict | None = None,
+         caption: str | None = None) -> dict:
+    """Read the records, measure, plot, and write ``png``, ``pdf``, ``out_json`` and the
+    per-panel ``caption`` (each atomically, the JSON with the provenance block of
+    ``config`` and the figure's review, :func:`springflow.plotting.review.review`).
+    Returns the JSON part of the result."""
     from ..integrity import params_hash, write_manifest
+    from ..io import write_text
     from ..plotting import save_figure
+    from ..plotting.review import review
     from ..provenance import keep_config, lammps_versions, provenance
 
     records = rec.load_all(inputs, config)
     result = product.measure(records, options)
-    save_figure(figure(product, result), png, pdf)
-    data = {**public(result), "provenance": provenance(config, lammps_versions(records))}
+    fig = figure(product, result)
+    faults = review(fig, internal_names(config))
+    caption = caption or str(Path(png).with_suffix(".caption.md"))
+    write_text(caption, caption_text(product, fig))
+    save_figure(fig, png, pdf)
+    data = {**public(result), "figure_review": faults,
+            "provenance": provenance(config, lammps_versions(records))}
     if config is not None:
         keep_config(config)
     write_json(out_json, data)
-    write_manifest(out_json, [png, pdf], {"stage": "product", "product": product.NAME,
-                                          "params": params_hash(options)})
+    write_manifest(out_json, [png, pdf, caption], {"stage": "product",
+                                                   "product": product.NAME,
+                                                   "params": params_hash(options)})
     return data
 
 

@@ -136,10 +136,12 @@ def window_rows(run, late_time: float, windows: list[float], blocks: int) -> lis
         if late_time + w > t[-1] + 1e-9:
             continue
         lr = late_ratio(t, ek, epa, late_time, blocks, late_time + w)
-        rows.append({"name": run["network"]["name"], "gamma": run["disturbance"]["gamma"],
+        rows.append({"network": net_spec(run), "name": run["network"]["name"], "V": run["V"],
+                     "gamma": run["disturbance"]["gamma"],
                      "remove_momentum": run["remove_momentum"], "window": w,
                      "t_start": late_time, "late_ratio": lr.mean, "late_ratio_err": lr.error,
-                     "stress_free": run["stress_free"], "run": run.path})
+                     "stress_free": run["stress_free"], "max_strain": run["max_strain"],
+                     "run": run.path})
     return rows
 
 
@@ -173,7 +175,8 @@ def measure(records: dict, options: dict) -> dict:
     late_time, blocks = options["late_time"], options["blocks"]
     modes = {network_of(m.path): dict(m) for m in records["modes"]}
     cases = [ratio_case(run, modes, late_time, blocks) for run in records["series"]]
-    gamma_scan = [{"name": c["name"], "gamma": c["gamma"], "scene": c["scene"],
+    gamma_scan = [{"network": c["network"], "name": c["name"], "V": c["V"],
+                   "gamma": c["gamma"], "scene": c["scene"],
                    "remove_momentum": c["remove_momentum"], "late_ratio": c["late_ratio"],
                    "late_ratio_err": c["late_ratio_err"], "window": c["late_window"],
                    "stress_free": c["stress_free"], "max_strain": c["max_strain"],

@@ -1,6 +1,7 @@
 # Products: one rule per product the config enables, all made by one script from the
-# registry springflow.products.PRODUCTS (inputs, options, caption and category per product;
-# workflow/report/product.rst renders the product's CAPTION in the Snakemake report).
+# registry springflow.products.PRODUCTS (inputs, options, caption and category per product).
+# The job writes the figure's per-panel caption (<product>.caption.md) beside it; the
+# Snakemake report renders that file as the figure's caption (read when the report is made).
 
 for _name in enabled_products(config):
     _product = PRODUCTS[_name]
@@ -12,14 +13,16 @@ for _name in enabled_products(config):
             **_product.inputs(config),
         output:
             png=report(layout.FIGURE.format(product=_name, ext="png"),
-                       caption="../report/product.rst", category=_product.CATEGORY),
+                       caption=os.path.abspath(
+                           layout.FIGURE.format(product=_name, ext="caption.md")),
+                       category=_product.CATEGORY),
             pdf=layout.FIGURE.format(product=_name, ext="pdf"),
             json=layout.FIGURE.format(product=_name, ext="json"),
+            caption=layout.FIGURE.format(product=_name, ext="caption.md"),
         params:
             product=_name,
             inputs=_product.inputs(config),
             options=_product.options(config),
-            caption=_product.CAPTION,
         log:
             f"logs/{_name}.log",
         script:

@@ -7,4 +7,4 @@ from springflow.products import PRODUCTS, make  # noqa: E402
 
 sm = snakemake  # noqa: F821
 make(PRODUCTS[sm.params.product], sm.params.inputs, sm.params.options, sm.output.png,
-     sm.output.pdf, sm.output.json, config=sm.config)
+     sm.output.pdf, sm.output.json, config=sm.config, caption=sm.output.caption)
