@@ -244,3 +244,43 @@ def test_duration_mean_is_the_mean_or_an_honest_restricted_mean():
     assert d["statistic"] == "restricted mean up to 80"
     assert d["mean"] == pytest.approx(100.0 * (1 - np.exp(-0.8)), rel=0.02)
     assert t[collapsed].mean() < 0.8 * d["mean"]  # the biased statistic it avoids
+
+
+def _diverging_rows(name, family, V, gamma_c, gammas, replicas=20, A=20.0, noise=0.05,
+                   seed=0):
+    """Collapse records whose collapse times follow tau_c = A / (Gamma - Gamma_c) with a
+    relative scatter ``noise`` (1/tau_c is then linear in Gamma and reaches 0 at Gamma_c)."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for g in gammas:
+        t = A / (g - gamma_c) * (1 + noise * rng.standard_normal(replicas))
+        rows.append({"name": name, "family": family, "V": V, "gamma": g,
+                     "tau_c_by_reading": {"0.5": {"times": t.tolist(),
+                                                  "censored": [False] * replicas}}})
+    return rows
+
+
+def test_family_ratio_of_size_matched_networks_recovers_a_known_ratio():
+    """Two regular networks (Gamma_c 0.12) and two amorphous ones of the same sizes
+    (Gamma_c 0.10): the divergence reading gives the ratio 1.2 inside its bootstrap interval;
+    an amorphous network of another size (Gamma_c 0.05) is left out, not pooled."""
+    from springflow.analysis.gamma_c import family_ratio
+
+    gam = [0.14, 0.16, 0.18, 0.20]
+    rows = (_diverging_rows("reg_a", "regular", 492, 0.12, gam, seed=1)
+            + _diverging_rows("reg_b", "regular", 792, 0.12, gam, seed=2)
+            + _diverging_rows("am_a", "amorphous", 492, 0.10, gam, seed=3)
+            + _diverging_rows("am_b", "amorphous", 792, 0.10, gam, seed=4)
+            + _diverging_rows("am_small", "amorphous", 200, 0.05, gam, seed=5))
+    out = family_ratio(rows, "0.5", bootstrap=300)
+    assert out["size_matched"] and out["left_out"] == ["am_small"]
+    assert out["ratio"] == pytest.approx(1.2, rel=0.03)
+    assert out["low"] < 1.2 < out["high"] and out["high"] - out["low"] < 0.2
+    assert not out["single_network"]
+    assert [p["V"] for p in out["pairs"]] == [492, 792]
+    for p in out["pairs"]:
+        assert p["low"] < 1.2 < p["high"]
+    assert out["per_network"]["am_a"]["gamma_c"] == pytest.approx(0.10, abs=0.005)
+    # pooling the small network in would have moved the ratio far from 1.2
+    one = family_ratio(rows[:4] + rows[8:12], "0.5", bootstrap=100)
+    assert one["single_network"] and one["ratio"] == pytest.approx(1.2, rel=0.03)

@@ -13,6 +13,7 @@ from .gamma_c import (  # noqa: F401 - the crumpling analyses' one namespace
     _logistic_fit,
     _logistic_fits,
     critical_gamma,
+    family_ratio,
     fraction_collapsed_within,
     gamma_c_by_window,
     gamma_c_readings,

@@ -1,6 +1,7 @@
 """Gamma_c, the critical disturbance strength of crumpling: where half the replicas collapse
 within the window (logistic fit) and where tau_c(Gamma) diverges (1/tau_c extrapolated to
-zero), with bootstrap intervals over replicas."""
+zero), with bootstrap intervals over replicas; the ratio of two families' Gamma_c from
+size-matched networks, bootstrapped over networks and replicas (:func:`family_ratio`)."""
 
 from __future__ import annotations
 
@@ -160,21 +161,9 @@ def gamma_c_readings(rows: list[dict], threshold: str,
     collapsed replicas, extrapolates to zero). Intervals are percentile bootstraps over
     replicas (resampled within each Gamma) when every Gamma has at least ``min_replicas``
     replicas; otherwise the value is a point estimate (``interval: false``)."""
-    gs = np.array(sorted({r["gamma"] for r in rows}), float)
-    per = []
-    for g in gs:
-        t, c = [], []
-        for r in rows:
-            if r["gamma"] == g:
-                rd = r["tau_c_by_reading"][threshold]
-                t += list(rd["times"])
-                c += [not x for x in rd["censored"]]
-        per.append((np.array(t, float), np.array(c, bool)))
+    gs, per = _network_samples(rows, threshold)
     n = np.array([len(t) for t, _ in per], float)
-
-    def tau_of(samples):
-        return np.array([t[c].mean() if c.any() and c.mean() >= 0.5 else np.nan
-                         for t, c in samples])
+    tau_of = _mean_tau
 
     k0 = np.array([c.sum() for _, c in per], float)
     point = (_logistic_fit(gs, k0, n), _divergence_fit(gs, tau_of(per)))
@@ -203,3 +192,106 @@ def gamma_c_readings(rows: list[dict], threshold: str,
                    "fraction_collapsed": fk,
                    "bracketed": bool(fk and min(fk) < 0.5 <= max(fk))}
             for j, name in enumerate(("half_collapsed", "divergence"))}
+
+
+def _network_samples(rows: list[dict], threshold: str) -> tuple[np.ndarray, list]:
+    """(Gammas, [(times, collapsed)] per Gamma) of one network's collapse records."""
+    gs = np.array(sorted({r["gamma"] for r in rows}), float)
+    per = []
+    for g in gs:
+        t, c = [], []
+        for r in rows:
+            if r["gamma"] == g:
+                rd = r["tau_c_by_reading"][threshold]
+                t += list(rd["times"])
+                c += [not x for x in rd["censored"]]
+        per.append((np.array(t, float), np.array(c, bool)))
+    return gs, per
+
+
+def _mean_tau(samples) -> np.ndarray:
+    return np.array([t[c].mean() if c.any() and c.mean() >= 0.5 else np.nan
+                     for t, c in samples])
+
+
+def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular",
+                 denominator: str = "amorphous",
+                 bootstrap: int = DEFAULTS["crumpling"]["bootstrap"], seed: int = 0) -> dict:
+    """The ratio of two families' Gamma_c where tau_c(Gamma) diverges (the paper's red
+    lines: :func:`_divergence_fit` per network, the family's value the mean over its
+    networks), from size-matched networks only: the ``denominator`` family's networks whose
+    V one of the ``numerator``'s has (others are listed as left out; when none matches,
+    all are used and ``size_matched`` is false).
+
+    The interval is a percentile bootstrap over networks (resampled within each family)
+    and, inside each network, over replicas (resampled within each Gamma); with one network
+    in a family it covers replicas only (``single_network``). ``pairs``: the ratio for each
+    V both families have, with its replica bootstrap.
+    """
+    nets: dict[str, dict] = {}
+    for r in collapse:
+        if r["family"] in (numerator, denominator):
+            nets.setdefault(r["name"], {"family": r["family"], "V": r["V"], "rows": []})
+            nets[r["name"]]["rows"].append(r)
+    sizes = {n["V"] for n in nets.values() if n["family"] == numerator}
+    den = [k for k, n in nets.items() if n["family"] == denominator]
+    matched = [k for k in den if nets[k]["V"] in sizes]
+    left_out = sorted(set(den) - set(matched)) if matched else []
+    fam = {numerator: [k for k, n in nets.items() if n["family"] == numerator],
+           denominator: matched or den}
+    data = {k: _network_samples(nets[k]["rows"], threshold) for f in fam.values() for k in f}
+    point = {k: _divergence_fit(gs, _mean_tau(per)) for k, (gs, per) in data.items()}
+    rng = np.random.default_rng(seed)
+
+    def resampled(k):
+        gs, per = data[k]
+        res = []
+        for t, c in per:
+            idx = rng.integers(0, len(t), len(t))
+            res.append((t[idx], c[idx]))
+        return _divergence_fit(gs, _mean_tau(res))
+
+    def family_value(values):
+        v = np.asarray(values, float)
+        return float(v.mean()) if len(v) and np.isfinite(v).all() else float("nan")
+
+    out = {"reading": "divergence", "threshold": threshold,
+           "networks": {f: ks for f, ks in fam.items()}, "left_out": left_out,
+           "size_matched": bool(matched),
+           "per_network": {k: {"V": nets[k]["V"], "family": nets[k]["family"],
+                               "gamma_c": None if not np.isfinite(point[k]) else point[k]}
+                           for k in data}}
+    if not fam[numerator] or not fam[denominator]:
+        return {**out, "ratio": None, "low": None, "high": None, "pairs": [],
+                "single_network": None}
+    num = family_value([point[k] for k in fam[numerator]])
+    dnm = family_value([point[k] for k in fam[denominator]])
+    ratio = num / dnm if np.isfinite(num) and np.isfinite(dnm) and dnm > 0 else float("nan")
+    boots = np.empty(bootstrap)
+    for b in range(bootstrap):
+        vals = {}
+        for f, ks in fam.items():
+            pick = [ks[i] for i in rng.integers(0, len(ks), len(ks))]
+            vals[f] = family_value([resampled(k) for k in pick])
+        boots[b] = vals[numerator] / vals[denominator]
+    ok = boots[np.isfinite(boots)]
+    low, high = (float(v) for v in np.percentile(ok, [2.5, 97.5])) \
+        if len(ok) >= 0.9 * bootstrap else (None, None)
+    pairs = []
+    for V in sorted({nets[k]["V"] for k in fam[denominator]} & sizes):
+        a = [k for k in fam[numerator] if nets[k]["V"] == V]
+        b_ = [k for k in fam[denominator] if nets[k]["V"] == V]
+        pr = family_value([point[k] for k in a]) / family_value([point[k] for k in b_])
+        pb = np.array([family_value([resampled(k) for k in a])
+                       / family_value([resampled(k) for k in b_])
+                       for _ in range(max(bootstrap // 4, 50))])
+        pb = pb[np.isfinite(pb)]
+        pairs.append({"V": V, "ratio": None if not np.isfinite(pr) else float(pr),
+                      "low": float(np.percentile(pb, 2.5)) if len(pb) else None,
+                      "high": float(np.percentile(pb, 97.5)) if len(pb) else None,
+                      "networks": a + b_})
+    out["family_gamma_c"] = {f: None if not np.isfinite(v) else v
+                             for f, v in ((numerator, num), (denominator, dnm))}
+    return {**out, "ratio": None if not np.isfinite(ratio) else float(ratio),
+            "low": low, "high": high, "pairs": pairs,
+            "single_network": min(len(fam[numerator]), len(fam[denominator])) == 1}

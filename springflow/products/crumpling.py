@@ -195,6 +195,10 @@ def measure(records: dict, options: dict) -> dict:
         gamma_c[fam] = {**cr.gamma_c_by_window(rows),
                         "networks": sorted({c["name"] for c in rows}),
                         "definition": definition(threshold)}
+    deepest = [k for k in keys if k != "onset_to_end"]
+    ratio = None if not deepest else cr.family_ratio(
+        collapse, min(deepest, key=float),
+        bootstrap=options.get("bootstrap", _C["bootstrap"]))
     g = options["snapshot_gamma"]
     snap_run = None if g is None else next(
         (r for r, *_ in series if abs(r["disturbance"]["gamma"] - g) < GAMMA_MATCH
@@ -205,6 +209,7 @@ def measure(records: dict, options: dict) -> dict:
                                                   threshold, check["margin"])
     return {"dt_equivalence": dt_eq, "product": NAME, "threshold": threshold, "collapse": collapse,
             "gamma_c": gamma_c, "definition": definition(threshold),
+            "gamma_c_family_ratio": ratio,
             "gamma_c_readings": readings, "readings_note": READINGS_NOTE,
             "prestress": {v: prestress_comparison(collapse, v)
                           for v in ("fraction_collapsed", "median_tau_c")},
@@ -219,7 +224,7 @@ def plot(result: dict):
 
     return plot_crumpling(result["_series"], result["collapse"], result["_snapshots"],
                           result["threshold"], result["_snap_run"], result.get("_triangles"),
-                          result.get("dt_equivalence"))
+                          result.get("dt_equivalence"), result.get("gamma_c"))
 
 REPLICA_ROWS = "collapse"
 """The rows whose replica counts the report shows beside the statistical claims."""
