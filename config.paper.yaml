@@ -31,11 +31,17 @@ scenes:
     disturbance: {gamma: [0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
     replicas: 60
     duration: 2000.0
-  crumpling_amorphous:
-    networks: [amorphous_n492_s1, amorphous_n792_s1, amorphous_n1002_s1, stressfree_n200,
-               amorphous_n200_s1]
-    disturbance: {gamma: [0.04, 0.06, 0.08, 0.1, 0.11, 0.12, 0.13, 0.14, 0.15,
-                                         0.16, 0.17, 0.18, 0.2]}
+  crumpling_amorphous:        # amorphous networks at the (7,q) sizes, two seeds each (the
+                              # Gamma_c ratio compares networks "of identical number of
+                              # particles"), and the V = 200 pair of the prestress comparison
+    networks: [amorphous_n492_s1, amorphous_n492_s2, amorphous_n672_s1, amorphous_n672_s2,
+               amorphous_n792_s1, amorphous_n792_s2, amorphous_n1092_s1, amorphous_n1092_s2,
+               stressfree_n200, amorphous_n200_s1]
+    # 0.04 dropped: 0 of 60 replicas of every amorphous network collapsed at 0.04 and 0.06
+    # in the previous reference, the lowest collapsing Gamma is 0.08 (V = 200, 492), and no
+    # grid point is kept more than one step below it
+    disturbance: {gamma: [0.06, 0.08, 0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18,
+                          0.2]}
     replicas: 60
     duration: 2000.0
     dt: 0.04                   # from the energy budget; crumpling_dt checks it

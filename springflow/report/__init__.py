@@ -87,6 +87,16 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "verdict": v, "reason": reason, "readings": readings,
                        "readings_agreeing": [r["definition"] for r in readings
                                              if r["verdict"] == "agrees"]})
+    changed = []
+    for c, rec in zip(CLAIMS, claims, strict=True):
+        old = next((r for r in rec["readings"][1:] if c.previous
+                    and r["definition"].startswith(c.previous)), None)
+        rec["previous_primary"] = None if old is None else {
+            "definition": old["definition"], "verdict": old["verdict"],
+            "measured_value": old["measured_value"]}
+        if old is not None and old["verdict"] != rec["verdict"]:
+            changed.append({"id": c.id, "from": old["verdict"], "to": rec["verdict"],
+                            "previous": old["definition"], "primary": rec["how"]})
     replicas = _replicas(products)
     for c in claims:  # the replicas behind each statistical verdict, beside it
         r = replicas.get(c["product"])
@@ -101,7 +111,24 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
         k: sum(c["verdict"] == k for c in claims if c["kind"] == "physics"
                and not c["depends_on"]) for k in VERDICTS}
     return {"claims": claims, "counts": counts, "counts_by_kind": by_kind,
+            "changed_from_previous_primary": changed,
+            "reconciliation": reconciliation(claims),
             "products": product_jsons, "replicas": replicas}
+
+
+def reconciliation(claims: list[dict]) -> list[dict]:
+    """One row per disagreement: the readings under which the paper's number reproduces
+    (agree with it), or none, with the claim's note (its one line of physics)."""
+    out = []
+    for c in claims:
+        if c["verdict"] != "disagrees":
+            continue
+        fits = [r["definition"] for r in c["readings"][1:] if r["verdict"] == "agrees"
+                and r.get("reference_value") == c["paper_value"]]
+        out.append({"id": c["id"], "claim": c["claim"], "measured": c["measured_value"],
+                    "paper": c["paper_value"], "reproduces_under": fits,
+                    "why": c["note"] or c["reason"]})
+    return out
 
 
 FEW_REPLICAS = 10

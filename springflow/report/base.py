@@ -20,7 +20,8 @@ class Tolerance:
     """How close a measurement must be to the paper's value to agree.
 
     kind: "abs" (|m - p| <= value + 2 u), "rel" (|m - p| <= value |p| + 2 u),
-    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound).
+    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound),
+    "min" (m >= p - value: the paper says the quantity is larger than p).
     """
 
     kind: str
@@ -30,7 +31,8 @@ class Tolerance:
         return {"abs": f"|measured - paper| <= {self.value:g} + 2 uncertainty",
                 "rel": f"|measured - paper| <= {self.value:g} x |paper| + 2 uncertainty",
                 "log": f"|log10(measured / paper)| <= {self.value:g}",
-                "max": f"measured <= paper + {self.value:g}"}[self.kind]
+                "max": f"measured <= paper + {self.value:g}",
+                "min": f"measured >= paper - {self.value:g}"}[self.kind]
 
 
 def verdict(measured: float | None, paper: float, tol: Tolerance,
@@ -49,6 +51,8 @@ def verdict(measured: float | None, paper: float, tol: Tolerance,
         dev = abs(math.log10(m / p)) if m > 0 and p > 0 else float("inf")
     elif tol.kind == "max":
         ok, dev = m <= p + tol.value, m - p
+    elif tol.kind == "min":
+        ok, dev = m >= p - tol.value, p - m
     else:
         raise ValueError(f"unknown tolerance kind {tol.kind!r}")
     if ok:
@@ -69,6 +73,9 @@ def human_reason(m: float, p: float, tol: Tolerance, u: float, dev: float) -> st
     if tol.kind == "log":
         return (f"measured {m:.4g}, paper {p:.4g}: a factor {10 ** dev:.3g} apart, more "
                 f"than the factor {10 ** tol.value:.3g} allowed")
+    if tol.kind == "min":
+        return (f"measured {m:.4g} is below the paper's {p:.4g}"
+                + (f" by more than {tol.value:.3g}" if tol.value else ""))
     return (f"measured {m:.4g} is above the paper's bound {p:.4g}"
             + (f" by more than {tol.value:.3g}" if tol.value else ""))
 
@@ -118,6 +125,9 @@ class Claim:
     """The statistic and sample the paper used."""
     depends_on: tuple[str, ...] = ()
     """Ids of the claims whose measurements this one reuses (not independent)."""
+    previous: str = ""
+    """Where the primary reading changed: the start of the definition of the reading that
+    was the primary before (the report lists the claims whose verdict that changed)."""
 
     @property
     def network_name(self) -> str | None:

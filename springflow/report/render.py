@@ -106,6 +106,7 @@ def to_markdown(rep: dict) -> str:
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{_replicas_cell(c)} | {cell(why + note)} | "
                      f"[{c['product']}](../figures/{c['product']}.png) | `{c['command']}` |")
+    lines += _changed_lines(rep) + _reconciliation_lines(rep)
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
         lines += ["", "## Readings", "",
@@ -125,6 +126,40 @@ def to_markdown(rep: dict) -> str:
                              f"{fmt(r['uncertainty'])} | {r['unit']} | **{r['verdict']}** | "
                              f"{cell(r['reason'])} |")
     return "\n".join(lines) + "\n"
+
+
+def _changed_lines(rep: dict) -> list[str]:
+    """The verdicts that differ between the primary reading and the one that was the
+    primary before this round (both directions)."""
+    rows = rep.get("changed_from_previous_primary")
+    if rows is None:
+        return []
+    moved = [c for c in rep["claims"] if c.get("previous_primary")]
+    out = ["", "## Verdicts changed by the paper's own primary reading", "",
+           f"{len(moved)} claims now take the paper's definition and statistic as their "
+           f"primary reading; {len(rows)} of them change verdict (the previous primary stays "
+           "a reading)."]
+    if rows:
+        out += ["", "| id | previous primary | was | now |", "| --- | --- | --- | --- |"]
+        out += [f"| {r['id']} | {r['previous'].replace('|', chr(92) + '|')} | {r['from']} | "
+                f"**{r['to']}** |" for r in rows]
+    return out
+
+
+def _reconciliation_lines(rep: dict) -> list[str]:
+    rows = rep.get("reconciliation")
+    if not rows:
+        return []
+    out = ["", "## Reconciliation", "",
+           "Each disagreement: the readings under which the paper's number reproduces, or "
+           "none, and why.", "", "| id | paper | measured | reproduces under | why |",
+           "| --- | --- | --- | --- | --- |"]
+    for r in rows:
+        fits = "; ".join(r["reproduces_under"]) or "no reading"
+        m = "–" if r["measured"] is None else f"{r['measured']:.4g}"
+        out.append(f"| {r['id']} | {r['paper']:.4g} | {m} | {fits.replace('|', chr(92) + '|')} | "
+                   f"{str(r['why']).replace('|', chr(92) + '|')} |")
+    return out
 
 
 def to_html(md_table: str) -> str:

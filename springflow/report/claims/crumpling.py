@@ -88,6 +88,27 @@ def _tau_c_readings(p, c):
 
 
 def _gamma_c_ratio(p, c):
+    """The paper's Gamma_c ratio as it draws Gamma_c: where tau_c(Gamma) diverges, for
+    networks of identical V (:func:`springflow.analysis.gamma_c.family_ratio`), the
+    interval a bootstrap over networks and replicas; a product without it: the
+    half-collapsed ratio."""
+    fr = get(p, PRODUCT).get("gamma_c_family_ratio")
+    if fr and fr.get("ratio") is not None:
+        u = (fr["high"] - fr["low"]) / 4 if fr.get("low") is not None else None
+        n = {f: len(k) for f, k in fr["networks"].items()}
+        what = ("one network per family: the interval is over replicas only"
+                if fr["single_network"] else
+                f"{n.get('regular', 0)} regular and {n.get('amorphous', 0)} amorphous "
+                "networks, interval over networks and replicas")
+        size = "of identical V" if fr["size_matched"] else "NOT size-matched (no common V)"
+        left = f"; left out (no regular network of their V): {', '.join(fr['left_out'])}" \
+            if fr["left_out"] else ""
+        return fr["ratio"], u, (f"where tau_c (to R_g^2/R^2 < {fr['threshold']}) diverges, "
+                                f"networks {size}, {what}{left}")
+    return _gamma_c_half_ratio(p, c)
+
+
+def _gamma_c_half_ratio(p, c):
     g = get(p, PRODUCT)["gamma_c"]
     if "regular" not in g or "amorphous" not in g:
         return None, None, ""
@@ -99,6 +120,18 @@ def _gamma_c_ratio(p, c):
 
 
 def _gamma_c_ratio_readings(p, c):
+    cp = get(p, PRODUCT)
+    hv, hu, hw = _gamma_c_half_ratio(p, c)
+    out = [Reading(f"half of the family's replicas collapsed within the window ({hw})",
+                   hv, hu, c.paper_value, c.tolerance, c.unit)]
+    for pr in (cp.get("gamma_c_family_ratio") or {}).get("pairs") or []:
+        u = (pr["high"] - pr["low"]) / 4 if pr.get("low") is not None else None
+        out.append(Reading(f"divergence, the V = {pr['V']} pair alone", pr["ratio"], u,
+                           c.paper_value, c.tolerance, c.unit))
+    return out + _gamma_c_pooled_readings(p, c)
+
+
+def _gamma_c_pooled_readings(p, c):
     rows = get(p, PRODUCT).get("gamma_c_readings") or []
     fam = {(r.get("family"), r["reading"], r["threshold"]): r for r in rows if "family" in r}
     out = []
@@ -117,12 +150,21 @@ def _gamma_c_ratio_readings(p, c):
                            (a["high"] - a["low"]) / 4 / a["gamma_c"])
             u = ratio * rel
         note = "" if a["bracketed"] and r["bracketed"] else " (grid does not bracket 1/2)"
-        out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous{note}",
+        out.append(Reading(f"{reading}, tau_c threshold {thr}: regular / amorphous, "
+                           f"every network pooled{note}",
                            ratio, u, c.paper_value, c.tolerance, c.unit))
     return out
 
 
 def _critical_strain(p, c):
+    """sqrt(1/6) Gamma_c (the paper's Eq. ell), Gamma_c as the Gamma_c claim reads it: the
+    family's mean of where tau_c diverges over its size-matched networks."""
+    fr = get(p, PRODUCT).get("gamma_c_family_ratio") or {}
+    gc = (fr.get("family_gamma_c") or {}).get(c.params["family"])
+    if gc is not None:
+        return float(np.sqrt(1 / 6) * gc), None, (
+            f"sqrt(1/6) Gamma_c, Gamma_c = {gc:.3g} where tau_c diverges (mean over "
+            f"{len(fr['networks'][c.params['family']])} networks)")
     g = get(p, PRODUCT)["gamma_c"].get(c.params["family"])
     if not g:
         return None, None, ""
@@ -161,7 +203,44 @@ def _critical_strain_readings(p, c):
     return out
 
 
+def _tau_c_size(p, c):
+    """How much tau_c moves with V over the regular (7,q) networks: at each Gamma where
+    every one of them collapsed all its replicas within the window, the largest over the
+    smallest mean duration (the tau_c claims' statistic); the median over those Gammas."""
+    from ...analysis.crumpling import duration_mean
+
+    rows = [r for r in get(p, PRODUCT)["collapse"] if r["family"] == "regular"
+            and r.get("tau_c_by_reading")]
+    names = {r["name"] for r in rows}
+    if len(names) < 2:
+        return None, None, "needs two regular networks of different V"
+    spreads = []
+    for g in sorted({r["gamma"] for r in rows}):
+        at = [r for r in rows if r["gamma"] == g]
+        if {r["name"] for r in at} != names:
+            continue
+        means = []
+        for r in at:
+            rd = r["tau_c_by_reading"][_deepest(r)]
+            d = duration_mean(rd["times"], [not x for x in rd["censored"]], rd["window"])
+            means.append(d["mean"] if d["complete"] else None)
+        if None not in means:
+            spreads.append((g, max(means) / min(means)))
+    if not spreads:
+        return None, None, "no Gamma at which every regular network collapsed completely"
+    v = np.array([x for _, x in spreads])
+    Vs = sorted({r["V"] for r in rows})
+    return float(np.median(v)), None, (
+        f"median over {len(v)} Gammas ({', '.join(f'{g:g}' for g, _ in spreads)}) of the "
+        f"largest/smallest mean tau_c over {len(names)} networks, V {Vs[0]} to {Vs[-1]}")
+
+
 CLAIMS = [
+    Claim("tau_c_size", "III C", "the collapse time is almost unaffected by the system size",
+          1.0, "1 (ratio)", Tolerance("abs", 0.25), PRODUCT, _tau_c_size,
+          quote="The collapse time is almost unaffected by the system size.",
+          statistic="tau_c(Gamma) curves of networks of several V, 60 runs each",
+          depends_on=("tau_c_013", "tau_c_016")),
     Claim("tau_c_013", "III C", "collapse time of (7,0) at Gamma = 0.13 is about 1500",
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.13"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
@@ -169,7 +248,8 @@ CLAIMS = [
           quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
                  "decreases from $1500$ to $300$."),
           statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
-                    "process\""),
+                    "process\"",
+          previous="the first time R_g^2/R^2 < 0.5: Kaplan-Meier median"),
     Claim("tau_c_016", "III C", "collapse time of (7,0) at Gamma = 0.16 is about 300",
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.16"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
@@ -177,7 +257,8 @@ CLAIMS = [
           quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
                  "decreases from $1500$ to $300$."),
           statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
-                    "process\""),
+                    "process\"",
+          previous="the first time R_g^2/R^2 < 0.5: Kaplan-Meier median"),
     Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
           "amorphous ones", paper_value=paper(PRODUCT, "gamma_c_regular_over_amorphous"),
           unit="1 (ratio)", tolerance=Tolerance("abs", 0.1), product=PRODUCT,
@@ -185,7 +266,8 @@ CLAIMS = [
           quote=("$\\Gamma_c$ for regular spring networks is larger by $20\\%$ compared with "
                  "that for amorphous spring networks."),
           statistic="where tau_c(Gamma) diverges (the red vertical lines), networks of "
-                    "identical V"),
+                    "identical V",
+          previous="half of the family's replicas collapsed"),
     Claim("critical_strain_amorphous", "III C", "critical rms bond strain ~4% (amorphous)",
           0.04, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "amorphous"},

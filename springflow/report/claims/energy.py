@@ -121,7 +121,31 @@ def _strain_readings(p, c):
     return out
 
 
+def _ratio_farthest(p, claim):
+    """The late E_K/(E_P - E_min) farthest from 1 over every network and Gamma (no momentum
+    removed): the paper's "regardless of" read as a statement about all of them."""
+    cases = [c for c in get(p, PRODUCT)["cases"] if c.get("remove_momentum", "none") == "none"]
+    if not cases:
+        return None, None, "no cases"
+    far = max(cases, key=lambda c: abs(c["late_ratio"] - 1.0))
+    fams = sorted({networks.family(c["network"]) for c in cases})
+    return far["late_ratio"], far["late_ratio_err"], (
+        f"farthest from 1 of {len(cases)} late ratios ({', '.join(fams)}, V "
+        f"{min(c['V'] for c in cases)} to {max(c['V'] for c in cases)}, Gamma "
+        f"{min(c['gamma'] for c in cases):g} to {max(c['gamma'] for c in cases):g}): "
+        f"{far['name']} at Gamma = {far['gamma']:g}")
+
+
 CLAIMS = [
+    Claim("ek_ep_regardless", "III C", "E_K/E_P approaches unity for t > 10 regardless of "
+          "Gamma, regularity and size", 1.0, "1 (ratio)", RATIO_TOL, PRODUCT,
+          _ratio_farthest,
+          quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
+                 "(typically $t > 10$), regardless of the disturbance strength, the regularity "
+                 "and the size of the spring networks."),
+          statistic="E_K/E_P curves of regular and amorphous networks of several sizes and "
+                    "Gamma",
+          depends_on=("ek_ep_regular", "ek_ep_amorphous")),
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
           _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
           readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01},

@@ -35,6 +35,23 @@ def _period_small_gamma(p, c):
     return float(np.median(v)), float(v.std()), how
 
 
+def _period_range(p, c):
+    """The paper's statement as it reads: every period of omega_M over the (7,q) and
+    amorphous networks and Gamma in [1e-6, 0.2] lies in 1.4 +- 0.1. The measurement is the
+    period farthest from 1.4 (it agrees if and only if all lie inside), the range beside."""
+    t = [r for r in get(p, PRODUCT)["table"] if GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH]
+    if not t:
+        return None, None, "no spectra in the paper's Gamma range"
+    v = np.array([r["period_M"] for r in t])
+    far = t[int(np.argmax(np.abs(v - c.paper_value)))]
+    inside = int(np.sum(np.abs(v - c.paper_value) <= c.tolerance.value))
+    return float(far["period_M"]), None, (
+        f"range [{v.min():.3g}, {v.max():.3g}] over {len({r['name'] for r in t})} networks x "
+        f"{len({r['gamma'] for r in t})} Gamma in [{_g(GAMMA_LOW)}, {_g(GAMMA_HIGH)}], "
+        f"{inside} of {len(v)} inside 1.4 +- 0.1; farthest: {far['name']} at Gamma = "
+        f"{far['gamma']:g}")
+
+
 def _period_gamma_ratio(p, c):
     hi = _period(p, lambda r: r["gamma"] >= GAMMA_HIGH)
     lo = _period(p, lambda r: r["gamma"] <= GAMMA_LOW)
@@ -63,7 +80,9 @@ def _t_i_period(p, gamma_pred):
 
 
 def _period_readings(p, claim):
-    out = []
+    m, u, how = _period_small_gamma(p, claim)
+    out = [Reading(f"small Gamma only: {how}", m, u, claim.paper_value, claim.tolerance,
+                   claim.unit)]
     for cut in _cuts(p):
         v = _cut_periods(p, lambda r: r["gamma"] <= SMALL_GAMMA, cut)
         if len(v):
@@ -96,6 +115,37 @@ def _gamma_ratio_readings(p, claim):
                            f"over Gamma = {_g(GAMMA_LOW)}", float(np.median(hi) / np.median(lo)),
                            None, claim.paper_value, claim.tolerance, claim.unit))
     return out
+
+
+def _t_i_ratio(p, c):
+    """The T_i rhythm (2 pi over the median separation of E_K maxima) at the top of the
+    paper's Gamma range over the bottom, on the main spectra runs."""
+    ti = _t_i_period(p, lambda g: True)
+    hi = [per for cc, per in ti if cc["gamma"] >= GAMMA_HIGH]
+    lo = [per for cc, per in ti if cc["gamma"] <= GAMMA_LOW]
+    if not (hi and lo):
+        return None, None, "needs main spectra runs at both ends of the Gamma range"
+    return float(np.median(hi) / np.median(lo)), None, (
+        f"median T_i period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)} "
+        f"({len(hi)} and {len(lo)} runs)")
+
+
+def _omega_M_min(p, c):
+    """The smallest omega_M over every network and Gamma of the table."""
+    t = get(p, PRODUCT)["table"]
+    if not t:
+        return None, None, "no spectra"
+    r = min(t, key=lambda x: x["omega_M"])
+    return float(r["omega_M"]), None, (f"smallest omega_M of {len(t)} spectra: {r['name']} "
+                                       f"at Gamma = {r['gamma']:g}")
+
+
+def _omega_M_over_omega_g(p, c):
+    m, _, how = _omega_M_min(p, c)
+    g, _, ghow = _omega_g(p, c)
+    if m is None or not g:
+        return None, None, "needs spectra and a breathing run"
+    return m / g, None, f"{how}, over omega_g = {g:.3g} ({ghow})"
 
 
 def _period_regularity_ratio(p, c):
@@ -137,9 +187,27 @@ def _omega_g_readings(p, claim):
 
 
 CLAIMS = [
+    Claim("T_i_rhythm_gamma", "III B", "the T_i rhythm is almost invariant over Gamma",
+          1.0, "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _t_i_ratio,
+          quote=("it is almost invariant as the strength of the disturbance is varied by "
+                 "several orders of magnitude."),
+          statistic="the dominant rhythm of the T_i series, Gamma over several decades"),
+    Claim("omega_M_above_two_body", "III B", "omega_M is larger than the two-body E_K "
+          "frequency 2 sqrt(2) = 2.8", 2 * np.sqrt(2), "1/tau0", Tolerance("min", 0.0),
+          PRODUCT, _omega_M_min,
+          quote=("Note that $\\omega_M$ is also larger than the eigenfrequency of the "
+                 "free-standing system of two identical masses $m$ connected by a spring of "
+                 "stiffness $k_0$."),
+          statistic="omega_M of every network and Gamma against 2 sqrt(2 k0/m)"),
+    Claim("omega_M_above_omega_g", "III B", "omega_M is much larger than omega_g", 1.0,
+          "1 (ratio)", Tolerance("min", 0.0), PRODUCT, _omega_M_over_omega_g,
+          quote=("For comparison, $\\omega_M$ is much larger than the frequency of the global "
+                 "breathing mode ($\\omega_g$)."),
+          statistic="the smallest omega_M over the breathing-mode frequency (ratio above 1)",
+          depends_on=("omega_g",)),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
-          "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_small_gamma,
-          readings=_period_readings,
+          "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_range,
+          readings=_period_readings, previous="small Gamma only",
           quote=("The period corresponding to the maximum frequency $\\omega_M$ is in the "
                  "range of $1.4\\pm 0.1$."),
           statistic="the range over (7,q) and amorphous networks of identical V, Gamma in "

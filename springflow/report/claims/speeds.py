@@ -76,7 +76,29 @@ def _relax_time(p, claim):
     return float(np.median(v)), float(v.std()), f"median (std) over {len(v)} cases"
 
 
+def _relax_spread(p, claim):
+    """Largest over smallest relaxation time (the primary reading's, per case) over the
+    disturbances and both families of the uniform starts."""
+    cases = [c for c in get(p, PRODUCT)["cases"]
+             if c.get("relaxation_time") is not None and math.isfinite(c["relaxation_time"])]
+    if len(cases) < 2:
+        return None, None, "needs two cases"
+    v = np.array([c["relaxation_time"] for c in cases])
+    fams = sorted({networks.family(c["network"]) for c in cases})
+    gam = sorted({c["gamma"] for c in cases})
+    return float(v.max() / v.min()), None, (
+        f"max/min relaxation time over {len(cases)} cases ({', '.join(fams)}; Gamma "
+        f"{gam[0]:g} to {gam[-1]:g})")
+
+
 CLAIMS = [
+    Claim("relaxation_insensitive", "III D", "the relaxation time is insensitive to Gamma and "
+          "to regularity", 1.0, "1 (ratio)", Tolerance("abs", 0.25), PRODUCT, _relax_spread,
+          quote=("indicates that the relaxation time $\\tau_{r}$ is insensitive to the "
+                 "disturbance strength $\\Gamma$ and the regularity of the spring network."),
+          statistic="the coincidence of the delta_f curves of regular and amorphous networks, "
+                    "Gamma in [0.001, 0.2]",
+          depends_on=("relaxation_uniform",)),
     Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", PAPER_VP["regular"],
           "v0 = l0/tau0", Tolerance("rel", 0.05), PRODUCT, _vp,
           "the paper states no unit for v_p",
