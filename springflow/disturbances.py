@@ -126,14 +126,39 @@ def cases(block: dict) -> list[tuple[str, dict]]:
     return kind_of(block).expand(block)
 
 
+def check_case(spec: dict, where: str = "disturbance") -> DisturbanceKind:
+    """The kind of a case spec whose keys are exactly ``kind`` and the kind's case keys
+    (its ``match``: ``gamma``; ``mu`` and ``sigma``; ``amplitude``), each a finite number
+    >= 0; ValueError naming the argument ``where`` and the key otherwise (a typo such as
+    ``gamm`` is named, with the key it should be)."""
+    import difflib
+    import math
+
+    kind = kind_of(spec)
+    unknown = sorted(set(spec) - {"kind", *kind.match})
+    missing = [k for k in kind.match if k not in spec]
+    if unknown or missing:
+        hint = "".join(f"; {u!r}: did you mean {m[0]!r}?" for u in unknown
+                       if (m := difflib.get_close_matches(u, missing or kind.match, 1)))
+        raise ValueError(f"{where}: a {kind.kind} case takes {list(kind.match)}"
+                         + (f", missing {missing}" if missing else "")
+                         + (f", not {unknown}" if unknown else "") + hint)
+    for k in kind.match:
+        v = spec[k]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
+                or v < 0:
+            raise ValueError(f"{where}: {k} must be a finite number >= 0, got {v!r}")
+    return kind
+
+
 def velocities(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
     """Velocities of one replica of ``n`` particles for the case ``spec`` (v0)."""
-    return kind_of(spec).velocities(n, spec, rng)
+    return check_case(spec).velocities(n, spec, rng)
 
 
 def displace(positions: np.ndarray, spec: dict) -> np.ndarray:
     """The disturbed start's positions for the case ``spec`` (l0)."""
-    return kind_of(spec).displace(positions, spec)
+    return check_case(spec).displace(positions, spec)
 
 
 def label(spec: dict) -> str:

@@ -189,6 +189,8 @@ def relax(
     """
     if on_unreached not in ("warn", "raise", "ignore"):
         raise ValueError(f"on_unreached must be warn, raise or ignore, got {on_unreached!r}")
+    if strategy is not None and not isinstance(strategy, RelaxStrategy):
+        raise ValueError(f"strategy must be a RelaxStrategy, got {strategy!r}")
     s = strategy or RelaxStrategy()
     if workdir is None:
         with tempfile.TemporaryDirectory(prefix="springflow-relax-") as tmp:

@@ -1,3 +1,5 @@
+import re
+
 import numpy as np
 import pytest
 from scipy import stats
@@ -83,6 +85,24 @@ def test_replica_seeds_are_independent_of_ensemble_size():
 def test_bad_disturbance_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+@pytest.mark.parametrize("spec,match", [
+    ({"kind": "uniform", "gamm": 0.1}, r"not \['gamm'\]; 'gamm': did you mean 'gamma'\?"),
+    ({"kind": "uniform"}, r"missing \['gamma'\]"),
+    ({"kind": "gaussian", "mu": 0.1, "sigmaa": 0.02}, "did you mean 'sigma'"),
+    ({"kind": "uniform", "gamma": "0.1"}, "gamma must be a finite number"),
+    ({"kind": "unifrm", "gamma": 0.1}, "disturbance kind must be"),
+])
+def test_an_api_typo_is_a_value_error_naming_the_key(spec, match):
+    """The public API (build_ensemble) refuses a misspelt or missing case key with a
+    ValueError naming it and the key it should be, not a KeyError."""
+    from springflow import build_ensemble, regular
+
+    m = regular(2, 1)
+    with pytest.raises(ValueError, match="disturbance") as err:
+        build_ensemble(m.positions, m.bonds, spec, replicas=2, seed=1)
+    assert re.search(match, str(err.value)), str(err.value)
 
 
 def test_disturbance_registry_is_the_schema_and_expands_every_kind(root):
