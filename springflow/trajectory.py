@@ -190,6 +190,34 @@ def export_extxyz(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     return len(frames_out)
 
 
+def ovito_pipeline(data: str | os.PathLike, dump: str | os.PathLike,
+                   replica: int | None = None):
+    """An OVITO pipeline that shows a network over time: the data file (particles,
+    molecules = replica + 1, bonds) with the dump as its trajectory (OVITO's Load
+    trajectory modifier; positions are the dump's own x y z), optionally one replica
+    alone. For a workflow run, ``ovito_pipeline(*run_files("results/.../run.json",
+    "frames")[:2])`` (files vouched for by the run's manifest).
+
+    Needs OVITO's Python module (``pip install -e ".[ovito]"``); the same recipe in OVITO's
+    desktop program is in the README ("Following a run")."""
+    from ovito.io import import_file
+    from ovito.modifiers import (
+        DeleteSelectedModifier,
+        ExpressionSelectionModifier,
+        LoadTrajectoryModifier,
+    )
+
+    pipeline = import_file(str(data), atom_style="molecular")
+    traj = LoadTrajectoryModifier()
+    traj.source.load(str(dump))
+    pipeline.modifiers.append(traj)
+    if replica is not None:
+        pipeline.modifiers.append(ExpressionSelectionModifier(
+            expression=f"MoleculeIdentifier != {int(replica) + 1}"))
+        pipeline.modifiers.append(DeleteSelectedModifier())
+    return pipeline
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m springflow.trajectory RUN_JSON DUMP OUT.xyz [--replica R]``: export a run's
     ``frames`` or ``velocities`` dump as extended XYZ."""

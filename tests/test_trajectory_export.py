@@ -109,3 +109,36 @@ def test_extxyz_export_of_one_replica(run, tmp_path):
                                u.select_atoms("resid 2").positions, atol=1e-5)
     with pytest.raises(ValueError, match="replica 7 is not in"):
         export_extxyz(run.data, run.files["frames"], 0.01, tmp_path / "x.xyz", replica=7)
+
+
+def test_ovito_shows_the_bonded_network_over_time(moving):
+    """OVITO's Python module (the `ovito` extra) reads the data file and the dump through
+    springflow.trajectory.ovito_pipeline: every frame has the dump's own positions (checked
+    against its text), the data file's bonds and molecule ids; one replica can be kept."""
+    import importlib.util
+    import os
+
+    if importlib.util.find_spec("ovito") is None:
+        assert not os.environ.get("SPRINGFLOW_REQUIRE_OVITO"), "CI needs the ovito extra"
+        pytest.skip("the ovito extra is not installed (pip install -e '.[ovito]'; "
+                    ".ci/run installs it)")
+    from springflow.trajectory import ovito_pipeline
+
+    run = moving
+    text = _parse(run.files["frames"])
+    pipe = ovito_pipeline(run.data, run.files["frames"])
+    assert pipe.modifiers[0].source.num_frames == len(text)  # the dump's frames
+    V = regular(2, 0).V
+    E = len(regular(2, 0).bonds)
+    for k, (_step, mol, x) in enumerate(text):
+        d = pipe.compute(k)
+        order = np.argsort(d.particles.identifiers)
+        # OVITO's own number parser: within an ulp of the dump's written digits
+        np.testing.assert_allclose(np.asarray(d.particles.positions)[order], x, rtol=1e-14,
+                                   atol=1e-15)
+        np.testing.assert_array_equal(np.asarray(d.particles["Molecule Identifier"])[order],
+                                      mol)
+        assert d.particles.bonds.count == 2 * E
+    one = ovito_pipeline(run.data, run.files["frames"], replica=1).compute(len(text) - 1)
+    assert one.particles.count == V
+    assert set(np.asarray(one.particles["Molecule Identifier"])) == {2}
