@@ -1,7 +1,9 @@
 """Real Snakemake, real LAMMPS, end to end on a small configuration."""
 
 import json
+import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,78 +16,9 @@ from springflow.report import CLAIMS, Tolerance, verdict
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
-SMALL = {
-    "networks": {
-        "amorphous_small": {"kind": "amorphous", "n": 30, "seed": 1},
-        "ico": {"kind": "regular", "p": 1, "q": 0},
-        "chiral": {"kind": "regular", "p": 2, "q": 1},
-        "r20": {"kind": "regular", "p": 2, "q": 0},
-        "sf": {"kind": "stressfree", "n": 30},
-    },
-    "stress_free_search": {"max_seeds": 5, "cpu_budget_s": 60.0},
-    "relaxation": {"dl_c": 1e-10, "starts": 2, "anneal_steps": 1000,
-                   "accept_unconverged": True},
-    "shapes": {"networks": ["amorphous_small", "ico", "chiral", "r20"],
-               "relaxation_paths": {"networks": ["r20"],
-                                    "paths": [{"minimizer": "sd", "dl_c": 1e-5},
-                                              {"minimizer": "cg", "dl_c": 1e-7}]}},
-    "stress_free_study": {"sizes": [20, 30], "seeds": [1, 2],
-                          "methods": {"defect_selected": {"pool": 2}}, "method_sizes": [30],
-                          "cpu_budget_s": 5.0},
-    "scenes": {
-        "ratio": {"networks": ["r20", "amorphous_small"],
-                  "disturbance": {"kind": "uniform", "gamma": [0.05, 0.1]},
-                  "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
-                  "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
-        "ratio_nomom": {"networks": ["r20", "sf"],
-                        "disturbance": {"kind": "uniform", "gamma": [0.05]},
-                        "replicas": 2, "seed": 1, "duration": 20.0, "dt": 0.02,
-                        "remove_momentum": "linear+angular",
-                        "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
-        "ratio_long": {"networks": ["sf"], "disturbance": {"kind": "uniform", "gamma": [0.05]},
-                       "replicas": 2, "seed": 1, "duration": 40.0, "dt": 0.02,
-                       "energy_tolerance": 1e-3, "observables": {"energies": 0.1}},
-        "spec": {"networks": ["r20"], "disturbance": {"kind": "uniform", "gamma": [1e-6, 0.2]},
-                 "replicas": 1, "duration": 100.0, "dt": 0.02, "energy_tolerance": 1e-3,
-                 "observables": {"energies": 0.04}},
-        "spec_table": {"networks": ["r20", "chiral"],
-                       "disturbance": {"kind": "uniform", "gamma": [0.01]}, "replicas": 1,
-                       "duration": 50.0, "dt": 0.02, "energy_tolerance": 1e-3,
-                       "observables": {"energies": 0.04}},
-        "breathe": {"networks": ["r20"], "disturbance": {"kind": "breathing",
-                                                         "amplitude": [0.01]},
-                    "replicas": 1, "duration": 50.0, "dt": 0.02, "energy_tolerance": 1e-3,
-                    "observables": {"rg": 0.04}},
-        "crumple": {"networks": ["r20", "amorphous_small"],
-                    "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
-                    "duration": 60.0, "dt": 0.02, "energy_tolerance": 1e-2,
-                    "halt_below": 0.2, "observables": {"rg": 0.5, "frames": 10.0}},
-        "crumple_dt": {"networks": ["r20"],
-                       "disturbance": {"kind": "uniform", "gamma": [0.3, 0.6]}, "replicas": 3,
-                       "duration": 60.0, "dt": 0.05, "energy_tolerance": 1e-2,
-                       "halt_below": 0.2, "observables": {"rg": 0.5}},
-        "speed": {"networks": ["r20", "amorphous_small"],
-                  "disturbance": {"kind": "uniform", "gamma": [0.01, 0.1]}, "replicas": 2,
-                  "duration": 5.0, "energy_tolerance": 1e-4,
-                  "velocity_log_per_decade": 5, "observables": {"speeds": 0.05}},
-        "speed_g": {"networks": ["r20"],
-                    "disturbance": {"kind": "gaussian", "mu": [0.1], "sigma_over_mu": [0.1]},
-                    "replicas": 2, "duration": 5.0, "dt": 0.01, "energy_tolerance": 1e-3,
-                    "velocity_log_per_decade": 5, "observables": {"velocities": 0.01}},
-    },
-    "energy_ratio": {"series_scene": "ratio", "strain_scenes": ["ratio"], "late_time": 5.0,
-                     "blocks": 4, "series_scenes": ["ratio", "ratio_nomom"],
-                     "window_scene": "ratio_long", "windows": [10.0, 30.0]},
-    "spectra": {"main_scene": "spec", "table_scene": "spec_table", "breathing_scene": "breathe",
-                "windows": [50, 100]},
-    "crumpling": {"scenes": ["crumple"], "threshold": 0.5, "series_network": "r20",
-                  "snapshot_gamma": 0.6, "dt_check": {"scene": "crumple_dt"}},
-    "speeds": {"scene": "speed"},
-    "speeds_gaussian": {"scene": "speed_g"},
-    "work_precision": {"networks": ["r20", "amorphous_small"], "gamma": [0.01],
-                       "dt": [0.01, 0.02, 0.04], "duration": 2.0},
-    "stability": {"energy_budget": 1e-4, "large_p": 4},
-}
+SMALL = yaml.safe_load((Path(__file__).parents[1] / ".test" / "config.yaml").read_text())
+"""The quick configuration (.test/config.yaml), the one every workflow test starts from."""
+
 
 def canon(name: str) -> str:
     """The canonical name under which the workflow keeps a network of SMALL."""
@@ -433,6 +366,11 @@ def test_snakemake_report_gives_each_product_its_own_caption(small_run, root):
     for name, mod in PRODUCTS.items():
         assert f"{name}.png" in html, name
         assert mod.CAPTION.split("(")[0].strip()[:40] in html, name
+    # the per-panel captions the product jobs wrote, rendered
+    first = (small_run / "results/figures/crumpling.caption.md").read_text().splitlines()[2]
+    assert first.startswith("- **(a)**")
+    assert "<strong>(a)</strong>" in html  # rendered as a list, its letters bold
+    assert json.dumps(first.split("** ", 1)[1][:40])[1:-1] in html  # the report's JSON
     assert "reproduction.html" in html and "every quantitative claim of the paper" in html
     assert "arXiv:2508.18184" in html  # the workflow description
 
@@ -547,64 +485,36 @@ def test_readme_quick_start_commands_work_and_name_real_paths(tmp_path, root):
         assert (tmp_path / f"results/figures/shapes.{ext}").is_file(), ext
 
 
-def _drawn_texts(fig):
-    """(where, text, window extent) of every text a figure draws: tick labels in view,
-    axis labels, offsets, titles, legend entries, annotations, figure texts."""
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    items = []
-
-    def add(t, where):
-        if t is not None and t.get_visible() and t.get_text().strip():
-            bb = t.get_window_extent(renderer)
-            if bb.width > 0 and bb.height > 0:
-                items.append((where, t.get_text(), bb))
-
-    for k, ax in enumerate(fig.axes):
-        if not ax.get_visible():
-            continue
-        if ax.axison and ax.name != "3d":
-            for axis in (ax.xaxis, ax.yaxis):
-                for tick in axis._update_ticks():  # the ticks drawn (inside the view)
-                    add(tick.label1, f"axes {k} tick")
-                    add(tick.label2, f"axes {k} tick")
-                add(axis.label, f"axes {k} label")
-                add(axis.get_offset_text(), f"axes {k} offset")
-        for t in (ax.title, ax._left_title, ax._right_title):
-            add(t, f"axes {k} title")
-        if ax.get_legend() is not None:
-            for t in ax.get_legend().get_texts():
-                add(t, f"axes {k} legend")
-        for t in ax.texts:
-            add(t, f"axes {k} text")
-    for t in fig.texts:
-        add(t, "figure")
-    return items
-
-
-def test_no_figure_has_overlapping_text(small_run, monkeypatch):
-    """Each product's figure, rendered from this run's records, draws no two texts on top
-    of each other (matplotlib's own text extents, at least half a pixel each way)."""
-    import itertools
-
+def test_every_figure_passes_the_review_and_has_its_captions(small_run, monkeypatch):
+    """Each product's figure, rendered again from this run's records, has no fault the
+    review finds (overlapping texts, legends over data, empty panels or slots, internal
+    network names), as its JSON recorded; its caption file gives every panel, lettered,
+    a caption of its own."""
     from springflow import records
+    from springflow.plotting import panel_captions
+    from springflow.plotting.review import review
     from springflow.products import PRODUCTS, enabled
-    from springflow.products.base import figure
+    from springflow.products.base import figure, internal_names
 
     monkeypatch.chdir(small_run)
     cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+    names = internal_names(cfg)
+    assert {"regular_p7_q3"} & names or len(names) > 3
     problems = []
     for name, mod in PRODUCTS.items():
         if not enabled(mod, cfg):
             continue
+        data = json.loads((small_run / f"results/figures/{name}.json").read_text())
+        assert data["figure_review"] == [], (name, data["figure_review"])
         fig = figure(mod, mod.measure(records.load_all(mod.inputs(cfg)), mod.options(cfg)))
         letters = [ax.get_title(loc="left") for ax in fig.axes if ax.get_title(loc="left")]
         assert letters and letters[0] == "(a)", name
-        for (wa, ta, ba), (wb, tb, bb) in itertools.combinations(_drawn_texts(fig), 2):
-            w = min(ba.x1, bb.x1) - max(ba.x0, bb.x0)
-            h = min(ba.y1, bb.y1) - max(ba.y0, bb.y0)
-            if w > 0.5 and h > 0.5:
-                problems.append(f"{name}: {wa} {ta!r} overlaps {wb} {tb!r}")
+        problems += [f"{name}: {f}" for f in review(fig, names)]
+        text = (small_run / f"results/figures/{name}.caption.md").read_text()
+        assert text.startswith(mod.CAPTION), name
+        for letter, cap in panel_captions(fig):
+            assert cap, f"{name} {letter} has no caption"
+            assert f"- **{letter}** {cap}" in text, (name, letter)
     assert not problems, "\n".join(problems)
 
 
@@ -656,3 +566,103 @@ def test_the_html_report_colours_verdicts_and_links_every_figure(small_run):
     assert links
     for href in links:  # every figure link resolves from the report's folder
         assert (small_run / "results/report" / html_lib.unescape(href)).is_file(), href
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+LAYOUT_PROBE = """<script>
+window.addEventListener('load', () => {
+  const table = [...document.querySelectorAll('table')].find(
+    t => [...t.rows[0].cells].some(c => c.textContent === 'claim'));
+  const head = [...table.rows[0].cells].map(c => c.textContent);
+  const col = head.indexOf('claim');
+  const cells = [...table.rows].slice(1).map(r => r.cells[col]);
+  const links = [...document.querySelectorAll('a[href$=".png"]')].map(a => a.getAttribute('href'));
+  const out = {claim_column: col, viewport: window.innerWidth,
+               claim_widths: cells.map(c => c.getBoundingClientRect().width),
+               font_px: parseFloat(getComputedStyle(cells[0]).fontSize), links: {}};
+  let left = links.length;
+  const done = () => { const p = document.createElement('pre'); p.id = 'layout';
+                       p.textContent = JSON.stringify(out); document.body.appendChild(p); };
+  if (!left) done();
+  for (const href of links) {
+    const img = new Image();
+    img.onload = () => { out.links[href] = img.naturalWidth; if (!--left) done(); };
+    img.onerror = () => { out.links[href] = 0; if (!--left) done(); };
+    img.src = href;
+  }
+});
+</script>"""
+
+
+@pytest.mark.skipif(CHROMIUM is None and not os.environ.get("SPRINGFLOW_REQUIRE_BROWSER"),
+                    reason="no Chromium (.ci/run installs Debian's chromium)")
+def test_the_report_reads_in_a_real_browser(small_run, tmp_path):
+    """The reproduction report's HTML, laid out by headless Chromium at 1280 px: every claim
+    cell at least 12 characters wide (no three-words-a-line column), verdict cells coloured,
+    and every figure link loads as an image (measured in the page, from the files)."""
+    assert CHROMIUM, "SPRINGFLOW_REQUIRE_BROWSER is set but no chromium is installed"
+    page = small_run / "results/report/reproduction.html"
+    probe = page.with_name("layout-probe.html")
+    probe.write_text(page.read_text().replace("</body>", LAYOUT_PROBE + "</body>"))
+    try:
+        proc = subprocess.run(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+             "--no-first-run", "--disable-background-networking", "--disable-component-update",
+             "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+             "--allow-file-access-from-files", "--window-size=1280,900",
+             "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()],
+            capture_output=True, text=True, timeout=120)
+    finally:
+        probe.unlink()
+    m = re.search(r"<pre id=\"layout\">(.*?)</pre>", proc.stdout, re.S)
+    assert m, (proc.returncode, proc.stderr[-2000:])
+    import html as _html
+
+    layout = json.loads(_html.unescape(m.group(1)))
+    assert layout["claim_column"] >= 0 and layout["claim_widths"]
+    narrowest = min(layout["claim_widths"])
+    assert narrowest >= 12 * layout["font_px"], (narrowest, layout["font_px"])
+    assert layout["links"] and all(w > 0 for w in layout["links"].values()), layout["links"]
+    assert "td.disagrees{background" in page.read_text()
+
+
+def test_lint_leaves_only_the_remarks_the_readme_explains(root, tmp_path):
+    """`snakemake --lint` on the workflow: no remark beyond the two the README's
+    Dependencies section explains (a conda environment per rule; the environment variable
+    the workflow sets for its jobs)."""
+    (tmp_path / "config.yaml").write_text((root / "config.yaml").read_text())
+    proc = snakemake(tmp_path, root, "--lint")
+    remarks = {ln.strip()[2:].split(".:")[0].split(" used but")[0]
+               for ln in (proc.stdout + proc.stderr).splitlines()
+               if ln.startswith("    * ")}
+    assert remarks <= {"Specify a conda environment or container for each rule",
+                       "Environment variable SPRINGFLOW_CONFIG_FILES"}, remarks
+    readme = (root / "README.md").read_text()
+    assert "snakemake --lint" in readme and "SPRINGFLOW_CONFIG_FILES" in readme
+
+
+def test_the_quick_configuration_is_the_tests_and_the_readmes(root):
+    """.test/config.yaml is the configuration the workflow tests run and the README's
+    quick first run names."""
+    assert SMALL == yaml.safe_load((root / ".test/config.yaml").read_text())
+    assert "snakemake --cores 2 --directory .test" in (root / "README.md").read_text()
+
+
+def test_the_readmes_job_count_and_time_are_a_measured_runs(small_run, root):
+    """springflow.runstats reads the jobs and the wall time from the run's own Snakemake
+    log (here: the small run's); the README's sentence is one it wrote."""
+    from springflow import runstats
+
+    stats = runstats.measure(small_run)  # the newest log of a finished run of the workflow
+    log = (small_run / stats.log).read_text()
+    total = int(re.findall(r"^\d+ of (\d+) steps \(100%\) done$", log, re.M)[-1])
+    assert stats.jobs == total > 20
+    assert 0 < stats.wall_seconds < 3600
+    readme = (root / "README.md").read_text()
+    block = readme.split(runstats.BEGIN)[1].split(runstats.END)[0]
+    assert re.fullmatch(r"The last measured default run ran \d+ jobs in \d+ min \d+ s on 2 "
+                        r"cores \(\d{4}-\d\d-\d\d; from `\.snakemake/log/[^`]+`, by `python -m "
+                        r"springflow\.runstats \. --readme README\.md`\)\.", block), block
+    proc = subprocess.run([sys.executable, "-m", "springflow.runstats", str(small_run / "nowhere")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "no finished Snakemake run" in proc.stderr

@@ -10,6 +10,7 @@ from springflow.defaults import section
 from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
+from springflow.stages import stability_networks
 
 guard(sfc.check_config, config)
 
@@ -55,3 +56,29 @@ def search_input(name):
 
 def all_products():
     return [f for name in enabled_products(config) for f in layout.figure_files(name)]
+
+
+# inputs and resources of the nve rule (dynamics.smk)
+def nve_inputs(w):
+    inputs = {"data": f"{layout.RELAXED.format(network=w.network)}/minimized.data",
+              "relax": f"{layout.RELAXED.format(network=w.network)}/relax.json"}
+    if "dt" not in config["scenes"][w.scene]:  # dt chosen by the job from the budget
+        inputs["plan"] = layout.PLAN.format(network=w.network)
+    return inputs
+
+
+def nve_minutes(w):
+    sc = config["scenes"][w.scene]
+    steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
+    return costs.nve_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
+
+
+# inputs of the stability_cases rule (numerics.smk)
+def stability_meshes():
+    roles = stability_networks(section("stability", config)["large_p"])
+    return {role: f"{layout.MESH.format(network=n)}/mesh.npz" for role, n in roles.items()}
+
+
+def stability_topologies():
+    roles = stability_networks(section("stability", config)["large_p"])
+    return [f"{layout.MESH.format(network=n)}/topology.json" for n in roles.values()]

@@ -3,20 +3,6 @@
 # normal modes of relaxed networks for the products that compare with them.
 
 
-def nve_inputs(w):
-    inputs = {"data": f"{layout.RELAXED.format(network=w.network)}/minimized.data",
-              "relax": f"{layout.RELAXED.format(network=w.network)}/relax.json"}
-    if "dt" not in config["scenes"][w.scene]:  # dt chosen by the job from the budget
-        inputs["plan"] = layout.PLAN.format(network=w.network)
-    return inputs
-
-
-def nve_minutes(w):
-    sc = config["scenes"][w.scene]
-    steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
-    return costs.nve_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
-
-
 # On SLURM, a job that starts its own MPI ranks (srun inside the allocation) carries the
 # `mpi` resource, so that the executor does not wrap the job itself in a one-task srun.
 NVE_MPI = {"mpi": "srun"} if LAMMPS["nprocs"] > 1 else {}

@@ -1,6 +1,5 @@
 # Numerical experiments behind the 'work_precision' and 'stability' products (LAMMPS runs).
 
-from springflow.stages import stability_networks
 
 
 rule work_precision_network:
@@ -21,16 +20,6 @@ rule work_precision_network:
         layout.BENCHMARKS["work_precision"]
     script:
         "../scripts/work_precision_network.py"
-
-
-def stability_meshes():
-    roles = stability_networks(section("stability", config)["large_p"])
-    return {role: f"{layout.MESH.format(network=n)}/mesh.npz" for role, n in roles.items()}
-
-
-def stability_topologies():
-    roles = stability_networks(section("stability", config)["large_p"])
-    return [f"{layout.MESH.format(network=n)}/topology.json" for n in roles.values()]
 
 
 rule stability_cases:
