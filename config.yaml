@@ -70,7 +70,7 @@ scenes:
     duration: 500.0
     dt: 0.01
     energy_tolerance: 1.0e-4
-    observables: {energies: 0.1}
+    observables: {energies: 0.1, rg: 1.0}   # rg: which replicas crumpled
   energy_ratio_nomom:       # the same starts with linear and angular momentum removed
     networks: [regular_7_3, amorphous_V1000, stressfree_n200]
     disturbance: {kind: uniform, gamma: [1.0e-5, 1.0e-4, 0.01, 0.1, 0.2]}
@@ -80,7 +80,7 @@ scenes:
     dt: 0.01
     energy_tolerance: 1.0e-4
     remove_momentum: linear+angular
-    observables: {energies: 0.1}
+    observables: {energies: 0.1, rg: 1.0}
   energy_ratio_long:        # windows up to ~5 periods of (7,3)'s slowest modes (T ~ 1900)
     networks: [regular_7_3, stressfree_n200]
     disturbance: {kind: uniform, gamma: [1.0e-4, 0.01]}
@@ -98,7 +98,7 @@ scenes:
     duration: 200.0
     dt: 0.01
     energy_tolerance: 1.0e-4
-    observables: {energies: 0.1}
+    observables: {energies: 0.1, rg: 1.0}
 
   spectra:                  # paper Fig. 2: E_K(t) of (7,0), windows up to t = 5000
     networks: [regular_7_0]

@@ -24,7 +24,15 @@ from ..analysis.modes import equipartition_ratio, soft_modes_explaining
 from ..defaults import section
 from ..records import net_spec, network_of
 from .base import need_scenes, prestress_comparison
-from .energy_ratio_hypotheses import HYPOTHESES, explain, summarize
+from .energy_ratio_hypotheses import (
+    HYPOTHESES,
+    _quartic_count,
+    crossover_model,
+    crossover_model_lines,
+    crumpled_replicas,
+    explain,
+    summarize,
+)
 from .page import label, prestress, table
 
 NAME = "energy_ratio"
@@ -65,16 +73,6 @@ def options(config: dict) -> dict:
             "series_scene": er["series_scene"], "windows": [float(w) for w in er["windows"]]}
 
 
-def _quartic_count(mode: dict, gamma: float) -> tuple[int, int]:
-    """(exactly-zero vibrational modes, modes quartic at ``gamma`` by their crossover)."""
-    zero = max(int(mode.get("zero_modes", 0)), 0)
-    cross = np.asarray(mode.get("quartic", {}).get("gamma_crossover", []), float)
-    w2 = np.asarray(mode.get("quartic", {}).get("omega2", []), float)
-    soft = int(np.count_nonzero((cross < gamma) & (w2 >= mode.get("zero_mode_threshold",
-                                                                    1e-10))))
-    return zero, zero + soft
-
-
 def ratio_case(run, modes: dict, late_time: float, blocks: int,
                t_end: float | None = None) -> dict:
     """The late-time E_K/E_P of one run (E_P above the minimum) beside its predictions."""
@@ -95,6 +93,7 @@ def ratio_case(run, modes: dict, late_time: float, blocks: int,
     f = float(k_rb.sum() / (e0 - k_rb).sum())
     zero, quartic = _quartic_count(m, g)
     left = bool(run["left_basin"])
+    crumpled = crumpled_replicas(run, late_time)
     return {
         "network": net_spec(run), "name": run["network"]["name"], "scene": run["scene"],
         "V": V, "E": E, "gamma": g, "replicas": run["replicas"], "remove_momentum": proto,
@@ -123,8 +122,10 @@ def ratio_case(run, modes: dict, late_time: float, blocks: int,
                        "ratio is not that of vibrations about the relaxed network") if left
         else "stayed in the relaxed minimum's basin",
         "residual_over_disturbance": run["residual_over_disturbance"],
+        "crumpled_replicas": crumpled,
         "run": run.path,
     }
+
 
 
 def window_rows(run, late_time: float, windows: list[float], blocks: int) -> list[dict]:
@@ -166,6 +167,7 @@ def strain_row(run, late_time: float) -> dict:
         "residual_mean_sq_strain": 2 * e_min / run["E"],
         "stress_free": run["stress_free"], "max_strain": run["max_strain"],
         "left_basin": bool(run["left_basin"]),
+        "crumpled_replicas": crumpled_replicas(run, late_time),
         "max_rel_energy_error": run["max_rel_energy_error"], "dt": run["dt"],
         "run": run.path,
     }
@@ -190,6 +192,8 @@ def measure(records: dict, options: dict) -> dict:
     strain = [strain_row(run, late_time) for run in records["strain"]]
     series = [(run, *run.energies()) for run in records["series"]
               if run["scene"] == options["series_scene"]]
+    first = next((c["name"] for c in cases if c["scene"] == options["series_scene"]), None)
+    model = crossover_model(cases, modes, [first] if first else [])
     quartic = {name: {"zero_modes": m.get("zero_modes"),
                       "crossover_gamma_range": [min(m["quartic"]["gamma_crossover"]),
                                                 max(m["quartic"]["gamma_crossover"])]
@@ -198,6 +202,7 @@ def measure(records: dict, options: dict) -> dict:
                       "lowest_nonzero_omegas": m.get("lowest_nonzero_omegas")}
                for name, m in modes.items()}
     return {"product": NAME, "late_time": late_time, "blocks": blocks, "cases": cases,
+            "crossover_model": model,
             "gamma_scan": gamma_scan, "window_scan": window_scan,
             "window_cases": window_cases,
             "explanation": (explanation := explain(cases + window_cases, window_scan)),
@@ -269,13 +274,17 @@ def page(data: dict) -> list[str]:
             "kinetic energy; the soft-mode crossover model (docs/methods.md).", "",
             *table(["network", "stress-free", "momentum removed", "Gamma",
                     "late E_K/(E_P-E_min)", "error", "raw", "V/(V-2)", "equipartition",
-                    "rigid-body (measured K_rb)", "soft-mode crossover", "left basin"],
+                    "rigid-body (measured K_rb)", "soft-mode crossover",
+                    "collective crossover", "crumpled replicas", "left basin"],
                    [[label(c["network"]), c["stress_free"], c["remove_momentum"],
                      c["gamma"], c["late_ratio"], c["late_ratio_err"],
                      c["late_ratio_raw"], c["paper_prediction"],
                      c["predicted_equipartition"], c["predicted_from_rigid_body"],
-                     c["predicted_soft_modes_crossover"], c["left_basin"]]
+                     c["predicted_soft_modes_crossover"],
+                     c.get("predicted_collective_crossover"), c.get("crumpled_replicas"),
+                     c["left_basin"]]
                     for c in er["cases"]]),
+            *crossover_model_lines(er.get("crossover_model") or {}),
             "Late ratio against the averaging window (from t = late_time):", "",
             *table(["network", "Gamma", "window (tau0)", "late ratio", "error"],
                    [[w["name"], w["gamma"], w["window"], w["late_ratio"],

@@ -105,3 +105,71 @@ def summarize(explanation: list[dict]) -> list[dict]:
         out.append({"name": name, "stress_free": own[static[0]]["stress_free"],
                     "none_fits_at_gamma": none_fit, "summary": "; ".join(parts)})
     return out
+
+
+def crossover_model(cases: list[dict], modes: dict, fit_networks: list[str]) -> dict:
+    """The collective crossover model (:mod:`springflow.analysis.crossover`) fitted on
+    ``fit_networks`` and tested on the other networks' cases; crumpled cases (and those
+    whose R_g was not recorded at Gamma >= 0.1, where replicas crumple) are left out of
+    both and listed. Each case gains its prediction."""
+    from ..analysis.crossover import SIGMAS, fit_crossover, predict, quartic_count
+
+    spectra = {n: np.asarray(m["omega2"], float) for n, m in modes.items()
+               if m.get("omega2") and len(m["omega2"]) == 3 * m["V"]}
+    excluded = [c for c in cases if c.get("crumpled_replicas")
+                or (c.get("crumpled_replicas") is None and c["gamma"] >= 0.1)]
+    usable = [c for c in cases if c not in excluded]
+    f = fit_crossover(usable, spectra, fit_networks)
+    if f is None:
+        return {"fitted": False, "note": "needs cases of a fit network and of another one, "
+                                         "with their full Hessian spectra"}
+    for c in cases:
+        if c["name"] in spectra:
+            c["quartic_modes_collective"] = quartic_count(spectra[c["name"]], c["gamma"], f.c)
+            c["predicted_collective_crossover"] = predict(c, spectra[c["name"]], f.c)
+    return {"fitted": True, "model": "N_q(Gamma) = number of Hessian modes with omega^2 < c "
+                                     "Gamma, each exactly quartic, the others harmonic",
+            "c": f.c, "chi2_fit": f.chi2_fit, "alpha_check": f.alpha_check,
+            "c_at_alpha": f.c_at_alpha, "fit_set": f.fit_set, "test_set": f.test_set,
+            "held_out": f.test, "held_out_fit": f.held_out_fit, "supported": f.supported,
+            "sigmas": SIGMAS,
+            "excluded": [{"name": c["name"], "gamma": c["gamma"],
+                          "remove_momentum": c["remove_momentum"],
+                          "crumpled_replicas": c.get("crumpled_replicas")} for c in excluded]}
+
+
+CRUMPLED_BELOW = 0.5
+"""A replica whose R_g^2/R^2 falls below this in the late window has crumpled (the
+crumpling product's collapse threshold): its late ratio is not an equilibrium one."""
+
+
+def crumpled_replicas(run, late_time: float) -> int | None:
+    """How many replicas crumpled (R_g^2/R^2 < :data:`CRUMPLED_BELOW`) by the end of the
+    run's late window; None where the run recorded no R_g."""
+    if not run.has("rg"):
+        return None
+    t, y = run.rg2_over_R2()
+    return int(np.sum((y[t >= late_time] < CRUMPLED_BELOW).any(axis=0)))
+
+
+def _quartic_count(mode: dict, gamma: float) -> tuple[int, int]:
+    """(exactly-zero vibrational modes, modes quartic at ``gamma`` by their crossover)."""
+    zero = max(int(mode.get("zero_modes", 0)), 0)
+    cross = np.asarray(mode.get("quartic", {}).get("gamma_crossover", []), float)
+    w2 = np.asarray(mode.get("quartic", {}).get("omega2", []), float)
+    soft = int(np.count_nonzero((cross < gamma) & (w2 >= mode.get("zero_mode_threshold",
+                                                                    1e-10))))
+    return zero, zero + soft
+
+
+def crossover_model_lines(m: dict) -> list[str]:
+    """The crossover model's lines of the results page."""
+    if not m.get("fitted"):
+        return [f"Collective crossover model: not fitted ({m.get('note', 'no data')}).", ""]
+    return [f"Collective crossover model ({m['model']}): c = {m['c']:.3g} (k0/m per unit "
+            f"Gamma) fitted on {', '.join(m['fit_set'])}; exponent check: alpha = "
+            f"{m['alpha_check']:.2f} with c = {m['c_at_alpha']:.3g}; held out "
+            f"({', '.join(m['test_set'])}): {m['held_out_fit']}"
+            + (" (supported)." if m["supported"] else " (not supported).")
+            + f" Left out as not equilibrium runs: {len(m['excluded'])} cases (crumpled "
+              "replicas, or Gamma >= 0.1 without an R_g record).", ""]

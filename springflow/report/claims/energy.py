@@ -59,6 +59,15 @@ def _ratio_readings(p, claim):
            Reading("raw <E_K>/<E_P> (E_P with the energy stored in the relaxed network)",
                    c["late_ratio_raw"], c["late_ratio_err"], c["paper_prediction"],
                    RATIO_TOL, u, "paper")]
+    model = get(p, PRODUCT).get("crossover_model") or {}
+    if c.get("predicted_collective_crossover") is not None and model.get("fitted"):
+        role = "fitted on" if name in model["fit_set"] else "held out from the fit on"
+        out.append(Reading(f"collective crossover model: {c['quartic_modes_collective']} modes "
+                           f"with omega^2 < c Gamma quartic, c = {model['c']:.3g} ({role} "
+                           f"{', '.join(model['fit_set'])}; held out: {model['held_out_fit']})",
+                           c["late_ratio"], c["late_ratio_err"],
+                           c["predicted_collective_crossover"], Tolerance("abs", 0.0), u,
+                           "collective crossover model"))
     nm = _case(p, name, gamma, "linear+angular")
     if nm is not None:
         out.append(Reading("linear and angular momentum removed, against 1 (harmonic)",
