@@ -214,6 +214,10 @@ def _mean_tau(samples) -> np.ndarray:
                      for t, c in samples])
 
 
+def _ratio(a: float, b: float) -> float:  # a / b where both are finite and b > 0
+    return a / b if np.isfinite(a) and np.isfinite(b) and b > 0 else float("nan")
+
+
 def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular",
                  denominator: str = "amorphous",
                  bootstrap: int = DEFAULTS["crumpling"]["bootstrap"], seed: int = 0) -> dict:
@@ -251,9 +255,8 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
             res.append((t[idx], c[idx]))
         return _divergence_fit(gs, _mean_tau(res))
 
-    def family_value(values):
-        v = np.asarray(values, float)
-        return float(v.mean()) if len(v) and np.isfinite(v).all() else float("nan")
+    def family_value(values):  # the family's Gamma_c: the mean over its networks
+        return float(np.mean(values)) if len(values) and np.isfinite(values).all() else np.nan
 
     out = {"reading": "divergence", "threshold": threshold,
            "networks": {f: ks for f, ks in fam.items()}, "left_out": left_out,
@@ -266,14 +269,14 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
                 "single_network": None}
     num = family_value([point[k] for k in fam[numerator]])
     dnm = family_value([point[k] for k in fam[denominator]])
-    ratio = num / dnm if np.isfinite(num) and np.isfinite(dnm) and dnm > 0 else float("nan")
+    ratio = _ratio(num, dnm)
     boots = np.empty(bootstrap)
     for b in range(bootstrap):
         vals = {}
         for f, ks in fam.items():
             pick = [ks[i] for i in rng.integers(0, len(ks), len(ks))]
             vals[f] = family_value([resampled(k) for k in pick])
-        boots[b] = vals[numerator] / vals[denominator]
+        boots[b] = _ratio(vals[numerator], vals[denominator])
     ok = boots[np.isfinite(boots)]
     low, high = (float(v) for v in np.percentile(ok, [2.5, 97.5])) \
         if len(ok) >= 0.9 * bootstrap else (None, None)
@@ -281,9 +284,9 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
     for V in sorted({nets[k]["V"] for k in fam[denominator]} & sizes):
         a = [k for k in fam[numerator] if nets[k]["V"] == V]
         b_ = [k for k in fam[denominator] if nets[k]["V"] == V]
-        pr = family_value([point[k] for k in a]) / family_value([point[k] for k in b_])
-        pb = np.array([family_value([resampled(k) for k in a])
-                       / family_value([resampled(k) for k in b_])
+        pr = _ratio(family_value([point[k] for k in a]), family_value([point[k] for k in b_]))
+        pb = np.array([_ratio(family_value([resampled(k) for k in a]),
+                              family_value([resampled(k) for k in b_]))
                        for _ in range(max(bootstrap // 4, 50))])
         pb = pb[np.isfinite(pb)]
         pairs.append({"V": V, "ratio": None if not np.isfinite(pr) else float(pr),

@@ -115,7 +115,7 @@ def crossover_model(cases: list[dict], modes: dict, fit_networks: list[str]) -> 
     from ..analysis.crossover import SIGMAS, fit_crossover, predict, quartic_count
 
     spectra = {n: np.asarray(m["omega2"], float) for n, m in modes.items()
-               if m.get("omega2") and len(m["omega2"]) == 3 * m["V"]}
+               if m.get("omega2") and len(m["omega2"]) == 3 * m.get("V", len(m["omega2"]) // 3)}
     excluded = [c for c in cases if c.get("crumpled_replicas")
                 or (c.get("crumpled_replicas") is None and c["gamma"] >= 0.1)]
     usable = [c for c in cases if c not in excluded]
