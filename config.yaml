@@ -38,7 +38,9 @@ shapes:
   relaxation_paths:         # the paper's steepest descent beside cg, at its dl_c
     networks: [regular_7_0]
     paths: [{minimizer: sd, dl_c: 1.0e-7}, {minimizer: cg, dl_c: 1.0e-7},
-            {minimizer: sd, dl_c: 1.0e-5}]
+            {minimizer: sd, dl_c: 1.0e-5},
+            {minimizer: sd, dl_c: 1.0e-7, stop: net_force}]   # the paper's stop, read as
+                                                              # the largest net force
 
 # Fraction of amorphous networks that relax stress-free, against V and the number of
 # seven-fold vertices (product 'stress_free_study').

@@ -16,6 +16,7 @@ shapes:
     paths:
     - {minimizer: sd, dl_c: 1.0e-05}
     - {minimizer: cg, dl_c: 1.0e-07}
+    - {minimizer: sd, dl_c: 1.0e-06, stop: net_force}
 stress_free_study:
   sizes: [20, 30]
   seeds: [1, 2]

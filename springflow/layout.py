@@ -18,8 +18,10 @@ RELAX_PATH = "results/relax_paths/{network}/{path}.json"
 
 
 def path_label(path: dict) -> str:
-    """The file label of a relaxation path: ``sd_dl1e-07``."""
-    return f"{path['minimizer']}_dl{path['dl_c']:g}"
+    """The file label of a relaxation path: ``sd_dl1e-07`` (``sd_dl1e-07_force`` when it
+    stops on the net force)."""
+    force = "_force" if path.get("stop") == "net_force" else ""
+    return f"{path['minimizer']}_dl{path['dl_c']:g}{force}"
 
 
 PLAN = "results/plan/{network}/omega_max.json"

@@ -17,6 +17,9 @@ from .lammps.runner import ghost_cutoff, run_lammps
 
 _L = DEFAULTS["lammps"]
 MINIMIZERS = ("sd", "cg", "fire", "quickmin", "hftn")
+CRITERIA = ("spring_deformation", "net_force")
+"""What the minimization stops on: the largest spring deformation max|l - l0| or the
+largest net force on a particle max|F_i|/k0, below dl_c."""
 
 
 @dataclass(frozen=True)
@@ -27,6 +30,7 @@ class MinimizeResult:
     ----------
     positions : (V, 3) relaxed positions, l0
     max_dl : float, largest |l - l0| over springs, l0 (from LAMMPS, bound sqrt(E_max/K_min))
+    max_force : float, largest net force on a particle over k0, l0 (from LAMMPS)
     energy : float, spring energy, k0 l0^2
     iterations : int
     stop : str, LAMMPS's stopping criterion ('fix halt' when dl_c was reached)
@@ -38,6 +42,7 @@ class MinimizeResult:
 
     positions: np.ndarray
     max_dl: float
+    max_force: float
     energy: float
     iterations: int
     stop: str
@@ -62,8 +67,11 @@ def minimize(
     executable: str | None = None,
     timeout_factor: float = _L["timeout_factor"],
     timeout_floor_s: float = _L["timeout_floor_s"],
+    criterion: str = "spring_deformation",
 ) -> MinimizeResult:
-    """Minimize the spring energy with LAMMPS until max|l - l0| < ``dl_c`` or ``maxiter``.
+    """Minimize the spring energy with LAMMPS until max|l - l0| < ``dl_c`` or ``maxiter``
+    (``criterion="net_force"``: until the largest net force on a particle, |F_i|/k0, is
+    below ``dl_c``).
 
     Springs have k0 = 1 and l0 = 1 (the units). Files ``<tag>.data``, ``<tag>.out.data``
     and ``<tag>.log`` are written in ``workdir``. The result reports what was reached;
@@ -75,6 +83,8 @@ def minimize(
         raise ValueError(f"minimizer must be one of {MINIMIZERS}, got {style!r}")
     if not (np.isfinite(dl_c) and dl_c > 0):
         raise ValueError(f"dl_c must be a positive number, got {dl_c!r}")
+    if criterion not in CRITERIA:
+        raise ValueError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
     if not isinstance(maxiter, int) or maxiter < 1:
         raise ValueError(f"maxiter must be a positive integer, got {maxiter!r}")
     workdir = check_inside(workdir)
@@ -86,18 +96,24 @@ def minimize(
         "dl_c": f"{dl_c:.6e}", "kmin": 0.5, "maxiter": maxiter, "maxeval": 10 * maxiter,
         "comm_cutoff": ghost_cutoff(positions, bonds),
         "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
+        "criterion": criterion,
     }, workdir / f"{tag}.log", cwd=workdir, executable=executable,
         timeout=costs.lammps_timeout(costs.minimize_atom_steps(len(positions), maxiter,
                                                                anneal_steps),
                                      timeout_factor, timeout_floor_s))
     last = thermo_blocks(run.log_text)[-1]
     data = read_data(data_out)
-    reached = halt_fired(run.log_text) or (
-        float(last["v_dl_max"][-1]) < dl_c)
-    stop = "fix halt: max|l - l0| < dl_c" if reached else stopping_criteria(run.log_text)[-1]
+    measured = "v_f_max" if criterion == "net_force" else "v_dl_max"
+    halted = halt_fired(run.log_text)
+    reached = halted or (float(last[measured][-1]) < dl_c)
+    what = "max|F_i|/k0" if criterion == "net_force" else "max|l - l0|"
+    stop = f"fix halt: {what} < dl_c" if halted else (
+        f"{stopping_criteria(run.log_text)[-1]} ({what} < dl_c at the last iteration)"
+        if reached else stopping_criteria(run.log_text)[-1])
     return MinimizeResult(
         positions=data.positions,
         max_dl=float(last["v_dl_max"][-1]),
+        max_force=float(last["v_f_max"][-1]),
         energy=float(last["PotEng"][-1]),
         iterations=int(last["Step"][-1]) - int(last["Step"][0]),
         stop=stop,

@@ -22,6 +22,25 @@ def test_minimize_reaches_criterion_on_the_bonds(tmp_path, style):
     assert res.lammps_version != "unknown"
 
 
+def test_net_force_stop_checked_on_the_written_positions(tmp_path):
+    """criterion="net_force" stops when the largest net force on a particle over k0 is below
+    dl_c: measured from the written file's springs (independently of LAMMPS), the largest
+    net force is below dl_c and equals LAMMPS's number, while the largest spring
+    deformation, which that stop does not bound, is recorded beside it."""
+    from springflow.stages.relaxation import net_force_max
+
+    m = regular(2, 1)
+    x = m.positions * 1.02
+    res = minimize(x, m.bonds, dl_c=1e-6, style="cg", workdir=tmp_path, criterion="net_force")
+    assert res.stop == "fix halt: max|F_i|/k0 < dl_c"
+    f = net_force_max(res.positions, m.bonds)
+    assert f < 1e-6 and f == pytest.approx(res.max_force, rel=1e-6)
+    assert res.max_dl == pytest.approx(np.abs(bond_strain(res.positions, m.bonds)).max(),
+                                       rel=1e-6)
+    with pytest.raises(ValueError, match="criterion must be one of"):
+        minimize(x, m.bonds, dl_c=1e-6, workdir=tmp_path / "bad", criterion="force")
+
+
 def test_steepest_descent_available(tmp_path):
     m = regular(1, 1)
     res = minimize(m.positions, m.bonds, dl_c=1e-5, style="sd", workdir=tmp_path)

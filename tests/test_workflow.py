@@ -69,10 +69,14 @@ def test_products_and_contract(small_run):
     assert (small_run / "results" / "benchmarks" / "minimize" / f"{canon('chiral')}.tsv"
             ).is_file()
     paths = {(p["minimizer"], p["dl_c"]): p for p in data["relaxation_paths"]}
-    assert set(paths) == {("sd", 1e-5), ("cg", 1e-7)}
+    assert set(paths) == {("sd", 1e-5), ("cg", 1e-7), ("sd", 1e-6)}
     for p in paths.values():
-        assert {"max_strain", "out_of_plane_max", "soft_modes", "iterations"} <= set(p)
+        assert {"max_strain", "max_net_force", "criterion", "out_of_plane_max", "soft_modes",
+                "iterations"} <= set(p)
     assert paths[("cg", 1e-7)]["max_strain"] < 1e-6
+    force = paths[("sd", 1e-6)]  # stopped on the net force: that, not the strain, is bounded
+    assert force["criterion"] == "net_force"
+    assert not force["reached_dl_c"] or force["max_net_force"] < 1e-6
     study = json.loads((fig / "stress_free_study.json").read_text())
     assert sum(g["networks"] for g in study["by_V"]) == 4
     methods = {(m["method"], m["V"]): m for m in study["methods"]}

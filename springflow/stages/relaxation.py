@@ -76,6 +76,17 @@ def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: s
     return rows
 
 
+def net_force_max(x: np.ndarray, bonds: np.ndarray) -> float:
+    """The largest net spring force on a particle over k0 (unit springs), l0."""
+    d = x[bonds[:, 1]] - x[bonds[:, 0]]
+    length = np.linalg.norm(d, axis=1)
+    f = ((length - 1.0) / length)[:, None] * d
+    F = np.zeros_like(x)
+    np.add.at(F, bonds[:, 0], f)
+    np.add.at(F, bonds[:, 1], -f)
+    return float(np.linalg.norm(F, axis=1).max())
+
+
 def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
                      workdir: str, config: dict, thresholds: list[float],
                      lammps: dict | None = None, identity: dict | None = None) -> dict:
@@ -95,26 +106,41 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
                              maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
     remove_tree(workdir)
     t0 = time.perf_counter()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RelaxationWarning)
-        res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
-                    probe=False, **costs.timeouts(lammps))
+    criterion = path.get("stop", "spring_deformation")
+    if criterion == "net_force":  # the minimizer alone, stopping on the net force
+        from ..minimize import minimize
+
+        m = minimize(mesh.positions, mesh.bonds, dl_c=strategy.dl_c, style=strategy.minimizer,
+                     maxiter=strategy.maxiter, workdir=workdir, tag="path",
+                     executable=(lammps or {}).get("executable"), criterion=criterion,
+                     **costs.timeouts(lammps))
+        reached, iterations, stop, version = m.max_force < strategy.dl_c, m.iterations, \
+            m.stop, m.lammps_version
+        x, max_dl = m.positions, m.max_dl
+    else:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RelaxationWarning)
+            res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
+                        probe=False, **costs.timeouts(lammps))
+        x, max_dl, reached = res.positions, res.max_dl, res.reached
+        iterations, stop, version = res.iterations, res.attempts[0]["stop"], res.lammps_version
     wall = time.perf_counter() - t0
-    x = res.positions
     z = coordination(mesh.bonds, mesh.V)
     w2 = normal_modes(x, mesh.bonds, soft_threshold=min(thresholds),
                       H=hessian(x, mesh.bonds)).omega2
     oop = out_of_plane(x, np.flatnonzero(z == 5)) if networks.icosahedral(
         networks.resolve(name, config)) else None
     rec = {"network": name, "minimizer": path["minimizer"], "dl_c": float(path["dl_c"]),
-           "reached_dl_c": res.reached, "max_dl_lammps": res.max_dl,
+           "criterion": criterion,
+           "reached_dl_c": reached, "max_dl_lammps": max_dl,
            "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
+           "max_net_force": net_force_max(x, mesh.bonds),
            "residual_energy": spring_energy(x, mesh.bonds),
-           "iterations": res.iterations, "stop": res.attempts[0]["stop"],
+           "iterations": iterations, "stop": stop,
            "out_of_plane_max": None if oop is None else oop.max,
            "out_of_plane_mean": None if oop is None else oop.mean,
            "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
-           "provenance": provenance(config, res.lammps_version)}
+           "provenance": provenance(config, version)}
     write_json(out_json, rec)
     write_manifest(out_json, [], identity)
     remove_tree(workdir)

@@ -149,6 +149,11 @@ properties:
               properties:
                 minimizer: {enum: [sd, cg, fire, quickmin, hftn]}
                 dl_c: {type: number, exclusiveMinimum: 0}
+                stop:
+                  enum: [spring_deformation, net_force]
+                  description: >-
+                    stop when the largest spring deformation (default) or the largest net
+                    force on a particle over k0 is below dl_c
                 maxiter: {type: integer, minimum: 1}
   stress_free_study:
     type: object

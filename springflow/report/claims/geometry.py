@@ -85,9 +85,13 @@ def _path_readings(key, tol):
             if r["network"] != c.network_name:
                 continue
             soft = ", ".join(f"{v} below {k}" for k, v in r["soft_modes"].items())
-            out.append(Reading(f"{r['minimizer']} to dl_c = {r['dl_c']:g} ({r['iterations']} "
-                               f"iterations; soft modes: {soft})", r[key], None,
-                               c.paper_value, tol, "l0"))
+            stop = ("stopped on the net force max|F_i|/k0 < dl_c, the paper's 'spring "
+                    f"deformation corresponding to the maximum force' (reached max|F_i|/k0 = "
+                    f"{r['max_net_force']:.2g})" if r.get("criterion") == "net_force"
+                    else "stopped on max|l - l0| < dl_c")
+            out.append(Reading(f"{r['minimizer']} to dl_c = {r['dl_c']:g}, {stop} "
+                               f"({r['iterations']} iterations; soft modes: {soft})", r[key],
+                               None, c.paper_value, tol, "l0"))
         return out
     return f
 
