@@ -114,6 +114,10 @@ def breathing_row(run, modes: dict) -> dict:
             "amplitude": run["disturbance"]["amplitude"],
             "omega_g": float(spec.omega[np.argmax(spec.amplitude)]),
             "omega_from_ek_spectrum": half_ek,
+            "ek_line": None if half_ek is None else 2 * half_ek,
+            # a continuum thin shell of the triangular network (2D Young modulus 2 k0/sqrt 3,
+            # Poisson ratio 1/3, mass density 2 m/(sqrt 3 l0^2)): omega^2 = 3 k0 l0^2/(m R^2)
+            "R": run["R"], "omega_continuum_shell": float(np.sqrt(3.0) / run["R"]),
             "hessian_radial_modes": m.get("radial_overlap"),
             "hessian_omegas": m.get("lowest_nonzero_omegas"),
             "hessian_breathing_rayleigh": m.get("breathing_rayleigh_omega"),

@@ -175,6 +175,13 @@ def _omega_g_readings(p, claim):
             out.append(Reading(f"E_K spectrum / 2 (E_K oscillates at twice a mode frequency), "
                                f"amplitude {b['amplitude']:g}", b["omega_from_ek_spectrum"],
                                None, ref, tol, unit))
+        if b.get("ek_line") is not None:
+            out.append(Reading(f"the E_K line itself (not halved), amplitude "
+                               f"{b['amplitude']:g}", b["ek_line"], None, ref, tol, unit))
+    if rows and rows[0].get("omega_continuum_shell") is not None:
+        out.append(Reading(f"continuum thin shell, omega = sqrt(3) l0 / R (R = "
+                           f"{rows[0]['R']:.3g} l0)", rows[0]["omega_continuum_shell"], None,
+                           ref, tol, unit))
     if rows and rows[0].get("hessian_radial_modes"):
         for k, m in enumerate(rows[0]["hessian_radial_modes"]):
             out.append(Reading(f"Hessian mode with the {k + 1}. largest overlap with a uniform "
