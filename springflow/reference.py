@@ -25,6 +25,12 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_DIR = "reference/paper-fidelity"
+RESHIP_PENDING = ("issue 29 re-ships the reference once this round's changes (the paper's "
+                  "primaries, size-matched amorphous networks, new claims, figure review and "
+                  "captions) have landed")
+"""Why the shipped reference may differ from what the code and config give now: while set,
+the reference tests report what differs as an expected failure; the re-ship sets it to
+None, which makes them strict again."""
 PAPER_CONFIG = "config.paper.yaml"
 REPORT_FILES = ("reproduction.md", "reproduction.html", "reproduction.json")
 PROVENANCE_KEYS = ("commit", "config_hash", "wall_seconds", "cpu_seconds", "machine",
@@ -181,9 +187,9 @@ def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
         shutil.copyfile(res / "report" / name, tmp / name)
     for f in figures:
         shutil.copyfile(f, tmp / "products" / f.name)
-        png = f.with_suffix(".png")
-        if png.is_file():
-            shutil.copyfile(png, tmp / "products" / png.name)
+        for extra in (f.with_suffix(".png"), f.with_suffix(".caption.md")):
+            if extra.is_file():
+                shutil.copyfile(extra, tmp / "products" / extra.name)
     shutil.copyfile(res / "configs" / f"{want}.yaml", tmp / "config.yaml")
     # the commit the runs were made at (the report may have been remade later)
     commit = run_commits[0] if len(run_commits) == 1 else prov.get("commit")

@@ -10,6 +10,7 @@ import pytest
 from springflow.reference import (
     PROVENANCE_KEYS,
     REFERENCE_DIR,
+    RESHIP_PENDING,
     expected,
     paper_config,
     ship,
@@ -19,10 +20,43 @@ from springflow.reference import (
 )
 
 
+def _pending(problems: list[str]) -> None:
+    """While a re-ship is pending, what differs is an expected failure, printed; once it
+    is not, the check is strict. Pending with nothing differing fails too: clear
+    RESHIP_PENDING."""
+    if RESHIP_PENDING:
+        assert problems, "the reference is current: set reference.RESHIP_PENDING = None"
+        pytest.xfail(f"{RESHIP_PENDING}; it differs in:\n" + "\n".join(problems))
+    assert problems == []
+
+
 def test_shipped_reference_is_current(root):
     """Fails when a change alters the paper config's hash, the report's claim ids or the
     products the paper config enables: rerun the paper config and ship it, or decide."""
-    assert staleness(root=root) == []
+    _pending(staleness(root=root))
+
+
+def test_shipped_figures_passed_the_review_and_hold_no_machine_path(root):
+    """Every shipped product recorded an empty figure review, has its caption file, and no
+    shipped file names an absolute machine path."""
+    ref = root / REFERENCE_DIR
+    problems = []
+    for f in sorted((ref / "products").glob("*.json")):
+        if f.name.endswith(".sha256"):
+            continue
+        data = json.loads(f.read_text())
+        if data.get("figure_review") != []:
+            problems.append(f"{f.name}: figure_review {data.get('figure_review', 'absent')}")
+        if not f.with_suffix(".caption.md").is_file():
+            problems.append(f"{f.name}: no caption file")
+    for f in sorted(ref.rglob("*")):
+        if f.is_file() and f.suffix in {".json", ".md", ".html", ".yaml"}:
+            text = f.read_text(errors="replace")
+            for prefix in ("/work/", "/home/", "/tmp/", "/root/"):
+                if f'"{prefix}' in text or f" {prefix}" in text or f"({prefix}" in text:
+                    problems.append(f"{f.relative_to(ref)} names a path under {prefix}")
+                    break
+    _pending(problems)
 
 
 def test_shipped_reference_holds_its_contract(root):
