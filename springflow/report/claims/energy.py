@@ -37,8 +37,11 @@ def _ratio(p, claim):
     c = _case(p, name, gamma)
     if c is None:
         return None, None, ""
+    state = "stress-free" if c["stress_free"] else (
+        f"STRAINED (max strain {100 * c['max_strain']:.2g}%; no stress-free network of this "
+        "V exists in the run)")
     return c["late_ratio"], c["late_ratio_err"], (
-        f"{name}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)")
+        f"{name}, {state}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)")
 
 
 def _ratio_readings(p, claim):

@@ -47,11 +47,41 @@ def _f_amorphous(p, c):
     return float(max(abs(v) for v in vals)), 0.0, how
 
 
+def _method_rows(p, method):
+    return sorted((m for m in get(p, STUDY).get("methods") or []
+                   if m["method"] == method and m.get("tried")), key=lambda m: m["V"])
+
+
 def _stress_free_fraction(p, c):
+    """One descent from each built network (the paper relaxes each network once), per V;
+    the primary is the largest V of the study, its 95% Wilson interval the uncertainty
+    (a quarter of its width)."""
+    direct = _method_rows(p, "direct")
+    if not direct:  # a study without the per-V method rows: every network pooled
+        rows = get(p, STUDY)["networks"]
+        k = sum(r["stress_free"] for r in rows)
+        return k / len(rows), None, (f"{k} of {len(rows)} amorphous networks, pooled (V = "
+                                     f"{sorted({r['V'] for r in rows})})")
+    m = direct[-1]
+    return m["fraction"], (m["high"] - m["low"]) / 4, (
+        f"one descent from each built network at V = {m['V']}: {m['stress_free']} of "
+        f"{m['tried']} stress-free (95% Wilson [{m['low']:.2f}, {m['high']:.2f}])")
+
+
+def _stress_free_readings(p, c):
+    out = []
+    for method, what in (("direct", "one descent"), ("multistart", "multi-start")):
+        for m in _method_rows(p, method):
+            out.append(Reading(f"{what}, V = {m['V']}: {m['stress_free']} of {m['tried']}",
+                               m["fraction"], (m["high"] - m["low"]) / 4, c.paper_value,
+                               c.tolerance, c.unit))
     rows = get(p, STUDY)["networks"]
-    k = sum(r["stress_free"] for r in rows)
-    sizes = sorted({r["V"] for r in rows})
-    return k / len(rows), None, f"{k} of {len(rows)} amorphous networks (V = {sizes})"
+    if rows:
+        k = sum(r["stress_free"] for r in rows)
+        out.append(Reading(f"every network of the study pooled (multi-start), {k} of "
+                           f"{len(rows)}", k / len(rows), None, c.paper_value, c.tolerance,
+                           c.unit))
+    return out
 
 
 def _shape_value(key):
@@ -119,6 +149,7 @@ CLAIMS = [
           "polyhedra (max|l - l0| ~ 1e-10)",
           paper_value=paper(STUDY, "stress_free_fraction"), unit="fraction",
           tolerance=Tolerance("abs", 0.0), product=STUDY, measure=_stress_free_fraction,
+          readings=_stress_free_readings, previous="every network of the study pooled",
           note="fraction of amorphous networks with max strain <= 1e-9",
           quote=("It is found that all of the lowest-energy amorphous spring networks consist "
                  "of regular triangles, whose sides are equal to the rest length within a "
