@@ -106,7 +106,7 @@ def to_markdown(rep: dict) -> str:
                      f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{_replicas_cell(c)} | {cell(why + note)} | "
                      f"[{c['product']}](../figures/{c['product']}.png) | `{c['command']}` |")
-    lines += _changed_lines(rep) + _reconciliation_lines(rep)
+    lines += changed_lines(rep) + reconciliation_lines(rep)
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
         lines += ["", "## Readings", "",
@@ -128,7 +128,7 @@ def to_markdown(rep: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _changed_lines(rep: dict) -> list[str]:
+def changed_lines(rep: dict) -> list[str]:
     """The verdicts that differ between the primary reading and the one that was the
     primary before this round (both directions)."""
     rows = rep.get("changed_from_previous_primary")
@@ -146,7 +146,7 @@ def _changed_lines(rep: dict) -> list[str]:
     return out
 
 
-def _reconciliation_lines(rep: dict) -> list[str]:
+def reconciliation_lines(rep: dict) -> list[str]:
     rows = rep.get("reconciliation")
     if not rows:
         return []
