@@ -320,8 +320,18 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         assert key in rep["provenance"]
     md = (small_run / "results/report/reproduction.md").read_text()
     assert "Physics claims:" in md and "Replicas per run" in md
-    table = md.split("## Readings")[0]
+    table = md.split("## Claim by claim")[1].split("\n## ")[0]
     assert table.count("\n| ") == len(CLAIMS) + 2  # header, separator, one row a claim
+    # the changed-verdict list and the reconciliation table: one row per listed claim
+    changed = md.split("## Verdicts changed by the paper's own primary reading")[1]
+    assert changed.split("\n## ")[0].count("\n| ") == (
+        len(rep["changed_from_previous_primary"]) + 2 if rep["changed_from_previous_primary"]
+        else 0)
+    disagree = [c["id"] for c in rep["claims"] if c["verdict"] == "disagrees"]
+    assert [r["id"] for r in rep["reconciliation"]] == disagree
+    if disagree:
+        rec = md.split("## Reconciliation")[1].split("\n## ")[0]
+        assert rec.count("\n| ") == len(disagree) + 2
     more = [c for c in rep["claims"] if len(c["readings"]) > 1]
     assert "strain_law" in {c["id"] for c in more}
     readings = md.split("## Readings")[1]
