@@ -34,7 +34,7 @@ relaxation:
 
 # Product 'shapes' (paper Fig. 1).
 shapes:
-  networks: [amorphous_V100, regular_7_0, regular_10_0, regular_7_3]
+  networks: [amorphous_V100, regular_7_0, regular_10_0, regular_7_3, flatfaced_p7_q0]
   relaxation_paths:         # the paper's steepest descent beside cg, at its dl_c
     networks: [regular_7_0]
     paths: [{minimizer: sd, dl_c: 1.0e-7}, {minimizer: cg, dl_c: 1.0e-7},
@@ -133,7 +133,8 @@ scenes:
     thermo_every: 0.01
     observables: {}
   breathing:                # uniform outward radial displacement, zero velocity: an
-    networks: [regular_7_0]   # amplitude scan; E_K as well (its spectrum peaks at 2 omega)
+    networks: [regular_7_0, flatfaced_p7_q0]   # amplitude scan; E_K as well (its spectrum
+                                               # peaks at 2 omega); the flat-faced start
     disturbance: {kind: breathing, amplitude: [0.001, 0.01, 0.1]}
     replicas: 1
     duration: 200.0

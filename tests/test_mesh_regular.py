@@ -145,3 +145,26 @@ def test_mesh_is_immutable():
         m.positions[0, 0] = 1.0
     with pytest.raises(AttributeError):
         m.positions = np.zeros((12, 3))
+
+
+def test_flat_faced_start_is_a_zero_energy_polyhedron_for_q_zero():
+    """The same points on the icosahedron's flat faces: for (7,0) every spring is at rest
+    length and the out-of-plane deviation vanishes; for a chiral (2,1) springs cross the
+    folds and differ. Same topology as the spherical network."""
+    import numpy as np
+
+    from springflow import networks
+    from springflow.analysis.shape import bond_strain, out_of_plane
+    from springflow.mesh import coordination, regular
+
+    flat = networks.build({"kind": "flatfaced", "p": 7, "q": 0})
+    sph = regular(7, 0)
+    assert flat.V == sph.V == 492 and np.array_equal(flat.bonds, sph.bonds)
+    assert np.abs(bond_strain(flat.positions, flat.bonds)).max() < 1e-12
+    z = coordination(flat.bonds, flat.V)
+    x = flat.positions - flat.positions.mean(axis=0)
+    assert out_of_plane(x, np.flatnonzero(z == 5)).max < 1e-12
+    chiral = networks.build({"kind": "flatfaced", "p": 2, "q": 1})
+    assert np.abs(bond_strain(chiral.positions, chiral.bonds)).max() > 1e-3
+    assert networks.canonical_name({"kind": "flatfaced", "p": 7, "q": 0}) == "flatfaced_p7_q0"
+    assert networks.label({"kind": "flatfaced", "p": 7, "q": 0}) == "(7,0) flat-faced"

@@ -28,7 +28,7 @@ def triangulation_number(p: int, q: int) -> int:
     return p * p + p * q + q * q
 
 
-def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
+def regular(p: int, q: int = 0, l0: float = 1.0, flat: bool = False) -> Mesh:
     """Caspar--Klug (p, q) icosadeltahedron with mean bond length ``l0``.
 
     The triangle with side G = p a + q b (a, b unit vectors of the triangular lattice
@@ -45,6 +45,11 @@ def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
     q : int, >= 0
     l0 : float, > 0
         Mean bond length after scaling, in units of the spring rest length.
+    flat : bool
+        Keep the points on the icosahedron's flat faces (not projected onto the sphere),
+        scaled so that the mean bond is ``l0``: for q = 0 every bond lies in one face and
+        has length ``l0`` exactly (a zero-energy polyhedron); for q > 0 bonds cross the
+        folds and are not all equal.
 
     Returns
     -------
@@ -80,6 +85,7 @@ def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
     keep = np.ones(len(pts), bool)
     keep[pairs.max(axis=1)] = False
     pts = pts[keep]
+    flat_pts = pts.copy()
     pts /= np.linalg.norm(pts, axis=1, keepdims=True)
     if len(pts) != 10 * T + 2:
         raise RuntimeError(
@@ -90,6 +96,9 @@ def regular(p: int, q: int = 0, l0: float = 1.0) -> Mesh:
     z = np.bincount(bonds.ravel(), minlength=len(pts))
     if len(bonds) != 30 * T or np.count_nonzero(z == 5) != 12 or np.any((z != 5) & (z != 6)):
         raise RuntimeError(f"hull triangulation of ({p},{q}) is not the lattice triangulation")
+    if flat:  # the same points and bonds on the flat faces
+        pts = flat_pts
     lengths = np.linalg.norm(pts[bonds[:, 1]] - pts[bonds[:, 0]], axis=1)
     pos = pts * (l0 / lengths.mean())
-    return Mesh(pos, bonds, tri, {"kind": "regular", "p": p, "q": q, "T": T, "l0": l0})
+    return Mesh(pos, bonds, tri, {"kind": "flatfaced" if flat else "regular", "p": p, "q": q,
+                                  "T": T, "l0": l0})

@@ -42,7 +42,7 @@ properties:
       type: object
       required: [kind]
       properties:
-        kind: {enum: [regular, amorphous, stressfree]}
+        kind: {enum: [regular, flatfaced, amorphous, stressfree]}
       allOf:
         - if: {properties: {kind: {const: regular}}}
           then:
@@ -52,6 +52,19 @@ properties:
               kind: {const: regular}
               p: {type: integer, minimum: 1, description: Caspar-Klug index p >= 1}
               q: {type: integer, minimum: 0, description: Caspar-Klug index q >= 0}
+        - if: {properties: {kind: {const: flatfaced}}}
+          then:
+            required: [p, q]
+            additionalProperties: false
+            properties:
+              kind: {const: flatfaced}
+              p: {type: integer, minimum: 1, description: Caspar-Klug index p >= 1}
+              q:
+                type: integer
+                minimum: 0
+                description: >-
+                  Caspar-Klug index q >= 0; the points stay on the icosahedron's flat faces
+                  (q = 0: every spring at rest length, a zero-energy polyhedron)
         - if: {properties: {kind: {const: amorphous}}}
           then:
             required: [n, seed]

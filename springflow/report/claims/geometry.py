@@ -126,6 +126,25 @@ def _path_readings(key, tol):
     return f
 
 
+def _flat_start_readings(key, tol):
+    """The claim's quantity along each relaxation path, and on the flat-faced twin of its
+    network (the same points on the icosahedron's faces: every spring at rest length for
+    q = 0, so it relaxes to itself)."""
+    paths = _path_readings(key, tol)
+
+    def f(p, c):
+        out = paths(p, c)
+        for r in get(p, PRODUCT)["networks"]:
+            net = r["network"]
+            if net.get("kind") == "flatfaced" and (net.get("p"), net.get("q")) == (
+                    c.network.get("p"), c.network.get("q")):
+                out.append(Reading(f"the flat-faced start {r['name']}, relaxed (max strain "
+                                   f"{r['max_strain']:.1e})", r[key], None, c.paper_value,
+                                   tol, "l0"))
+        return out
+    return f
+
+
 def stress_free_identity(p, c):
     """identity where the network is stress-free (every triangle equilateral, so every
     deficit is fixed by the triangles: pi/3 at a five-fold vertex, 0 elsewhere)."""
@@ -176,7 +195,7 @@ CLAIMS = [
           paper_value=paper(PRODUCT, "out_of_plane_7_0"), unit="l0",
           tolerance=Tolerance("abs", 0.03), product=PRODUCT,
           measure=_shape_value("out_of_plane_max"), network=REGULAR_7_0,
-          readings=_path_readings("out_of_plane_max", Tolerance("abs", 0.03)),
+          readings=_flat_start_readings("out_of_plane_max", Tolerance("abs", 0.03)),
           quote=("Quantitative measurement shows that the maximum deviation from the flat "
                  "triangle spanned by the red lines (the reference triangle) is as large as "
                  "$10\\%$ of the rest length of the spring."),

@@ -157,9 +157,22 @@ def _period_regularity_ratio(p, c):
         f"amorphous over regular, Gamma <= {SMALL_GAMMA:g}"
 
 
+FLAT = "flatfaced"
+"""The network kind of the flat-faced start (the same points on the icosahedron's faces)."""
+
+
+def _breathing(p, c, flat=False):
+    """The breathing rows of the claim's network, or of its flat-faced twin."""
+    rows = get(p, PRODUCT)["breathing"]
+    if flat:
+        return [r for r in rows if r["network"].get("kind") == FLAT
+                and (r["network"].get("p"), r["network"].get("q"))
+                == (c.network.get("p"), c.network.get("q"))]
+    return [r for r in rows if r["name"] == c.network_name]
+
+
 def _omega_g(p, c):
-    b = sorted(get(p, PRODUCT)["breathing"],
-               key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
+    b = sorted(_breathing(p, c), key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
     return (b[0]["omega_g"], None, f"{b[0]['name']}: highest peak of the R_g(t) spectrum, "
             f"radial start of {b[0]['amplitude']:g} l0") if b else (None, None, "")
 
@@ -167,7 +180,14 @@ def _omega_g(p, c):
 def _omega_g_readings(p, claim):
     out = []
     tol, unit, ref = claim.tolerance, claim.unit, claim.paper_value
-    rows = sorted(get(p, PRODUCT)["breathing"], key=lambda r: r["amplitude"])
+    for b in sorted(_breathing(p, claim, flat=True), key=lambda r: r["amplitude"]):
+        for key, what in (("omega_g", "R_g spectrum"), ("ek_line", "the E_K line itself"),
+                          ("omega_from_ek_spectrum", "E_K line / 2")):
+            if b.get(key) is not None:
+                out.append(Reading(f"flat-faced start ({b['name']}, every spring at rest "
+                                   f"length), {what}, radial amplitude {b['amplitude']:g}",
+                                   b[key], None, ref, tol, unit))
+    rows = sorted(_breathing(p, claim), key=lambda r: r["amplitude"])
     for b in rows:
         out.append(Reading(f"R_g spectrum, radial amplitude {b['amplitude']:g} l0",
                            b["omega_g"], None, ref, tol, unit))
