@@ -19,7 +19,7 @@ def _adjacent_segments(g: np.ndarray, grid: list[float]) -> list[slice]:
 
 
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None,
-                   dt_eq=None, gamma_c=None):
+                   dt_eq=None, gamma_c=None, family_ratio=None):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
     gs = fig.add_gridspec(2, 12)
@@ -96,9 +96,13 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                 censored_shown = True
         if censored_shown:
             ax.plot([], [], "v", color="0.4", mfc="none", label="no median within the window")
+        div = ((family_ratio or {}).get("family_gamma_c") or {}).get(fam)
+        if div is not None:
+            ax.axvline(div, color="k", ls="--", lw=0.9,
+                       label=rf"$\Gamma_c$ = {div:.3g} (where $\tau_c$ diverges)")
         gc = (gamma_c or {}).get(fam) or {}
         if gc.get("gamma_c") is not None:
-            ax.axvline(gc["gamma_c"], color="k", ls="--", lw=0.8,
+            ax.axvline(gc["gamma_c"], color="0.45", ls=":", lw=0.9,
                        label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
                              + (", upper bound)" if gc.get("upper_bound") else ")"))
         ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0$)",
@@ -109,7 +113,9 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                     "95% interval (replicas not collapsed within the window are censored; an "
                     "interval reaching the window's end is open). Open triangles at the "
                     "window's length: fewer than half collapsed, no median. Lines join only "
-                    "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c, the Γ at "
+                    "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c where τ_c(Γ) "
+                    "diverges (the paper's red lines: 1/τ_c extrapolated to zero per network, "
+                    "the mean over the family's size-matched networks); dotted: the Γ at "
                     "which half of the family's replicas collapse within the window.")
     if width == 4:
         plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)

@@ -224,7 +224,8 @@ def plot(result: dict):
 
     return plot_crumpling(result["_series"], result["collapse"], result["_snapshots"],
                           result["threshold"], result["_snap_run"], result.get("_triangles"),
-                          result.get("dt_equivalence"), result.get("gamma_c"))
+                          result.get("dt_equivalence"), result.get("gamma_c"),
+                          result.get("gamma_c_family_ratio"))
 
 REPLICA_ROWS = "collapse"
 """The rows whose replica counts the report shows beside the statistical claims."""
