@@ -23,7 +23,7 @@ RIGID = 6
 """The rigid-body modes (three translations, three rotations), never counted quartic."""
 C_GRID = np.logspace(-3, 3, 601)
 """The c values searched (k0/m per unit Gamma): the prediction is a step function of c."""
-ALPHA_GRID = np.linspace(0.5, 2.0, 61)
+ALPHA_GRID = np.linspace(0.1, 2.0, 77)
 """The exponents searched in the check."""
 SIGMAS = 2.0
 """A held-out case fits when its measured ratio is within this many standard errors."""
