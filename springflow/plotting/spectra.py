@@ -84,7 +84,7 @@ def plot_spectra(panels, table, breathing):
     ax.set_xticklabels([labels[n] for n in names], rotation=90, fontsize=6)
     ax.axhspan(1.3, 1.5, color="0.9", label="paper: 1.4 ± 0.1")
     ax.set(ylabel=r"period of $\omega_M$ ($\tau_0$)", title=r"$2\pi/\omega_M$ by network")
-    ax.legend(fontsize=6)
+    ax.legend(fontsize=6, ncol=4, loc="upper center")
     caption(ax, "The period 2π/ω_M of every network (x) and Γ (colour); shaded: the paper's "
                 "1.4 ± 0.1 τ0.")
     ax = last[1]
@@ -108,19 +108,23 @@ def plot_spectra(panels, table, breathing):
         if b.get("omega_from_ek_spectrum"):
             ax.plot(k, b["omega_from_ek_spectrum"], "x", color="C1",
                     label="E_K spectrum / 2" if k == 0 else None)
+        if b.get("ek_line"):
+            ax.plot(k, b["ek_line"], "+", color="C4", ms=7,
+                    label="E_K line itself" if k == 0 else None)
         for j, m in enumerate(b.get("hessian_radial_modes") or []):
             ax.plot(k + 0.15, m["omega"], "^", ms=3 + 4 * m["overlap"], color="C2",
                     label="modes most like a radial motion (size: overlap)"
                     if k == 0 and j == 0 else None)
     ax.set(yscale="log", ylabel=r"$\omega$ ($\tau_0^{-1}$)", xticks=range(len(breathing)),
-           xticklabels=[f"{networks.label(b['network'])}\n{b['amplitude']:g} ℓ0"
-                        for b in breathing],
            title="ω_g and modes")
+    ax.set_xticklabels([f"{networks.label(b['network'])}, {b['amplitude']:g} ℓ0"
+                        for b in breathing], rotation=90, fontsize=6)
     ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
     ax.legend(fontsize=6)
     caption(ax, "The readings of ω_g per breathing run (x): the measured R_g frequency (red), "
                 "the Rayleigh quotient of the radial displacement on the Hessian (open "
-                "square), half the E_K line (cross), the Hessian modes with the largest "
-                "overlap with a radial motion (triangles, size: overlap) and the lowest "
-                "Hessian frequencies (bars); dotted: the paper's 0.86.")
+                "square), half the E_K line (cross), the E_K line itself (plus), the "
+                "Hessian modes with the largest overlap with a radial motion (triangles, "
+                "size: overlap) and the lowest Hessian frequencies (bars); dotted: the "
+                "paper's 0.86.")
     return fig
