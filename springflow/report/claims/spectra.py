@@ -231,6 +231,7 @@ CLAIMS = [
           quote=("For comparison, $\\omega_M$ is much larger than the frequency of the global "
                  "breathing mode ($\\omega_g$)."),
           statistic="the smallest omega_M over the breathing-mode frequency (ratio above 1)",
+          network={"kind": "regular", "p": 7, "q": 0},
           depends_on=("omega_g",)),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
           "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_range,
