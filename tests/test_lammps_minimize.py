@@ -1,7 +1,13 @@
 import numpy as np
 import pytest
 
-from springflow.analysis.shape import angle_deficits, bond_strain, out_of_plane, spring_energy
+from springflow.analysis.shape import (
+    angle_deficits,
+    bond_strain,
+    out_of_plane,
+    residual_force_max,
+    spring_energy,
+)
 from springflow.lammps.runner import LammpsError, LammpsNotFound, find_lmp, run_lammps
 from springflow.mesh import amorphous, coordination, regular
 from springflow.relax import RelaxStrategy, minimize, relax
@@ -27,13 +33,11 @@ def test_net_force_stop_checked_on_the_written_positions(tmp_path):
     dl_c: measured from the written file's springs (independently of LAMMPS), the largest
     net force is below dl_c and equals LAMMPS's number, while the largest spring
     deformation, which that stop does not bound, is recorded beside it."""
-    from springflow.stages.relaxation import net_force_max
-
     m = regular(2, 1)
     x = m.positions * 1.02
     res = minimize(x, m.bonds, dl_c=1e-6, style="cg", workdir=tmp_path, criterion="net_force")
     assert res.stop == "fix halt: max|F_i|/k0 < dl_c"
-    f = net_force_max(res.positions, m.bonds)
+    f = residual_force_max(res.positions, m.bonds)
     assert f < 1e-6 and f == pytest.approx(res.max_force, rel=1e-6)
     assert res.max_dl == pytest.approx(np.abs(bond_strain(res.positions, m.bonds)).max(),
                                        rel=1e-6)

@@ -286,3 +286,10 @@ def duration_mean(times: np.ndarray, collapsed: np.ndarray, window: float) -> di
             "sem": sd / np.sqrt(n) if n > 1 else float("nan"),
             "replicas": int(n), "censored": int((~c).sum()), "complete": bool(c.all()),
             "window": float(window)}
+
+
+def deepest_reading(keys) -> str | None:
+    """The deepest threshold among the tau_c readings ``keys`` (the end of the collapse;
+    ``onset_to_end`` is not a threshold), or None."""
+    thresholds = [k for k in keys if k != "onset_to_end"]
+    return min(thresholds, key=float) if thresholds else None

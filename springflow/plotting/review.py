@@ -63,10 +63,11 @@ def figure_legends(fig) -> list:
     return out
 
 
-def overlapping_texts(fig, tolerance: float = 0.5) -> list[str]:
-    """Pairs of drawn texts whose boxes overlap by more than ``tolerance`` px each way."""
+def overlapping_texts(fig, tolerance: float = 0.5, texts=None) -> list[str]:
+    """Pairs of drawn texts (``texts``: :func:`drawn_texts`, if the caller has them) whose
+    boxes overlap by more than ``tolerance`` px each way."""
     out = []
-    for (wa, ta, ba), (wb, tb, bb) in itertools.combinations(drawn_texts(fig), 2):
+    for (wa, ta, ba), (wb, tb, bb) in itertools.combinations(texts or drawn_texts(fig), 2):
         w = min(ba.x1, bb.x1) - max(ba.x0, bb.x0)
         h = min(ba.y1, bb.y1) - max(ba.y0, bb.y0)
         if w > tolerance and h > tolerance:
@@ -74,9 +75,11 @@ def overlapping_texts(fig, tolerance: float = 0.5) -> list[str]:
     return out
 
 
-def legends_over_data(fig) -> list[str]:
-    """Legends (of an axes or of the figure) under which data points of any panel lie."""
-    fig.canvas.draw()
+def legends_over_data(fig, drawn: bool = False) -> list[str]:
+    """Legends (of an axes or of the figure) under which data points of any panel lie
+    (``drawn``: the figure is drawn in its final layout already)."""
+    if not drawn:
+        fig.canvas.draw()
     out = []
     panels = [ax for ax in fig.axes if ax.get_visible() and ax.name != "3d"]
     points = {id(ax): data_points(ax) for ax in panels}
@@ -129,17 +132,19 @@ def empty_panels(fig) -> list[str]:
     return out
 
 
-def internal_names(fig, names) -> list[str]:
-    """Drawn texts that name a network by its config name rather than its label."""
+def internal_names(fig, names, texts=None) -> list[str]:
+    """Drawn texts (``texts``: :func:`drawn_texts`, if the caller has them) that name a
+    network by its config name rather than its label."""
     pattern = re.compile(r"\b(" + "|".join(re.escape(n) for n in sorted(names, key=len,
                                                                        reverse=True)) + r")\b")
     if not names:
         return []
     return [f"{where} {text!r} names network {m.group(1)!r}"
-            for where, text, _ in drawn_texts(fig) if (m := pattern.search(text))]
+            for where, text, _ in (texts or drawn_texts(fig)) if (m := pattern.search(text))]
 
 
 def review(fig, network_names=()) -> list[str]:
     """Every fault of the kinds above that ``fig`` has (an empty list: none)."""
-    return (overlapping_texts(fig) + legends_over_data(fig) + empty_panels(fig)
-            + internal_names(fig, network_names))
+    texts = drawn_texts(fig)  # one draw for every check
+    return (overlapping_texts(fig, texts=texts) + legends_over_data(fig, drawn=True)
+            + empty_panels(fig) + internal_names(fig, network_names, texts=texts))

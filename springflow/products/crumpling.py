@@ -195,10 +195,8 @@ def measure(records: dict, options: dict) -> dict:
         gamma_c[fam] = {**cr.gamma_c_by_window(rows),
                         "networks": sorted({c["name"] for c in rows}),
                         "definition": definition(threshold)}
-    deepest = [k for k in keys if k != "onset_to_end"]
-    ratio = None if not deepest else cr.family_ratio(
-        collapse, min(deepest, key=float),
-        bootstrap=options.get("bootstrap", _C["bootstrap"]))
+    ratio = None if (end := cr.deepest_reading(keys)) is None else cr.family_ratio(
+        collapse, end, bootstrap=options.get("bootstrap", _C["bootstrap"]))
     g = options["snapshot_gamma"]
     snap_run = None if g is None else next(
         (r for r, *_ in series if abs(r["disturbance"]["gamma"] - g) < GAMMA_MATCH

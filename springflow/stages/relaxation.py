@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import costs, networks
-from ..analysis.shape import bond_strain, spring_energy
+from ..analysis.shape import bond_strain, residual_force_max, spring_energy
 from ..defaults import DEFAULTS, STRESS_FREE_STRAIN
 from ..integrity import write_manifest
 from ..io import remove_tree, sha256, write_json
@@ -76,17 +76,6 @@ def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: s
     return rows
 
 
-def net_force_max(x: np.ndarray, bonds: np.ndarray) -> float:
-    """The largest net spring force on a particle over k0 (unit springs), l0."""
-    d = x[bonds[:, 1]] - x[bonds[:, 0]]
-    length = np.linalg.norm(d, axis=1)
-    f = ((length - 1.0) / length)[:, None] * d
-    F = np.zeros_like(x)
-    np.add.at(F, bonds[:, 0], f)
-    np.add.at(F, bonds[:, 1], -f)
-    return float(np.linalg.norm(F, axis=1).max())
-
-
 def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
                      workdir: str, config: dict, thresholds: list[float],
                      lammps: dict | None = None, identity: dict | None = None) -> dict:
@@ -134,7 +123,7 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
            "criterion": criterion,
            "reached_dl_c": reached, "max_dl_lammps": max_dl,
            "max_strain": float(np.abs(bond_strain(x, mesh.bonds)).max()),
-           "max_net_force": net_force_max(x, mesh.bonds),
+           "max_net_force": residual_force_max(x, mesh.bonds),
            "residual_energy": spring_energy(x, mesh.bonds),
            "iterations": iterations, "stop": stop,
            "out_of_plane_max": None if oop is None else oop.max,

@@ -27,8 +27,9 @@ def _collapse(p, c):
 
 
 def _deepest(row: dict) -> str | None:
-    keys = [k for k in (row.get("tau_c_by_reading") or {}) if k != "onset_to_end"]
-    return min(keys, key=float) if keys else None
+    from ...analysis.crumpling import deepest_reading
+
+    return deepest_reading(row.get("tau_c_by_reading") or {})
 
 
 def _tau_c(p, c):
