@@ -35,17 +35,28 @@ scenes:
                               # Gamma_c ratio compares networks "of identical number of
                               # particles"), and the V = 200 pair of the prestress comparison
     networks: [amorphous_n492_s1, amorphous_n492_s2, amorphous_n672_s1, amorphous_n672_s2,
-               amorphous_n792_s1, amorphous_n792_s2, amorphous_n1092_s1, amorphous_n1092_s2,
                stressfree_n200, amorphous_n200_s1]
-    # 0.04 dropped: 0 of 60 replicas of every amorphous network collapsed at 0.04 and 0.06
-    # in the previous reference, the lowest collapsing Gamma is 0.08 (V = 200, 492), and no
-    # grid point is kept more than one step below it
+    # no grid point more than one step below the lowest Gamma at which any of 60 replicas
+    # collapsed in the previous reference: 0.08 for V = 200 and 492 (0.04 dropped: 0 of 60
+    # collapsed at 0.04 and 0.06 for every amorphous network)
     disturbance: {gamma: [0.06, 0.08, 0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18,
                           0.2]}
     replicas: 60
     duration: 2000.0
     dt: 0.04                   # from the energy budget; crumpling_dt checks it
     observables: {frames: 250.0}
+  crumpling_amorphous_large:  # the same for V >= 792: the lowest collapsing Gamma of 60
+                              # replicas was 0.1 (V = 792 and 1002), so the grid starts at 0.08
+    networks: [amorphous_n792_s1, amorphous_n792_s2, amorphous_n1092_s1, amorphous_n1092_s2]
+    disturbance: {kind: uniform, gamma: [0.08, 0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17,
+                                         0.18, 0.2]}
+    replicas: 60
+    seed: 5
+    duration: 2000.0
+    dt: 0.04
+    energy_tolerance: 1.0e-3
+    halt_below: 0.25
+    observables: {rg: 1.0, frames: 250.0}
   crumpling_family:
     disturbance: {gamma: [0.12, 0.13, 0.14, 0.15, 0.16, 0.18, 0.2]}
     replicas: 60
@@ -58,3 +69,5 @@ scenes:
   speeds_gaussian:
     disturbance: {mu: [0.01, 0.05, 0.1, 0.2]}
     replicas: 16
+crumpling:
+  scenes: [crumpling, crumpling_amorphous, crumpling_amorphous_large, crumpling_family]

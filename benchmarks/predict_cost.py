@@ -1,7 +1,7 @@
 """Predicted LAMMPS cost of a configuration's dynamics from its atom-steps.
 
     python benchmarks/predict_cost.py config.paper.yaml [atom_steps_per_second]
-        [--calibrate=RESULTS | --workflow=RUN] [--json=PATH]
+        [--calibrate=RESULTS | --workflow=RUN] [--collapse=CRUMPLING_JSON] [--json=PATH]
 
 The config is config.yaml with each given file merged onto it as ``snakemake
 --configfile`` merges (:func:`springflow.config.merged_config`); ``config.yaml`` alone
@@ -10,7 +10,10 @@ prices the default run. ``--calibrate=RESULTS`` also prices the relaxations from
 cost; others, the median per-particle cost of their kind and multi-start regime).
 ``--workflow=RUN`` prices the whole workflow (:func:`predict_workflow`) from a finished run
 in the directory RUN (its results/, Snakemake log and ``time.txt``), which also serves as
-the calibration. ``--json=PATH`` writes the prediction (seconds on 2 cores,
+the calibration. ``--collapse=CRUMPLING_JSON`` takes the collapse times that price
+halting and retiring crumpling jobs from that file (for example the shipped reference's 60-replica
+``reference/paper-fidelity/products/crumpling.json``) instead of the calibration run's.
+``--json=PATH`` writes the prediction (seconds on 2 cores,
 ``total_seconds_2cores``: the whole workflow with ``--workflow``) for
 :mod:`springflow.reference`'s provenance.
 
@@ -32,6 +35,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))  # workflow_share
 
 from springflow import networks  # noqa: E402
 from springflow.config import merged_config  # noqa: E402
+from springflow.defaults import DEFAULTS  # noqa: E402
 from springflow.scenes import scene_cases  # noqa: E402
 
 
@@ -49,9 +53,10 @@ def atom_steps(cfg: dict, collapse: list[dict] | None = None) -> list[dict]:
             for case, dist in scene_cases(sc).items():
                 frac = 1.0
                 if collapse is not None and sc.get("halt_below") and "gamma" in dist:
-                    frac = expected_halt_fraction(collapse, networks.family(spec),
-                                                  dist["gamma"], sc["replicas"],
-                                                  sc["duration"], f"{sc['halt_below']:g}")
+                    frac = expected_halt_fraction(
+                        collapse, networks.family(spec), dist["gamma"], sc["replicas"],
+                        sc["duration"], f"{sc['halt_below']:g}",
+                        float(sc.get("retire_every", DEFAULTS["scene"]["retire_every"])))
                 rows.append({"scene": name, "network": net, "case": case,
                              "atom_steps": V * sc["replicas"] * steps * frac,
                              "upper_bound_atom_steps": V * sc["replicas"] * steps,
@@ -60,9 +65,13 @@ def atom_steps(cfg: dict, collapse: list[dict] | None = None) -> list[dict]:
 
 
 def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, replicas: int,
-                           window: float, threshold: str) -> float:
-    """Expected fraction of its window a halting crumpling job runs: it stops when the last
-    of its ``replicas`` crosses the halt threshold, E[min(max_i tau_i, window)] / window,
+                           window: float, threshold: str, retire_every: float = 0.0) -> float:
+    """Expected fraction of its window's atom-steps a halting crumpling job runs.
+
+    With retirement (``retire_every`` > 0, lammps_inputs/in.retire) each replica runs until
+    the first check after its own crossing, E[min(tau_i + retire_every / 2, window)] /
+    window. Without, the job stops when the last of its ``replicas`` crosses the halt
+    threshold, E[min(max_i tau_i, window)] / window,
     with tau_i drawn from the calibration run's collapse times of the same family at the
     nearest Gamma at or below ``gamma`` (pooled over its networks; slower, so conservative),
     replicas censored there counted as never crossing. 1 where nothing is known."""
@@ -81,6 +90,9 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
             times += list(rd["times"])
             ok += [not x for x in rd["censored"]]
     t, ok = np.asarray(times, float), np.asarray(ok, bool)
+    if retire_every > 0:
+        return float((np.minimum(t[ok] + retire_every / 2, window).sum()
+                      + window * (~ok).sum()) / (len(t) * window))
     grid = np.linspace(0.0, window, 2001)
     cdf = (t[ok][None, :] <= grid[:, None]).sum(axis=1) / len(t)  # censored: never
     survive = 1.0 - cdf ** replicas  # P(the last replica has not crossed by t)
@@ -207,15 +219,16 @@ def product_scenes(cfg: dict, rule: str) -> list[str]:
 
 
 def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
-                     collapse: list[dict] | None) -> dict:
+                     collapse: list[dict] | None, loop_rate: float | None = None) -> dict:
     """Wall seconds of the whole workflow of ``cfg`` on the machine of an earlier, finished
     run of ``cal_cfg`` in ``run_dir`` (its results/, Snakemake log and, if present,
     ``time.txt`` of ``/usr/bin/time -v``), every stage priced from what that run measured:
 
-    - NVE jobs: atom-steps (halting priced) at the run's own loop rate (atom-steps per
-      loop-second of its NVE jobs, which ran as the workflow runs them: two at once, with
-      observables), plus a cost outside the loop linear in the job's atoms (least squares
-      over the run's NVE jobs: start-up, data file, outputs);
+    - NVE jobs: atom-steps (halting and retirement priced) at the run's own loop rate
+      (atom-steps per loop-second of its NVE jobs, which ran as the workflow runs them: two
+      at once, with observables) or ``loop_rate`` where given, plus a cost outside the
+      loop linear in the job's atoms (least squares over the run's NVE jobs: start-up, data
+      file, outputs);
     - relaxations: :func:`predict_relaxations`; stress-free methods: their CPU budget times
       the run's measured wall over budget;
     - builds, modes, numerics: the run's mean job wall times the config's job count (scaled
@@ -234,7 +247,7 @@ def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
     log = max(logs, key=lambda f: sum(n for n, _ in rule_wall(f).values()))
     walls = rule_wall(log)
     jobs = nve_jobs_measured(results)
-    rate = sum(j["atom_steps"] for j in jobs) / sum(j["loop"] for j in jobs)
+    rate = loop_rate or sum(j["atom_steps"] for j in jobs) / sum(j["loop"] for j in jobs)
     A = np.array([[1.0, j["atoms"]] for j in jobs])
     out_loop = np.array([j["wall"] - j["loop"] for j in jobs])
     (a, b), *_ = np.linalg.lstsq(A, out_loop, rcond=None)
@@ -325,7 +338,7 @@ def _log_span(log: Path) -> float:
 
 
 if __name__ == "__main__":
-    opts = ("--calibrate=", "--json=", "--workflow=")
+    opts = ("--calibrate=", "--json=", "--workflow=", "--collapse=")
     args = [a for a in sys.argv[1:] if not a.startswith(opts)]
     cal = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--calibrate=")]
     wf = [Path(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--workflow=")]
@@ -341,15 +354,19 @@ if __name__ == "__main__":
     else:
         res = json.loads((ROOT / "benchmarks/results.json").read_text())
         rate = min(res["throughput"], key=lambda r: abs(r["V"] - 1002))["lammps_atom_steps_per_s"]
-    collapse = None
-    if cal and (Path(cal[0]) / "figures" / "crumpling.json").is_file():
-        collapse = json.loads((Path(cal[0]) / "figures" / "crumpling.json").read_text())[
-            "collapse"]
+    collapse, col_src = None, None
+    col = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--collapse=")]
+    if col:
+        col_src = Path(col[0])
+    elif cal and (Path(cal[0]) / "figures" / "crumpling.json").is_file():
+        col_src = Path(cal[0]) / "figures" / "crumpling.json"
+    if col_src is not None:
+        collapse = json.loads(col_src.read_text())["collapse"]
     rows = atom_steps(cfg, collapse)
     total = sum(r["atom_steps"] for r in rows)
     upper = sum(r["upper_bound_atom_steps"] for r in rows)
     if collapse is not None:
-        print(f"halting crumpling jobs priced from {cal[0]}/figures/crumpling.json: "
+        print(f"halting crumpling jobs priced from {col_src}: "
               f"{total:.3g} of {upper:.3g} atom-steps (upper bound {upper / rate / 7200:.2f} h "
               "on 2 cores)")
     print(f"{len(rows)} NVE jobs, {total:.3g} atom-steps; at {rate:.3g} atom-steps/s per "
@@ -390,7 +407,9 @@ if __name__ == "__main__":
             raise SystemExit(f"--workflow={wf[0]}: no results/configs/*.yaml (the config "
                              "the run validated)")
         cal_cfg = yaml.safe_load(cfgs[-1].read_text())
-        w = predict_workflow(cfg, cal_cfg, wf[0], collapse)
+        # a rate given on the command line (the loop rate of an earlier run of this config,
+        # whose jobs are larger than the calibration run's) replaces the run's own
+        w = predict_workflow(cfg, cal_cfg, wf[0], collapse, rate if len(args) > 1 else None)
         print(f"\nthe whole workflow, priced from the run in {wf[0]} (concurrency "
               f"{w['concurrency']:.2f}, NVE loops at {w['workflow_rate_atom_steps_per_s']:.3g} "
               "atom-steps/s per core):")

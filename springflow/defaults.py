@@ -26,7 +26,7 @@ DEFAULTS: dict[str, dict] = {
     },
     # every scene (under scenes.<name>)
     "scene": {"seed": 1, "remove_momentum": False, "velocity_log_per_decade": 0,
-              "residual_fraction": 1.0e-3},
+              "residual_fraction": 1.0e-3, "retire_every": 10.0},
     "integrator": {"error_coefficient": 0.08},
     "stress_free_search": {"max_seeds": 24, "cpu_budget_s": 300.0},
     "stress_free_study": {"methods": {}, "method_sizes": [], "cpu_budget_s": 60.0},

@@ -61,10 +61,13 @@ class Run(Record):
         return path
 
     def _vector(self, key: str):
+        """(t, values) of a per-replica file, each retired replica's rows after its
+        retirement NaN (:func:`springflow.dynamics.retirement.mask_retired`)."""
+        from .dynamics.retirement import mask_retired
         from .lammps.outputs import read_ave_time_vector
 
         steps, v = read_ave_time_vector(self._checked(self["files"][key]))
-        return steps * self["dt"], v
+        return steps * self["dt"], mask_retired(steps, v, self.get("retired_at_step"))
 
     def energies(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(t (T,), E_K (T, R), E_P (T, R)): per-replica kinetic and spring energy."""
@@ -79,7 +82,7 @@ class Run(Record):
         return t, ek[:, replica]
 
     def rg(self) -> tuple[np.ndarray, np.ndarray]:
-        """(t (T,), R_g (T, R)) per replica, l0."""
+        """(t (T,), R_g (T, R)) per replica, l0 (NaN after a replica's retirement)."""
         if "rg" not in self._series:
             t, v = self._vector("rg")
             self._series["rg"] = (t, v[:, :, 0])

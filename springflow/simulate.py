@@ -26,6 +26,7 @@ import numpy as np
 from .analysis.energy import relative_energy_error
 from .costs import lammps_timeout
 from .defaults import DEFAULTS
+from .dynamics import retirement
 from .dynamics.ensemble import Ensemble
 from .dynamics.start import (  # noqa: F401 - re-exported: the NVE run's records
     BASIN_TOLERANCE,
@@ -64,6 +65,8 @@ class NVEResult:
         with ``energies``, over every replica's own energy series), E_min the energy of
         the relaxed minimum (``minimum_energy`` per replica)
     disturbance_energy : (R,) each replica's start energy above E_min, k0 l0^2
+    retired_at_step : with retirement, per replica the step after which it was retired
+        (None: integrated to the end)
     basin : ``min_ep_above_minimum`` (per replica, from the per-replica energies; None
         without them), ``min_ep_above_minimum_total`` (thermo rows), ``left_basin``
     speeds : with the ``speeds`` observable, ``speed_width`` and ``speeds_initial`` (the
@@ -84,6 +87,7 @@ class NVEResult:
     loop_seconds: float
     steps: int
     halted: bool = False
+    retired_at_step: list | None = None
     disturbance_energy: np.ndarray | None = None
     basin: dict = field(default_factory=dict)
     speeds: dict = field(default_factory=dict)
@@ -91,9 +95,10 @@ class NVEResult:
 
 
 def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
-              label: str = "") -> bool:
-    """Whether a run was stopped by its ``fix halt``; a run that ended early otherwise, or
-    halted without being asked to, is an error.
+              label: str = "", all_retired: bool = False) -> bool:
+    """Whether a run was stopped by its ``fix halt`` or ended with every replica retired
+    (``all_retired``); a run that ended early otherwise, or halted without being asked
+    to, is an error.
 
     Raises
     ------
@@ -102,10 +107,10 @@ def check_end(log_text: str, last_step: int, steps: int, halt_asked: bool,
     fired = halt_fired(log_text)
     if fired and not halt_asked:
         raise LammpsError(f"NVE run {label}: fix halt fired although the run set no halt")
-    if last_step < steps and not fired:
+    if last_step < steps and not (fired or all_retired):
         raise LammpsError(f"NVE run {label}: the log ends at step {last_step} of {steps} "
                           "without fix halt (LAMMPS stopped early or its log is cut)")
-    return fired
+    return fired or (all_retired and last_step < steps)
 
 
 @dataclass(frozen=True)
@@ -121,6 +126,10 @@ class NVERun:
         absent names are not computed, stored or dumped at all
     velocity_log_per_decade : > 0 dumps velocities log-spaced in time instead
     halt_rg : > 0 stops the run once every replica's R_g is below it (l0)
+    retire_rg : > 0 retires each replica once its R_g is below it (l0): checked every
+        ``segment_steps`` steps (a multiple of the ``rg`` cadence), a retired replica's
+        bonds are deleted, its velocities zeroed and its atoms leave the integrator
+        (``lammps_inputs/in.retire``); its series are masked after its retirement step
     progress_every : thermo cadence, steps (default: 1% of the run)
     energy_tolerance : raise :class:`EnergyConservationError` if the relative energy
         error exceeds it (message names ``label``, dt and the error)
@@ -146,6 +155,8 @@ class NVERun:
     observables: dict[str, int] | None = None
     velocity_log_per_decade: int = 0
     halt_rg: float = 0.0
+    retire_rg: float = 0.0
+    segment_steps: int | None = None
     progress_every: int | None = None
     energy_tolerance: float | None = None
     label: str = ""
@@ -183,6 +194,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         raise ValueError(f"run_nve: {exc}") from None
     dt, steps, observables = spec.dt, spec.steps, spec.observables
     label, minimum_energy, halt_rg = spec.label, spec.minimum_energy, spec.halt_rg
+    retire_rg = float(spec.retire_rg or 0.0)
     k0, l0, bond_types = spec.k0, spec.l0, spec.bond_types
     velocity_log_per_decade = spec.velocity_log_per_decade
     obs = dict(observables or {})
@@ -197,6 +209,10 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         if not isinstance(v, int) or v < 1:
             raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
                              f"got {v!r}")
+    segment = 0
+    if retire_rg > 0:
+        segment = retirement.segment_steps(spec.segment_steps or max(1, steps // 100),
+                                           obs.get("rg", 0), steps)
     dist = disturbance_energies(ensemble, minimum_energy, k0, l0, bond_types)
     if spec.releasable_energy is not None:
         check_residual(spec.releasable_energy, float(dist.min()), spec.residual_fraction,
@@ -217,6 +233,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
         "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
         "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
+        "retire_rg": repr(retire_rg), "segment_steps": segment or 1000,
         "speeds_cadence": obs.get("speeds", 0) if not velocity_log_per_decade else 0,
         "speeds_log": velocity_log_per_decade if "speeds" in obs else 0,
     }
@@ -233,7 +250,9 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:
         raise LammpsError(f"NVE run {label}: {exc} (the integration blew up)", run.log) from exc
-    th = blocks[-1]
+    if not retire_rg:
+        blocks = blocks[-1:]
+    th = {k: np.concatenate([b[k] for b in blocks]) for k in blocks[0]}
     E = th["TotEng"]
     e_min_total = ensemble.replicas * minimum_energy
     err = relative_energy_error(E, e_min_total) if E[0] != e_min_total else float("nan")
@@ -245,18 +264,30 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         if not p.is_file():
             raise LammpsError(f"NVE run {label}: expected output {p.name} is missing", run.log)
         files[k] = str(p)
+    retired, pe, done = None, th["PotEng"], False
+    if retire_rg:
+        try:
+            retired, err, pe = retirement.read_back(
+                run.log_text, files["rg"], retire_rg, steps, ensemble.molecules, blocks,
+                dist, minimum_energy)
+        except ValueError as exc:
+            raise LammpsError(f"NVE run {label}: {exc}", run.log) from exc
+        done = all(r is not None for r in retired)
+    halted = check_end(run.log_text, int(th["Step"][-1]), steps, halt_rg > 0, label, done)
     ev = None
     if "energies" in files:
-        _, ev = read_ave_time_vector(files["energies"])
+        es, ev = read_ave_time_vector(files["energies"])
+        ev = retirement.mask_retired(es, ev, retired)
         Er = ev[:, :, 0] + ev[:, :, 1]
-        err = max(err, relative_energy_error(Er, minimum_energy))
-    halted = check_end(run.log_text, int(th["Step"][-1]), steps, halt_rg > 0, label)
+        per = np.abs(Er - Er[0]) / np.abs(Er[0] - minimum_energy)
+        err = max(err, float(np.nanmax(per)))
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,
-                    loop_seconds=loop_time(run.log_text), steps=int(th["Step"][-1]),
-                    halted=halted, disturbance_energy=dist,
-                    basin=basin_record(th["PotEng"], None if ev is None else ev[:, :, 1],
+                    loop_seconds=loop_time(run.log_text, every=bool(retire_rg)),
+                    steps=int(th["Step"][-1]), halted=halted, retired_at_step=retired,
+                    disturbance_energy=dist,
+                    basin=basin_record(pe, None if ev is None else ev[:, :, 1],
                                        minimum_energy, dist),
                     speeds=initial_speeds(ensemble, width) if "speeds" in obs else {})
     if spec.energy_tolerance is not None and not err <= spec.energy_tolerance:

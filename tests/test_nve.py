@@ -120,3 +120,77 @@ def test_truncated_outputs_detected(tmp_path, relaxed):
     d.write_text(text[: len(text) - 300])
     with pytest.raises(ValueError, match="truncated or corrupt"):
         list(iter_velocities(res.data, d, dt=0.01))
+
+
+def test_retired_replicas_leave_every_other_trajectory_unchanged(tmp_path, relaxed):
+    """Retirement (lammps_inputs/in.retire) changes nothing before a replica's own
+    retirement: per-replica R_g and energies equal those of the run without it, to
+    round-off; a retired replica's bonds are gone (E_P = 0), its atoms frozen, and it is
+    retired within one segment of crossing the threshold."""
+    from springflow.dynamics.retirement import mask_retired
+
+    m, x = relaxed
+    R = float(np.sqrt(np.mean(np.sum((x - x.mean(0)) ** 2, axis=1))))
+    ens = build_ensemble(x, m.bonds, {"kind": "uniform", "gamma": 0.25}, replicas=6, seed=3)
+    obs = {"energies": 20, "rg": 20, "frames": 200}
+    kw = dict(dt=0.02, steps=20000, observables=obs, halt_rg=0.5 * R)
+    plain = run_nve(ens, workdir=tmp_path / "plain", **kw)
+    ret = run_nve(ens, workdir=tmp_path / "retire", retire_rg=0.5 * R, segment_steps=200, **kw)
+    at = ret.retired_at_step
+    assert all(s is not None for s in at) and len(set(at)) >= 2, at
+    sp, gp = read_ave_time_vector(plain.files["rg"])
+    sr, gr = read_ave_time_vector(ret.files["rg"])
+    _, ep = read_ave_time_vector(plain.files["energies"])
+    _, er = read_ave_time_vector(ret.files["energies"])
+    for r, s in enumerate(at):
+        upto = sr <= s
+        np.testing.assert_array_equal(sp[: upto.sum()], sr[upto])
+        np.testing.assert_allclose(gr[upto, r], gp[: upto.sum(), r], rtol=1e-13, atol=0)
+        np.testing.assert_allclose(er[upto, r], ep[: upto.sum(), r], rtol=1e-13, atol=1e-15)
+        after = sr > s
+        assert np.all(er[after, r] == 0.0)  # E_K and E_P: velocities zeroed, bonds deleted
+        crossed = sr[np.argmax(gr[:, r, 0] < 0.5 * R)]
+        assert 0 <= s - crossed < 200
+    masked = mask_retired(sr, gr, at)
+    assert np.isnan(masked[sr > max(at)]).all() and not np.isnan(masked[0]).any()
+    # the frames (read from the dump text) keep every atom; a retired replica's atoms
+    # no longer move
+    frames, lines = [], open(ret.files["frames"]).read().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("ITEM: TIMESTEP"):
+            n = int(lines[i + 3])
+            rows = np.array([r.split() for r in lines[i + 9:i + 9 + n]], float)
+            frames.append((int(lines[i + 1]), rows))
+    assert all(len(p) == len(ens.positions) for _, p in frames)
+    first = min(at)
+    mine = [p[p[:, 1] == at.index(first) + 1][:, 3:] for s, p in frames if s > first]
+    assert len(mine) >= 2 and all(np.array_equal(mine[0], q) for q in mine[1:])
+    assert ret.max_rel_energy_error < 1e-3 and ret.halted
+    assert ret.loop_seconds > 0
+
+
+def test_retirement_records_are_checked_against_the_log():
+    """The retirements inferred from the R_g file must be those LAMMPS printed; without
+    any retirement the segment energy error is the whole-run one."""
+    from springflow.analysis.energy import relative_energy_error
+    from springflow.dynamics import retirement as rt
+
+    steps = np.array([0, 100, 200, 300])
+    rg = np.array([[2.0, 2.0], [1.0, 2.0], [0.5, 1.5], [0.4, 0.9]])
+    log = "SPRINGFLOW_RETIRE step 200 atoms 10\nSPRINGFLOW_RETIRE step 300 atoms 10\n"
+    assert rt.retirement_steps(steps, rg, 1.0, [200, 300], np.array([10, 10]), log) \
+        == [200, 300]
+    with pytest.raises(ValueError, match="LAMMPS printed"):
+        rt.retirement_steps(steps, rg, 1.0, [200, 300], np.array([10, 12]), log)
+    E = np.array([5.0, 5.01, 4.99])
+    blocks = [{"Step": np.array([0, 10, 20]), "TotEng": E}]
+    assert rt.energy_error(blocks, [None, None], np.array([1.0, 2.0]), 1.0) == \
+        pytest.approx(relative_energy_error(E, 2.0))
+    # replica 0 (start energy 1 + minimum 1) retired at step 20: the next segment's total
+    # is what replica 1 alone holds
+    blocks.append({"Step": np.array([20, 30]), "TotEng": np.array([3.0, 3.02])})
+    assert rt.energy_error(blocks, [20, None], np.array([1.0, 2.0]), 1.0) == \
+        pytest.approx(0.02 / 2.0)
+    assert rt.segment_steps(250, 100, 10000) == 300
+    with pytest.raises(ValueError, match="rg observable"):
+        rt.segment_steps(250, 0, 10000)

@@ -74,7 +74,8 @@ def basin_record(pe_total: np.ndarray, ep: np.ndarray | None, minimum_energy: fl
 
     R = len(disturbance)
     scale = BASIN_TOLERANCE * max(minimum_energy, float(np.min(disturbance)))
-    per = None if ep is None else above_minimum(ep, minimum_energy).min(axis=0).tolist()
+    # np.nanmin: a retired replica's rows after its retirement are NaN
+    per = None if ep is None else np.nanmin(above_minimum(ep, minimum_energy), axis=0).tolist()
     total = float(np.min(above_minimum(pe_total, R * minimum_energy)))
     left = (min(per) < -scale) if per is not None else total < -R * scale
     return {"min_ep_above_minimum": per, "min_ep_above_minimum_total": total,

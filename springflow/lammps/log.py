@@ -66,12 +66,14 @@ def halt_fired(log_text: str) -> bool:
     return HALT.search(log_text) is not None
 
 
-def loop_time(log_text: str) -> float:
-    """The "Loop time of" of a LAMMPS log, s (nan without one)."""
-    for line in log_text.splitlines():
-        if line.startswith("Loop time of"):
-            return float(line.split()[3])
-    return float("nan")
+def loop_time(log_text: str, every: bool = False) -> float:
+    """The first "Loop time of" of a LAMMPS log, or with ``every`` their sum (a run in
+    segments), s (nan without one)."""
+    times = [float(line.split()[3]) for line in log_text.splitlines()
+             if line.startswith("Loop time of")]
+    if not times:
+        return float("nan")
+    return float(sum(times)) if every else times[0]
 
 
 class ProgressReporter:

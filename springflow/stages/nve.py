@@ -33,12 +33,16 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
     from ..simulate import NVERun
 
     halt, thermo = scene.get("halt_below"), scene.get("thermo_every")
+    retire = float(scene.get("retire_every") or 0.0)
     return NVERun(
         dt=dt, steps=int(round(float(scene["duration"]) / dt)), workdir=workdir,
         observables={k: cadence_steps(v, dt) for k, v in (scene.get("observables")
                                                           or {}).items()},
         velocity_log_per_decade=int(scene["velocity_log_per_decade"]),
         halt_rg=float(np.sqrt(halt) * start.R) if halt else 0.0,
+        # a replica below the halt threshold is retired (in.retire) every retire_every
+        retire_rg=float(np.sqrt(halt) * start.R) if halt and retire else 0.0,
+        segment_steps=cadence_steps(retire, dt) if halt and retire else None,
         progress_every=cadence_steps(thermo, dt) if thermo else None,
         energy_tolerance=float(scene["energy_tolerance"]), label=label,
         executable=lammps.get("executable"), nprocs=int(lammps.get("nprocs", 1)),
@@ -92,6 +96,11 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     residual = "ok" if releasable is not None else \
         "not checked: the relax record has no releasable_energy"
     halt, steps = scene.get("halt_below"), run.steps
+    # atom-steps integrated: a retired replica's atoms stop at its retirement
+    sizes = np.bincount(np.asarray(ens.molecules) - 1)
+    integrated = int(sum(int(n) * (res.steps if s is None else min(s, res.steps))
+                         for n, s in zip(sizes, res.retired_at_step or [None] * len(sizes),
+                                         strict=True)))
     rec = {
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": start.V, "E": int(len(relaxed.bonds)),
@@ -99,6 +108,9 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "remove_momentum": proto,
         "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
         "R": start.R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
+        "retired_at_step": res.retired_at_step,
+        "retired_replicas": None if res.retired_at_step is None else
+        sum(s is not None for s in res.retired_at_step),
         "omega_max": start.omega_max, "dt_limit": dt_limit(start.omega_max),
         "predicted_energy_error": predicted_error(dt, start.omega_max, c),
         "dt_from_budget": from_budget,
@@ -132,8 +144,9 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "provenance": {**provenance(config, res.lammps_version),
                        "lammps_command": portable_command(res.command),
                        "wall_seconds": res.wall_seconds, "loop_seconds": res.loop_seconds,
-                       "atom_steps_per_second": ens.positions.shape[0] * res.steps
-                       / res.loop_seconds if res.loop_seconds > 0 else None,
+                       "atom_steps_per_second": integrated / res.loop_seconds
+                       if res.loop_seconds > 0 else None,
+                       "atom_steps": integrated,
                        "relaxation": rel(relax_json)},
     }
     write_json(out_json, rec)

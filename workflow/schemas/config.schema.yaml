@@ -304,6 +304,15 @@ properties:
           exclusiveMinimum: 0
           exclusiveMaximum: 1
           description: stop once every replica's R_g^2/R^2 is below this (crumpled)
+        retire_every:
+          type: number
+          minimum: 0
+          default: 10.0
+          description: >-
+            with halt_below: every this many tau0 (rounded up to the rg cadence), each
+            replica already below halt_below stops costing (its bonds deleted, its atoms out
+            of the integrator; lammps_inputs/in.retire); its series end there. 0: no
+            retirement (every replica runs until the last has collapsed)
         thermo_every:
           type: number
           exclusiveMinimum: 0
