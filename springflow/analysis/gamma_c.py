@@ -271,13 +271,19 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
     dnm = family_value([point[k] for k in fam[denominator]])
     ratio = _ratio(num, dnm)
     boots = np.empty(bootstrap)
+    fam_boots = {f: np.empty(bootstrap) for f in fam}
     for b in range(bootstrap):
         vals = {}
         for f, ks in fam.items():
             pick = [ks[i] for i in rng.integers(0, len(ks), len(ks))]
-            vals[f] = family_value([resampled(k) for k in pick])
+            vals[f] = fam_boots[f][b] = family_value([resampled(k) for k in pick])
         boots[b] = _ratio(vals[numerator], vals[denominator])
     ok = boots[np.isfinite(boots)]
+    # each family's Gamma_c interval from the same resamples (the critical strains read it)
+    out["family_interval"] = {
+        f: [float(x) for x in np.percentile(v[np.isfinite(v)], [2.5, 97.5])]
+        if np.isfinite(v).sum() >= 0.9 * bootstrap else None for f, v in fam_boots.items()}
+    out["bootstrap_failed_fraction"] = float(1 - len(ok) / bootstrap)
     low, high = (float(v) for v in np.percentile(ok, [2.5, 97.5])) \
         if len(ok) >= 0.9 * bootstrap else (None, None)
     pairs = []

@@ -97,6 +97,34 @@ def speed_relaxation(universe, bins: int = 60, late_frames: int = 5) -> dict:
                                       np.array(h.results.mean_v2), late_frames)
 
 
+THINNING = (0.5, 0.25)
+"""The fractions of the sampled speeds the completion time is measured again on
+(binomial thinning of every histogram: as if fewer replicas had run)."""
+
+
+def thinned_completion(times: np.ndarray, counts: np.ndarray, edges: np.ndarray,
+                       fractions=THINNING, seed: int = 0, late_frames: int = 5) -> dict:
+    """The completion time on histograms keeping each counted speed with probability f:
+    {f: time} for f in ``fractions``. Independent particles thinned binomially are exactly
+    a smaller sample; the completion time is stable across replica counts when these agree
+    with the full one."""
+    rng = np.random.default_rng(seed)
+    c = np.asarray(counts, float)
+    cen = 0.5 * (edges[1:] + edges[:-1])
+    w = np.diff(edges)
+    out = {}
+    for f in fractions:
+        k = rng.binomial(c.astype(np.int64), f).astype(float)
+        n = k.sum(axis=1)
+        dens = k[:, :-1] / (n[:, None] * w[None, :])
+        late = slice(len(times) - late_frames, None)
+        A, vp = spd.fit_maxwell_boltzmann(cen, k[late, :-1].sum(axis=0) / (n[late].sum() * w))
+        f0 = spd.maxwell_boltzmann(cen, A, vp)
+        df = np.array([spd.delta_f(d, f0, w) for d in dens])
+        out[f"{f:g}"] = spd.completion_time(times, df)
+    return out
+
+
 def relaxation_from_histograms(times: np.ndarray, counts: np.ndarray, edges: np.ndarray,
                                mean_v2: np.ndarray, late_frames: int = 5) -> dict:
     """delta_f(t), the Maxwell--Boltzmann fit and the goodness-of-fit readings from speed
@@ -112,7 +140,8 @@ def relaxation_from_histograms(times: np.ndarray, counts: np.ndarray, edges: np.
     -------
     dict with times (tau0), delta_f, v_p and A of the fit, bin centres, f0, the first and
     the late density, relaxation_time (tau0), v_p_equipartition = sqrt(2 <v^2> / 3) of the
-    late frames, the chi-square p-values, gof_time and noise_floor_time.
+    late frames, the chi-square p-values, gof_time, noise_floor_time, completion_time and
+    the completion time on thinned histograms (:func:`thinned_completion`).
     """
     times = np.asarray(times, float)
     counts = np.asarray(counts, float)
@@ -133,6 +162,9 @@ def relaxation_from_histograms(times: np.ndarray, counts: np.ndarray, edges: np.
     return {"times": times, "delta_f": df, "v_p": vp, "A": A, "centres": c,
             "f0": f0, "f_first": dens[0], "f_last": f_last,
             "relaxation_time": spd.relaxation_time(times, df),
+            "completion_time": spd.completion_time(times, df),
+            "completion_time_thinned": thinned_completion(times, counts, edges,
+                                                          late_frames=late_frames),
             "chi2_p_values": pvals, "chi2_dof": [d for _, _, d in tests],
             "gof_time": spd.gof_time(times, pvals, GOF_ALPHA),
             "noise_floor_time": spd.noise_floor_time(times, df),

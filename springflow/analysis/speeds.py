@@ -42,11 +42,34 @@ def relaxation_time(t: np.ndarray, df: np.ndarray, floor: float | None = None) -
     ``floor`` defaults to the median of the last quarter of the series (the sampling-noise
     level of an equilibrated histogram). Linear interpolation between samples.
     """
+    return time_to_remaining(t, df, 1 / np.e, floor)
+
+
+COMPLETION_REMAINING = 0.05
+"""The completion time: 95% of the excess delta_f(0) - floor relaxed."""
+
+
+def completion_time(t: np.ndarray, df: np.ndarray, remaining: float = COMPLETION_REMAINING,
+                    floor: float | None = None) -> float:
+    """The time the relaxation is complete: the first time the excess delta_f - floor is
+    at most ``remaining`` of its start (tau0).
+
+    Measured from the floor, not against it: a noisier histogram (fewer replicas, smaller
+    V) raises the floor, which moves a "reaches the noise floor" time, but not the time by
+    which 95% of the excess has gone, as long as the noise is below 5% of that excess.
+    """
+    return time_to_remaining(t, df, remaining, floor)
+
+
+def time_to_remaining(t: np.ndarray, df: np.ndarray, remaining: float,
+                      floor: float | None = None) -> float:
+    """The first time delta_f(t) falls to floor + remaining x (delta_f(0) - floor), linearly
+    interpolated (nan if it never does)."""
     t = np.asarray(t, float)
     df = np.asarray(df, float)
     if floor is None:
         floor = float(np.median(df[-max(1, len(df) // 4):]))
-    target = floor + (df[0] - floor) / np.e
+    target = floor + (df[0] - floor) * remaining
     idx = np.flatnonzero(df <= target)
     if len(idx) == 0:
         return float("nan")

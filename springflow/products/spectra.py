@@ -113,6 +113,8 @@ def breathing_row(run, modes: dict) -> dict:
     return {"network": net_spec(run), "name": run["network"]["name"],
             "amplitude": run["disturbance"]["amplitude"],
             "omega_g": float(spec.omega[np.argmax(spec.amplitude)]),
+            # the spectrum's line spacing 2 pi / T: the resolution of omega_g
+            "omega_resolution": float(2 * np.pi / t[-1]) if t[-1] > 0 else None,
             "omega_from_ek_spectrum": half_ek,
             "ek_line": None if half_ek is None else 2 * half_ek,
             # a continuum thin shell of the triangular network (2D Young modulus 2 k0/sqrt 3,

@@ -30,7 +30,10 @@ DEFINITION = ("speeds: histograms made inside LAMMPS (the speeds observable; 64 
               "replicas at time t; f0 = A v^2 exp(-v^2/v_p^2) fitted (least squares) "
               "to the pooled last five frames; delta_f = int (f_t - f0)^2 dv / int "
               "f0^2 dv; relaxation_time: first time delta_f falls to floor + "
-              "(delta_f(0) - floor)/e, floor the median delta_f of the last quarter")
+              "(delta_f(0) - floor)/e, floor the median delta_f of the last quarter; "
+              "completion_time: first time delta_f - floor is at most 5% of delta_f(0) - "
+              "floor (95% relaxed), also on histograms thinned to 1/2 and 1/4 of the "
+              "speeds (completion_time_thinned)")
 
 
 def inputs(config: dict, name: str = NAME) -> dict[str, list[str]]:
@@ -47,6 +50,8 @@ def speed_case(run, r: dict) -> dict:
             "replicas": run["replicas"], "v_p": r["v_p"],
             "v_p_equipartition": r["v_p_equipartition"],
             "relaxation_time": r["relaxation_time"],
+            "completion_time": r["completion_time"],
+            "completion_time_thinned": r["completion_time_thinned"],
             "gof_time": r["gof_time"], "noise_floor_time": r["noise_floor_time"],
             "chi2_rejected_fraction_late": float(np.mean(
                 np.asarray(r["chi2_p_values"])[np.asarray(r["times"]) >= r["times"][-1] / 2]

@@ -104,8 +104,11 @@ def _gamma_c_ratio(p, c):
         size = "of identical V" if fr["size_matched"] else "NOT size-matched (no common V)"
         left = f"; left out (no regular network of their V): {', '.join(fr['left_out'])}" \
             if fr["left_out"] else ""
+        why = "" if u is not None else (
+            f"; no uncertainty: {fr.get('bootstrap_failed_fraction', 0):.0%} of the resampled "
+            "divergence fits fail (more than 10%), a point value")
         return fr["ratio"], u, (f"where tau_c (to R_g^2/R^2 < {fr['threshold']}) diverges, "
-                                f"networks {size}, {what}{left}")
+                                f"networks {size}, {what}{left}{why}")
     return _gamma_c_half_ratio(p, c)
 
 
@@ -163,9 +166,14 @@ def _critical_strain(p, c):
     fr = get(p, PRODUCT).get("gamma_c_family_ratio") or {}
     gc = (fr.get("family_gamma_c") or {}).get(c.params["family"])
     if gc is not None:
-        return float(np.sqrt(1 / 6) * gc), None, (
+        iv = (fr.get("family_interval") or {}).get(c.params["family"])
+        u = None if not iv else float(np.sqrt(1 / 6) * (iv[1] - iv[0]) / 4)
+        return float(np.sqrt(1 / 6) * gc), u, (
             f"sqrt(1/6) Gamma_c, Gamma_c = {gc:.3g} where tau_c diverges (mean over "
-            f"{len(fr['networks'][c.params['family']])} networks)")
+            f"{len(fr['networks'][c.params['family']])} networks; uncertainty: a quarter of "
+            "its 95% bootstrap interval over networks and replicas"
+            + ("" if iv else ", not estimated: under 90% of the resampled fits converge")
+            + ")")
     g = get(p, PRODUCT)["gamma_c"].get(c.params["family"])
     if not g:
         return None, None, ""
@@ -224,16 +232,21 @@ def _tau_c_size(p, c):
         for r in at:
             rd = r["tau_c_by_reading"][_deepest(r)]
             d = duration_mean(rd["times"], [not x for x in rd["censored"]], rd["window"])
-            means.append(d["mean"] if d["complete"] else None)
+            means.append((d["mean"], d["sem"]) if d["complete"] else None)
         if None not in means:
-            spreads.append((g, max(means) / min(means)))
+            hi, lo = max(means), min(means)
+            # the largest over the smallest mean, its error from their standard errors
+            spreads.append((g, hi[0] / lo[0],
+                            hi[0] / lo[0] * np.hypot(hi[1] / hi[0], lo[1] / lo[0])))
     if not spreads:
         return None, None, "no Gamma at which every regular network collapsed completely"
-    v = np.array([x for _, x in spreads])
+    v = np.array([x for _, x, _ in spreads])
+    k = int(np.argsort(v)[len(v) // 2])  # the median's own Gamma (the upper for an even count)
     Vs = sorted({r["V"] for r in rows})
-    return float(np.median(v)), None, (
-        f"median over {len(v)} Gammas ({', '.join(f'{g:g}' for g, _ in spreads)}) of the "
-        f"largest/smallest mean tau_c over {len(names)} networks, V {Vs[0]} to {Vs[-1]}")
+    return float(np.median(v)), float(spreads[k][2]), (
+        f"median over {len(v)} Gammas ({', '.join(f'{g:g}' for g, _, _ in spreads)}) of the "
+        f"largest/smallest mean tau_c over {len(names)} networks, V {Vs[0]} to {Vs[-1]} "
+        "(uncertainty: at the median's Gamma, from the two means' standard errors)")
 
 
 CLAIMS = [

@@ -7,6 +7,7 @@ import numpy as np
 
 from ... import networks
 from ..base import Claim, Reading, Tolerance, get, paper
+from .spectra_support import boot_ratio, crumpled, crumpled_flags, period_error, resolution
 
 SMALL_GAMMA = 0.01
 """The primary period_M reading pools Gamma <= this."""
@@ -17,8 +18,6 @@ BREATHING_AMPLITUDE = 0.01
 
 PRODUCT = "spectra"
 """The product the claims of this section read."""
-
-
 def _g(x: float) -> str:
     """A Gamma in a reading's text: 0.2, 1e-6."""
     return f"{x:g}".replace("e-0", "e-")
@@ -45,18 +44,42 @@ def _period_range(p, c):
     v = np.array([r["period_M"] for r in t])
     far = t[int(np.argmax(np.abs(v - c.paper_value)))]
     inside = int(np.sum(np.abs(v - c.paper_value) <= c.tolerance.value))
-    return float(far["period_M"]), None, (
+    return float(far["period_M"]), period_error(far), (
         f"range [{v.min():.3g}, {v.max():.3g}] over {len({r['name'] for r in t})} networks x "
         f"{len({r['gamma'] for r in t})} Gamma in [{_g(GAMMA_LOW)}, {_g(GAMMA_HIGH)}], "
         f"{inside} of {len(v)} inside 1.4 +- 0.1; farthest: {far['name']} at Gamma = "
-        f"{far['gamma']:g}")
+        f"{far['gamma']:g} (uncertainty: its spectral resolution P^2/T); {crumpled_flags(p, t)}")
+
+
+def _period_range_uncrumpled(p, c):
+    """The range reading on the spectra the crumpling product does not flag as crumpled."""
+    t = [r for r in get(p, PRODUCT)["table"] if GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH
+         and not crumpled(p, r["name"], r["gamma"])]
+    if not t:
+        return None
+    v = np.array([r["period_M"] for r in t])
+    far = t[int(np.argmax(np.abs(v - c.paper_value)))]
+    return Reading(f"uncrumpled runs only: range [{v.min():.3g}, {v.max():.3g}] over "
+                   f"{len(v)} spectra, farthest {far['name']} at Gamma = {far['gamma']:g}",
+                   float(far["period_M"]), period_error(far), c.paper_value, c.tolerance,
+                   c.unit)
+
+
+def _by_name(p, pred) -> dict:
+    return {r["name"]: r["period_M"] for r in get(p, PRODUCT)["table"] if pred(r)}
 
 
 def _period_gamma_ratio(p, c):
-    hi = _period(p, lambda r: r["gamma"] >= GAMMA_HIGH)
-    lo = _period(p, lambda r: r["gamma"] <= GAMMA_LOW)
-    how = f"median period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)}"
-    return float(np.median(hi) / np.median(lo)), None, how
+    hi = _by_name(p, lambda r: r["gamma"] >= GAMMA_HIGH)
+    lo = _by_name(p, lambda r: r["gamma"] <= GAMMA_LOW)
+    if not (hi and lo):
+        return None, None, "needs spectra at both ends of the Gamma range"
+    rows = [r for r in get(p, PRODUCT)["table"] if r["gamma"] >= GAMMA_HIGH]
+    how = (f"median period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)} "
+           f"({len(hi)} networks; uncertainty: bootstrap over networks); at "
+           f"Gamma = {_g(GAMMA_HIGH)}: {crumpled_flags(p, rows)}")
+    return (float(np.median(list(hi.values())) / np.median(list(lo.values()))),
+            boot_ratio(hi, lo), how)
 
 
 def _cut_periods(p, pred, cut):
@@ -83,6 +106,8 @@ def _period_readings(p, claim):
     m, u, how = _period_small_gamma(p, claim)
     out = [Reading(f"small Gamma only: {how}", m, u, claim.paper_value, claim.tolerance,
                    claim.unit)]
+    if (un := _period_range_uncrumpled(p, claim)) is not None:
+        out.append(un)
     for cut in _cuts(p):
         v = _cut_periods(p, lambda r: r["gamma"] <= SMALL_GAMMA, cut)
         if len(v):
@@ -121,13 +146,24 @@ def _t_i_ratio(p, c):
     """The T_i rhythm (2 pi over the median separation of E_K maxima) at the top of the
     paper's Gamma range over the bottom, on the main spectra runs."""
     ti = _t_i_period(p, lambda g: True)
-    hi = [per for cc, per in ti if cc["gamma"] >= GAMMA_HIGH]
-    lo = [per for cc, per in ti if cc["gamma"] <= GAMMA_LOW]
+    hi = {cc["name"]: per for cc, per in ti if cc["gamma"] >= GAMMA_HIGH}
+    lo = {cc["name"]: per for cc, per in ti if cc["gamma"] <= GAMMA_LOW}
     if not (hi and lo):
         return None, None, "needs main spectra runs at both ends of the Gamma range"
-    return float(np.median(hi) / np.median(lo)), None, (
-        f"median T_i period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)} "
-        f"({len(hi)} and {len(lo)} runs)")
+    # one run per network at each end: the uncertainty is the median's sampling error over
+    # the run's own T_i (1.2533 sigma / sqrt(N) of a median, sigma from the 5th percentile)
+    errs = []
+    for cc, per in ti:
+        s = cc["omega_M_from_T_i"]
+        if s.get("p05") and s.get("count"):
+            sigma = abs(2 * np.pi / s["p05"] - per) / 1.645
+            errs.append((1.2533 * sigma / np.sqrt(s["count"])) / per)
+    u = float(np.sqrt(2) * np.median(errs)) if errs else None
+    return (float(np.median(list(hi.values())) / np.median(list(lo.values()))),
+            boot_ratio(hi, lo) or u, (
+                f"median T_i period at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)} "
+                f"({len(hi)} and {len(lo)} runs; uncertainty: bootstrap over networks, or "
+                "with one network the median's sampling error on both ends)"))
 
 
 def _omega_M_min(p, c):
@@ -136,25 +172,32 @@ def _omega_M_min(p, c):
     if not t:
         return None, None, "no spectra"
     r = min(t, key=lambda x: x["omega_M"])
-    return float(r["omega_M"]), None, (f"smallest omega_M of {len(t)} spectra: {r['name']} "
-                                       f"at Gamma = {r['gamma']:g}")
+    return float(r["omega_M"]), resolution(r), (
+        f"smallest omega_M of {len(t)} spectra: {r['name']} at Gamma = {r['gamma']:g} "
+        "(uncertainty: the spectral resolution 2 pi / T)")
 
 
 def _omega_M_over_omega_g(p, c):
-    m, _, how = _omega_M_min(p, c)
-    g, _, ghow = _omega_g(p, c)
+    m, um, how = _omega_M_min(p, c)
+    g, ug, ghow = _omega_g(p, c)
     if m is None or not g:
         return None, None, "needs spectra and a breathing run"
-    return m / g, None, f"{how}, over omega_g = {g:.3g} ({ghow})"
+    u = m / g * np.hypot(um / m, (ug or 0.0) / g)
+    return m / g, float(u), f"{how}, over omega_g = {g:.3g} ({ghow})"
 
 
 def _period_regularity_ratio(p, c):
-    am = _period(p, lambda r: networks.family(r["network"]) == "amorphous"
-                 and r["gamma"] <= SMALL_GAMMA)
-    rg = _period(p, lambda r: networks.family(r["network"]) == "regular"
-                 and r["gamma"] <= SMALL_GAMMA)
-    return float(np.median(am) / np.median(rg)), None, \
-        f"amorphous over regular, Gamma <= {SMALL_GAMMA:g}"
+    t = [r for r in get(p, PRODUCT)["table"] if r["gamma"] <= SMALL_GAMMA]
+    am = {(r["name"], r["gamma"]): r["period_M"] for r in t
+          if networks.family(r["network"]) == "amorphous"}
+    rg = {(r["name"], r["gamma"]): r["period_M"] for r in t
+          if networks.family(r["network"]) == "regular"}
+    if not (am and rg):
+        return None, None, "needs regular and amorphous spectra"
+    return (float(np.median(list(am.values())) / np.median(list(rg.values()))),
+            boot_ratio(am, rg, paired=False),
+            f"amorphous over regular, Gamma <= {SMALL_GAMMA:g} (uncertainty: bootstrap over "
+            "the spectra of each family)")
 
 
 FLAT = "flatfaced"
@@ -173,8 +216,10 @@ def _breathing(p, c, flat=False):
 
 def _omega_g(p, c):
     b = sorted(_breathing(p, c), key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
-    return (b[0]["omega_g"], None, f"{b[0]['name']}: highest peak of the R_g(t) spectrum, "
-            f"radial start of {b[0]['amplitude']:g} l0") if b else (None, None, "")
+    return (b[0]["omega_g"], b[0].get("omega_resolution"),
+            f"{b[0]['name']}: highest peak of the R_g(t) spectrum, radial start of "
+            f"{b[0]['amplitude']:g} l0 (uncertainty: the spectrum's resolution 2 pi / T)"
+            ) if b else (None, None, "")
 
 
 def _omega_g_readings(p, claim):

@@ -54,7 +54,9 @@ def _vp_readings(p, claim):
 
 def _relax_time_readings(p, claim):
     cases = get(p, claim.product)["cases"]
-    out = []
+    m, u, how = _relax_efold(p, claim)
+    out = [Reading(f"1/e time (delta_f at floor + (delta_f(0) - floor)/e): {how}", m, u,
+                   claim.paper_value, claim.tolerance, claim.unit)]
     for key, label in (("gof_time", "the time after which a chi-square test against "
                                     "Maxwell-Boltzmann (v_p from the kinetic energy) "
                                     "rejects at 5% in at most 5% of the frames"),
@@ -72,6 +74,27 @@ def _relax_time_readings(p, claim):
 
 
 def _relax_time(p, claim):
+    """"In about one characteristic time" is a completion time: the first time 95% of the
+    excess delta_f(0) - floor has relaxed, per case; the median (std) over the cases, and
+    how far it moves on histograms thinned to 1/2 and 1/4 of the speeds (as if 1/2 and
+    1/4 of the replicas had run)."""
+    cases = [c for c in get(p, claim.product)["cases"] if c.get("completion_time") is not None]
+    if not cases:
+        return None, None, "the product has no completion_time (rerun it)"
+    v = np.array([c["completion_time"] for c in cases], float)
+    moves = {}
+    for c in cases:
+        for f, x in (c.get("completion_time_thinned") or {}).items():
+            if x is not None and np.isfinite(x) and c["completion_time"] > 0:
+                moves.setdefault(f, []).append(x / c["completion_time"] - 1)
+    stab = "; ".join(f"thinned to {f} of the speeds: median {np.median(m):+.1%}, largest "
+                     f"{max(m, key=abs):+.1%}" for f, m in sorted(moves.items(), reverse=True))
+    return float(np.median(v)), float(v.std()), (
+        f"completion time (95% of delta_f(0) - floor relaxed): median (std) over {len(v)} "
+        f"cases; {stab or 'no thinned histograms'}")
+
+
+def _relax_efold(p, claim):
     v = np.array([c["relaxation_time"] for c in get(p, claim.product)["cases"]])
     return float(np.median(v)), float(v.std()), f"median (std) over {len(v)} cases"
 
@@ -79,16 +102,25 @@ def _relax_time(p, claim):
 def _relax_spread(p, claim):
     """Largest over smallest relaxation time (the primary reading's, per case) over the
     disturbances and both families of the uniform starts."""
+    key = "completion_time"
     cases = [c for c in get(p, PRODUCT)["cases"]
-             if c.get("relaxation_time") is not None and math.isfinite(c["relaxation_time"])]
+             if c.get(key) is not None and math.isfinite(c[key]) and c[key] > 0]
     if len(cases) < 2:
-        return None, None, "needs two cases"
-    v = np.array([c["relaxation_time"] for c in cases])
+        return None, None, "needs two cases with a completion time"
+    v = np.array([c[key] for c in cases])
+    # the uncertainty: how far thinning to half the speeds moves the ratio (sampling noise)
+    half = [c for c in cases if np.isfinite((c.get("completion_time_thinned") or {})
+                                            .get("0.5", np.nan))]
+    u = None
+    if len(half) == len(cases):
+        vh = np.array([c["completion_time_thinned"]["0.5"] for c in cases])
+        u = float(abs(vh.max() / vh.min() - v.max() / v.min()))
     fams = sorted({networks.family(c["network"]) for c in cases})
     gam = sorted({c["gamma"] for c in cases})
-    return float(v.max() / v.min()), None, (
-        f"max/min relaxation time over {len(cases)} cases ({', '.join(fams)}; Gamma "
-        f"{gam[0]:g} to {gam[-1]:g})")
+    return float(v.max() / v.min()), u, (
+        f"max/min completion time over {len(cases)} cases ({', '.join(fams)}; Gamma "
+        f"{gam[0]:g} to {gam[-1]:g}; uncertainty: how far the ratio moves on histograms "
+        "thinned to half the speeds)")
 
 
 CLAIMS = [
@@ -111,13 +143,13 @@ CLAIMS = [
           statistic="a Maxwell-Boltzmann fit of the late speed distribution, Gamma = 0.1"),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
           "in about one tau0", 1.0, "tau0", RELAX_TOL, PRODUCT, _relax_time,
-          readings=_relax_time_readings,
+          readings=_relax_time_readings, previous="1/e time",
           quote=("Figure~\\ref{v}(d) shows the rapid relaxation of the speed distribution to "
                  "the Maxwell-Boltzmann distribution in about one characteristic time."),
           statistic="delta f(t) of regular and amorphous networks, Gamma in [0.001, 0.2]"),
     Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
           "tau0", 1.0, "tau0", RELAX_TOL, "speeds_gaussian", _relax_time,
-          readings=_relax_time_readings,
+          readings=_relax_time_readings, previous="1/e time",
           quote=("Both Fig.~\\ref{gaussian} and Fig.~\\ref{v}(d) show that the initial speed "
                  "distributions rapidly decay to the equilibrium Maxwell-Boltzmann "
                  "distribution in about one characteristic time."),

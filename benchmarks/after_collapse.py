@@ -1,0 +1,78 @@
+"""Atom-steps spent on crumpling replicas after their own collapse, from a run's files.
+
+    python benchmarks/after_collapse.py RESULTS [--json=PATH]
+
+For every NVE job that halts (``halt_below``), each replica is integrated until its
+retirement (``retired_at_step`` in run.json; the run's last step without retirement) and
+collapses at the first row of its own ``rg.txt`` with R_g^2/R^2 below ``halt_below``. The
+atom-steps between the two, over all the crumpling atom-steps, is what retirement is meant
+to bring down (issue: at most 5%; 27% in the run before retirement). Everything is read from
+the run's own R_g files (parsed here as text) and run records.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+
+def rg_rows(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(steps (S,), R_g (S, R)) of a ``fix ave/time ... mode vector`` file, parsed as text."""
+    lines = [ln for ln in path.read_text().splitlines() if ln.strip() and ln[0] != "#"]
+    steps, rows, i = [], [], 0
+    while i < len(lines):
+        step, n = (int(t) for t in lines[i].split()[:2])  # "step nrows", then nrows rows
+        steps.append(step)
+        rows.append([float(ln.split()[1]) for ln in lines[i + 1:i + 1 + n]])
+        i += 1 + n
+    return np.array(steps), np.array(rows)
+
+
+def job_share(run: dict, results: Path) -> dict:
+    """Integrated and after-collapse atom-steps of one halting job."""
+    steps, rg = rg_rows(results.parent / run["files"]["rg"])
+    y = (rg / run["R"]) ** 2
+    V, halt = run["V"], run["halt_below_rg2_over_R2"]
+    end = run.get("retired_at_step") or [None] * rg.shape[1]
+    total = after = 0
+    for r in range(rg.shape[1]):
+        stop = run["steps_run"] if end[r] is None else end[r]
+        below = np.flatnonzero(y[:, r] < halt)
+        total += V * stop
+        if len(below):
+            after += V * max(0, stop - int(steps[below[0]]))
+    return {"integrated": total, "after_collapse": after}
+
+
+def main(results: Path) -> dict:
+    by_scene = defaultdict(lambda: {"integrated": 0, "after_collapse": 0, "jobs": 0})
+    for f in sorted(results.glob("*/*/*/run.json")):
+        run = json.loads(f.read_text())
+        if not run.get("halt_below_rg2_over_R2") or "rg" not in run.get("files", {}):
+            continue
+        s = job_share(run, results)
+        row = by_scene[run["scene"]]
+        row["integrated"] += s["integrated"]
+        row["after_collapse"] += s["after_collapse"]
+        row["jobs"] += 1
+    tot = {k: sum(r[k] for r in by_scene.values()) for k in ("integrated", "after_collapse")}
+    out = {"scenes": dict(by_scene), **tot,
+           "after_collapse_fraction": tot["after_collapse"] / max(tot["integrated"], 1)}
+    for name, r in sorted(by_scene.items()):
+        print(f"{name:28s} {r['jobs']:4d} jobs {r['integrated']:.3g} atom-steps, "
+              f"{r['after_collapse'] / max(r['integrated'], 1):.1%} after collapse")
+    print(f"all halting jobs: {tot['integrated']:.3g} atom-steps, "
+          f"{out['after_collapse_fraction']:.1%} after each replica's own collapse")
+    return out
+
+
+if __name__ == "__main__":
+    args = [a for a in sys.argv[1:] if not a.startswith("--json=")]
+    res = main(Path(args[0]))
+    for a in sys.argv[1:]:
+        if a.startswith("--json="):
+            Path(a.split("=", 1)[1]).write_text(json.dumps(res, indent=2) + "\n")
