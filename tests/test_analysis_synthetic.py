@@ -281,6 +281,53 @@ def test_family_ratio_of_size_matched_networks_recovers_a_known_ratio():
     for p in out["pairs"]:
         assert p["low"] < 1.2 < p["high"]
     assert out["per_network"]["am_a"]["gamma_c"] == pytest.approx(0.10, abs=0.005)
+    # each family's Gamma_c interval from the same resamples holds its true value
+    assert out["family_interval"]["regular"][0] < 0.12 < out["family_interval"]["regular"][1]
+    assert out["family_interval"]["amorphous"][0] < 0.10 < \
+        out["family_interval"]["amorphous"][1]
+    assert out["bootstrap_failed_fraction"] < 0.1
     # pooling the small network in would have moved the ratio far from 1.2
     one = family_ratio(rows[:4] + rows[8:12], "0.5", bootstrap=100)
     assert one["single_network"] and one["ratio"] == pytest.approx(1.2, rel=0.03)
+
+
+def test_completion_time_is_measured_from_the_floor_and_stable_under_thinning():
+    """Histograms of a mixture relaxing as a(t) = exp(-t / 0.4) from uniform to
+    Maxwell-Boltzmann: delta_f's excess decays as a^2, so 95% of it has gone at
+    t = 0.2 ln 20 = 0.599; thinning the counts to 1/4 (a quarter of the replicas) moves the
+    completion time by little, although it raises the noise floor."""
+    from springflow.analysis.speed_relaxation import relaxation_from_histograms
+
+    rng = np.random.default_rng(1)
+    edges = np.linspace(0, 4, 65)
+    c = 0.5 * (edges[1:] + edges[:-1])
+    mb = c ** 2 * np.exp(-c ** 2)
+    mb /= mb.sum()
+    uni = np.where(c < 2.5, 1.0, 0.0)
+    uni /= uni.sum()
+    times = np.arange(0, 6.01, 0.02)
+    N = 400_000
+    counts = np.array([np.append(rng.multinomial(N, (1 - np.exp(-t / 0.4)) * mb
+                                                 + np.exp(-t / 0.4) * uni), 0)
+                       for t in times], float)
+    r = relaxation_from_histograms(times, counts, edges, np.ones(len(times)))
+    assert r["completion_time"] == pytest.approx(0.2 * np.log(20), abs=0.04)
+    for f, t in r["completion_time_thinned"].items():
+        assert t == pytest.approx(r["completion_time"], rel=0.1), f
+
+
+def test_spectra_claims_flag_crumpled_gammas_from_the_crumpling_runs():
+    from springflow.report.claims.spectra_support import boot_ratio, crumpled
+
+    p = {"crumpling": {"collapse": [
+        {"name": "regular_p7_q0", "gamma": 0.14, "fraction_collapsed": 1.0},
+        {"name": "regular_p7_q0", "gamma": 0.1, "fraction_collapsed": 0.0}]}}
+    assert crumpled(p, "regular_p7_q0", 0.2) is True      # nearest Gamma below: 0.14
+    assert crumpled(p, "regular_p7_q0", 0.12) is False
+    assert crumpled(p, "regular_p7_q0", 0.01) is None     # never run that low
+    assert crumpled(p, "amorphous_n492_s1", 0.2) is None
+    hi = {f"n{k}": 1.0 + 0.01 * k for k in range(8)}
+    lo = {f"n{k}": 1.0 for k in range(8)}
+    u = boot_ratio(hi, lo)
+    assert 0 < u < 0.05
+    assert boot_ratio({"a": 1.0}, {"a": 1.0}) is None

@@ -59,6 +59,18 @@ def test_shipped_figures_passed_the_review_and_hold_no_machine_path(root):
     _pending(problems)
 
 
+def test_every_statistical_primary_of_the_shipped_report_has_an_uncertainty(root):
+    """Each physics claim the shipped report measured carries an uncertainty, or says why
+    its primary is not a statistic (``no_uncertainty``), or explains the missing one in its
+    definition (a bootstrap whose fits fail)."""
+    rep = json.loads((root / REFERENCE_DIR / "reproduction.json").read_text())
+    problems = [c["id"] for c in rep["claims"] if c["kind"] == "physics"
+                and c["measured_value"] is not None and c["verdict"] != "not comparable"
+                and c["uncertainty"] is None and not c.get("no_uncertainty")
+                and "no uncertainty" not in c["how"]]
+    _pending([f"no uncertainty: {problems}"] if problems else [])
+
+
 def test_shipped_reference_holds_its_contract(root):
     ref = root / REFERENCE_DIR
     prov = json.loads((ref / "provenance.json").read_text())

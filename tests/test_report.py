@@ -111,7 +111,8 @@ def test_the_report_opens_with_a_summary_in_words():
     v, reason = verdict(149.0, 300.0, Tolerance("rel", 0.3), 10.0)
     assert v == "disagrees" and reason == ("measured 149, paper 300: off by 50.3%, more "
                                            "than 30% and twice its uncertainty 10")
-    products = {"speeds": {"cases": [{"replicas": 4, "relaxation_time": 0.45,
+    products = {"speeds": {"cases": [{"replicas": 4, "completion_time": 0.45,
+                                      "relaxation_time": 0.3,
                                       "gof_time": 1.0, "noise_floor_time": 1.1,
                                       "network": {"kind": "regular", "p": 10, "q": 0},
                                       "name": "regular_p10_q0", "gamma": 0.1, "v_p": 0.06}]}}

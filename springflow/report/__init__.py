@@ -77,6 +77,7 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "paper_value": c.paper_value,
                        "measured_value": None if m is None or not math.isfinite(m) else m,
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
+                       "no_uncertainty": c.exact or None,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
                        "unit": c.unit, "product": c.product, "how": how,

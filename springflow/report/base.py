@@ -125,6 +125,9 @@ class Claim:
     """The statistic and sample the paper used."""
     depends_on: tuple[str, ...] = ()
     """Ids of the claims whose measurements this one reuses (not independent)."""
+    exact: str = ""
+    """Why the primary carries no uncertainty where it is not a statistic (one relaxed
+    shape, a bound over runs); the report states it beside the measurement."""
     previous: str = ""
     """Where the primary reading changed: the start of the definition of the reading that
     was the primary before (the report lists the claims whose verdict that changed)."""

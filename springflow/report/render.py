@@ -100,10 +100,12 @@ def to_markdown(rep: dict) -> str:
     for c in rep["claims"]:
         why = c["reason"] or c["how"]
         note = f"; {c['note']}" if c["note"] else ""
+        unc = fmt(c["uncertainty"]) if c["uncertainty"] is not None or not c.get(
+            "no_uncertainty") else cell(f"none: {c['no_uncertainty']}")
         lines.append(f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
                      f"{cell(c['claim'])} | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
-                     f"{fmt(c['uncertainty'])} | {c.get('unit', '')} | **{c['verdict']}** | "
+                     f"{unc} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{_replicas_cell(c)} | {cell(why + note)} | "
                      f"[{c['product']}](../figures/{c['product']}.png) | `{c['command']}` |")
     lines += changed_lines(rep) + reconciliation_lines(rep)

@@ -196,6 +196,7 @@ CLAIMS = [
           tolerance=Tolerance("abs", 0.03), product=PRODUCT,
           measure=_shape_value("out_of_plane_max"), network=REGULAR_7_0,
           readings=_flat_start_readings("out_of_plane_max", Tolerance("abs", 0.03)),
+          exact="one relaxed shape of one network: the minimizer's result, no sampling",
           quote=("Quantitative measurement shows that the maximum deviation from the flat "
                  "triangle spanned by the red lines (the reference triangle) is as large as "
                  "$10\\%$ of the rest length of the spring."),

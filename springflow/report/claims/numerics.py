@@ -42,5 +42,6 @@ CLAIMS = [
           quote=("Specifically, for the typical spring network system consisting of about "
                  "1000 particles, the relative variation of the total energy is at the order "
                  "$10^{-6}\\%$ during ten million simulation steps."),
-          statistic="one run of about 1000 particles, 1e7 steps at dt = 1e-4"),
+          statistic="one run of about 1000 particles, 1e7 steps at dt = 1e-4",
+          exact="the largest relative energy error of one run: a bound, not an estimate"),
 ]
