@@ -34,7 +34,9 @@ relaxation:
 
 # Product 'shapes' (paper Fig. 1).
 shapes:
-  networks: [amorphous_V100, regular_7_0, regular_10_0, regular_7_3, flatfaced_p7_q0]
+  networks: [amorphous_V100, regular_7_0, regular_10_0, regular_7_3, flatfaced_p7_q0,
+             blended_p7_q0_b25, blended_p7_q0_b40, blended_p7_q0_b50]   # (7,0) starts
+                            # 25, 40, 50% of the way from the flat faces to the sphere
   relaxation_paths:         # the paper's steepest descent beside cg, at its dl_c
     networks: [regular_7_0]
     paths: [{minimizer: sd, dl_c: 1.0e-7}, {minimizer: cg, dl_c: 1.0e-7},

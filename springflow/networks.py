@@ -43,6 +43,12 @@ def _build_flat(spec: dict) -> Mesh:
     return regular(spec["p"], spec["q"], flat=True)
 
 
+def _build_blended(spec: dict) -> Mesh:
+    from .mesh.regular import regular
+
+    return regular(spec["p"], spec["q"], blend=spec["b"] / 100.0)
+
+
 def _build_amorphous(spec: dict) -> Mesh:
     from .mesh.amorphous import amorphous
 
@@ -112,6 +118,12 @@ KINDS: dict[str, NetworkKind] = {
             size=lambda s: 10 * (s["p"] ** 2 + s["p"] * s["q"] + s["q"] ** 2) + 2,
             label=lambda s: f"({s['p']},{s['q']}) flat-faced", family="regular",
             max_coordination=6, icosahedral=True),
+        NetworkKind(
+            kind="blended", params={"p": 1, "q": 0, "b": 0}, prefixes=("p", "q", "b"),
+            build=_build_blended,
+            size=lambda s: 10 * (s["p"] ** 2 + s["p"] * s["q"] + s["q"] ** 2) + 2,
+            label=lambda s: f"({s['p']},{s['q']}) {s['b']}% from flat faces to sphere",
+            family="regular", max_coordination=6, icosahedral=True),
         NetworkKind(
             kind="amorphous", params={"n": 4, "seed": 0}, prefixes=("n", "s"),
             build=_build_amorphous, size=lambda s: s["n"],

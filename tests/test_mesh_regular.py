@@ -168,3 +168,27 @@ def test_flat_faced_start_is_a_zero_energy_polyhedron_for_q_zero():
     assert np.abs(bond_strain(chiral.positions, chiral.bonds)).max() > 1e-3
     assert networks.canonical_name({"kind": "flatfaced", "p": 7, "q": 0}) == "flatfaced_p7_q0"
     assert networks.label({"kind": "flatfaced", "p": 7, "q": 0}) == "(7,0) flat-faced"
+
+
+def test_blended_starts_lie_between_the_flat_faces_and_the_sphere():
+    """blend = 0 is the flat-faced network, blend = 1 the spherical one (up to the common
+    scaling to mean bond l0); in between every point lies on its own ray, its radius
+    between the two; the topology is the same."""
+    import numpy as np
+
+    from springflow.mesh.regular import regular
+
+    flat, sphere = regular(4, 1, flat=True), regular(4, 1)
+    b0, b1, half = regular(4, 1, blend=0.0), regular(4, 1, blend=1.0), regular(4, 1, blend=0.5)
+    np.testing.assert_allclose(b0.positions, flat.positions, atol=1e-12)
+    np.testing.assert_allclose(b1.positions, sphere.positions, atol=1e-12)
+    for m in (b0, b1, half):
+        np.testing.assert_array_equal(m.bonds, sphere.bonds)
+    u = lambda x: x / np.linalg.norm(x, axis=1, keepdims=True)  # noqa: E731
+    np.testing.assert_allclose(u(half.positions), u(sphere.positions), atol=1e-12)
+    r = [np.linalg.norm(m.positions, axis=1) / np.linalg.norm(m.positions, axis=1).max()
+         for m in (b0, half, b1)]
+    assert np.all(r[1] >= np.minimum(r[0], r[2]) - 1e-12)
+    assert np.all(r[1] <= np.maximum(r[0], r[2]) + 1e-12)
+    with pytest.raises(ValueError, match="blend"):
+        regular(4, 1, blend=1.5)

@@ -177,3 +177,60 @@ def test_predict_workflow_returns_its_calibration_run_and_scales(root, tmp_path)
     assert more["nve"] - base["nve"] == pytest.approx(atoms * 1000 / 1e7 + 1e-4 * atoms)
     assert more["speeds"] == pytest.approx(2 * base["speeds"])
     assert more["build_mesh"] == pytest.approx(base["build_mesh"])
+
+
+def _reduced_paper_config(root) -> dict:
+    """config.paper.yaml merged onto config.yaml, its crumpling scenes cut to a few Gamma,
+    six replicas and short windows: two regular and two amorphous networks of the same two
+    sizes (V = 492 and 572), as the paper config's size-matched families."""
+    cfg = merged_config(root / "config.yaml", root / "config.paper.yaml")
+    short = {"replicas": 6, "duration": 300.0, "disturbance": {
+        "kind": "uniform", "gamma": [0.18, 0.22, 0.3]}}
+    sc = cfg["scenes"]
+    for name in ("crumpling", "crumpling_dt"):
+        sc[name].update(short, networks=["regular_7_0"])
+    sc["crumpling_family"].update(short, networks=["regular_p7_q1"])
+    sc["crumpling_amorphous"].update(short, networks=["amorphous_n492_s1", "amorphous_n572_s1"])
+    sc["crumpling_amorphous"]["disturbance"] = {"kind": "uniform", "gamma": [0.14, 0.18, 0.22]}
+    del sc["crumpling_amorphous_large"]
+    cfg["crumpling"]["scenes"] = ["crumpling", "crumpling_amorphous", "crumpling_family"]
+    cfg["crumpling"]["snapshot_gamma"] = 0.22
+    return cfg
+
+
+@pytest.mark.lammps
+def test_a_reduced_paper_config_makes_the_paper_configs_new_fields(root, tmp_path):
+    """The crumpling product of the paper config's shape (size-matched families of two
+    networks each, retirement on), on a few Gamma: the family ratio with networks of both
+    families, its pairs and per-family intervals; retired replicas recorded and masked."""
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    cfg = _reduced_paper_config(root)
+    validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(cfg))
+    exe = Path(sys.executable).parent / "snakemake"
+    proc = subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
+                           str(tmp_path), "--cores", "2", "results/figures/crumpling.json"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    out = json.loads((tmp_path / "results/figures/crumpling.json").read_text())
+    fr = out["gamma_c_family_ratio"]
+    assert fr["size_matched"] and not fr["single_network"]
+    assert sorted(fr["networks"]["amorphous"]) == ["amorphous_n492_s1", "amorphous_n572_s1"]
+    assert len(fr["networks"]["regular"]) == 2 and fr["left_out"] == []
+    assert [p["V"] for p in fr["pairs"]] == [492, 572]
+    assert set(fr["family_interval"]) == {"regular", "amorphous"}
+    assert 0 <= fr["bootstrap_failed_fraction"] <= 1
+    runs = [json.loads(f.read_text()) for f in (tmp_path / "results").glob(
+        "crumpling*/*/*/run.json")]
+    assert runs and all(r["retired_at_step"] is not None for r in runs)
+    assert sum(r["retired_replicas"] for r in runs) > 0
+    # the after-collapse share is measured from the R_g files themselves
+    sys.path.insert(0, str(root / "benchmarks"))
+    from after_collapse import main
+
+    share = main(tmp_path / "results")
+    assert share["integrated"] > 0 and 0 <= share["after_collapse_fraction"] < 0.2

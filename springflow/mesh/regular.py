@@ -28,7 +28,8 @@ def triangulation_number(p: int, q: int) -> int:
     return p * p + p * q + q * q
 
 
-def regular(p: int, q: int = 0, l0: float = 1.0, flat: bool = False) -> Mesh:
+def regular(p: int, q: int = 0, l0: float = 1.0, flat: bool = False,
+            blend: float | None = None) -> Mesh:
     """Caspar--Klug (p, q) icosadeltahedron with mean bond length ``l0``.
 
     The triangle with side G = p a + q b (a, b unit vectors of the triangular lattice
@@ -50,6 +51,10 @@ def regular(p: int, q: int = 0, l0: float = 1.0, flat: bool = False) -> Mesh:
         scaled so that the mean bond is ``l0``: for q = 0 every bond lies in one face and
         has length ``l0`` exactly (a zero-energy polyhedron); for q > 0 bonds cross the
         folds and are not all equal.
+    blend : None, or in [0, 1]: the points a fraction ``blend`` of the way from the flat
+        faces (0, as ``flat``) to their projection onto the sphere (1), each point moved
+        along its own ray to radius (1 - blend) |x_flat| + blend |x_sphere| (before the
+        scaling to mean bond ``l0``): starts between the two shapes.
 
     Returns
     -------
@@ -96,9 +101,15 @@ def regular(p: int, q: int = 0, l0: float = 1.0, flat: bool = False) -> Mesh:
     z = np.bincount(bonds.ravel(), minlength=len(pts))
     if len(bonds) != 30 * T or np.count_nonzero(z == 5) != 12 or np.any((z != 5) & (z != 6)):
         raise RuntimeError(f"hull triangulation of ({p},{q}) is not the lattice triangulation")
-    if flat:  # the same points and bonds on the flat faces
+    if blend is not None:
+        if not 0.0 <= float(blend) <= 1.0:
+            raise ValueError(f"blend must be in [0, 1], got {blend!r}")
+        r_flat = np.linalg.norm(flat_pts, axis=1, keepdims=True)
+        pts = pts * ((1.0 - blend) * r_flat + blend)  # pts is the unit projection here
+    elif flat:  # the same points and bonds on the flat faces
         pts = flat_pts
     lengths = np.linalg.norm(pts[bonds[:, 1]] - pts[bonds[:, 0]], axis=1)
     pos = pts * (l0 / lengths.mean())
-    return Mesh(pos, bonds, tri, {"kind": "flatfaced" if flat else "regular", "p": p, "q": q,
-                                  "T": T, "l0": l0})
+    kind = "blended" if blend is not None else "flatfaced" if flat else "regular"
+    extra = {} if blend is None else {"blend": float(blend)}
+    return Mesh(pos, bonds, tri, {"kind": kind, "p": p, "q": q, "T": T, "l0": l0, **extra})

@@ -42,7 +42,7 @@ properties:
       type: object
       required: [kind]
       properties:
-        kind: {enum: [regular, flatfaced, amorphous, stressfree]}
+        kind: {enum: [regular, flatfaced, blended, amorphous, stressfree]}
       allOf:
         - if: {properties: {kind: {const: regular}}}
           then:
@@ -65,6 +65,21 @@ properties:
                 description: >-
                   Caspar-Klug index q >= 0; the points stay on the icosahedron's flat faces
                   (q = 0: every spring at rest length, a zero-energy polyhedron)
+        - if: {properties: {kind: {const: blended}}}
+          then:
+            required: [p, q, b]
+            additionalProperties: false
+            properties:
+              kind: {const: blended}
+              p: {type: integer, minimum: 1, description: Caspar-Klug index p >= 1}
+              q: {type: integer, minimum: 0, description: Caspar-Klug index q >= 0}
+              b:
+                type: integer
+                minimum: 0
+                maximum: 100
+                description: >-
+                  percent of the way from the flat faces (0) to the sphere (100): the
+                  relaxation's start between the two shapes
         - if: {properties: {kind: {const: amorphous}}}
           then:
             required: [n, seed]

@@ -127,20 +127,24 @@ def _path_readings(key, tol):
 
 
 def _flat_start_readings(key, tol):
-    """The claim's quantity along each relaxation path, and on the flat-faced twin of its
+    """The claim's quantity along each relaxation path, on the flat-faced twin of its
     network (the same points on the icosahedron's faces: every spring at rest length for
-    q = 0, so it relaxes to itself)."""
+    q = 0, so it relaxes to itself) and on starts between the flat faces and the sphere."""
     paths = _path_readings(key, tol)
 
     def f(p, c):
         out = paths(p, c)
-        for r in get(p, PRODUCT)["networks"]:
-            net = r["network"]
-            if net.get("kind") == "flatfaced" and (net.get("p"), net.get("q")) == (
-                    c.network.get("p"), c.network.get("q")):
-                out.append(Reading(f"the flat-faced start {r['name']}, relaxed (max strain "
-                                   f"{r['max_strain']:.1e})", r[key], None, c.paper_value,
-                                   tol, "l0"))
+        rows = [r for r in get(p, PRODUCT)["networks"]
+                if r["network"].get("kind") in ("flatfaced", "blended")
+                and (r["network"].get("p"), r["network"].get("q"))
+                == (c.network.get("p"), c.network.get("q"))]
+        for r in sorted(rows, key=lambda r: r["network"].get("b", 0)):
+            start = ("the flat-faced start" if r["network"]["kind"] == "flatfaced" else
+                     f"the start {r['network']['b']}% of the way from the flat faces to "
+                     "the sphere")
+            out.append(Reading(f"{start} ({r['name']}), relaxed (max strain "
+                               f"{r['max_strain']:.1e})", r[key], None, c.paper_value,
+                               tol, "l0"))
         return out
     return f
 
