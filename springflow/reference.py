@@ -152,11 +152,19 @@ def machine() -> dict:
             "system": platform.platform(), "python": platform.python_version()}
 
 
-def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
+TARGET_SECONDS = 3600.0
+"""The paper run's wall-time target on 2 cores (the performance issue's hour)."""
+
+
+def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Path,
          note: str | None = None) -> dict:
     """Copy a finished paper run's report, product JSONs and PNGs and merged config from
     ``workdir`` into ``dest`` and write ``dest/provenance.json``. Refuses a run whose report
-    is missing or whose config hash is not config.paper.yaml's; nothing is written then."""
+    is missing or whose config hash is not config.paper.yaml's; nothing is written then.
+
+    ``time_file``: the ``/usr/bin/time -v`` report of the run, or one per invocation when
+    the run was completed by a later one (their wall and CPU times add up; each is kept
+    in ``invocations``)."""
     from .io import write_json
 
     workdir, dest = Path(workdir), Path(dest)
@@ -170,10 +178,15 @@ def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
     if prov.get("config_hash") != want:
         raise ValueError(f"{rep_json}: config hash {prov.get('config_hash')} is not "
                          f"{PAPER_CONFIG}'s {want}")
-    timing = time_v(time_file)
-    if timing["exit_status"] != 0:
-        raise ValueError(f"{time_file}: the run exited with {timing['exit_status']}")
-    pred = json.loads(Path(prediction).read_text())
+    files = list(time_file) if isinstance(time_file, list | tuple) else [time_file]
+    parts = [time_v(f) for f in files]
+    for f, t in zip(files, parts, strict=True):
+        if t["exit_status"] != 0:
+            raise ValueError(f"{f}: the run exited with {t['exit_status']}")
+    timing = {"wall_seconds": sum(t["wall_seconds"] for t in parts),
+              "cpu_seconds": sum(t["cpu_seconds"] for t in parts),
+              "max_rss_kb": max(t["max_rss_kb"] for t in parts)}
+    pred = _portable(json.loads(Path(prediction).read_text()))
     figures = sorted((res / "figures").glob("*.json"))
     commits = sorted({(json.loads(f.read_text()).get("provenance") or {}).get("commit")
                       for f in figures} - {None})
@@ -199,6 +212,10 @@ def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
            "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
            "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],
            "max_rss_kb": timing["max_rss_kb"], "machine": machine(),
+           "invocations": [{k: t[k] for k in ("wall_seconds", "cpu_seconds", "max_rss_kb")}
+                           for t in parts],
+           "target_seconds": TARGET_SECONDS,
+           "target_met": bool(timing["wall_seconds"] <= TARGET_SECONDS),
            "predicted_seconds": pred["total_seconds_2cores"], "prediction": pred,
            "date": prov.get("date"), "lammps_version": prov.get("lammps_version"),
            "product_commits": commits, "run_commits": run_commits,
@@ -208,6 +225,18 @@ def ship(workdir: Path, dest: Path, time_file: Path, prediction: Path,
         shutil.rmtree(dest)
     tmp.rename(dest)
     return out
+
+
+def _portable(obj):
+    """A record with every absolute path replaced by its last component (a shipped file
+    names no machine path; the prediction names its calibration run and config files)."""
+    if isinstance(obj, dict):
+        return {k: _portable(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_portable(v) for v in obj]
+    if isinstance(obj, str) and obj.startswith("/") and " " not in obj:
+        return Path(obj).name
+    return obj
 
 
 def _run_records(res: Path):
@@ -223,7 +252,8 @@ def main(argv: list[str] | None = None) -> int:
     sub = ap.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("ship", help="copy a finished paper run into reference/paper-fidelity")
     s.add_argument("workdir", type=Path)
-    s.add_argument("--time", type=Path, required=True, help="/usr/bin/time -v report")
+    s.add_argument("--time", type=Path, required=True, action="append",
+                   help="/usr/bin/time -v report (again for each later invocation)")
     s.add_argument("--prediction", type=Path, required=True,
                    help="benchmarks/predict_cost.py --json output for config.paper.yaml")
     s.add_argument("--dest", type=Path, default=ROOT / REFERENCE_DIR)
