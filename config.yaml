@@ -52,6 +52,8 @@ stress_free_study:
   methods:                  # other ways of finding stress-free networks (stress_free_study.methods)
     long_anneal: {starts: 24, anneal_steps: 20000, anneal_T: 0.03}
     defect_selected: {pool: 24}   # build 24 more seeds, relax the fewest-defect ones first
+    continuation: {}        # rest-length continuation from the Delaunay lengths to l0
+    continuation_stars: {}  # the same, one seven-fold star at a time
   method_sizes: [200]       # config.paper.yaml runs more sizes with a larger budget
   cpu_budget_s: 30.0        # per (method, V)
 

@@ -105,6 +105,10 @@ METHODS = {
     "deep_compression": "multi-start from deeper radial compressions",
     "defect_selected": "multi-start on the triangulations with the fewest defects among "
                        "a larger pool of seeds",
+    "continuation": "Newton continuation of the zero-energy state in the rest lengths, from "
+                    "the Delaunay edge lengths (stress-free by construction) to l0",
+    "continuation_stars": "the same continuation along a path that equalises one seven-fold "
+                          "star at a time, then every bond",
 }
 """Methods of the stress-free study: the first two from the study's own relaxations,
 the others run by :func:`method_rows`."""
@@ -132,6 +136,8 @@ def method_rows(method: str, n: int, seeds: list[int], options: dict,
     """
     from .mesh.amorphous import amorphous
 
+    if method.startswith("continuation"):
+        return continuation_rows(method, n, seeds, cpu_budget_s)
     strategy = method_strategy(base, method, options)
     workdir = Path(workdir)
     order = [(s, None) for s in seeds]
@@ -151,4 +157,56 @@ def method_rows(method: str, n: int, seeds: list[int], options: dict,
         row = _try(n, s, strategy, workdir, executable, mesh, timeouts)
         rows.append({**row, "method": method, "V": n})
         spent += row["cpu_seconds"]
+    return rows
+
+
+def continuation_row(method: str, n: int, seed: int, budget_s: float | None = None) -> dict:
+    """One network of ``n`` particles tried by rest-length continuation
+    (:mod:`springflow.continuation`): where its path ends, the smallest singular values of
+    the rigidity matrix there, whether sigma_min^2 fell linearly (a fold), and the angle
+    sums of its seven-fold vertices over 2 pi."""
+    from .analysis.shape import angle_deficits
+    from .continuation import continue_rest_lengths, fold_fit, star_targets
+    from .mesh.amorphous import amorphous
+
+    w0 = time.perf_counter()
+    mesh = amorphous(n, seed)
+    hist = topology(mesh).coordination_histogram
+    targets = None
+    if method == "continuation_stars":
+        L = np.linalg.norm(mesh.positions[mesh.bonds[:, 1]] - mesh.positions[mesh.bonds[:, 0]],
+                           axis=1)
+        targets = star_targets(mesh.bonds, mesh.V, L)
+    res = continue_rest_lengths(mesh.positions, mesh.bonds, cpu_budget_s=budget_s,
+                                targets=targets)
+    z = np.bincount(mesh.bonds.ravel(), minlength=mesh.V)
+    sums = 1.0 - angle_deficits(res.positions, mesh.triangles) / (2 * np.pi)
+    legs = 1 if targets is None else len(targets)
+    return {"seed": int(seed), "n7": int(hist.get(7, 0)),
+            "defects": int(sum(v for k, v in hist.items() if k != 6) - 12),
+            "stress_free": bool(res.reached and res.max_strain <= STRESS_FREE_STRAIN),
+            "max_strain": res.max_strain,
+            "rg_over_R": radius_of_gyration(res.positions) / radius_of_gyration(mesh.positions),
+            "attempts": 1, "cpu_seconds": res.cpu_seconds,
+            "wall_seconds": time.perf_counter() - w0,
+            "path_end": res.t_end / legs, "legs": legs, "stop": res.stop,
+            "sigma_smallest": res.sigma,
+            "sigma_vanishing": int(sum(x < 1e-2 for x in res.sigma)),
+            "fold": fold_fit(res.history),
+            "seven_fold_angle_sum_over_2pi": [float(x) for x in sums[z == 7]]}
+
+
+def continuation_rows(method: str, n: int, seeds: list[int], cpu_budget_s: float) -> list[dict]:
+    """:func:`continuation_row` for ``seeds`` in order, within ``cpu_budget_s`` (on one BLAS
+    thread: a job has one core)."""
+    from threadpoolctl import threadpool_limits  # MDAnalysis's dependency, pinned
+
+    rows, spent = [], 0.0
+    with threadpool_limits(1):
+        for s in seeds:
+            if spent >= cpu_budget_s:
+                break
+            row = continuation_row(method, n, s, cpu_budget_s - spent)
+            rows.append({**row, "method": method, "V": n})
+            spent += row["cpu_seconds"]
     return rows

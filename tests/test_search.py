@@ -34,3 +34,30 @@ def test_defect_selection_relaxes_the_fewest_defects_first_within_its_budget(tmp
     assert defects == sorted(defects) and rows[0]["seed"] == everything[0]["seed"]
     with pytest.raises(ValueError, match="unknown method 'nope'"):
         method_rows("nope", 100, [1], {}, RelaxStrategy(), 1.0, tmp_path)
+
+
+def test_continuation_reaches_a_known_stress_free_state_and_finds_the_fold():
+    """A network with only the twelve five-fold vertices (regular (3,0), or amorphous V =
+    100 seed 1) is carried to every spring at rest length; amorphous V = 100 seed 2, with
+    four seven-fold vertices, stops at a fold: sigma_min^2 falls linearly in t to t_f ~
+    0.155, one singular value vanishing, its seven-fold stars past a flat angle sum."""
+    import numpy as np
+
+    from springflow.continuation import continue_rest_lengths, fold_fit
+    from springflow.mesh.regular import regular
+    from springflow.search import continuation_row
+
+    m = regular(3, 0)
+    r = continue_rest_lengths(m.positions, m.bonds)
+    assert r.reached and r.max_strain < 1e-9
+    assert continuation_row("continuation", 100, 1)["stress_free"]
+    row = continuation_row("continuation", 100, 2)
+    assert not row["stress_free"] and row["n7"] == 4
+    assert 0.14 < row["path_end"] < 0.17
+    f = row["fold"]
+    assert f["linear"] and abs(f["t_fold"] - row["path_end"]) < 2e-3
+    assert row["sigma_vanishing"] == 1 and row["sigma_smallest"][1] > 0.05
+    assert max(row["seven_fold_angle_sum_over_2pi"]) > 1.0
+    # sigma_min ~ sqrt(t_f - t) near the end: a fold, not a symmetric bifurcation
+    assert fold_fit([(0.1, np.sqrt(0.05)), (0.12, np.sqrt(0.03)), (0.14, np.sqrt(0.01))]
+                    )["t_fold"] == pytest.approx(0.15)

@@ -108,8 +108,24 @@ def methods_table(rows: list[dict], method_records: list) -> list[dict]:
                     "cpu_budget_s": rec["cpu_budget_s"], "options": rec["options"],
                     "seeds": [r["seed"] for r in rec["rows"]],
                     "rg_over_R": [r.get("rg_over_R") for r in rec["rows"]],
-                    "defects": [r["defects"] for r in rec["rows"]]})
+                    "defects": [r["defects"] for r in rec["rows"]],
+                    **continuation_ends(rec["rows"])})
     return out
+
+
+def continuation_ends(rows: list[dict]) -> dict:
+    """Where each continuation path ended (fraction of the path), how many ended in a fold
+    (sigma_min^2 linear in t), the singular values that vanished and the largest seven-fold
+    angle sum over 2 pi there; empty for the relaxation methods."""
+    if not rows or "path_end" not in rows[0]:
+        return {}
+    return {"path_end": [r["path_end"] for r in rows],
+            "ended_in_fold": sum(bool(r["fold"]["linear"]) for r in rows
+                                 if not r["stress_free"]),
+            "sigma_vanishing": [r["sigma_vanishing"] for r in rows],
+            "n7": [r["n7"] for r in rows],
+            "seven_fold_angle_sum_max": [max(r["seven_fold_angle_sum_over_2pi"], default=None)
+                                         for r in rows]}
 
 
 def measure(records: dict, options: dict) -> dict:
@@ -165,4 +181,21 @@ def page(data: dict) -> list[str]:
           m["cpu_seconds"]]
          for m in data.get("methods", [])]),
         f"Folded: R_g below {data.get('folded_rg_over_R')} of the built "
-        "sphere's (a crumpled state, not a polyhedron near the sphere).", ""]
+        "sphere's (a crumpled state, not a polyhedron near the sphere).", "",
+        *[line for m in data.get("methods", []) if m.get("path_end")
+          for line in (continuation_line(m), "")]]
+
+
+def continuation_line(m: dict) -> str:
+    """Where a continuation method's paths ended, in one sentence."""
+    ends = [e for e, n7 in zip(m["path_end"], m["n7"], strict=True) if e < 1]
+    sums = [x for x in m["seven_fold_angle_sum_max"] if x is not None]
+    with7 = sum(n > 0 for n in m["n7"])
+    return (f"{m['method']} at V = {m['V']}: {m['stress_free']} of {m['tried']} reached every "
+            f"spring at rest length ({m['tried'] - with7} of them without seven-fold "
+            f"vertices); the other paths ended at {min(ends):.3f} to {max(ends):.3f} of the "
+            f"way, {m['ended_in_fold']} of {len(ends)} in a fold (sigma_min^2 linear in t), "
+            f"with up to {max(m['sigma_vanishing'])} singular values vanishing and seven-fold "
+            f"angle sums up to {max(sums):.4f} x 2 pi." if ends and sums else
+            f"{m['method']} at V = {m['V']}: {m['stress_free']} of {m['tried']} reached every "
+            "spring at rest length.")

@@ -201,8 +201,10 @@ properties:
         description: >-
           other ways of finding stress-free networks, each run on method_sizes within
           cpu_budget_s per (method, V): long_anneal, deep_compression (relaxation
-          strategy fields), defect_selected (pool = seeds built to choose from)
-        propertyNames: {enum: [long_anneal, deep_compression, defect_selected]}
+          strategy fields), defect_selected (pool = seeds built to choose from),
+          continuation and continuation_stars (rest-length continuation, no options)
+        propertyNames: {enum: [long_anneal, deep_compression, defect_selected, continuation,
+                               continuation_stars]}
         additionalProperties:
           type: object
           additionalProperties: false

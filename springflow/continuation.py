@@ -1,0 +1,200 @@
+"""Rest-length continuation of an amorphous network towards a stress-free state.
+
+A spherical Delaunay network is stress-free by construction with rest lengths equal to its
+own edge lengths L_b. Along l_b(t) = (1 - t) L_b + t l0 (t from 0 to 1: every rest length
+to l0), Newton's method tracks a zero-energy state x(t) with |x_i - x_j| = l_b(t) for
+every bond: an Euler predictor along the path's tangent (J dx/dt = dl/dt, minimum norm),
+then Newton corrections (J dx = -(|d| - l), minimum norm), the step halved when they do
+not converge. J is the rigidity matrix (E x 3V, a row per bond: the unit bond vector at
+i, its negative at j). A closed triangulated sphere has E = 3V - 6: J is square up to the
+six rigid motions, and its smallest singular value sigma_min measures how far the
+framework is from a state of self-stress. Where sigma_min reaches zero the branch can end
+in a fold (sigma_min^2 falls linearly in t towards t_f: the tangent turns back) or meet
+another branch; :func:`fold_fit` tells them apart from the recorded sigma_min(t).
+
+Dense linear algebra for the singular values up to ``DENSE_MAX_BONDS`` bonds, sparse
+(shift-invert Lanczos on J J^T) above.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+DENSE_MAX_BONDS = 1500
+"""Above this many bonds the smallest singular values come from scipy's eigsh."""
+
+
+@dataclass
+class ContinuationResult:
+    """Where a rest-length continuation got.
+
+    Attributes
+    ----------
+    reached : t = 1 was reached (every spring at rest length l0 to ``tol``)
+    t_end : the last t with a converged state
+    positions : (V, 3) that state, l0
+    max_strain : max |l - l0| / l0 of that state against uniform l0 (the stress-free test)
+    sigma : smallest singular values of J at ``t_end`` (ascending)
+    history : (t, sigma_min) along the path
+    steps : accepted steps; cpu_seconds : the CPU time spent
+    stop : why it stopped ("reached", "step below min_step", "budget")
+    """
+
+    reached: bool
+    t_end: float
+    positions: np.ndarray
+    max_strain: float
+    sigma: list[float]
+    history: list[tuple[float, float]] = field(default_factory=list)
+    steps: int = 0
+    cpu_seconds: float = 0.0
+    stop: str = ""
+
+
+def rigidity_matrix(x: np.ndarray, bonds: np.ndarray):
+    """The rigidity matrix J (E x 3V, scipy CSR): row b holds the unit vector of bond b at
+    particle i's three columns and its negative at particle j's."""
+    from scipy.sparse import csr_matrix
+
+    d = x[bonds[:, 1]] - x[bonds[:, 0]]
+    u = d / np.linalg.norm(d, axis=1, keepdims=True)
+    E, V = len(bonds), len(x)
+    rows = np.repeat(np.arange(E), 6)
+    cols = np.concatenate([3 * bonds[:, [0]] + np.arange(3), 3 * bonds[:, [1]]
+                           + np.arange(3)], axis=1).ravel()
+    vals = np.concatenate([-u, u], axis=1).ravel()
+    return csr_matrix((vals, (rows, cols)), shape=(E, 3 * V))
+
+
+def smallest_singular_values(J, k: int = 3) -> np.ndarray:
+    """The ``k`` smallest singular values of J (E <= 3V rows: all E of them count)."""
+    if J.shape[0] <= DENSE_MAX_BONDS:
+        return np.linalg.svd(J.toarray(), compute_uv=False)[::-1][:k]
+    from scipy.sparse.linalg import eigsh
+
+    w = eigsh((J @ J.T).tocsc(), k=k, sigma=-1e-9, which="LM", return_eigenvectors=False)
+    return np.sqrt(np.clip(np.sort(w), 0.0, None))
+
+
+def _min_norm(J, r: np.ndarray) -> np.ndarray:
+    """The minimum-norm solution of J dx = r (rigid motions left out): dense least squares
+    up to ``DENSE_MAX_BONDS`` bonds, LSQR above."""
+    if J.shape[0] <= DENSE_MAX_BONDS:
+        return np.linalg.lstsq(J.toarray(), r, rcond=None)[0]
+    from scipy.sparse.linalg import lsqr
+
+    return lsqr(J, r, atol=1e-15, btol=1e-15, iter_lim=20 * J.shape[1])[0]
+
+
+def _residual(x, bonds, lengths):
+    d = x[bonds[:, 1]] - x[bonds[:, 0]]
+    return np.linalg.norm(d, axis=1) - lengths
+
+
+def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 1.0,
+                          step: float = 0.02, min_step: float = 1e-5, tol: float = 1e-11,
+                          newton_max: int = 12, cpu_budget_s: float | None = None,
+                          targets: list[np.ndarray] | None = None) -> ContinuationResult:
+    """Track the zero-energy state from the network's own edge lengths (t = 0) to every
+    rest length ``l0`` (t = 1), or along a path of several legs.
+
+    Parameters
+    ----------
+    positions : (V, 3) the built network, l0; bonds : (E, 2)
+    step : the first step in t; it doubles after an easy step, halves after a failed one
+    min_step : the path ends where the step must fall below this
+    tol : Newton's convergence, max |l_b - l_b(t)| in l0
+    cpu_budget_s : stop when this much CPU time is spent (None: no limit)
+    targets : rest lengths (E,) the path visits in turn, straight in between (None: l0
+        only); t counts the legs, t_end / len(targets) is the fraction of the path done
+    """
+    t0 = time.process_time()
+    x = np.array(positions, float)
+    bonds = np.asarray(bonds)
+    legs = [np.full(len(bonds), float(l0))] if targets is None else \
+        [np.asarray(v, float) for v in targets]
+    start = np.linalg.norm(x[bonds[:, 1]] - x[bonds[:, 0]], axis=1)
+    history = [(0.0, float(smallest_singular_values(rigidity_matrix(x, bonds), 1)[0]))]
+    n, stop, done = 0, "", 0.0
+    for k, goal in enumerate(legs):
+        dl = goal - start
+        t, h = 0.0, float(step)
+        while t < 1.0:
+            if cpu_budget_s is not None and time.process_time() - t0 > cpu_budget_s:
+                stop = "budget"
+                break
+            h = min(h, 1.0 - t)
+            tangent = _min_norm(rigidity_matrix(x, bonds), dl).reshape(-1, 3)
+            y, ok, iters = x + h * tangent, False, 0
+            target = start + (t + h) * dl
+            for iters in range(1, newton_max + 1):  # noqa: B007 - counts the corrections
+                g = _residual(y, bonds, target)
+                if np.max(np.abs(g)) < tol:
+                    ok = True
+                    break
+                y = y + _min_norm(rigidity_matrix(y, bonds), -g).reshape(-1, 3)
+                if not np.all(np.isfinite(y)):
+                    break
+            if ok:
+                x, t, n = y, t + h, n + 1
+                history.append((k + t, float(smallest_singular_values(
+                    rigidity_matrix(x, bonds), 1)[0])))
+                if iters <= 3:
+                    h *= 2.0
+            else:
+                h /= 2.0
+                if h < min_step:
+                    stop = "step below min_step"
+                    break
+        done = k + t
+        if t < 1.0:
+            break
+        start = goal
+    reached = done >= len(legs)
+    strain = float(np.max(np.abs(np.linalg.norm(x[bonds[:, 1]] - x[bonds[:, 0]], axis=1)
+                                 - l0)) / l0)
+    sigma = smallest_singular_values(rigidity_matrix(x, bonds), 3)
+    return ContinuationResult(reached=reached, t_end=float(done), positions=x,
+                              max_strain=strain, sigma=[float(s) for s in sigma],
+                              history=history, steps=n, cpu_seconds=time.process_time() - t0,
+                              stop="reached" if reached else stop)
+
+
+def star_targets(bonds: np.ndarray, V: int, lengths: np.ndarray, l0: float = 1.0
+                 ) -> list[np.ndarray]:
+    """A path that equalises one seven-fold star at a time: leg k sets the bonds of the k-th
+    seven-fold vertex's star (its spokes and the ring of its neighbours) to ``l0``, keeping
+    every other bond where the previous leg left it; the last leg sets every bond to l0."""
+    z = np.bincount(bonds.ravel(), minlength=V)
+    nbr = [set() for _ in range(V)]
+    for i, j in bonds:
+        nbr[i].add(j)
+        nbr[j].add(i)
+    cur, legs = np.array(lengths, float), []
+    for v in np.flatnonzero(z == 7):
+        ring = nbr[v] | {v}
+        star = np.array([(i in ring and j in ring) and (i == v or j == v or
+                                                         (i in nbr[v] and j in nbr[v]))
+                         for i, j in bonds])
+        cur = np.where(star, l0, cur)
+        legs.append(cur.copy())
+    legs.append(np.full(len(bonds), float(l0)))
+    return legs
+
+
+def fold_fit(history: list[tuple[float, float]], last: int = 6) -> dict:
+    """What the end of a path looks like: a straight-line fit of sigma_min^2 against t over
+    its ``last`` recorded points. At a fold sigma_min ~ sqrt(t_f - t), so sigma_min^2 is
+    linear with negative slope and reaches zero at t_f; the fit's relative residual says
+    how well a line describes it (``linear``: below 5%)."""
+    h = np.array(history[-last:], float)
+    if len(h) < 3:
+        return {"t_fold": None, "slope": None, "relative_residual": None, "linear": False}
+    t, s2 = h[:, 0], h[:, 1] ** 2
+    a, b = np.polyfit(t, s2, 1)
+    res = float(np.sqrt(np.mean((a * t + b - s2) ** 2)) / max(np.ptp(s2), 1e-300))
+    return {"t_fold": float(-b / a) if a < 0 else None, "slope": float(a),
+            "relative_residual": res, "linear": bool(a < 0 and res < 0.05)}
