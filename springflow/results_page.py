@@ -90,6 +90,21 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
             f"Disagreements only at the paper's statistics: {', '.join(new) or 'none'}.", ""]
 
 
+def reference_changes(prov: dict | None) -> list[str]:
+    """The verdicts of the shipped reference that changed from the one it replaced, and
+    why (its provenance's ``changes_from_previous``)."""
+    rows = (prov or {}).get("changes_from_previous")
+    if not rows:
+        return []
+    prev = (prov.get("previous") or {})
+    return ["### Verdicts changed from the previous reference", "",
+            f"The reference before this one (runs at {prev.get('commit')}): "
+            f"{prev.get('counts')}; now: {prov.get('counts')}.", "",
+            *table(["claim", "previous", "measured then", "now", "measured", "why"],
+                   [[r["id"], r["previous"] or "–", r["previous_measured"], r["now"],
+                     r["measured"], r["why"]] for r in rows])]
+
+
 def performance_targets(results_md: str, source: str = "benchmarks/RESULTS.md") -> list[str]:
     """The last ``### Targets`` section of a benchmarks RESULTS.md (heading, table, each
     target met or missed with its measurement) as a section of the results page; [] when
@@ -171,8 +186,8 @@ def page(root: Path, title: str = "Results of the default workflow",
     if rep and reference is not None:
         ref = json.loads((Path(reference) / "reproduction.json").read_text())
         run = Path(reference) / "provenance.json"
-        lines += side_by_side(rep, ref, run=json.loads(run.read_text()) if run.is_file()
-                              else None)
+        prov = json.loads(run.read_text()) if run.is_file() else None
+        lines += side_by_side(rep, ref, run=prov) + reference_changes(prov)
     if performance is not None:
         lines += performance_targets(Path(performance).read_text())
     lines += _products(products)

@@ -185,3 +185,25 @@ def test_results_page_repeats_the_last_performance_targets_table(root):
     assert performance_targets("# nothing\n") == []
     real = performance_targets((root / "benchmarks" / "RESULTS.md").read_text())
     assert real and sum(ln.startswith("| ") for ln in real) >= 4
+
+
+def test_verdict_changes_name_why_each_changed():
+    from springflow.reference import verdict_changes
+
+    prev = {"claims": [{"id": "a", "verdict": "agrees", "kind": "physics"},
+                       {"id": "gamma_c_ratio", "verdict": "agrees", "kind": "physics"},
+                       {"id": "m", "verdict": "agrees", "kind": "physics"},
+                       {"id": "same", "verdict": "agrees", "kind": "physics"}]}
+    now = {"claims": [
+        {"id": "a", "verdict": "disagrees", "kind": "physics", "how": "new primary",
+         "previous_primary": {"verdict": "agrees"}, "measured_value": 1.0},
+        {"id": "gamma_c_ratio", "verdict": "disagrees", "kind": "physics", "how": "x"},
+        {"id": "m", "verdict": "agrees", "kind": "convergence", "how": "y"},
+        {"id": "same", "verdict": "agrees", "kind": "physics", "how": "z"},
+        {"id": "new", "verdict": "agrees", "kind": "physics", "how": "w"}]}
+    rows = {r["id"]: r for r in verdict_changes(prev, now)}
+    assert set(rows) == {"a", "gamma_c_ratio", "m", "new"}
+    assert rows["a"]["why"].startswith("primary reading")
+    assert rows["gamma_c_ratio"]["why"].startswith("size-matched")
+    assert rows["m"]["why"] == "kind physics -> convergence"
+    assert rows["new"]["previous"] is None and rows["new"]["why"].startswith("a claim added")
