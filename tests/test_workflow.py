@@ -357,7 +357,15 @@ def test_workflow_share_accounts_for_every_job_and_lammps_run(small_run, root, c
     runs = sorted(results.glob("*/*/*/run.json"))
     assert walls["nve"][0] == len(runs) > 0
     loops = ws.lammps_loops(results)
-    assert loops["nve"][1] == len(runs)  # one LAMMPS run (one loop) per NVE job
+    # one LAMMPS run (one loop) per NVE job; a halting job retires its collapsed replicas
+    # between segments, one loop each (lammps_inputs/in.retire)
+    recs = [json.loads(r.read_text()) for r in runs]
+    plain = [r for r in recs if not r.get("halt_below_rg2_over_R2")]
+    segmented = [r for r in recs if r.get("halt_below_rg2_over_R2")]
+    assert plain and segmented
+    per_log = sum((small_run / r["log"]).read_text().count("Loop time of") for r in segmented)
+    assert per_log > len(segmented)
+    assert loops["nve"][1] == len(plain) + per_log
     assert loops["minimize"][1] >= walls["minimize"][0]
     assert sum(json.loads(r.read_text())["provenance"]["loop_seconds"] for r in runs) == \
         pytest.approx(loops["nve"][0], rel=1e-3, abs=1e-3)
