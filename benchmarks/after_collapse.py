@@ -9,7 +9,7 @@ atom-steps between the two, over all the crumpling atom-steps, is what retiremen
 to bring down (issue: at most 5%; 27% in the run before retirement). Beside it, what the
 same jobs would have integrated without retirement (every replica until the job's last
 step: the trajectories are the same up to each replica's retirement, so this is exact).
-Everything is read from the run's own R_g files (parsed here as text) and run records.
+Everything is read from the run's own R_g files and run records.
 """
 
 from __future__ import annotations
@@ -21,22 +21,16 @@ from pathlib import Path
 
 import numpy as np
 
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
-def rg_rows(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(steps (S,), R_g (S, R)) of a ``fix ave/time ... mode vector`` file, parsed as text."""
-    lines = [ln for ln in path.read_text().splitlines() if ln.strip() and ln[0] != "#"]
-    steps, rows, i = [], [], 0
-    while i < len(lines):
-        step, n = (int(t) for t in lines[i].split()[:2])  # "step nrows", then nrows rows
-        steps.append(step)
-        rows.append([float(ln.split()[1]) for ln in lines[i + 1:i + 1 + n]])
-        i += 1 + n
-    return np.array(steps), np.array(rows)
+from springflow.lammps.outputs import read_ave_time_vector  # noqa: E402
 
 
 def job_share(run: dict, results: Path) -> dict:
     """Integrated and after-collapse atom-steps of one halting job."""
-    steps, rg = rg_rows(results.parent / run["files"]["rg"])
+    steps, v = read_ave_time_vector(results.parent / run["files"]["rg"])
+    rg = v[:, :, 0]
     y = (rg / run["R"]) ** 2
     V, halt = run["V"], run["halt_below_rg2_over_R2"]
     end = run.get("retired_at_step") or [None] * rg.shape[1]

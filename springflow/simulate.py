@@ -278,9 +278,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     if "energies" in files:
         es, ev = read_ave_time_vector(files["energies"])
         ev = retirement.mask_retired(es, ev, retired)
-        Er = ev[:, :, 0] + ev[:, :, 1]
-        per = np.abs(Er - Er[0]) / np.abs(Er[0] - minimum_energy)
-        err = max(err, float(np.nanmax(per)))
+        err = max(err, relative_energy_error(ev[:, :, 0] + ev[:, :, 1], minimum_energy))
     res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
                     data=str(data), log=str(run.log), lammps_version=run.version,
                     command=run.command, wall_seconds=run.wall_seconds,

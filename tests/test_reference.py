@@ -188,7 +188,7 @@ def test_results_page_repeats_the_last_performance_targets_table(root):
 
 
 def test_verdict_changes_name_why_each_changed():
-    from springflow.reference import verdict_changes
+    from springflow.report.changes import verdict_changes
 
     prev = {"claims": [{"id": "a", "verdict": "agrees", "kind": "physics"},
                        {"id": "gamma_c_ratio", "verdict": "agrees", "kind": "physics"},

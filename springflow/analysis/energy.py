@@ -19,10 +19,12 @@ def relative_energy_error(etotal: np.ndarray, minimum_energy: float | np.ndarray
     ----------
     etotal : (T,) or (T, R) total energy, k0 l0^2 (per column, maximum over columns)
     minimum_energy : E_min of each column (or of the whole series), k0 l0^2
+
+    NaN rows (a retired replica's, :mod:`springflow.dynamics.retirement`) are skipped.
     """
     E = np.asarray(etotal, float)
     above = E[0] - np.asarray(minimum_energy, float)
-    return float(np.max(np.abs(E - E[0]) / np.abs(above)))
+    return float(np.nanmax(np.abs(E - E[0]) / np.abs(above)))
 
 
 def rigid_body_kinetic(positions: np.ndarray, velocities: np.ndarray,

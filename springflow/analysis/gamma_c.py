@@ -9,6 +9,7 @@ import numpy as np
 from scipy import stats
 
 from ..defaults import DEFAULTS
+from .stats import bootstrap_interval
 
 
 def critical_gamma(gammas: np.ndarray, fraction_collapsed: np.ndarray) -> float:
@@ -197,16 +198,9 @@ def gamma_c_readings(rows: list[dict], threshold: str,
 def _network_samples(rows: list[dict], threshold: str) -> tuple[np.ndarray, list]:
     """(Gammas, [(times, collapsed)] per Gamma) of one network's collapse records."""
     gs = np.array(sorted({r["gamma"] for r in rows}), float)
-    per = []
-    for g in gs:
-        t, c = [], []
-        for r in rows:
-            if r["gamma"] == g:
-                rd = r["tau_c_by_reading"][threshold]
-                t += list(rd["times"])
-                c += [not x for x in rd["censored"]]
-        per.append((np.array(t, float), np.array(c, bool)))
-    return gs, per
+    at = [[r["tau_c_by_reading"][threshold] for r in rows if r["gamma"] == g] for g in gs]
+    return gs, [(np.array([t for rd in rds for t in rd["times"]], float),
+                 np.array([not x for rd in rds for x in rd["censored"]], bool)) for rds in at]
 
 
 def _mean_tau(samples) -> np.ndarray:
@@ -280,12 +274,9 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
         boots[b] = _ratio(vals[numerator], vals[denominator])
     ok = boots[np.isfinite(boots)]
     # each family's Gamma_c interval from the same resamples (the critical strains read it)
-    out["family_interval"] = {
-        f: [float(x) for x in np.percentile(v[np.isfinite(v)], [2.5, 97.5])]
-        if np.isfinite(v).sum() >= 0.9 * bootstrap else None for f, v in fam_boots.items()}
+    out["family_interval"] = {f: bootstrap_interval(v) for f, v in fam_boots.items()}
     out["bootstrap_failed_fraction"] = float(1 - len(ok) / bootstrap)
-    low, high = (float(v) for v in np.percentile(ok, [2.5, 97.5])) \
-        if len(ok) >= 0.9 * bootstrap else (None, None)
+    low, high = bootstrap_interval(boots) or (None, None)
     pairs = []
     for V in sorted({nets[k]["V"] for k in fam[denominator]} & sizes):
         a = [k for k in fam[numerator] if nets[k]["V"] == V]

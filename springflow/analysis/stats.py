@@ -31,3 +31,12 @@ def binned_fractions(rows: list[dict], key: str, bins, flag: str) -> list[dict]:
                     "networks": len(sel), flag: k, "fraction": k / len(sel),
                     "ci95_low": lo, "ci95_high": hi})
     return out
+
+
+def bootstrap_interval(samples: np.ndarray, failed_max: float = 0.1) -> list[float] | None:
+    """The 95% percentile interval of bootstrap resamples; None when more than
+    ``failed_max`` of them failed (non-finite)."""
+    samples = np.asarray(samples, float)
+    ok = samples[np.isfinite(samples)]
+    return [float(x) for x in np.percentile(ok, [2.5, 97.5])] \
+        if len(ok) >= (1 - failed_max) * len(samples) else None

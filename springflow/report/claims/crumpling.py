@@ -20,10 +20,8 @@ PRODUCT = "crumpling"
 
 def _collapse(p, c):
     """The claim's network's collapse row at the claim's Gamma, or None."""
-    for row in get(p, PRODUCT)["collapse"]:
-        if row["name"] == c.network_name and same_gamma(row["gamma"], c.params["gamma"]):
-            return row
-    return None
+    return next((row for row in get(p, PRODUCT)["collapse"] if row["name"] == c.network_name
+                 and same_gamma(row["gamma"], c.params["gamma"])), None)
 
 
 def _deepest(row: dict) -> str | None:

@@ -7,14 +7,13 @@ import numpy as np
 
 from ... import networks
 from ..base import Claim, Reading, Tolerance, get, paper
+from .breathing import omega_g_primary, omega_g_readings
 from .spectra_support import boot_ratio, crumpled, crumpled_flags, period_error, resolution
 
 SMALL_GAMMA = 0.01
 """The primary period_M reading pools Gamma <= this."""
 GAMMA_LOW, GAMMA_HIGH = 1e-6, 0.2
 """The ends of the paper's Gamma range for "insensitive to Gamma"."""
-BREATHING_AMPLITUDE = 0.01
-"""The radial amplitude (l0) of the primary omega_g reading."""
 
 PRODUCT = "spectra"
 """The product the claims of this section read."""
@@ -34,11 +33,15 @@ def _period_small_gamma(p, c):
     return float(np.median(v)), float(v.std()), how
 
 
+def _in_range(p):
+    return [r for r in get(p, PRODUCT)["table"] if GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH]
+
+
 def _period_range(p, c):
     """The paper's statement as it reads: every period of omega_M over the (7,q) and
     amorphous networks and Gamma in [1e-6, 0.2] lies in 1.4 +- 0.1. The measurement is the
     period farthest from 1.4 (it agrees if and only if all lie inside), the range beside."""
-    t = [r for r in get(p, PRODUCT)["table"] if GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH]
+    t = _in_range(p)
     if not t:
         return None, None, "no spectra in the paper's Gamma range"
     v = np.array([r["period_M"] for r in t])
@@ -53,8 +56,7 @@ def _period_range(p, c):
 
 def _period_range_uncrumpled(p, c):
     """The range reading on the spectra the crumpling product does not flag as crumpled."""
-    t = [r for r in get(p, PRODUCT)["table"] if GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH
-         and not crumpled(p, r["name"], r["gamma"])]
+    t = [r for r in _in_range(p) if not crumpled(p, r["name"], r["gamma"])]
     if not t:
         return None
     v = np.array([r["period_M"] for r in t])
@@ -179,7 +181,7 @@ def _omega_M_min(p, c):
 
 def _omega_M_over_omega_g(p, c):
     m, um, how = _omega_M_min(p, c)
-    g, ug, ghow = _omega_g(p, c)
+    g, ug, ghow = omega_g_primary(p, c)
     if m is None or not g:
         return None, None, "needs spectra and a breathing run"
     u = m / g * np.hypot(um / m, (ug or 0.0) / g)
@@ -198,64 +200,6 @@ def _period_regularity_ratio(p, c):
             boot_ratio(am, rg, paired=False),
             f"amorphous over regular, Gamma <= {SMALL_GAMMA:g} (uncertainty: bootstrap over "
             "the spectra of each family)")
-
-
-FLAT = "flatfaced"
-"""The network kind of the flat-faced start (the same points on the icosahedron's faces)."""
-
-
-def _breathing(p, c, flat=False):
-    """The breathing rows of the claim's network, or of its flat-faced twin."""
-    rows = get(p, PRODUCT)["breathing"]
-    if flat:
-        return [r for r in rows if r["network"].get("kind") == FLAT
-                and (r["network"].get("p"), r["network"].get("q"))
-                == (c.network.get("p"), c.network.get("q"))]
-    return [r for r in rows if r["name"] == c.network_name]
-
-
-def _omega_g(p, c):
-    b = sorted(_breathing(p, c), key=lambda r: abs(r["amplitude"] - BREATHING_AMPLITUDE))
-    return (b[0]["omega_g"], b[0].get("omega_resolution"),
-            f"{b[0]['name']}: highest peak of the R_g(t) spectrum, radial start of "
-            f"{b[0]['amplitude']:g} l0 (uncertainty: the spectrum's resolution 2 pi / T)"
-            ) if b else (None, None, "")
-
-
-def _omega_g_readings(p, claim):
-    out = []
-    tol, unit, ref = claim.tolerance, claim.unit, claim.paper_value
-    for b in sorted(_breathing(p, claim, flat=True), key=lambda r: r["amplitude"]):
-        for key, what in (("omega_g", "R_g spectrum"), ("ek_line", "the E_K line itself"),
-                          ("omega_from_ek_spectrum", "E_K line / 2")):
-            if b.get(key) is not None:
-                out.append(Reading(f"flat-faced start ({b['name']}, every spring at rest "
-                                   f"length), {what}, radial amplitude {b['amplitude']:g}",
-                                   b[key], None, ref, tol, unit))
-    rows = sorted(_breathing(p, claim), key=lambda r: r["amplitude"])
-    for b in rows:
-        out.append(Reading(f"R_g spectrum, radial amplitude {b['amplitude']:g} l0",
-                           b["omega_g"], None, ref, tol, unit))
-        if b.get("omega_from_ek_spectrum") is not None:
-            out.append(Reading(f"E_K spectrum / 2 (E_K oscillates at twice a mode frequency), "
-                               f"amplitude {b['amplitude']:g}", b["omega_from_ek_spectrum"],
-                               None, ref, tol, unit))
-        if b.get("ek_line") is not None:
-            out.append(Reading(f"the E_K line itself (not halved), amplitude "
-                               f"{b['amplitude']:g}", b["ek_line"], None, ref, tol, unit))
-    if rows and rows[0].get("omega_continuum_shell") is not None:
-        out.append(Reading(f"continuum thin shell, omega = sqrt(3) l0 / R (R = "
-                           f"{rows[0]['R']:.3g} l0)", rows[0]["omega_continuum_shell"], None,
-                           ref, tol, unit))
-    if rows and rows[0].get("hessian_radial_modes"):
-        for k, m in enumerate(rows[0]["hessian_radial_modes"]):
-            out.append(Reading(f"Hessian mode with the {k + 1}. largest overlap with a uniform "
-                               f"radial displacement (overlap {m['overlap']:.3f})",
-                               m["omega"], None, ref, tol, unit))
-    if rows and rows[0].get("hessian_breathing_rayleigh") is not None:
-        out.append(Reading("Rayleigh quotient of the uniform radial displacement",
-                           rows[0]["hessian_breathing_rayleigh"], None, ref, tol, unit))
-    return out
 
 
 CLAIMS = [
@@ -298,7 +242,7 @@ CLAIMS = [
           statistic="regular against amorphous networks of identical V"),
     Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)",
           paper(PRODUCT, "omega_g_7_0"),
-          "1/tau0", Tolerance("rel", 0.1), PRODUCT, _omega_g, readings=_omega_g_readings,
+          "1/tau0", Tolerance("rel", 0.1), PRODUCT, omega_g_primary, readings=omega_g_readings,
           network={"kind": "regular", "p": 7, "q": 0},
           quote=("The resulting eigenfrequency is $\\omega_g=0.86$ for the case of $(7, "
                  "0)$ configuration."),
