@@ -25,12 +25,15 @@ scenes:
     disturbance: {gamma: [0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18,
                                          0.2]}
     replicas: 60
-    duration: 2000.0
+    duration: 4000.0           # (7,0) at Gamma = 0.13: 18 of 60 censored at 0.25 within 2000
+                               # (previous reference); the survival tail puts <= 10% at ~4000.
+                               # Retirement makes the longer window cost only the replicas
+                               # still uncollapsed
     observables: {frames: 250.0}   # 60 replicas: fewer frames (snapshots, bond strain)
   crumpling_dt:               # the dt check on the paper's statistics: crumpling's grid at dt 0.04
     disturbance: {gamma: [0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
     replicas: 60
-    duration: 2000.0
+    duration: 4000.0           # crumpling's window: the pairs compare like with like
   crumpling_amorphous:        # amorphous networks at the (7,q) sizes, two seeds each (the
                               # Gamma_c ratio compares networks "of identical number of
                               # particles"), and the V = 200 pair of the prestress comparison
