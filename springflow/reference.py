@@ -164,7 +164,8 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
 
     ``time_file``: the ``/usr/bin/time -v`` report of the run, or one per invocation when
     the run was completed by a later one (their wall and CPU times add up; each is kept
-    in ``invocations``)."""
+    in ``invocations`` with its exit status). Only the last must have exited with 0: an
+    earlier one may have been interrupted, and Snakemake's next invocation resumes it."""
     from .io import write_json
     from .report.changes import verdict_changes
 
@@ -181,9 +182,9 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
                          f"{PAPER_CONFIG}'s {want}")
     files = list(time_file) if isinstance(time_file, list | tuple) else [time_file]
     parts = [time_v(f) for f in files]
-    for f, t in zip(files, parts, strict=True):
-        if t["exit_status"] != 0:
-            raise ValueError(f"{f}: the run exited with {t['exit_status']}")
+    if parts[-1]["exit_status"] != 0:  # earlier invocations may have been interrupted
+        raise ValueError(f"{files[-1]}: the run's last invocation exited with "
+                         f"{parts[-1]['exit_status']}")
     timing = {"wall_seconds": sum(t["wall_seconds"] for t in parts),
               "cpu_seconds": sum(t["cpu_seconds"] for t in parts),
               "max_rss_kb": max(t["max_rss_kb"] for t in parts)}
@@ -213,8 +214,8 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
            "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],
            "max_rss_kb": timing["max_rss_kb"], "machine": machine(),
-           "invocations": [{k: t[k] for k in ("wall_seconds", "cpu_seconds", "max_rss_kb")}
-                           for t in parts],
+           "invocations": [{k: t[k] for k in ("wall_seconds", "cpu_seconds", "max_rss_kb",
+                                              "exit_status")} for t in parts],
            "target_seconds": TARGET_SECONDS,
            "target_met": bool(timing["wall_seconds"] <= TARGET_SECONDS),
            "predicted_seconds": pred["total_seconds_2cores"], "prediction": pred,

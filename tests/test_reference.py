@@ -171,6 +171,35 @@ def test_ship_refuses_a_run_of_another_config_and_writes_nothing(tmp_path):
     assert not dest.exists() and not list(tmp_path.glob(".out*"))
 
 
+def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, root):
+    """A run completed by a later invocation ships with every invocation's times summed and
+    each exit status kept; a run whose last invocation failed does not ship."""
+    want = expected(root)["config_hash"]
+    res = tmp_path / "run" / "results"
+    (res / "report").mkdir(parents=True)
+    (res / "configs").mkdir()
+    (res / "configs" / f"{want}.yaml").write_text("scenes: {}\n")
+    (res / "report" / "reproduction.json").write_text(
+        json.dumps({"claims": [], "counts": {}, "provenance": {"config_hash": want}}))
+    for name in ("reproduction.md", "reproduction.html"):
+        (res / "report" / name).write_text(name)
+    pred = tmp_path / "pred.json"
+    pred.write_text(json.dumps({"total_seconds_2cores": 4000.0,
+                                "calibration": "/somewhere/fresh/results"}))
+    first, last = tmp_path / "time1.txt", tmp_path / "time2.txt"
+    first.write_text(TIME_V.replace("Exit status: 0", "Exit status: 1"))
+    last.write_text(TIME_V)
+    dest = tmp_path / "ref"
+    with pytest.raises(ValueError, match="last invocation exited with 1"):
+        ship(tmp_path / "run", dest, [last, first], pred)
+    assert not dest.exists()
+    out = ship(tmp_path / "run", dest, [first, last], pred)
+    assert [i["exit_status"] for i in out["invocations"]] == [1, 0]
+    assert out["wall_seconds"] == 2 * 3723.0 and out["target_met"] is False
+    prov = json.loads((dest / "provenance.json").read_text())
+    assert prov["prediction"]["calibration"] == "results"   # no machine path shipped
+
+
 def test_results_page_repeats_the_last_performance_targets_table(root):
     """The results page's performance section is the last targets table of
     benchmarks/RESULTS.md, row for row, and nothing after it."""
