@@ -122,7 +122,7 @@ KINDS: dict[str, NetworkKind] = {
             kind="blended", params={"p": 1, "q": 0, "b": 0}, prefixes=("p", "q", "b"),
             build=_build_blended,
             size=lambda s: 10 * (s["p"] ** 2 + s["p"] * s["q"] + s["q"] ** 2) + 2,
-            label=lambda s: f"({s['p']},{s['q']}) {s['b']}% from flat faces to sphere",
+            label=lambda s: f"({s['p']},{s['q']}) blended {s['b']}%",
             family="regular", max_coordination=6, icosahedral=True),
         NetworkKind(
             kind="amorphous", params={"n": 4, "seed": 0}, prefixes=("n", "s"),

@@ -25,9 +25,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_DIR = "reference/paper-fidelity"
-RESHIP_PENDING = ("issue 29 re-ships the reference once this round's changes (the paper's "
-                  "primaries, size-matched amorphous networks, new claims, figure review and "
-                  "captions) have landed")
+RESHIP_PENDING: str | None = None
 """Why the shipped reference may differ from what the code and config give now: while set,
 the reference tests report what differs as an expected failure; the re-ship sets it to
 None, which makes them strict again."""

@@ -8,6 +8,7 @@ crumpling:
   scenes:
   - crumpling
   - crumpling_amorphous
+  - crumpling_amorphous_large
   - crumpling_family
   series_network: regular_7_0
   snapshot_gamma: 0.14
@@ -97,12 +98,14 @@ scenes:
     energy_tolerance: 0.0001
     networks:
     - regular_7_0
+    - flatfaced_p7_q0
     observables:
       energies: 0.05
       rg: 0.05
     remove_momentum: false
     replicas: 1
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 1
     velocity_log_per_decade: 0
   crumpling:
@@ -120,7 +123,7 @@ scenes:
       - 0.2
       kind: uniform
     dt: 0.02
-    duration: 2000.0
+    duration: 4000.0
     energy_tolerance: 0.001
     halt_below: 0.25
     networks:
@@ -131,12 +134,12 @@ scenes:
     remove_momentum: false
     replicas: 60
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 5
     velocity_log_per_decade: 0
   crumpling_amorphous:
     disturbance:
       gamma:
-      - 0.04
       - 0.06
       - 0.08
       - 0.1
@@ -156,8 +159,9 @@ scenes:
     halt_below: 0.25
     networks:
     - amorphous_n492_s1
-    - amorphous_n792_s1
-    - amorphous_n1002_s1
+    - amorphous_n492_s2
+    - amorphous_n672_s1
+    - amorphous_n672_s2
     - stressfree_n200
     - amorphous_n200_s1
     observables:
@@ -166,6 +170,40 @@ scenes:
     remove_momentum: false
     replicas: 60
     residual_fraction: 0.001
+    retire_every: 10.0
+    seed: 5
+    velocity_log_per_decade: 0
+  crumpling_amorphous_large:
+    disturbance:
+      gamma:
+      - 0.08
+      - 0.1
+      - 0.11
+      - 0.12
+      - 0.13
+      - 0.14
+      - 0.15
+      - 0.16
+      - 0.17
+      - 0.18
+      - 0.2
+      kind: uniform
+    dt: 0.04
+    duration: 2000.0
+    energy_tolerance: 0.001
+    halt_below: 0.25
+    networks:
+    - amorphous_n792_s1
+    - amorphous_n792_s2
+    - amorphous_n1092_s1
+    - amorphous_n1092_s2
+    observables:
+      frames: 250.0
+      rg: 1.0
+    remove_momentum: false
+    replicas: 60
+    residual_fraction: 0.001
+    retire_every: 10.0
     seed: 5
     velocity_log_per_decade: 0
   crumpling_dt:
@@ -183,7 +221,7 @@ scenes:
       - 0.2
       kind: uniform
     dt: 0.04
-    duration: 2000.0
+    duration: 4000.0
     energy_tolerance: 0.001
     halt_below: 0.25
     networks:
@@ -193,6 +231,7 @@ scenes:
     remove_momentum: false
     replicas: 60
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 5
     velocity_log_per_decade: 0
   crumpling_family:
@@ -224,6 +263,7 @@ scenes:
     remove_momentum: false
     replicas: 60
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 5
     velocity_log_per_decade: 0
   energy_paper_dt:
@@ -240,6 +280,7 @@ scenes:
     remove_momentum: false
     replicas: 1
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 8
     thermo_every: 0.01
     velocity_log_per_decade: 0
@@ -262,9 +303,11 @@ scenes:
     - amorphous_n200_s1
     observables:
       energies: 0.1
+      rg: 1.0
     remove_momentum: false
     replicas: 16
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 1
     velocity_log_per_decade: 0
   energy_ratio_long:
@@ -284,6 +327,7 @@ scenes:
     remove_momentum: false
     replicas: 2
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 1
     velocity_log_per_decade: 0
   energy_ratio_nomom:
@@ -304,9 +348,11 @@ scenes:
     - stressfree_n200
     observables:
       energies: 0.1
+      rg: 1.0
     remove_momentum: linear+angular
     replicas: 4
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 1
     velocity_log_per_decade: 0
   spectra:
@@ -325,6 +371,7 @@ scenes:
     remove_momentum: false
     replicas: 1
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 3
     velocity_log_per_decade: 0
   spectra_table:
@@ -358,6 +405,7 @@ scenes:
     remove_momentum: false
     replicas: 1
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 4
     velocity_log_per_decade: 0
   speeds:
@@ -384,6 +432,7 @@ scenes:
     remove_momentum: false
     replicas: 16
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 6
     velocity_log_per_decade: 10
   speeds_gaussian:
@@ -408,6 +457,7 @@ scenes:
     remove_momentum: false
     replicas: 16
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 7
     velocity_log_per_decade: 10
   strain_law:
@@ -426,9 +476,11 @@ scenes:
     - amorphous_V1000
     observables:
       energies: 0.1
+      rg: 1.0
     remove_momentum: false
     replicas: 2
     residual_fraction: 0.001
+    retire_every: 10.0
     seed: 2
     velocity_log_per_decade: 0
 shapes:
@@ -437,6 +489,10 @@ shapes:
   - regular_7_0
   - regular_10_0
   - regular_7_3
+  - flatfaced_p7_q0
+  - blended_p7_q0_b25
+  - blended_p7_q0_b40
+  - blended_p7_q0_b50
   relaxation_paths:
     networks:
     - regular_7_0
@@ -447,6 +503,9 @@ shapes:
       minimizer: cg
     - dl_c: 1.0e-05
       minimizer: sd
+    - dl_c: 1.0e-07
+      minimizer: sd
+      stop: net_force
 spectra:
   breathing_scene: breathing
   fraction: 0.01
@@ -477,6 +536,8 @@ stress_free_study:
   - 200
   - 400
   methods:
+    continuation: {}
+    continuation_stars: {}
     defect_selected:
       pool: 24
     long_anneal:

@@ -81,6 +81,9 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
         ax.set_title(_title(row))
         caption(ax, f"{network_title(row['network'], row['V'])}, relaxed to its lowest-energy "
                     "shape (max strain in the title; stress-free: ≤ 1e-9). "
+                    + (f"Its start: {row['network']['b']}% of the way from the flat-faced "
+                       "shape to the spherical projection. "
+                       if row["network"].get("kind") == "blended" else "")
                     + ("Faces coloured by their particles' mean distance from the plane of "
                        "the icosahedral reference triangle (colour bar). "
                        if networks.icosahedral(row["network"]) else "Faces grey. ")

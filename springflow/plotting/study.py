@@ -15,7 +15,8 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     residual strain of every network against its seven-fold count, and each method's
     success rate against V (95% Wilson intervals, CPU seconds annotated)."""
     plt.rcParams.update(STYLE)
-    fig, axes = plt.subplots(1, 4, figsize=(13.5, 3.3), constrained_layout=True)
+    fig, axes = plt.subplots(1, 4, figsize=(15.5, 3.3), constrained_layout=True,
+                             gridspec_kw={"width_ratios": [1, 1, 1.15, 1.7]})
     for ax, groups, key, xlabel in ((axes[0], by_V, "V", "number of particles V"),
                                     (axes[1], by_n7, "n7", "number of seven-fold vertices")):
         xs = np.array([g[key] for g in groups], float)
@@ -51,7 +52,7 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     ax = axes[3]
     names = list(dict.fromkeys(m["method"] for m in methods))
     sizes = sorted({m["V"] for m in methods})
-    step = 0.6 / max(len(names), 1)
+    step = 0.8 / max(len(names), 1)
     for k, name in enumerate(names):
         sel = sorted((m for m in methods if m["method"] == name and m["tried"]),
                      key=lambda m: m["V"])
@@ -66,17 +67,17 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                     color=f"C{k}", label=f"{name} ({cpu:.0f} CPU-s)")
         for xi, m in zip(x, sel, strict=True):
             ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
-                        textcoords="offset points", xytext=(0, 2 + 7 * (k % 2)), ha="center",
-                        fontsize=5.5, color=f"C{k}")
+                        textcoords="offset points", xytext=(0, 3), ha="center", va="bottom",
+                        rotation=90, fontsize=5.5, color=f"C{k}")
             if m.get("folded"):  # open marker: the stress-free ones that are not folded
                 ax.plot([xi], [m["stress_free_spherical"] / m["tried"]], "os^Dv"[k % 5],
                         mfc="none", color=f"C{k}", ms=6)
     ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels([str(v) for v in sizes])
-    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.25),
+    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.3),
            title="by method (95% Wilson)")
     ax.plot([], [], "o", mfc="none", color="0.4", label="open: not folded only")
-    ax.legend(fontsize=6, loc="lower left")
+    ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     caption(ax, "Each stress-free method's success rate against V (95% Wilson intervals; "
                 "labels: stress-free/tried; CPU seconds in the legend). Open markers: the "
                 f"rate counting only unfolded stress-free states (R_g/R ≥ {FOLDED_RG_OVER_R:g}, "
