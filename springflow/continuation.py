@@ -12,8 +12,8 @@ framework is from a state of self-stress. Where sigma_min reaches zero the branc
 in a fold (sigma_min^2 falls linearly in t towards t_f: the tangent turns back) or meet
 another branch; :func:`fold_fit` tells them apart from the recorded sigma_min(t).
 
-Dense linear algebra for the singular values up to ``DENSE_MAX_BONDS`` bonds, sparse
-(shift-invert Lanczos on J J^T) above.
+Dense linear algebra up to ``DENSE_MAX_BONDS`` bonds; above, sparse LU of J J^T for the
+minimum-norm steps and shift-invert Lanczos on J J^T for the singular values.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-DENSE_MAX_BONDS = 1500
+DENSE_MAX_BONDS = 300
 """Above this many bonds the smallest singular values come from scipy's eigsh."""
 
 
@@ -40,7 +40,8 @@ class ContinuationResult:
     sigma : smallest singular values of J at ``t_end`` (ascending)
     history : (t, sigma_min) along the path
     steps : accepted steps; cpu_seconds : the CPU time spent
-    stop : why it stopped ("reached", "step below min_step", "budget")
+    stop : why it stopped ("reached", "step below min_step", "budget", "singular rigidity
+        matrix")
     """
 
     reached: bool
@@ -79,14 +80,22 @@ def smallest_singular_values(J, k: int = 3) -> np.ndarray:
     return np.sqrt(np.clip(np.sort(w), 0.0, None))
 
 
-def _min_norm(J, r: np.ndarray) -> np.ndarray:
+def _min_norm(J, r: np.ndarray) -> np.ndarray | None:
     """The minimum-norm solution of J dx = r (rigid motions left out): dense least squares
-    up to ``DENSE_MAX_BONDS`` bonds, LSQR above."""
+    up to ``DENSE_MAX_BONDS`` bonds; above, dx = J^T y with (J J^T) y = r by a sparse LU
+    (J has full row rank E away from a state of self-stress, so J J^T is positive
+    definite), refined once. None where J J^T is singular (at a self-stress)."""
     if J.shape[0] <= DENSE_MAX_BONDS:
         return np.linalg.lstsq(J.toarray(), r, rcond=None)[0]
-    from scipy.sparse.linalg import lsqr
+    from scipy.sparse.linalg import splu
 
-    return lsqr(J, r, atol=1e-15, btol=1e-15, iter_lim=20 * J.shape[1])[0]
+    try:
+        lu = splu((J @ J.T).tocsc())
+    except RuntimeError:  # "Factor is exactly singular"
+        return None
+    dx = J.T @ lu.solve(r)
+    dx = dx + J.T @ lu.solve(r - J @ dx)
+    return dx if np.all(np.isfinite(dx)) else None
 
 
 def _residual(x, bonds, lengths):
@@ -127,15 +136,21 @@ def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 
                 stop = "budget"
                 break
             h = min(h, 1.0 - t)
-            tangent = _min_norm(rigidity_matrix(x, bonds), dl).reshape(-1, 3)
-            y, ok, iters = x + h * tangent, False, 0
+            tangent = _min_norm(rigidity_matrix(x, bonds), dl)
+            if tangent is None:
+                stop = "singular rigidity matrix"
+                break
+            y, ok, iters = x + h * tangent.reshape(-1, 3), False, 0
             target = start + (t + h) * dl
             for iters in range(1, newton_max + 1):  # noqa: B007 - counts the corrections
                 g = _residual(y, bonds, target)
                 if np.max(np.abs(g)) < tol:
                     ok = True
                     break
-                y = y + _min_norm(rigidity_matrix(y, bonds), -g).reshape(-1, 3)
+                dy = _min_norm(rigidity_matrix(y, bonds), -g)
+                if dy is None:
+                    break
+                y = y + dy.reshape(-1, 3)
                 if not np.all(np.isfinite(y)):
                     break
             if ok:

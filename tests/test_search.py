@@ -61,3 +61,24 @@ def test_continuation_reaches_a_known_stress_free_state_and_finds_the_fold():
     # sigma_min ~ sqrt(t_f - t) near the end: a fold, not a symmetric bifurcation
     assert fold_fit([(0.1, np.sqrt(0.05)), (0.12, np.sqrt(0.03)), (0.14, np.sqrt(0.01))]
                     )["t_fold"] == pytest.approx(0.15)
+
+
+def test_sparse_continuation_follows_the_dense_one(monkeypatch):
+    """The sparse solver (J^T (J J^T)^-1 r by LU; shift-invert Lanczos for sigma) tracks
+    the same path as dense least squares and SVD: the same end, singular values and
+    positions to round-off, on the V = 100 network whose path ends in a fold."""
+    import numpy as np
+
+    from springflow import continuation
+    from springflow.mesh.amorphous import amorphous
+
+    m = amorphous(100, 2)
+    out = {}
+    for dense_max in (10**6, 0):
+        monkeypatch.setattr(continuation, "DENSE_MAX_BONDS", dense_max)
+        out[dense_max] = continuation.continue_rest_lengths(m.positions, m.bonds)
+    d, s = out[10**6], out[0]
+    assert s.stop == d.stop == "step below min_step" and s.steps == d.steps
+    assert s.t_end == pytest.approx(d.t_end, abs=1e-12)
+    assert np.allclose(s.sigma, d.sigma, rtol=1e-8, atol=1e-10)
+    assert np.max(np.abs(s.positions - d.positions)) < 1e-8
