@@ -130,11 +130,12 @@ def performance_targets(results_md: str, source: str = "benchmarks/RESULTS.md") 
 
 def page(root: Path, title: str = "Results of the default workflow",
          reference: Path | None = None, performance: Path | None = None,
-         seeds: Path | None = None) -> str:
+         seeds: Path | None = None, stress_free_scale: Path | None = None) -> str:
     """The results page of the run in ``root``, as markdown (``reference``: a shipped
     reference directory to set beside it, claim by claim; ``performance``: a benchmarks
     RESULTS.md whose last targets table the page repeats; ``seeds``: a
-    :mod:`springflow.seedcheck` record, whose seed-sensitive verdicts the page marks)."""
+    :mod:`springflow.seedcheck` record, whose seed-sensitive verdicts the page marks;
+    ``stress_free_scale``: a :mod:`springflow.stress_free_scale` record, shown)."""
     from .report.render import changed_lines, reconciliation_lines
 
     products, rep = _load(Path(root))
@@ -188,6 +189,10 @@ def page(root: Path, title: str = "Results of the default workflow",
         run = Path(reference) / "provenance.json"
         prov = json.loads(run.read_text()) if run.is_file() else None
         lines += side_by_side(rep, ref, run=prov) + reference_changes(prov)
+    if stress_free_scale is not None:
+        from .stress_free_scale import page_lines
+
+        lines += page_lines(json.loads(Path(stress_free_scale).read_text()))
     if performance is not None:
         lines += performance_targets(Path(performance).read_text())
     lines += _products(products)
@@ -216,9 +221,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=Path, default=None,
                     help="docs/seed-robustness.json (springflow.seedcheck): mark the "
                          "seed-sensitive verdicts")
+    ap.add_argument("--stress-free-scale", type=Path, default=None,
+                    help="docs/stress-free-scale.json (springflow.stress_free_scale): the "
+                         "continuation methods at the paper's sizes")
     args = ap.parse_args(argv)
     try:
-        text = page(args.workdir, args.title, args.reference, args.performance, args.seeds)
+        text = page(args.workdir, args.title, args.reference, args.performance, args.seeds,
+                    args.stress_free_scale)
     except (OSError, ValueError) as exc:
         print(f"results_page: {exc}", file=sys.stderr)
         return 2
