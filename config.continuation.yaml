@@ -1,7 +1,8 @@
 # The stress-free study's rest-length continuation at the paper's sizes: config.yaml with
 # 20 networks per V and the (7,q) sizes, run once for the two continuation methods only
 # (the other methods and the study's own relaxations are not targeted):
-#   snakemake --cores 2 --configfile config.continuation.yaml --directory <elsewhere> \
+#   snakemake --cores 2 --configfile $PWD/config.yaml $PWD/config.continuation.yaml \
+#     --directory <elsewhere> \
 #     $(python -m springflow.stress_free_scale targets config.continuation.yaml)
 #   python -m springflow.stress_free_scale record <elsewhere> --out docs/stress-free-scale.json
 # The results page shows the record (`--stress-free-scale docs/stress-free-scale.json`).

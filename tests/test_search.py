@@ -1,10 +1,14 @@
 """The seed search for stress-free amorphous networks and the study's methods, on real
 LAMMPS relaxations of small networks."""
 
+from pathlib import Path
+
 import pytest
 
 from springflow.relax import RelaxStrategy
 from springflow.search import SearchFailed, find_stress_free, method_rows
+
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.lammps
 
@@ -82,3 +86,42 @@ def test_sparse_continuation_follows_the_dense_one(monkeypatch):
     assert s.t_end == pytest.approx(d.t_end, abs=1e-12)
     assert np.allclose(s.sigma, d.sigma, rtol=1e-8, atol=1e-10)
     assert np.max(np.abs(s.positions - d.positions)) < 1e-8
+
+
+def test_stress_free_scale_records_only_files_their_manifests_vouch_for(tmp_path, monkeypatch):
+    """Two continuation method jobs at V = 100 on seeds 1 and 2 (seed 1 reaches the
+    stress-free state, seed 2 ends in a fold): the record counts 1 of 2 with the Wilson
+    interval of 1 of 2, one path ended in a fold, and refuses a file altered after its
+    job wrote it."""
+    import numpy as np
+
+    from springflow import integrity, layout
+    from springflow.config import merged_config
+    from springflow.io import CorruptFile
+    from springflow.stages import method_files
+    from springflow.stress_free_scale import METHODS, page_lines, record, targets
+
+    cfg = merged_config(ROOT / "config.yaml")
+    cfg["stress_free_study"].update(seeds=[1, 2], method_sizes=[100], cpu_budget_s=60.0)
+    monkeypatch.chdir(tmp_path)
+    assert targets(cfg) == [layout.METHOD.format(method=m, size=100) for m in METHODS]
+    for m in METHODS:
+        out = layout.METHOD.format(method=m, size=100)
+        method_files(m, 100, cfg["stress_free_study"], cfg["relaxation"], out,
+                     str(tmp_path / f"{m}.work"), cfg,
+                     identity=integrity.identity("method", cfg, method=m, size=100))
+    doc = record(tmp_path, cfg)
+    row = doc["methods"][0]
+    assert (row["method"], row["tried"], row["stress_free_spherical"]) == ("continuation", 2, 1)
+    z = 1.959963984540054  # 95% Wilson interval of 1 of 2, from its formula
+    centre = (0.5 + z**2 / 4) / (1 + z**2 / 2)
+    half = z * np.sqrt(0.125 + z**2 / 16) / (1 + z**2 / 2)
+    assert row["spherical_low"] == pytest.approx(centre - half)
+    assert row["spherical_high"] == pytest.approx(centre + half)
+    assert row["ended_in_fold"] == 1 and row["stops"] == {"reached": 1, "step below min_step": 1}
+    assert 0.14 < row["path_end_range"][0] < 0.17 and row["path_end_range"][1] == 1.0
+    assert any("| continuation | 100 | 2 | 1 |" in ln for ln in page_lines(doc))
+    f = tmp_path / targets(cfg)[1]
+    f.write_text(f.read_text().replace('"V": 100', '"V": 101'))
+    with pytest.raises(CorruptFile):
+        record(tmp_path, cfg)
