@@ -42,6 +42,10 @@ class ContinuationResult:
     steps : accepted steps; cpu_seconds : the CPU time spent
     stop : why it stopped ("reached", "step below min_step", "budget", "singular rigidity
         matrix")
+    self_stress_overlap : |w . dl| / |dl| at the end, w the unit left singular vector of
+        sigma_min (the nearest self-stress) and dl the last leg's rest-length change: away
+        from zero at a fold (a limit point: the self-stress is transverse to the path),
+        zero at a symmetric bifurcation; 1/sqrt(E) is the size of a random overlap
     """
 
     reached: bool
@@ -53,6 +57,7 @@ class ContinuationResult:
     steps: int = 0
     cpu_seconds: float = 0.0
     stop: str = ""
+    self_stress_overlap: float | None = None
 
 
 def rigidity_matrix(x: np.ndarray, bonds: np.ndarray):
@@ -78,6 +83,18 @@ def smallest_singular_values(J, k: int = 3) -> np.ndarray:
 
     w = eigsh((J @ J.T).tocsc(), k=k, sigma=-1e-9, which="LM", return_eigenvectors=False)
     return np.sqrt(np.clip(np.sort(w), 0.0, None))
+
+
+def self_stress(J) -> tuple[float, np.ndarray]:
+    """(sigma_min, w): the smallest singular value of J and its left singular vector (E,),
+    unit: the nearest state of self-stress (bond tensions w with J^T w ~ 0)."""
+    if J.shape[0] <= DENSE_MAX_BONDS:
+        u, s, _ = np.linalg.svd(J.toarray(), full_matrices=False)
+        return float(s[-1]), u[:, -1]
+    from scipy.sparse.linalg import eigsh
+
+    w, v = eigsh((J @ J.T).tocsc(), k=1, sigma=-1e-9, which="LM")
+    return float(np.sqrt(max(w[0], 0.0))), v[:, 0] / np.linalg.norm(v[:, 0])
 
 
 def _min_norm(J, r: np.ndarray) -> np.ndarray | None:
@@ -171,11 +188,15 @@ def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 
     reached = done >= len(legs)
     strain = float(np.max(np.abs(np.linalg.norm(x[bonds[:, 1]] - x[bonds[:, 0]], axis=1)
                                  - l0)) / l0)
-    sigma = smallest_singular_values(rigidity_matrix(x, bonds), 3)
+    J = rigidity_matrix(x, bonds)
+    sigma = smallest_singular_values(J, 3)
+    _, w = self_stress(J)  # at a fold (a limit point) the self-stress is transverse to the
+    overlap = float(abs(w @ dl) / max(np.linalg.norm(dl), 1e-300))  # path: w . dl/dt != 0
     return ContinuationResult(reached=reached, t_end=float(done), positions=x,
                               max_strain=strain, sigma=[float(s) for s in sigma],
                               history=history, steps=n, cpu_seconds=time.process_time() - t0,
-                              stop="reached" if reached else stop)
+                              stop="reached" if reached else stop,
+                              self_stress_overlap=overlap)
 
 
 def star_targets(bonds: np.ndarray, V: int, lengths: np.ndarray, l0: float = 1.0

@@ -192,6 +192,8 @@ def continuation_row(method: str, n: int, seed: int, budget_s: float | None = No
             "path_end": res.t_end / legs, "legs": legs, "stop": res.stop,
             "sigma_smallest": res.sigma,
             "sigma_vanishing": int(sum(x < 1e-2 for x in res.sigma)),
+            "self_stress_overlap": res.self_stress_overlap,
+            "random_overlap": float(1.0 / np.sqrt(len(mesh.bonds))),
             "fold": fold_fit(res.history),
             "seven_fold_angle_sum_over_2pi": [float(x) for x in sums[z == 7]]}
 

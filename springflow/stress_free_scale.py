@@ -50,7 +50,21 @@ def summary(rec: dict) -> dict:
             "ended_in_fold": ends.get("ended_in_fold"),
             "n7_range": [min(ends["n7"]), max(ends["n7"])] if rows else None,
             "sigma_vanishing": ends.get("sigma_vanishing"),
+            "self_stress_transverse": _transverse(rows, ends),
             "seeds": [r["seed"] for r in rows]}
+
+
+def _transverse(rows: list[dict], ends: dict) -> dict | None:
+    """Of the paths that did not reach t = 1: how many end with the nearest self-stress
+    transverse to the path (its overlap with dl more than twice a random one's, a limit
+    point), and the overlap over the random one's, median and range."""
+    r = [x for x, row in zip(ends.get("self_stress_overlap_over_random") or [], rows,
+                             strict=True) if x is not None and not row["stress_free"]]
+    if not r:
+        return None
+    return {"transverse": int(sum(x > 2.0 for x in r)), "of": len(r),
+            "median_over_random": float(np.median(r)),
+            "range_over_random": [float(min(r)), float(max(r))]}
 
 
 def record(rundir: Path, config: dict) -> dict:
@@ -80,14 +94,21 @@ def page_lines(doc: dict) -> list[str]:
              f"{m['path_end_range'][1]:.3f})",
              ", ".join(f"{k} {v}" for k, v in m["stops"].items()),
              f"{m['ended_in_fold']} of {m['tried'] - m['stress_free']}",
+             "–" if not m["self_stress_transverse"] else
+             f"{m['self_stress_transverse']['transverse']} of {m['self_stress_transverse']['of']}"
+             f" ({m['self_stress_transverse']['median_over_random']:.1f})",
              f"{m['n7_range'][0]} to {m['n7_range'][1]}"] for m in doc["methods"]]
     return ["### Stress-free continuation at the paper's sizes", "",
             f"Rest-length continuation (`{doc['config']}`, commit {doc['commit']}), within "
             "each (method, V)'s CPU budget: networks tried, how many reached max strain "
             "≤ 1e-9 unfolded (R_g/R ≥ 0.9) with their 95% Wilson interval, and where the "
-            "paths ended (fraction of the path, why, how many ended in a fold).", "",
+            "paths ended (fraction of the path, why; how many ended with σ_min² falling "
+            "linearly in t, and with the nearest self-stress w transverse to the path, "
+            "|w·dl|/|dl| more than twice the 1/√E of a random direction: both mark a fold, "
+            "a limit point, rather than a symmetric bifurcation).", "",
             *table(["method", "V", "tried", "stress-free, unfolded", "95% Wilson", "CPU-s",
-                    "path end, median (range)", "stops", "ended in a fold", "seven-fold"],
+                    "path end, median (range)", "stops", "σ_min² linear (fold fit)",
+                    "self-stress transverse (overlap / random, median)", "seven-fold"],
                    rows), ""]
 
 

@@ -62,6 +62,8 @@ def test_continuation_reaches_a_known_stress_free_state_and_finds_the_fold():
     assert f["linear"] and abs(f["t_fold"] - row["path_end"]) < 2e-3
     assert row["sigma_vanishing"] == 1 and row["sigma_smallest"][1] > 0.05
     assert max(row["seven_fold_angle_sum_over_2pi"]) > 1.0
+    # the vanishing self-stress is transverse to the path (w . dl/dt != 0): a limit point
+    assert row["self_stress_overlap"] > 2 * row["random_overlap"]
     # sigma_min ~ sqrt(t_f - t) near the end: a fold, not a symmetric bifurcation
     assert fold_fit([(0.1, np.sqrt(0.05)), (0.12, np.sqrt(0.03)), (0.14, np.sqrt(0.01))]
                     )["t_fold"] == pytest.approx(0.15)
@@ -120,6 +122,7 @@ def test_stress_free_scale_records_only_files_their_manifests_vouch_for(tmp_path
     assert row["spherical_high"] == pytest.approx(centre + half)
     assert row["ended_in_fold"] == 1 and row["stops"] == {"reached": 1, "step below min_step": 1}
     assert 0.14 < row["path_end_range"][0] < 0.17 and row["path_end_range"][1] == 1.0
+    assert row["self_stress_transverse"]["transverse"] == row["self_stress_transverse"]["of"] == 1
     assert any("| continuation | 100 | 2 | 1 |" in ln for ln in page_lines(doc))
     f = tmp_path / targets(cfg)[1]
     f.write_text(f.read_text().replace('"V": 100', '"V": 101'))

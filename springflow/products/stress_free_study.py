@@ -123,6 +123,9 @@ def continuation_ends(rows: list[dict]) -> dict:
             "ended_in_fold": sum(bool(r["fold"]["linear"]) for r in rows
                                  if not r["stress_free"]),
             "sigma_vanishing": [r["sigma_vanishing"] for r in rows],
+            "self_stress_overlap_over_random": [
+                r["self_stress_overlap"] / r["random_overlap"]
+                if r.get("self_stress_overlap") is not None else None for r in rows],
             "n7": [r["n7"] for r in rows],
             "seven_fold_angle_sum_max": [max(r["seven_fold_angle_sum_over_2pi"], default=None)
                                          for r in rows]}
