@@ -90,3 +90,21 @@ def test_snakemake_prints_one_line_for_a_config_error(tmp_path, root):
     err = [ln for ln in proc.stderr.splitlines() if "profile" not in ln]
     assert err == ["springflow config error: shapes.networkz: unknown key; did you mean "
                    "'networks'? (allowed here: networks, relaxation_paths)"], proc.stderr
+
+
+@pytest.mark.parametrize("overlay", ["config.seeds.yaml", "config.continuation.yaml"])
+def test_the_recorded_overlays_validate_and_change_what_they_say(root, overlay):
+    """The overlays behind docs/seed-robustness.json and docs/stress-free-scale.json merge
+    onto config.yaml into a valid config that differs from it; the continuation overlay's
+    targets are the two continuation methods at each of its sizes, 20 networks per V."""
+    from springflow.config import merged_config
+    from springflow.stress_free_scale import METHODS, targets
+
+    base = merged_config(root / "config.yaml")
+    cfg = merged_config(root / "config.yaml", root / overlay)
+    check_schema(cfg, root / SCHEMA)
+    assert cfg != base
+    if overlay == "config.continuation.yaml":
+        st = cfg["stress_free_study"]
+        assert len(st["seeds"]) == 20 and max(st["method_sizes"]) == 1472
+        assert len(targets(cfg)) == len(METHODS) * len(st["method_sizes"])
