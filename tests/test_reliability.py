@@ -94,7 +94,11 @@ def test_interrupted_workflow_finishes_identically(tmp_path, root):
         cmd = [exe, "--snakefile", str(root / "Snakefile"), "--directory", str(work),
                "--cores", "2"]
         if name == "interrupted":
-            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            # SIGINT at its default in the child: a test run started in the background by a
+            # non-interactive shell inherits SIGINT ignored, and Snakemake would never stop
+            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                    preexec_fn=lambda: signal.signal(signal.SIGINT,
+                                                                     signal.SIG_DFL))
             deadline = time.time() + 120
             # interrupt once the first dynamics job has finished and others are running
             while time.time() < deadline and not list(work.glob("results/ratio/*/*/run.json")):
