@@ -4,10 +4,11 @@
 
 For every finished NVE job under RESULTS: its ``benchmark:`` wall time (the whole job),
 the wall time of its LAMMPS runs (``provenance.wall_seconds`` of run.json) and the loop
-time of its LAMMPS logs ('Loop time of T', the reader ``predict_cost.nve_fixed_cost``
-uses). Prints the mean per job of job wall minus loops, of LAMMPS outside its loops and of
-the Python job around LAMMPS, for the crumpling scenes (segmented by retirement) and the
-others apart, with the atom-steps per loop-second per core.
+time of its LAMMPS logs ('Loop time of T'); ``predict_cost.nve_fixed_cost`` prices the
+fixed cost from the same :func:`jobs`. Prints the mean per job of job wall minus loops,
+of LAMMPS outside its loops and of the Python job around LAMMPS, for the crumpling scenes
+(segmented by retirement) and the others apart, with the atom-steps per loop-second per
+core.
 """
 
 from __future__ import annotations

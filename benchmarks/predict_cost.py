@@ -101,19 +101,11 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
 
 def nve_fixed_cost(results: Path) -> tuple[float, int]:
     """(mean seconds outside the integration loop per NVE job, jobs measured) of an earlier
-    run: each job's ``benchmark:`` wall time minus the 'Loop time' of its LAMMPS log."""
-    from workflow_share import LOOP as loop  # benchmarks/: the same 'Loop time' reader
+    run: each job's ``benchmark:`` wall time minus the 'Loop time' of its LAMMPS log
+    (``benchmarks/nve_fixed_cost.py`` reads them)."""
+    from nve_fixed_cost import jobs  # benchmarks/
 
-    extra = []
-    for tsv in sorted((results / "benchmarks" / "nve").glob("*/*/*.tsv")):
-        scene, net, case = tsv.parent.parent.name, tsv.parent.name, tsv.stem
-        logs = list((results / scene / net / case / "lammps").glob("*.log"))
-        rows = tsv.read_text().splitlines()
-        if len(rows) < 2 or not logs:
-            continue
-        loops = sum(float(m.group(1)) for lg in logs
-                    for m in loop.finditer(lg.read_text(errors="replace")))
-        extra.append(float(rows[-1].split("\t")[0]) - loops)
+    extra = [j["wall"] - j["loops"] for j in jobs(results)]
     return (sum(extra) / len(extra) if extra else 0.0), len(extra)
 
 

@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 DENSE_MAX_BONDS = 300
-"""Above this many bonds the smallest singular values come from scipy's eigsh."""
+"""Above this many bonds the steps come from a sparse LU of J J^T and the smallest singular
+values from scipy's eigsh; up to it, from dense least squares and SVD."""
 
 
 @dataclass
@@ -75,26 +76,25 @@ def rigidity_matrix(x: np.ndarray, bonds: np.ndarray):
     return csr_matrix((vals, (rows, cols)), shape=(E, 3 * V))
 
 
-def smallest_singular_values(J, k: int = 3) -> np.ndarray:
-    """The ``k`` smallest singular values of J (E <= 3V rows: all E of them count)."""
+def smallest_singular_values(J, k: int = 3, vectors: bool = False):
+    """The ``k`` smallest singular values of J (E <= 3V rows: all E of them count),
+    ascending; with ``vectors``, also their unit left singular vectors (E, k): the first is
+    the nearest state of self-stress (bond tensions w with J^T w ~ 0)."""
     if J.shape[0] <= DENSE_MAX_BONDS:
-        return np.linalg.svd(J.toarray(), compute_uv=False)[::-1][:k]
-    from scipy.sparse.linalg import eigsh
-
-    w = eigsh((J @ J.T).tocsc(), k=k, sigma=-1e-9, which="LM", return_eigenvectors=False)
-    return np.sqrt(np.clip(np.sort(w), 0.0, None))
-
-
-def self_stress(J) -> tuple[float, np.ndarray]:
-    """(sigma_min, w): the smallest singular value of J and its left singular vector (E,),
-    unit: the nearest state of self-stress (bond tensions w with J^T w ~ 0)."""
-    if J.shape[0] <= DENSE_MAX_BONDS:
+        if not vectors:
+            return np.linalg.svd(J.toarray(), compute_uv=False)[::-1][:k]
         u, s, _ = np.linalg.svd(J.toarray(), full_matrices=False)
-        return float(s[-1]), u[:, -1]
+        return s[::-1][:k], u[:, ::-1][:, :k]
     from scipy.sparse.linalg import eigsh
 
-    w, v = eigsh((J @ J.T).tocsc(), k=1, sigma=-1e-9, which="LM")
-    return float(np.sqrt(max(w[0], 0.0))), v[:, 0] / np.linalg.norm(v[:, 0])
+    A = (J @ J.T).tocsc()
+    if not vectors:
+        w = eigsh(A, k=k, sigma=-1e-9, which="LM", return_eigenvectors=False)
+        return np.sqrt(np.clip(np.sort(w), 0.0, None))
+    w, v = eigsh(A, k=k, sigma=-1e-9, which="LM")
+    order = np.argsort(w)
+    return np.sqrt(np.clip(w[order], 0.0, None)), v[:, order] / np.linalg.norm(v[:, order],
+                                                                              axis=0)
 
 
 def _min_norm(J, r: np.ndarray) -> np.ndarray | None:
@@ -188,10 +188,9 @@ def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 
     reached = done >= len(legs)
     strain = float(np.max(np.abs(np.linalg.norm(x[bonds[:, 1]] - x[bonds[:, 0]], axis=1)
                                  - l0)) / l0)
-    J = rigidity_matrix(x, bonds)
-    sigma = smallest_singular_values(J, 3)
-    _, w = self_stress(J)  # at a fold (a limit point) the self-stress is transverse to the
-    overlap = float(abs(w @ dl) / max(np.linalg.norm(dl), 1e-300))  # path: w . dl/dt != 0
+    sigma, U = smallest_singular_values(rigidity_matrix(x, bonds), 3, vectors=True)
+    # at a fold (a limit point) the nearest self-stress is transverse to the path: w.dl != 0
+    overlap = float(abs(U[:, 0] @ dl) / max(np.linalg.norm(dl), 1e-300))
     return ContinuationResult(reached=reached, t_end=float(done), positions=x,
                               max_strain=strain, sigma=[float(s) for s in sigma],
                               history=history, steps=n, cpu_seconds=time.process_time() - t0,

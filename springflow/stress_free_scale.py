@@ -67,9 +67,10 @@ def _transverse(rows: list[dict], ends: dict) -> dict | None:
             "range_over_random": [float(min(r)), float(max(r))]}
 
 
-def record(rundir: Path, config: dict) -> dict:
+def record(rundir: Path, config: dict, overlay: str = "config.continuation.yaml") -> dict:
     """Every (method, V) of ``targets(config)`` under ``rundir``, each checked against its
-    manifest (the bytes its job wrote, the job the config calls for)."""
+    manifest (the bytes its job wrote, the job the config calls for); ``overlay``: the
+    config file that made ``config`` from config.yaml, named in the record."""
     from .integrity import read_json
 
     out, commits = [], set()
@@ -80,7 +81,7 @@ def record(rundir: Path, config: dict) -> dict:
         rec = read_json(f, config)  # its manifest vouches for the bytes and the job
         commits.add((rec.get("provenance") or {}).get("commit"))
         out.append(summary(rec))
-    return {"config": "config.continuation.yaml", "methods": out,
+    return {"config": overlay, "methods": out,
             "commit": ", ".join(sorted(c[:12] for c in commits if c)) or None}
 
 
@@ -124,14 +125,13 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--overlay", type=Path, default=Path("config.continuation.yaml"))
     r.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
-    overlay = args.overlay
-    cfg = merged_config(Path(__file__).resolve().parents[1] / "config.yaml", overlay)
+    cfg = merged_config(Path(__file__).resolve().parents[1] / "config.yaml", args.overlay)
     if args.cmd == "targets":
         print(" ".join(targets(cfg)))
         return 0
     from .io import write_json
 
-    write_json(args.out, record(args.rundir, cfg))
+    write_json(args.out, record(args.rundir, cfg, args.overlay.name))
     print(f"wrote {args.out}")
     return 0
 
