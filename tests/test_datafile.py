@@ -139,3 +139,23 @@ def test_write_rejects_bad_arguments(tmp_path, kwargs, match):
         kwargs = {"bond_types": np.full(m.E, 2)}
     with pytest.raises(ValueError, match=match):
         write_data(tmp_path / "x.data", m.positions, m.bonds, **kwargs)
+
+
+@pytest.mark.parametrize("edit, match", [
+    # a duplicated bond line (one more bond announced): that spring's stiffness doubled
+    (lambda t: t.replace("390 bonds", "391 bonds").replace("\n1 1 1 5\n",
+                                                           "\n1 1 1 5\n391 1 5 1\n"),
+     "bonded 2 times"),
+    (lambda t: t.replace("\n1 1 1 5\n", "\n1 1 5 5\n"), "to itself"),
+    (lambda t: t.replace("\n1 1 1 5\n", "\n1 2 1 5\n"), "type 2.*declares 1 bond types"),
+])
+def test_a_spring_network_file_with_a_bad_bond_is_refused(tmp_path, datafile, edit, match):
+    """A duplicated bond, a self-bond and a bond of an undeclared type are refused by name:
+    each reads as a valid LAMMPS file but is not the network written."""
+    path, _ = datafile
+    text = path.read_text()
+    bad = edit(text)
+    assert bad != text
+    (tmp_path / "bad.data").write_text(bad)
+    with pytest.raises(ValueError, match=match):
+        read_data(tmp_path / "bad.data")

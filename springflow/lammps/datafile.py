@@ -153,7 +153,8 @@ def read_data(path: str | os.PathLike) -> DataFile:
     ------
     ValueError
         If the file is truncated or corrupt: a section holds fewer or more rows than
-        the header announces, a row does not parse, or a bond names an unknown atom.
+        the header announces, a row does not parse, a bond names an unknown atom, joins
+        an atom to itself, repeats another bond, or has an undeclared type.
     """
     path = Path(path)
     if not path.is_file():
@@ -226,6 +227,7 @@ def read_data(path: str | os.PathLike) -> DataFile:
     if len(br) and (br[:, 2:].min() < 1 or br[:, 2:].max() > n):
         raise ValueError(f"{path}: a bond names an atom outside 1..{n}")
     bonds = np.sort(br[:, 2:] - 1, axis=1)
+    _check_bonds(path, bonds, br[:, 1], header["bond types"])
     if not np.all(np.isfinite(atoms[:, 3:6])):
         raise ValueError(f"{path}: non-finite coordinates")
     return DataFile(
@@ -238,6 +240,26 @@ def read_data(path: str | os.PathLike) -> DataFile:
         masses=masses,
         box=box,
     )
+
+
+def _check_bonds(path: Path, bonds: np.ndarray, types: np.ndarray, ntypes: int) -> None:
+    """A spring network's bonds: no bond of a particle with itself, no pair bonded twice
+    (LAMMPS would add both springs: that spring's stiffness doubled), every bond of a type
+    the header declares."""
+    if len(bonds) and np.any(bonds[:, 0] == bonds[:, 1]):
+        k = int(np.flatnonzero(bonds[:, 0] == bonds[:, 1])[0])
+        raise ValueError(f"{path}: bond {k + 1} joins atom {bonds[k, 0] + 1} to itself "
+                         "(corrupt data file)")
+    if len(bonds):
+        pairs, first, counts = np.unique(bonds, axis=0, return_index=True, return_counts=True)
+        if counts.max() > 1:
+            a, b = pairs[np.argmax(counts)] + 1
+            raise ValueError(f"{path}: atoms {a} and {b} are bonded {counts.max()} times (a "
+                             "duplicated bond line doubles that spring; corrupt data file)")
+    if len(types) and (types.min() < 1 or types.max() > ntypes):
+        bad = int(types[(types < 1) | (types > ntypes)][0])
+        raise ValueError(f"{path}: a bond of type {bad}, but the header declares {ntypes} "
+                         "bond types (corrupt data file)")
 
 
 def _isnum(t: str) -> bool:
