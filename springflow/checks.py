@@ -34,12 +34,20 @@ leaves only its two ends)."""
 
 def check_names(config: dict) -> None:
     """Network and scene names are whole words of letters, digits, ``_ . -``."""
+    from .layout import reserved_folders
+
     for section_name in ("networks", "scenes"):
         for name in config.get(section_name) or {}:
             if not NAME.fullmatch(str(name)):
                 raise ValueError(f"{section_name}.{name!r}: a name must be letters, digits, "
                                  "'_', '.' and '-' only (it names a directory of the "
                                  "results), starting with a letter or digit")
+    taken = reserved_folders()
+    for name in config.get("scenes") or {}:
+        if str(name) in taken:
+            raise ValueError(f"scenes.{name}: this name is taken by the folder results/{name}/ "
+                             f"of the workflow's own files (reserved: "
+                             f"{', '.join(sorted(taken))}); rename the scene")
 
 
 def check_thermo(where: str, every, duration: float) -> None:

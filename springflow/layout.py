@@ -18,10 +18,14 @@ RELAX_PATH = "results/relax_paths/{network}/{path}.json"
 
 
 def path_label(path: dict) -> str:
-    """The file label of a relaxation path: ``sd_dl1e-07`` (``sd_dl1e-07_force`` when it
-    stops on the net force)."""
+    """The file label of a relaxation path, one per distinct path: ``sd_dl1e-07``
+    (``sd_dl1e-07_force`` when it stops on the net force, ``..._it3`` with ``maxiter: 3``).
+    dl_c is written as the shortest text that reads back as the same float, so two paths
+    whose dl_c differ in any digit have different labels; ``stop: spring_deformation`` is
+    the default and labelled as its absence (it is the same path)."""
     force = "_force" if path.get("stop") == "net_force" else ""
-    return f"{path['minimizer']}_dl{path['dl_c']:g}{force}"
+    its = f"_it{int(path['maxiter'])}" if path.get("maxiter") is not None else ""
+    return f"{path['minimizer']}_dl{float(path['dl_c'])!r}{force}{its}"
 
 
 PLAN = "results/plan/{network}/omega_max.json"
@@ -94,3 +98,14 @@ def runs_of(config: dict, scenes: list[str]) -> list[str]:
 
 def figure_files(product: str) -> list[str]:
     return [FIGURE.format(product=product, ext=e) for e in FIGURE_EXTS]
+
+
+def reserved_folders() -> set[str]:
+    """The folders of ``results/`` that are not a scene's: a scene of one of these names
+    would put its runs among another stage's files (or where verify does not look)."""
+    import re
+
+    values = [v for v in globals().values() if isinstance(v, str)]
+    values += [v for v in BENCHMARKS.values()]
+    return {m for v in values for m in re.findall(r"^results/([A-Za-z0-9_.-]+)/", v + "/")}
+

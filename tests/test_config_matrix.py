@@ -126,6 +126,18 @@ BAD = [
     ("scenes.ratio.duration", 20.01, "duration = 20.01 is not a whole number of steps"),
     ("scenes.ratio.observables.energies", 40.0, "is longer than the duration"),
     ("unknown_top", 1, "unknown_top: unknown key"),
+    # third round (reliability issue #37): one relaxation path per label (case 1)
+    ("shapes.relaxation_paths.paths", [{"minimizer": "sd", "dl_c": 1e-5},
+                                       {"minimizer": "sd", "dl_c": 1e-5}],
+     r"paths\[1\] = .* is the same relaxation path as paths\[0\]"),
+    ("shapes.relaxation_paths.paths", [{"minimizer": "sd", "dl_c": 1e-5},
+                                       {"minimizer": "sd", "dl_c": 1e-5,
+                                        "stop": "spring_deformation"}],
+     "is the same relaxation path as paths"),
+    # a scene named like a folder of the workflow's own files (case 5)
+    ("scenes.benchmarks", SMALL["scenes"]["ratio"], "scenes.benchmarks: this name is taken"),
+    ("scenes.configs", SMALL["scenes"]["ratio"], "scenes.configs: this name is taken"),
+    ("scenes.figures", SMALL["scenes"]["ratio"], "scenes.figures: this name is taken"),
 ]
 
 
@@ -173,3 +185,23 @@ def test_a_budget_dt_divides_the_duration():
     n = 5.0 / dt
     assert abs(n - round(n)) < 1e-9 and round(n) * dt == pytest.approx(5.0, rel=1e-15)
     assert predicted_error(dt, 2.246, 0.08) <= 0.5e-4
+
+
+@pytest.mark.parametrize("other", [{"maxiter": 3}, {"dl_c": 1.0000001e-5},
+                                   {"stop": "net_force"}])
+def test_relaxation_paths_that_differ_in_any_field_are_two_jobs(root, other):
+    """Two paths that differ in maxiter, in the seventh digit of dl_c or in the stop rule are
+    two paths with two labels (4416eec gave both one label: the second never ran)."""
+    from springflow import layout
+
+    first = {"minimizer": "sd", "dl_c": 1e-5}
+    second = {**first, **other}
+    assert layout.path_label(first) != layout.path_label(second)
+    cfg = copy.deepcopy(SMALL)
+    cfg["shapes"]["relaxation_paths"]["paths"] = [first, second]
+    _check(cfg, root)
+    from springflow.products.shapes import relax_path_files, relax_path_spec
+
+    files = relax_path_files(cfg)
+    assert len(set(files)) == 2
+    assert relax_path_spec(cfg, layout.path_label(second)) == second

@@ -128,6 +128,17 @@ def check(config: dict) -> None:
     from ..checks import resolve_all
 
     resolve_all("shapes.networks", extra_networks(config), config)
+    rp = (config.get("shapes") or {}).get("relaxation_paths") or {}
+    resolve_all("shapes.relaxation_paths.networks", rp.get("networks") or [], config)
+    seen: dict[str, int] = {}
+    for i, p in enumerate(rp.get("paths") or []):
+        lab = layout.path_label(p)
+        if lab in seen:
+            raise ValueError(
+                f"shapes.relaxation_paths.paths[{i}] = {p} is the same relaxation path as "
+                f"paths[{seen[lab]}] (label {lab}; stop: spring_deformation is the default): "
+                "list each path once")
+        seen[lab] = i
 
 
 def page(data: dict) -> list[str]:
