@@ -7,6 +7,7 @@ Parsing a config builds nothing: network names resolve through the registry
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -171,6 +172,56 @@ def check_limits(config: dict) -> None:
                                      f"limits.{key}")
 
 
+def check_sweep(config: dict) -> None:
+    """Before anything walks the scenes' cases: at most ``limits.max_nve_jobs`` NVE jobs
+    (Snakemake plans every job before it runs any) and no start whose energy per particle
+    is over ``limits.max_energy_per_particle`` (:func:`springflow.disturbances.start_energy`),
+    each refused with the count or the value and the key."""
+    from . import disturbances
+
+    lim = section("limits", config)
+    total, counts = 0, []
+    for sname, sc in (config.get("scenes") or {}).items():
+        try:
+            cases = disturbances.cases(sc["disturbance"])
+        except (ValueError, KeyError, TypeError):
+            continue  # named by the scene checks that follow
+        total += len(cases) * len(sc.get("networks") or [])
+        counts.append((len(cases) * len(sc.get("networks") or []), sname, len(cases)))
+        for _, spec in cases:
+            e = disturbances.start_energy(spec)
+            if not e <= lim["max_energy_per_particle"]:
+                raise ValueError(
+                    f"scenes.{sname}.disturbance: {disturbances.describe(spec)} starts with "
+                    f"about {e:.3g} k0 l0^2 per particle, over limits.max_energy_per_particle "
+                    f"= {lim['max_energy_per_particle']:g} (the springs' energies would "
+                    "overflow); give a smaller value")
+    if total > lim["max_nve_jobs"]:
+        n, sname, ncase = max(counts)
+        raise ValueError(f"the scenes ask for {total} NVE jobs (the most: scenes.{sname}, "
+                         f"{ncase} cases x {n // max(ncase, 1)} networks), over "
+                         f"limits.max_nve_jobs = {lim['max_nve_jobs']} (Snakemake would plan "
+                         "for minutes before the first job); split the sweep into several "
+                         "runs or raise limits.max_nve_jobs")
+
+
+def check_lammps(config: dict) -> str:
+    """The LAMMPS executable the jobs will start (``lammps.executable``, ``$SPRINGFLOW_LMP``
+    or the wheel's) exists and answers ``-h`` as LAMMPS does; returns its version line.
+    Raises ValueError naming the key and the path otherwise."""
+    from .lammps.runner import LammpsNotFound, executable_version, find_lmp
+
+    exe = section("lammps", config)["executable"]
+    where = ("lammps.executable = " + repr(exe) if exe else
+             "$SPRINGFLOW_LMP = " + repr(os.environ["SPRINGFLOW_LMP"])
+             if os.environ.get("SPRINGFLOW_LMP") else "the lammps wheel's lmp")
+    try:
+        return executable_version(find_lmp(exe))
+    except LammpsNotFound as exc:
+        raise ValueError(f"{where}: {exc}; point it at a LAMMPS binary (or unset it to use "
+                         "the lammps wheel's)") from None
+
+
 def check_config(config: dict) -> None:
     """Cross-key checks the JSON schema cannot express; raises ValueError naming the key.
 
@@ -182,6 +233,7 @@ def check_config(config: dict) -> None:
     check_finite(config)
     check_path(Path.cwd())
     check_names(config)
+    check_sweep(config)
     for name, spec in (config.get("networks") or {}).items():
         try:
             networks.normalize(dict(spec), where=f"networks.{name}")
@@ -210,3 +262,4 @@ def check_config(config: dict) -> None:
     for product in PRODUCTS.values():  # each product's own cross-key checks
         check(product, config)
     check_limits(config)
+    check_lammps(config)

@@ -77,9 +77,11 @@ def check_config_files(paths) -> None:
         except ValueError as exc:
             raise ValueError(f"config file {p}: {exc}") from None
         if size > MAX_CONFIG_NODES:
-            raise ValueError(f"config file {p}: its aliases expand to {size:.3g} values (at "
-                             f"most {MAX_CONFIG_NODES} are accepted): an alias bomb, or a "
-                             "config far larger than springflow's; write the values out")
+            raise ValueError(f"config file {p}: it holds {size:.3g} values, aliases expanded "
+                             f"(at most {MAX_CONFIG_NODES} are accepted: a springflow config "
+                             "is a few hundred; a sweep this large would plan for hours, and "
+                             "aliases that expand this far are an alias bomb); split the "
+                             "sweep into several runs")
         try:
             yaml.load(text, Loader=Loader)  # noqa: S506 - SafeLoader subclass
         except yaml.YAMLError as exc:

@@ -17,7 +17,7 @@ DEFAULTS: dict[str, dict] = {
     "lammps": {"executable": None, "nprocs": 1, "timeout_factor": 10.0, "timeout_floor_s": 600.0,
                "progress_s": 10.0},
     "limits": {"max_particles": 2_000_000, "max_job_memory_mb": 20000, "max_job_hours": 48.0,
-               "max_output_gb": 5.0},
+               "max_output_gb": 5.0, "max_nve_jobs": 5000, "max_energy_per_particle": 1.0e6},
     "relaxation": {
         "dl_c": 1.0e-10, "minimizer": "cg", "polish": "fire", "maxiter": 100000,
         "starts": 0, "compressions": [0.95, 0.9, 0.85], "jitter": 0.05, "anneal_steps": 0,

@@ -26,6 +26,11 @@ def fmt(x: float) -> str:
     return f"{float(x):.12g}"
 
 
+def _sq(x) -> float:
+    """x^2, inf rather than OverflowError past the float range."""
+    return float(x) * float(x)
+
+
 def _no_displacement(x: np.ndarray, spec: dict) -> np.ndarray:
     return x
 
@@ -67,6 +72,10 @@ class DisturbanceKind:
     match : the case keys two runs must share to be compared (prestress comparisons)
     label : case spec -> its label in figures (mathtext)
     text : case spec (or a product row holding its ``match`` keys) -> plain-text label
+    energy : case spec -> the start's energy per particle, k0 l0^2: an upper bound
+        (uniform: 3 Gamma^2 / 2; breathing: 6 amplitude^2, two ends of three bonds a
+        particle moved by the amplitude) or the mean (gaussian: (mu^2 + sigma^2) / 2), for
+        the config's refusal of starts whose energies overflow
     """
 
     kind: str
@@ -77,6 +86,7 @@ class DisturbanceKind:
     label: Callable[[dict], str]
     text: Callable[[dict], str]
     displace: Callable[[np.ndarray, dict], np.ndarray] = _no_displacement
+    energy: Callable[[dict], float] = lambda s: 0.0
 
     def fields(self, spec: dict) -> dict:
         """The case's values a product row carries (its ``match`` keys)."""
@@ -91,7 +101,8 @@ KINDS: dict[str, DisturbanceKind] = {
                               for g in d["gamma"]],
             velocities=_uniform_v, match=("gamma",),
             label=lambda s: rf"$\Gamma$ = {s['gamma']:g}",
-            text=lambda s: f"Gamma = {s['gamma']:g}"),
+            text=lambda s: f"Gamma = {s['gamma']:g}",
+            energy=lambda s: 1.5 * _sq(s["gamma"])),
         DisturbanceKind(
             kind="gaussian", keys=("mu", "sigma_over_mu"),
             expand=lambda d: [(f"mu{fmt(mu)}_sigma{fmt(r * mu)}",
@@ -99,7 +110,8 @@ KINDS: dict[str, DisturbanceKind] = {
                               for mu in d["mu"] for r in d["sigma_over_mu"]],
             velocities=_gaussian_v, match=("mu", "sigma"),
             label=lambda s: rf"$\mu$ = {s['mu']:g}, $\sigma$ = {s['sigma']:g}",
-            text=lambda s: f"mu = {s['mu']:g}, sigma = {s['sigma']:g}"),
+            text=lambda s: f"mu = {s['mu']:g}, sigma = {s['sigma']:g}",
+            energy=lambda s: 0.5 * (_sq(s["mu"]) + _sq(s["sigma"]))),
         DisturbanceKind(
             kind="breathing", keys=("amplitude",),
             expand=lambda d: [(f"breathe{fmt(a)}", {"kind": "breathing",
@@ -107,7 +119,8 @@ KINDS: dict[str, DisturbanceKind] = {
                               for a in d["amplitude"]],
             velocities=_zero_v, displace=_radial, match=("amplitude",),
             label=lambda s: f"radial amplitude {s['amplitude']:g} $l_0$",
-            text=lambda s: f"radial amplitude {s['amplitude']:g} l0"),
+            text=lambda s: f"radial amplitude {s['amplitude']:g} l0",
+            energy=lambda s: 6.0 * _sq(s["amplitude"])),
     )
 }
 """Every disturbance kind springflow runs, by ``kind``."""
@@ -149,6 +162,12 @@ def check_case(spec: dict, where: str = "disturbance") -> DisturbanceKind:
                 or v < 0:
             raise ValueError(f"{where}: {k} must be a finite number >= 0, got {v!r}")
     return kind
+
+
+def start_energy(spec: dict) -> float:
+    """The start's energy per particle of the case ``spec`` (k0 l0^2,
+    :attr:`DisturbanceKind.energy`)."""
+    return kind_of(spec).energy(spec)
 
 
 def velocities(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:

@@ -138,6 +138,18 @@ BAD = [
     ("scenes.benchmarks", SMALL["scenes"]["ratio"], "scenes.benchmarks: this name is taken"),
     ("scenes.configs", SMALL["scenes"]["ratio"], "scenes.configs: this name is taken"),
     ("scenes.figures", SMALL["scenes"]["ratio"], "scenes.figures: this name is taken"),
+    # sweeps refused at parse time with their count, starts with their energy (cases 9, 10)
+    ("scenes.ratio.disturbance.gamma", [0.01 + 1e-5 * i for i in range(20000)],
+     r"the scenes ask for 40\d\d\d NVE jobs \(the most: scenes.ratio, 20000 cases x 2 "
+     r"networks\), over limits.max_nve_jobs = 5000"),
+    ("scenes.ratio.disturbance.gamma", [1e308],
+     r"scenes.ratio.disturbance: Gamma = 1e\+308 starts with about inf k0 l0\^2 per "
+     "particle, over limits.max_energy_per_particle"),
+    ("scenes.ratio.disturbance.gamma", [2000.0], "over limits.max_energy_per_particle"),
+    ("scenes.speed_g.disturbance.mu", [1e200], "mu = 1e\+200, sigma = .* over limits"),
+    ("scenes.breathe.disturbance.amplitude", [1e200], "radial amplitude 1e\+200 l0 starts"),
+    ("lammps.executable", "/nonexistent/lmp",
+     "lammps.executable = '/nonexistent/lmp': LAMMPS executable .* was not found"),
 ]
 
 
@@ -205,3 +217,32 @@ def test_relaxation_paths_that_differ_in_any_field_are_two_jobs(root, other):
     files = relax_path_files(cfg)
     assert len(set(files)) == 2
     assert relax_path_spec(cfg, layout.path_label(second)) == second
+
+
+@pytest.mark.parametrize("body", ["exit 0", "echo garbage; exit 0", "exit 3"])
+def test_an_executable_that_is_not_lammps_is_refused_before_any_job(root, tmp_path,
+                                                                     monkeypatch, body):
+    """$SPRINGFLOW_LMP (or lammps.executable) pointing at a program that is not LAMMPS is
+    refused by the config check in one line, before any job builds or relaxes (4416eec
+    found out in the first LAMMPS job, with a traceback)."""
+    fake = tmp_path / "lmp"
+    fake.write_text(f"#!/bin/sh\n{body}\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("SPRINGFLOW_LMP", str(fake))
+    with pytest.raises(ValueError, match=r"\$SPRINGFLOW_LMP = .*lmp': .* is not LAMMPS"):
+        _check(copy.deepcopy(SMALL), root)
+
+
+def test_a_job_started_with_a_program_that_is_not_lammps_says_so(tmp_path):
+    """Past the config check (the API), a run whose executable wrote no LAMMPS log is named
+    as possibly not LAMMPS, with the keys to fix."""
+    from springflow.lammps.runner import LammpsError, run_lammps
+
+    fake = tmp_path / "lmp"
+    fake.write_text("#!/bin/sh\nexit 0\n")
+    fake.chmod(0o755)
+    script = tmp_path / "in.x"
+    script.write_text("print hello\n")
+    with pytest.raises(LammpsError, match="wrote no LAMMPS log .* it may not be LAMMPS; "
+                                          "point lammps.executable"):
+        run_lammps(script, {}, tmp_path / "log.lammps", cwd=tmp_path, executable=str(fake))

@@ -132,6 +132,30 @@ def find_lmp(executable: str | os.PathLike | None = None) -> list[str]:
         "lammps.executable in config.yaml to a LAMMPS binary.")
 
 
+def executable_version(cmd: list[str]) -> str:
+    """The version line a LAMMPS executable prints for ``-h`` (read once per version of the
+    file); LammpsNotFound when it does not answer as LAMMPS does."""
+    p = Path(cmd[0])
+    st = p.stat()
+    return _version(str(p), st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=8)
+def _version(path: str, mtime_ns: int, size: int) -> str:
+    cmd = [path]
+    try:
+        proc = subprocess.run([*cmd, "-h"], capture_output=True, text=True, timeout=60,
+                              env=lammps_env(cmd, single_rank=True), stdin=subprocess.DEVNULL)
+        out = proc.stdout
+    except (OSError, subprocess.SubprocessError) as exc:
+        raise LammpsNotFound(f"{path} could not be started ({exc})") from None
+    for line in out.splitlines():
+        if line.startswith("Large-scale Atomic/Molecular Massively Parallel Simulator"):
+            return line.split(" - ", 1)[-1].strip()
+    raise LammpsNotFound(f"{path} is not LAMMPS: `{Path(path).name} -h` does not print "
+                         "LAMMPS's banner")
+
+
 def mpi_launcher(nprocs: int) -> list[str]:
     """How to start ``nprocs`` MPI ranks: ``$SPRINGFLOW_MPI_LAUNCHER`` if set (e.g.
     ``srun``), ``srun -n`` inside a SLURM allocation, else the ``mpiexec`` of the MPICH
@@ -275,6 +299,11 @@ def run_lammps(
         tail = (proc.stderr or proc.stdout or "no output").strip().splitlines()[-3:]
         raise LammpsError(f"LAMMPS {script.name} {how}: {' | '.join(tail)}", log)
     if "Total wall time" not in text:
+        if not text.startswith("LAMMPS ("):
+            raise LammpsError(f"{cmd[0]} ran {script.name} but wrote no LAMMPS log (exit "
+                              f"status {proc.returncode}): it may not be LAMMPS; point "
+                              "lammps.executable or $SPRINGFLOW_LMP at a LAMMPS binary, or "
+                              "unset them to use the lammps wheel's", log)
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
     warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
     return LammpsRun(cmd, log, text, wall, warnings)

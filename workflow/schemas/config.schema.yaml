@@ -366,6 +366,21 @@ properties:
         {type: number, exclusiveMinimum: 0, default: 48.0, description: estimated LAMMPS time of one job}
       max_output_gb:
         {type: number, exclusiveMinimum: 0, default: 5.0, description: estimated output of one job}
+      max_nve_jobs:
+        type: integer
+        minimum: 1
+        default: 5000
+        description: >-
+          NVE jobs of all scenes together (networks x cases); Snakemake plans every job
+          before it runs any, which takes minutes past a few thousand
+      max_energy_per_particle:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e+6
+        description: >-
+          largest kinetic energy per particle (k0 l0^2) a disturbance may give at the start,
+          bounded from the disturbance values alone; far above it the springs' energies
+          overflow LAMMPS's thermo output
   integrator:
     type: object
     additionalProperties: false
