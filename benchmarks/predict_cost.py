@@ -3,9 +3,11 @@
     python benchmarks/predict_cost.py config.paper.yaml [atom_steps_per_second]
         [--calibrate=RESULTS | --workflow=RUN] [--collapse=CRUMPLING_JSON] [--json=PATH]
 
-The config is config.yaml with each given file merged onto it as ``snakemake
---configfile`` merges (:func:`springflow.config.merged_config`); ``config.yaml`` alone
-prices the default run. ``--calibrate=RESULTS`` also prices the relaxations from the
+The config is the given file merged onto the ``config.yaml`` of its folder, as ``snakemake
+--directory FOLDER --configfile FILE`` merges it (:func:`springflow.config.merged_config`:
+``config.paper.yaml`` onto the repository's ``config.yaml``, ``.test/config.yaml`` alone);
+``config.yaml`` alone prices the default run. Each file is read as the workflow reads it
+(a repeated key is refused). ``--calibrate=RESULTS`` also prices the relaxations from the
 ``minimize`` benchmarks of an earlier run's results/ (a network measured there costs what it
 cost; others, the median per-particle cost of their kind and multi-start regime).
 ``--workflow=RUN`` prices the whole workflow (:func:`predict_workflow`) from a finished run
@@ -34,6 +36,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # workflow_share
 
 from springflow import networks  # noqa: E402
+from springflow.cli import UserError, tool  # noqa: E402
 from springflow.config import merged_config  # noqa: E402
 from springflow.defaults import DEFAULTS  # noqa: E402
 from springflow.scenes import scene_cases  # noqa: E402
@@ -329,27 +332,63 @@ def _log_span(log: Path) -> float:
     return (t[-1] - t[0]).total_seconds()
 
 
-if __name__ == "__main__":
-    opts = ("--calibrate=", "--json=", "--workflow=", "--collapse=")
-    args = [a for a in sys.argv[1:] if not a.startswith(opts)]
-    cal = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--calibrate=")]
-    wf = [Path(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--workflow=")]
+def config_files(path: Path) -> list[Path]:
+    """The files a run of ``path`` merges, as ``snakemake --directory DIR --configfile
+    path`` does: DIR (the file's folder) ``config.yaml``, then ``path`` itself unless it is
+    that file."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(2, "no such config file", str(path))
+    base = path.resolve().parent / "config.yaml"
+    return [path] if not base.is_file() or base == path.resolve() else [base, path]
+
+
+def _rate(text: str) -> float:
+    import argparse
+
+    try:
+        r = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of atom-steps per "
+                                         "second") from None
+    if not (0 < r < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text!r}: the rate must be a positive number")
+    return r
+
+
+def parse(argv):
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="predict_cost.py", description=__doc__.splitlines()[0])
+    ap.add_argument("config", type=Path, help="config file (merged onto the config.yaml of "
+                                              "its folder, as Snakemake merges it)")
+    ap.add_argument("rate", type=_rate, nargs="?", default=None,
+                    help="LAMMPS atom-steps per second per core")
+    ap.add_argument("--calibrate", default=None, help="results/ of an earlier run")
+    ap.add_argument("--workflow", type=Path, default=None, help="a finished run's directory")
+    ap.add_argument("--collapse", type=Path, default=None, help="a crumpling.json")
+    ap.add_argument("--json", default=None, help="write the prediction here")
+    return ap.parse_args(argv)
+
+
+@tool("predict_cost.py")
+def main(argv=None) -> int:
+    a = parse(argv)
+    cal = [a.calibrate] if a.calibrate else []
+    wf = [a.workflow] if a.workflow else []
     if wf and not cal:
         cal = [str(wf[0] / "results")]
-    out_json = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--json=")]
-    files = [ROOT / "config.yaml"]
-    if Path(args[0]).resolve() != files[0].resolve():
-        files.append(Path(args[0]))
+    out_json = [a.json] if a.json else []
+    files = config_files(a.config)
     cfg = merged_config(*files)
-    if len(args) > 1:
-        rate = float(args[1])
+    if a.rate is not None:
+        rate = a.rate
     else:
         res = json.loads((ROOT / "benchmarks/results.json").read_text())
         rate = min(res["throughput"], key=lambda r: abs(r["V"] - 1002))["lammps_atom_steps_per_s"]
     collapse, col_src = None, None
-    col = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--collapse=")]
-    if col:
-        col_src = Path(col[0])
+    if a.collapse:
+        col_src = a.collapse
     elif cal and (Path(cal[0]) / "figures" / "crumpling.json").is_file():
         col_src = Path(cal[0]) / "figures" / "crumpling.json"
     if col_src is not None:
@@ -396,12 +435,12 @@ if __name__ == "__main__":
         cfgs = sorted((wf[0] / "results" / "configs").glob("*.yaml"),
                       key=lambda f: f.stat().st_mtime)
         if not cfgs:
-            raise SystemExit(f"--workflow={wf[0]}: no results/configs/*.yaml (the config "
-                             "the run validated)")
-        cal_cfg = yaml.safe_load(cfgs[-1].read_text())
+            raise UserError(f"--workflow={wf[0]}: no results/configs/*.yaml (the config "
+                            "the run validated)")
+        cal_cfg = yaml.safe_load(cfgs[-1].read_text())  # the run's own validated config
         # a rate given on the command line (the loop rate of an earlier run of this config,
         # whose jobs are larger than the calibration run's) replaces the run's own
-        w = predict_workflow(cfg, cal_cfg, wf[0], collapse, rate if len(args) > 1 else None)
+        w = predict_workflow(cfg, cal_cfg, wf[0], collapse, a.rate)
         print(f"\nthe whole workflow, priced from the run in {wf[0]} (concurrency "
               f"{w['concurrency']:.2f}, NVE loops at {w['workflow_rate_atom_steps_per_s']:.3g} "
               "atom-steps/s per core):")
@@ -413,3 +452,8 @@ if __name__ == "__main__":
     print(f"predicted: {pred['total_seconds_2cores']:.0f} s on 2 cores")
     if out_json:
         Path(out_json[0]).write_text(json.dumps(pred, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -5,8 +5,10 @@ Usage::
 
     python -m springflow.compare OLD_DIR NEW_DIR [--config config.yaml]
 
-``OLD_DIR`` and ``NEW_DIR`` are workflow directories (each holding ``results/``). Every
-``results/figures/*.json`` and ``results/report/reproduction.json`` is compared. With
+``OLD_DIR`` and ``NEW_DIR`` are workflow directories (each holding ``results/``) or results
+folders. Every ``results/figures/*.json`` and ``results/report/reproduction.json`` is
+compared, each first checked against its manifest (a hand-edited product is refused); a
+folder that does not exist or holds no products is an error, never "identical". With
 ``--config``, network aliases of that config (``regular_7_0``) are read as their canonical
 names (``regular_p7_q0``) in both trees, in strings and in keys, so a tree written before
 results were keyed by canonical names compares with one written after. Absolute paths
@@ -21,6 +23,8 @@ import math
 import re
 import sys
 from pathlib import Path
+
+from .cli import tool
 
 IGNORED = frozenset({"provenance", "config_hash", "lammps_version", "lammps_command",
                      "wall_seconds", "loop_seconds", "atom_steps_per_second",
@@ -74,11 +78,40 @@ def diff(old, new, rename=lambda s: s, where: str = "") -> tuple[list[str], int]
     return [f"{where}: {type(old).__name__} {old!r} -> {type(new).__name__} {new!r}"], 0
 
 
+def results_of(root: Path) -> Path:
+    """The ``results`` folder of ``root``: a workflow directory (holding ``results/``) or
+    a results folder itself. UserError for a folder that is neither."""
+    from .cli import UserError
+
+    root = Path(root)
+    if not root.is_dir():
+        raise UserError(f"{root}: no such folder (give a workflow directory holding "
+                        "results/, or a results folder)")
+    if (root / "figures").is_dir() or (root / "report").is_dir():
+        return root
+    if (root / "results").is_dir():
+        return root / "results"
+    raise UserError(f"{root}: neither a workflow directory (no results/) nor a results "
+                    "folder (no figures/ or report/)")
+
+
 def product_files(root: Path) -> dict[str, Path]:
-    files = {p.name: p for p in sorted((root / "results" / "figures").glob("*.json"))}
-    report = root / "results" / "report" / "reproduction.json"
+    """{name: path} of the products and the report of a tree, each checked against its
+    manifest (a hand-edited product is refused, not compared). UserError for a tree with
+    none."""
+    from .cli import UserError
+    from .integrity import checked
+
+    res = results_of(root)
+    files = {p.name: p for p in sorted((res / "figures").glob("*.json"))}
+    report = res / "report" / "reproduction.json"
     if report.is_file():
         files["report/reproduction.json"] = report
+    if not files:
+        raise UserError(f"{root}: no products (no {res}/figures/*.json and no report): "
+                        "nothing to compare")
+    for p in files.values():
+        checked(p)
     return files
 
 
@@ -118,19 +151,20 @@ def compare(old_root: Path, new_root: Path, aliases: dict[str, str] | None = Non
     return lines, ok
 
 
+@tool("springflow.compare")
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("old", type=Path)
-    ap.add_argument("new", type=Path)
+    ap = argparse.ArgumentParser(prog="springflow.compare",
+                                 description=__doc__.splitlines()[0])
+    ap.add_argument("old", type=Path, help="workflow directory (or its results/ folder)")
+    ap.add_argument("new", type=Path, help="workflow directory (or its results/ folder)")
     ap.add_argument("--config", type=Path, help="config whose network aliases to normalize")
     args = ap.parse_args(argv)
     aliases = {}
     if args.config:
-        import yaml
-
+        from .configfiles import load_config_file
         from .networks import aliases as config_aliases
 
-        aliases = config_aliases(yaml.safe_load(args.config.read_text()))
+        aliases = config_aliases(load_config_file(args.config))
     lines, ok = compare(args.old, args.new, aliases)
     print("\n".join(lines))
     print("all products identical" if ok else "products differ")

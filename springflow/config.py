@@ -29,14 +29,13 @@ def merged_config(*paths) -> dict:
     """The configuration Snakemake builds from ``config.yaml`` and ``--configfile`` files:
     each file merged onto the ones before (``snakemake.utils.update_config``: nested
     mappings merge, lists and values replace)."""
-    import copy
-
-    import yaml
     from snakemake.utils import update_config
+
+    from .configfiles import load_config_file
 
     out: dict = {}
     for p in paths:
-        update_config(out, copy.deepcopy(yaml.safe_load(Path(p).read_text()) or {}))
+        update_config(out, load_config_file(p))
     return out
 
 

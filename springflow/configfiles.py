@@ -90,6 +90,21 @@ def check_config_files(paths) -> None:
             raise ValueError(str(exc).replace("<unicode string>", str(p))) from None
 
 
+def load_config_file(path: str | Path) -> dict:
+    """One config file, read as the workflow reads it: refused by :func:`check_config_files`
+    (repeated keys, alias bombs, not YAML) before it is parsed; a missing file is named."""
+    import yaml
+
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(2, "no such config file", str(p))
+    check_config_files([p])
+    data = yaml.safe_load(p.read_text()) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"config file {p}: not a mapping of keys to values")
+    return data
+
+
 def _one_line(exc) -> str:
     return " ".join(str(exc).split())
 

@@ -45,6 +45,31 @@ def params_hash(params) -> str:
     return hashlib.sha256(blob).hexdigest()[:16]
 
 
+_JOB_INPUTS: dict[str, str] = {}
+"""{absolute manifest path: its SHA-256} of the declared inputs of the job this process runs
+(:func:`job_inputs`); every manifest the job writes records them."""
+
+
+def job_inputs(paths) -> dict[str, str]:
+    """Record the manifests of a job's declared inputs (``snakemake.input``): each file's
+    manifest and that manifest's SHA-256. A manifest holds its files' digests and its own
+    inputs' digests, so its digest is the identity of everything upstream of it (as Nix,
+    Bazel and DVC key a build by its inputs' hashes); a job's manifest keeps these, and a
+    reader refuses a file whose job was made from inputs that are not the tree's now
+    (:func:`input_problems`). Inputs no manifest lists are left out (the job's reads
+    refuse them)."""
+    out = {}
+    for p in paths:
+        try:
+            m = find_manifest(p)[0]
+        except CorruptFile:
+            continue
+        out[str(m.resolve())] = sha256(m)
+    _JOB_INPUTS.clear()
+    _JOB_INPUTS.update(out)
+    return dict(out)
+
+
 def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = None,
                    known: dict | None = None) -> Path:
     """Record the SHA-256 of ``record`` and of every path in ``files`` (the job's other
@@ -66,6 +91,10 @@ def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = 
     data = {"format": FORMAT, "record": os.path.relpath(record, base),
             "identity": identity or {}, "files": entries}
     out = manifest_of(record)
+    inputs = {os.path.relpath(k, base.resolve()): v for k, v in sorted(_JOB_INPUTS.items())
+              if Path(k) != out.resolve()}
+    if inputs:
+        data["inputs"] = inputs
     with atomic_path(out) as tmp:
         tmp.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     return out
@@ -122,6 +151,40 @@ def check_bytes(path: str | os.PathLike, manifest: Path, entry: dict) -> None:
                           f"the one in {manifest}): delete it and rerun the workflow")
 
 
+def input_problems(manifest: Path, data: dict, root: Path | None = None) -> list[str]:
+    """What differs between the inputs a job was made from (its manifest's ``inputs``:
+    {input manifest, relative path: its SHA-256 then}) and the tree now: an input manifest
+    missing, changed (the input was remade, or this job's files were copied from a tree
+    made with another config, relaxation or input) or, with ``root``, outside the tree."""
+    inputs = data.get("inputs") or {}
+    if not isinstance(inputs, dict):
+        return [f"{manifest}: its inputs are malformed: not a manifest springflow wrote"]
+    st = Path(manifest).stat()
+    return list(_input_problems(str(manifest), st.st_mtime_ns, st.st_size,
+                                json.dumps(inputs, sort_keys=True),
+                                None if root is None else str(Path(root).resolve())))
+
+
+@functools.lru_cache(maxsize=1024)
+def _input_problems(manifest: str, mtime_ns: int, size: int, inputs: str,
+                    root: str | None) -> tuple[str, ...]:
+    m = Path(manifest)
+    out = []
+    for rel, digest in sorted(json.loads(inputs).items()):
+        p = m.parent / str(rel)
+        if root is not None and Path(root) not in (p.resolve(), *p.resolve().parents):
+            out.append(f"{m}: its input {rel!r} points outside the tree {root}: refused")
+        elif not p.is_file():
+            out.append(f"{m}: its job was made from {p}, which is missing: delete "
+                       f"{m.parent / Path(m.name).stem} and rerun the workflow")
+        elif sha256(p) != digest:
+            out.append(f"{m}: its job was made from {p} as it was then, and that input has "
+                       "changed since (remade, or these files were copied from a tree made "
+                       "with another config, relaxation or input): delete "
+                       f"{m.parent / Path(m.name).stem} and rerun the workflow")
+    return tuple(out)
+
+
 def checked(path: str | os.PathLike, config: dict | None = None) -> Path:
     """``path``, after its manifest has vouched for it: its bytes are those its job wrote
     and, with ``config``, the job is the one the path and the config call for
@@ -140,6 +203,8 @@ def checked(path: str | os.PathLike, config: dict | None = None) -> Path:
             raise CorruptFile(f"{path}: its manifest {m} is of another job ("
                               f"{'; '.join(bad)}): the file was copied from elsewhere or "
                               "made with other parameters; delete it and rerun")
+    if problems := input_problems(m, data):
+        raise CorruptFile(f"{path}: {problems[0]}")
     return Path(path)
 
 
@@ -211,6 +276,10 @@ def stage_params(stage: str, config: dict, **w) -> dict:
     if stage == "stability":
         return {"options": section("stability", config),
                 "error_coefficient": section("integrator", config)["error_coefficient"]}
+    if stage == "product":  # a product's options (the report reads them as its rule does)
+        from .products import PRODUCTS
+
+        return PRODUCTS[w["product"]].options(config)
     if stage == "nve":
         return {"scene": job_params(config["scenes"][w["scene"]], w["case"]), "spec": spec(),
                 "error_coefficient": section("integrator", config)["error_coefficient"]}

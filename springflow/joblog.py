@@ -28,10 +28,12 @@ def _terminate(signum, frame):
     raise SystemExit(f"job ended by signal {signum} (Snakemake ended or the job was killed)")
 
 
-def log_to(path: str) -> None:
+def log_to(path: str, inputs=()) -> None:
     """Redirect this process's stdout, stderr and the logging module to ``path``; end the
     job with Snakemake. A failure is also copied to the original stderr, so that it is
-    seen when the log cannot be written (a full disk)."""
+    seen when the log cannot be written (a full disk). ``inputs``: the job's declared
+    inputs (``snakemake.input``), whose manifests' digests every manifest the job writes
+    records (:func:`springflow.integrity.job_inputs`)."""
     original = sys.stderr
     fh = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the job
     sys.stdout = sys.stderr = fh
@@ -54,6 +56,10 @@ def log_to(path: str) -> None:
                 pass
 
     sys.excepthook = hook
+    if inputs:
+        from .integrity import job_inputs
+
+        job_inputs(list(inputs))
 
 
 def _user_error(exc: BaseException) -> bool:

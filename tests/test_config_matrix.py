@@ -146,8 +146,8 @@ BAD = [
      r"scenes.ratio.disturbance: Gamma = 1e\+308 starts with about inf k0 l0\^2 per "
      "particle, over limits.max_energy_per_particle"),
     ("scenes.ratio.disturbance.gamma", [2000.0], "over limits.max_energy_per_particle"),
-    ("scenes.speed_g.disturbance.mu", [1e200], "mu = 1e\+200, sigma = .* over limits"),
-    ("scenes.breathe.disturbance.amplitude", [1e200], "radial amplitude 1e\+200 l0 starts"),
+    ("scenes.speed_g.disturbance.mu", [1e200], r"mu = 1e\+200, sigma = .* over limits"),
+    ("scenes.breathe.disturbance.amplitude", [1e200], r"radial amplitude 1e\+200 l0 starts"),
     ("lammps.executable", "/nonexistent/lmp",
      "lammps.executable = '/nonexistent/lmp': LAMMPS executable .* was not found"),
 ]

@@ -1,6 +1,8 @@
 """config.paper.yaml holds only what differs from config.yaml, merged as Snakemake merges
 ``--configfile`` files; the merged configuration is valid."""
 
+import re
+
 import pytest
 import yaml
 from snakemake.utils import validate
@@ -234,3 +236,44 @@ def test_a_reduced_paper_config_makes_the_paper_configs_new_fields(root, tmp_pat
 
     share = main(tmp_path / "results")
     assert share["integrated"] > 0 and 0 <= share["after_collapse_fraction"] < 0.2
+
+
+def _predict(root, *args, cwd=None):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, str(root / "benchmarks" / "predict_cost.py"),
+                           *map(str, args)], capture_output=True, text=True, cwd=cwd or root)
+
+
+def test_predict_cost_prices_the_workflow_the_file_names(root, tmp_path):
+    """`.test/config.yaml` is priced alone (its folder's config.yaml is itself), as
+    `snakemake --directory .test` runs it: its own NVE job count, never a job of the
+    repository's config.yaml (4416eec merged config.yaml under every file: 187 jobs)."""
+    from springflow.scenes import scene_cases
+
+    small = yaml.safe_load((root / ".test" / "config.yaml").read_text())
+    jobs = sum(len(sc["networks"]) * len(scene_cases(sc)) for sc in small["scenes"].values())
+    proc = _predict(root, ".test/config.yaml", "1e7")
+    assert proc.returncode == 0, proc.stderr
+    assert re.search(rf"^{jobs} NVE jobs", proc.stdout, re.M), proc.stdout
+    big = re.search(r"largest job: (\w+)/", proc.stdout).group(1)
+    assert big in small["scenes"]
+    # an overlay beside a config.yaml is merged onto it
+    paper = _predict(root, "config.paper.yaml", "1e7")
+    assert paper.returncode == 0 and int(paper.stdout.split(" NVE jobs")[0].split()[-1]) > jobs
+
+
+@pytest.mark.parametrize("args, message", [
+    ((), "the following arguments are required: config"),
+    (("nope.yaml",), "nope.yaml: no such file or folder"),
+    (("config.yaml", "abc"), "'abc' is not a number of atom-steps per second"),
+    (("config.yaml", "-5"), "the rate must be a positive number|expected one argument"),
+    (("dup.yaml",), "duplicate key 'scenes'"),
+])
+def test_predict_cost_answers_a_user_error_in_one_line(root, tmp_path, args, message):
+    (tmp_path / "dup.yaml").write_text("scenes: {}\nscenes: {}\n")
+    args = [str(tmp_path / a) if a == "dup.yaml" else a for a in args]
+    proc = _predict(root, *args)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr
+    assert re.search(message, proc.stderr), proc.stderr

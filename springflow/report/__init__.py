@@ -27,15 +27,16 @@ def _reading_row(r: Reading) -> dict:
             "tolerance": r.tolerance.describe(), "verdict": v, "reason": reason}
 
 
-def _load(product_jsons: dict[str, str]) -> dict:
-    """The product JSONs that exist, each vouched for by its product's manifest."""
+def _load(product_jsons: dict[str, str], config: dict | None = None) -> dict:
+    """The product JSONs that exist, each vouched for by its product's manifest (with
+    ``config``: made with the options ``config`` gives its product)."""
     from ..integrity import read_json
     from ..io import CorruptFile
 
     out = {}
     for k, v in product_jsons.items():
         if Path(v).is_file():
-            out[k] = read_json(v)
+            out[k] = read_json(v, config)
             if not isinstance(out[k], dict):
                 raise CorruptFile(f"{v}: not a product record (a JSON "
                                   f"{type(out[k]).__name__}, not an object)")
@@ -160,7 +161,7 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
     from ..io import atomic_path, write_json
     from ..provenance import provenance
 
-    products = _load(product_jsons)
+    products = _load(product_jsons, config)
     rep = build_report(product_jsons, products)
     versions = set()
     for p in products.values():
