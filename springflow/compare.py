@@ -30,7 +30,12 @@ IGNORED = frozenset({"provenance", "config_hash", "lammps_version", "lammps_comm
                      "wall_seconds", "loop_seconds", "atom_steps_per_second",
                      "build_seconds", "workdir", "products"})
 """Keys whose values are provenance or timing (``products`` of the report: its input
-paths)."""
+paths); every ``*_seconds`` key is a timing too (:func:`ignored`)."""
+
+
+def ignored(key) -> bool:
+    """Whether a key holds provenance or a measured time (of the machine, not the run)."""
+    return key in IGNORED or (isinstance(key, str) and key.endswith("_seconds"))
 
 
 def _renamer(aliases: dict[str, str]):
@@ -45,8 +50,8 @@ def _renamer(aliases: dict[str, str]):
 def diff(old, new, rename=lambda s: s, where: str = "") -> tuple[list[str], int]:
     """(differences, numbers compared) between two parsed JSON values."""
     if isinstance(old, dict) and isinstance(new, dict):
-        o = {rename(k): v for k, v in old.items() if k not in IGNORED}
-        n = {rename(k): v for k, v in new.items() if k not in IGNORED}
+        o = {rename(k): v for k, v in old.items() if not ignored(k)}
+        n = {rename(k): v for k, v in new.items() if not ignored(k)}
         out, count = [], 0
         for k in sorted(set(o) - set(n)):
             out.append(f"{where}/{k}: removed")

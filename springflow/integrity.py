@@ -171,7 +171,7 @@ def _input_problems(manifest: str, mtime_ns: int, size: int, inputs: str,
     m = Path(manifest)
     out = []
     for rel, digest in sorted(json.loads(inputs).items()):
-        p = m.parent / str(rel)
+        p = Path(os.path.normpath(m.parent / str(rel)))
         if root is not None and Path(root) not in (p.resolve(), *p.resolve().parents):
             out.append(f"{m}: its input {rel!r} points outside the tree {root}: refused")
         elif not p.is_file():
@@ -204,7 +204,7 @@ def checked(path: str | os.PathLike, config: dict | None = None) -> Path:
                               f"{'; '.join(bad)}): the file was copied from elsewhere or "
                               "made with other parameters; delete it and rerun")
     if problems := input_problems(m, data):
-        raise CorruptFile(f"{path}: {problems[0]}")
+        raise CorruptFile(problems[0])
     return Path(path)
 
 

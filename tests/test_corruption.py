@@ -187,3 +187,72 @@ def test_trajectory_export_verifies_the_dump(done, tmp_path):
                            str(work / BUDGET_RUN), "frames", str(tmp_path / "x.xyz")],
                           capture_output=True, text=True, cwd=tmp_path)
     assert none.returncode == 2 and "recorded no frames dump" in none.stderr
+
+
+def _other_tree(done, tmp_path, name, edit, *targets, root):
+    """A copy of the clean tree run again with one config value changed (``edit``)."""
+    other = tmp_path / name
+    shutil.copytree(done, other, symlinks=True)
+    cfg = yaml.safe_load((other / "config.yaml").read_text())
+    edit(cfg)
+    (other / "config.yaml").write_text(yaml.safe_dump(cfg))
+    proc = snakemake(other, root, *targets)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return other
+
+
+def _verify(results: Path):
+    return subprocess.run([sys.executable, "-m", "springflow.verify", str(results)],
+                          capture_output=True, text=True)
+
+
+def test_a_run_copied_from_a_tree_relaxed_differently_is_refused(done, root, tmp_path):
+    """Identities chain (issue #36, #37 case 2): an NVE run made from another relaxation has
+    the parameters of this tree's run, but its manifest records the digest of the
+    relaxation it was made from; the product reading it and verify refuse it, naming the
+    relaxation."""
+    other = _other_tree(done, tmp_path, "other",
+                        lambda c: c["relaxation"].update(dl_c=1e-9), RUN, root=root)
+    work = _copy(done, tmp_path)
+    case = Path(RUN).parent
+    shutil.rmtree(work / case)
+    shutil.copytree(other / case, work / case)
+    (work / "results/figures/energy_ratio.json").unlink()
+    proc = snakemake(work, root, "results/figures/energy_ratio.json")
+    assert proc.returncode != 0
+    log = (work / "logs/energy_ratio.log").read_text()
+    relax = f"results/relaxed/{NET}/relax.json.sha256"
+    assert "run.json" in log and "its job was made from " in log and relax in log, log[-2000:]
+    verify = _verify(work / "results")
+    assert verify.returncode == 1
+    assert any(RUN + ".sha256" in ln and relax in ln for ln in verify.stdout.splitlines()), \
+        verify.stdout
+    # in its own tree the run is consistent (the runs and products not rerun there are
+    # stale: made from the relaxation before, and verify names them)
+    own = _verify(other / "results").stdout.splitlines()
+    assert not [ln for ln in own if ln.split(":")[0].endswith(RUN + ".sha256")], own
+    assert any("gamma0.05/run.json.sha256: its job was made from" in ln for ln in own), own
+
+
+def test_a_product_copied_from_a_tree_of_another_config_is_refused(done, root, tmp_path):
+    """A product made with other options (another config) and copied in with its manifest
+    is refused by the report (its identity holds its options) and found by verify (the
+    report's manifest holds the digest of the product it was made from). 4416eec accepted
+    it: the report's claims changed, and verify said every file matched."""
+    report = "results/report/reproduction.json"
+    work = _copy(done, tmp_path)
+    assert snakemake(work, root, report).returncode == 0
+    other = _other_tree(work, tmp_path, "other",
+                        lambda c: c["energy_ratio"].update(late_time=4.0),
+                        "results/figures/energy_ratio.json", root=root)
+    for f in (other / "results/figures").glob("energy_ratio.*"):
+        shutil.copy2(f, work / "results/figures" / f.name)
+    verify = _verify(work / "results")
+    assert verify.returncode == 1
+    assert any(report + ".sha256" in ln and "energy_ratio.json.sha256" in ln
+               for ln in verify.stdout.splitlines()), verify.stdout
+    proc = snakemake(work, root, report)
+    assert proc.returncode != 0
+    log = (work / "logs/reproduction_report.log").read_text()
+    assert "energy_ratio.json: its manifest" in log and "is of another job (params" in log, \
+        log[-2000:]
