@@ -127,6 +127,9 @@ def find_manifest(path: str | os.PathLike) -> tuple[Path, dict, str]:
     """(manifest path, manifest, the file's entry name) of the manifest that lists ``path``:
     looked for in the file's directory and the two above it."""
     p = Path(path)
+    if not p.exists():
+        raise CorruptFile(f"{p}: no such file (check the path; the workflow makes it, with "
+                          "its manifest, when a rule asks for it)")
     d = p.parent
     for _ in range(3):
         for m in sorted(d.glob("*" + SUFFIX)):

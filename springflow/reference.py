@@ -23,6 +23,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from .cli import UserError, tool  # noqa: I001 - the one error convention
+
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_DIR = "reference/paper-fidelity"
 RESHIP_PENDING: str | None = None
@@ -254,8 +256,9 @@ def _run_records(res: Path):
             continue
 
 
+@tool("springflow.reference")
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="springflow.reference", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("ship", help="copy a finished paper run into reference/paper-fidelity")
     s.add_argument("workdir", type=Path)
@@ -268,6 +271,11 @@ def main(argv: list[str] | None = None) -> int:
     sub.add_parser("check", help="say whether the shipped reference is stale")
     args = ap.parse_args(argv)
     if args.cmd == "ship":
+        for f, what in ((args.workdir, "working folder of the paper run"),
+                        *((t, "/usr/bin/time -v report") for t in args.time),
+                        (args.prediction, "predict_cost --json file")):
+            if not (f.is_dir() if f is args.workdir else f.is_file()):
+                raise UserError(f"{f}: no such {what}")
         out = ship(args.workdir, args.dest, args.time, args.prediction, args.note)
         print(f"shipped {args.dest}: {out['wall_seconds']:.0f} s wall, "
               f"{out['cpu_seconds']:.0f} CPU-s, predicted {out['predicted_seconds']:.0f} s")

@@ -15,6 +15,8 @@ import csv
 import sys
 from pathlib import Path
 
+from .cli import tool
+
 COLUMNS = ("scene", "network", "case", "V", "replicas", "dt", "dt_from_budget", "steps",
            "steps_run", "halted", "max_rel_energy_error", "energy_tolerance", "status",
            "stress_free", "max_strain", "loop_seconds", "lammps_wall_seconds",
@@ -92,18 +94,24 @@ def write_csv(rows: list[dict], out: str | Path) -> None:
         w.writerows(rows)
 
 
+@tool("springflow.runtable")
 def main(argv: list[str] | None = None) -> int:
     import argparse
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    from .cli import UserError
+
+    ap = argparse.ArgumentParser(prog="springflow.runtable",
+                                 description=__doc__.splitlines()[0])
     ap.add_argument("workdir", nargs="?", default=".", type=Path)
     ap.add_argument("--csv", type=Path, default=None, help="write the table as CSV here")
     args = ap.parse_args(argv)
-    try:
-        rows = run_rows(args.workdir)
-    except (OSError, ValueError) as exc:
-        print(f"springflow.runtable: {exc}", file=sys.stderr)
-        return 2
+    if not (args.workdir / "results").is_dir():
+        raise UserError(f"{args.workdir}: no results/ folder here (give the workflow "
+                        "directory of a run)")
+    rows = run_rows(args.workdir)
+    if not rows:
+        raise UserError(f"{args.workdir}/results: no NVE runs (no results/<scene>/<network>/"
+                        "<case>/run.json): the workflow has not run its scenes yet")
     if args.csv:
         write_csv(rows, args.csv)
         print(f"wrote {len(rows)} runs to {args.csv}")
@@ -111,6 +119,7 @@ def main(argv: list[str] | None = None) -> int:
         w = csv.DictWriter(sys.stdout, fieldnames=list(COLUMNS))
         w.writeheader()
         w.writerows(rows)
+        sys.stdout.flush()
     return 0
 
 

@@ -52,6 +52,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("run_b")
     ap.add_argument("--out", type=Path)
     args = ap.parse_args(argv)
+    for run in (args.run_a, args.run_b):
+        if not Path(run, "results").is_dir():
+            print(f"springflow.seedcheck: {run}: not a workflow directory (no results/ "
+                  "in it): give the folders two runs were made in", file=sys.stderr)
+            return 2
     try:
         out = check(args.run_a, args.run_b)
         if args.out:

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import layout
+from .cli import UserError, tool  # noqa: I001 - the one error convention
 
 METHODS = ("continuation", "continuation_stars")
 
@@ -113,10 +114,12 @@ def page_lines(doc: dict) -> list[str]:
                    rows), ""]
 
 
+@tool("springflow.stress_free_scale")
 def main(argv: list[str] | None = None) -> int:
     from .config import merged_config
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="springflow.stress_free_scale",
+                                 description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("targets", help="the continuation method files to run")
     t.add_argument("overlay", type=Path)
@@ -125,6 +128,9 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--overlay", type=Path, default=Path("config.continuation.yaml"))
     r.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
+    if args.cmd == "record" and not args.rundir.is_dir():
+        raise UserError(f"{args.rundir}: no such run folder (run the targets there first: "
+                        "`python -m springflow.stress_free_scale targets OVERLAY`)")
     cfg = merged_config(Path(__file__).resolve().parents[1] / "config.yaml", args.overlay)
     if args.cmd == "targets":
         print(" ".join(targets(cfg)))

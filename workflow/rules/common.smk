@@ -3,6 +3,7 @@
 # cheap bounds (springflow.config.check_scene_dt).
 
 import os
+import re
 
 import springflow.config as sfc
 from springflow import integrity, layout, networks

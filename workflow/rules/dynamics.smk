@@ -9,10 +9,15 @@ NVE_MPI = {"mpi": "srun"} if LAMMPS["nprocs"] > 1 else {}
 
 
 wildcard_constraints:
-    scene="|".join(config.get("scenes", {}) or ["__none__"]),
+    scene="|".join(map(re.escape, config.get("scenes", {}) or ["__none__"])),
 
 
 rule nve:
+    # only the configured cases: a target of another (results/ratio/r20/gamma1e-320/...)
+    # is "no rule to produce it", not an error inside an input function
+    wildcard_constraints:
+        case="|".join(sorted({re.escape(c) for sc in (config.get("scenes") or {}).values()
+                              for c in scene_cases(sc)}) or ["__none__"]),
     input:
         unpack(nve_inputs),
     output:
