@@ -118,5 +118,6 @@ def test_a_case_the_config_does_not_have_is_no_rule_not_a_keyerror(tmp_path):
                            "results/spec/regular_p2_q0/gamma1e-320/run.json"],
                           capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert proc.returncode != 0
-    assert "No rule to produce results/spec/regular_p2_q0/gamma1e-320/run.json" in proc.stderr
-    assert "KeyError" not in proc.stderr and "InputFunctionException" not in proc.stderr
+    out = proc.stdout + proc.stderr
+    assert "No rule to produce results/spec/regular_p2_q0/gamma1e-320/run.json" in out, out
+    assert "KeyError" not in out and "InputFunctionException" not in out
