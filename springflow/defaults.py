@@ -73,3 +73,21 @@ def section(name: str, config: dict | None = None) -> dict:
 def with_scene_defaults(scene: dict) -> dict:
     """A scene's settings with the scene defaults filled in."""
     return {**copy.deepcopy(DEFAULTS["scene"]), **scene}
+
+
+LAMMPS_EXECUTION = ("timeout_factor", "timeout_floor_s", "progress_s")
+"""``lammps`` keys that change how a job is run and watched, never what it computes: no
+rule's param (changing one reruns nothing); a job reads them from the config."""
+
+
+def lammps_params(config: dict | None) -> dict:
+    """The ``lammps`` settings a LAMMPS job's results depend on (a rule's ``lammps``
+    param): the section without :data:`LAMMPS_EXECUTION`."""
+    return {k: v for k, v in section("lammps", config).items() if k not in LAMMPS_EXECUTION}
+
+
+def job_lammps(params: dict, config: dict | None) -> dict:
+    """A job's ``lammps`` settings: its rule's param, with the execution settings
+    (:data:`LAMMPS_EXECUTION`) of the config it runs under."""
+    return {**section("lammps", config), **params}
+

@@ -274,8 +274,10 @@ def stage_params(stage: str, config: dict, **w) -> dict:
                 "relaxation": section("relaxation", config)}
     if stage == "relax_path":  # the path label names its minimizer and dl_c
         return {"path": w["path"], "thresholds": section("modes", config)["soft_thresholds"]}
-    if stage == "work_precision":
-        return {"spec": spec(), "sweep": section("work_precision", config)}
+    if stage == "work_precision":  # one network's sweep: not the list of networks
+        sweep = {k: v for k, v in section("work_precision", config).items()
+                 if k in ("gamma", "dt", "duration", "thermo_every")}
+        return {"spec": spec(), "sweep": sweep}
     if stage == "stability":
         return {"options": section("stability", config),
                 "error_coefficient": section("integrator", config)["error_coefficient"]}

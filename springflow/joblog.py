@@ -28,12 +28,15 @@ def _terminate(signum, frame):
     raise SystemExit(f"job ended by signal {signum} (Snakemake ended or the job was killed)")
 
 
-def log_to(path: str, inputs=()) -> None:
+def log_to(path: str, inputs=(), workdir: str | None = None) -> None:
     """Redirect this process's stdout, stderr and the logging module to ``path``; end the
     job with Snakemake. A failure is also copied to the original stderr, so that it is
     seen when the log cannot be written (a full disk). ``inputs``: the job's declared
     inputs (``snakemake.input``), whose manifests' digests every manifest the job writes
-    records (:func:`springflow.integrity.job_inputs`)."""
+    records (:func:`springflow.integrity.job_inputs`). ``workdir``: the job's LAMMPS working
+    folder; a job that fails leaves nothing behind (Snakemake removes its declared outputs,
+    this its working folder, after the last lines of its LAMMPS logs are copied into the
+    job's log), so that a full disk is not left fuller."""
     original = sys.stderr
     fh = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the job
     sys.stdout = sys.stderr = fh
@@ -54,12 +57,35 @@ def log_to(path: str, inputs=()) -> None:
                 stream.flush()
             except OSError:
                 pass
+        if workdir:
+            _remove_workdir(workdir, fh)
 
     sys.excepthook = hook
     if inputs:
         from .integrity import job_inputs
 
         job_inputs(list(inputs))
+
+
+def _remove_workdir(workdir: str, fh) -> None:
+    """Copy the last lines of a failed job's LAMMPS logs into its log, then remove its
+    working folder (never through a link out of the working directory)."""
+    from pathlib import Path
+
+    from .io import remove_tree
+
+    try:
+        for log in sorted(Path(workdir).rglob("*.log"))[:5]:
+            tail = log.read_text(errors="replace").splitlines()[-15:]
+            fh.write(f"--- the last lines of {log} (removed with its folder) ---\n")
+            fh.write("\n".join(tail) + "\n")
+        fh.flush()
+    except OSError:
+        pass
+    try:
+        remove_tree(workdir)
+    except Exception:  # noqa: BLE001 - the job has failed already; its error is logged
+        pass
 
 
 def _user_error(exc: BaseException) -> bool:

@@ -256,3 +256,20 @@ def test_a_product_copied_from_a_tree_of_another_config_is_refused(done, root, t
     log = (work / "logs/reproduction_report.log").read_text()
     assert "energy_ratio.json: its manifest" in log and "is of another job (params" in log, \
         log[-2000:]
+
+
+def test_a_failed_job_leaves_no_working_folder(done, root, tmp_path):
+    """A job that fails midway (here LAMMPS killed by its timeout; at 4416eec a full disk)
+    leaves nothing: Snakemake removes its declared outputs, the job its LAMMPS working
+    folder, the end of whose log is copied into the job's log."""
+    work = _copy(done, tmp_path)
+    cfg = yaml.safe_load((work / "config.yaml").read_text())
+    cfg["lammps"] = {"timeout_floor_s": 0.01}
+    (work / "config.yaml").write_text(yaml.safe_dump(cfg))
+    proc = snakemake(work, root, RUN, "--forcerun", "nve")
+    assert proc.returncode != 0
+    case = (work / RUN).parent
+    assert not (work / RUN).exists() and not (case / "lammps").exists(), \
+        sorted(p.name for p in case.rglob("*"))
+    log = (work / f"logs/nve/ratio/{NET}/gamma0.1.log").read_text()
+    assert "timeout" in log, log[-2000:]

@@ -235,7 +235,8 @@ def test_every_config_value_a_job_reads_is_a_rule_param(small_run, root):
     """integrator.error_coefficient decides the budget scene's dt and every NVE job's dt
     check, and the stability cases' refusals: changing it schedules exactly those jobs (and
     what reads them), no build, relaxation, modes or work-precision job. The LAMMPS
-    timeouts reach every LAMMPS job kind, and no other."""
+    timeouts rerun nothing; the work-precision sweep of one network is that network's job's
+    param, not the list of networks (reliability issue #37 case 12)."""
     def dry(patch):
         cfg = yaml.safe_load((small_run / "config.yaml").read_text())
         for k, v in patch.items():
@@ -254,14 +255,19 @@ def test_every_config_value_a_job_reads_is_a_rule_param(small_run, root):
     for stage in ("build_mesh", "minimize", "modes", "plan", "relax_path",
                   "work_precision_network", "stress_free_method", "stress_free_search"):
         assert stage not in jobs, (stage, jobs)
-    jobs = dry({"lammps": {"timeout_floor_s": 500.0}})
-    for stage in ("nve", "minimize", "relax_path", "work_precision_network",
-                  "stability_cases", "stress_free_method", "stress_free_search"):
-        assert jobs.get(stage), (stage, jobs)
-    # builds run no LAMMPS: only the searched network's, whose seed comes from its search
-    searched = [n for n, s in SMALL["networks"].items() if s["kind"] == "stressfree"]
-    assert jobs.get("build_mesh") == len(searched), jobs
-    assert jobs.get("plan", 0) <= len(searched), jobs
+    # the timeouts and the progress cadence change how a job is watched, not what it
+    # computes: changing them reruns nothing (4416eec reran every LAMMPS job)
+    jobs = dry({"lammps": {"timeout_floor_s": 500.0, "timeout_factor": 5.0,
+                           "progress_s": 3.0}})
+    assert not jobs, jobs
+    # a work-precision network added runs its own job only; an alias renamed, none
+    cfg = yaml.safe_load((small_run / "config.yaml").read_text())
+    jobs = dry({"work_precision": {"networks": [*cfg["work_precision"]["networks"],
+                                                "chiral"]}})
+    assert jobs.get("work_precision_network") == 1, jobs
+    jobs = dry({"networks": {"r20_renamed": cfg["networks"]["r20"]},
+                "work_precision": {"networks": ["r20_renamed", "amorphous_small"]}})
+    assert "work_precision_network" not in jobs, jobs
 
 
 def test_rerun_has_nothing_to_do(small_run, root):

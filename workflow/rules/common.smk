@@ -7,7 +7,7 @@ import re
 
 import springflow.config as sfc
 from springflow import integrity, layout, networks
-from springflow.defaults import section
+from springflow.defaults import lammps_params, section
 from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
@@ -17,6 +17,10 @@ guard(sfc.check_config, config)
 
 # every config value a job uses is a param of its rule (changing it reruns that job)
 LAMMPS = section("lammps", config)
+# a rule's lammps param: what changes a result (executable, ranks); the timeouts and the
+# progress cadence change how a job is watched, not what it computes, so changing them
+# reruns nothing (the job reads them from the config: springflow.defaults.job_lammps)
+LAMMPS_PARAMS = lammps_params(config)
 ERROR_COEFFICIENT = sfc.error_coefficient(config)
 
 # the jobs record which config files they ran with (springflow.provenance)

@@ -27,7 +27,7 @@ rule nve:
         spec=lambda w: network_spec(w.network),
         workdir=layout.workdir(layout.NVE_WORKDIR),
         identity=job_identity("nve"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
         error_coefficient=ERROR_COEFFICIENT,
     resources:
         tasks=LAMMPS["nprocs"],

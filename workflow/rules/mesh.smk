@@ -13,7 +13,7 @@ checkpoint stress_free_search:
         search=section("stress_free_search", config),
         identity=job_identity("search"),
         workdir=layout.workdir(layout.SEARCH_WORKDIR),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     log:
         "logs/stress_free_search/{network}.log",
     benchmark:

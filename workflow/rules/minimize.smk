@@ -13,7 +13,7 @@ rule minimize:
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.RELAX_WORKDIR),
         identity=job_identity("minimize"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     log:
         "logs/minimize/{network}.log",
     benchmark:
@@ -30,7 +30,7 @@ rule stress_free_method:
         relaxation=section("relaxation", config),
         workdir=layout.workdir(layout.METHOD_WORKDIR),
         identity=job_identity("method"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     wildcard_constraints:
         method="[a-z_]+",
         size="[0-9]+",
@@ -53,7 +53,7 @@ rule relax_path:
         thresholds=section("modes", config)["soft_thresholds"],
         workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
         identity=job_identity("relax_path"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     log:
         "logs/relax_path/{network}/{path}.log",
     benchmark:

@@ -10,10 +10,11 @@ rule work_precision_network:
         rows=layout.WORK_PRECISION_ROWS,
     params:
         spec=lambda w: network_spec(w.network),
-        sweep=section("work_precision", config),
+        sweep=lambda w: integrity.stage_params("work_precision", config,
+                                                network=w.network)["sweep"],
         workdir=layout.workdir(layout.WORK_PRECISION_WORKDIR),
         identity=job_identity("work_precision"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     log:
         "logs/work_precision/{network}.log",
     benchmark:
@@ -34,7 +35,7 @@ rule stability_cases:
         meshes=stability_meshes(),
         workdir=layout.STABILITY_WORKDIR,
         identity=job_identity("stability"),
-        lammps=LAMMPS,
+        lammps=LAMMPS_PARAMS,
     log:
         "logs/stability_cases.log",
     benchmark:

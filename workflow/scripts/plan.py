@@ -1,7 +1,8 @@
 # Workflow script: the job's log first, then the stage (see springflow.stages).
 from springflow.joblog import log_to
 
-log_to(snakemake.log[0], inputs=snakemake.input)  # noqa: F821
+log_to(snakemake.log[0], inputs=snakemake.input,  # noqa: F821
+       workdir=snakemake.params.get("workdir"))  # noqa: F821
 
 from springflow.stages import plan_files  # noqa: E402
 

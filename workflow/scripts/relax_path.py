@@ -1,11 +1,13 @@
 # Workflow script: the job's log first, then the stage (see springflow.stages).
 from springflow.joblog import log_to
 
-log_to(snakemake.log[0], inputs=snakemake.input)  # noqa: F821
+log_to(snakemake.log[0], inputs=snakemake.input,  # noqa: F821
+       workdir=snakemake.params.get("workdir"))  # noqa: F821
 
+from springflow.defaults import job_lammps  # noqa: E402
 from springflow.stages import relax_path_files  # noqa: E402
 
 sm = snakemake  # noqa: F821
 relax_path_files(sm.wildcards.network, sm.input.mesh, sm.input.topology, sm.params.path,
                  sm.output.json, sm.params.workdir, sm.config, sm.params.thresholds,
-                 lammps=sm.params.lammps, identity=sm.params.identity)
+                 lammps=job_lammps(sm.params.lammps, sm.config), identity=sm.params.identity)
