@@ -246,3 +246,13 @@ def test_a_job_started_with_a_program_that_is_not_lammps_says_so(tmp_path):
     with pytest.raises(LammpsError, match="wrote no LAMMPS log .* it may not be LAMMPS; "
                                           "point lammps.executable"):
         run_lammps(script, {}, tmp_path / "log.lammps", cwd=tmp_path, executable=str(fake))
+
+
+def test_a_huge_sweep_file_is_refused_by_its_size_not_called_an_alias_bomb(tmp_path):
+    """200,000 Gamma values written out (no alias): refused quickly, with the count and the
+    advice to split the sweep (4416eec called it an alias bomb)."""
+    p = tmp_path / "big.yaml"
+    values = ", ".join(f"{0.01 + 1e-7 * i:.7f}" for i in range(200_000))
+    p.write_text(f"scenes:\n  s:\n    disturbance: {{kind: uniform, gamma: [{values}]}}\n")
+    with pytest.raises(ValueError, match=r"holds 2e\+05 values.*split the sweep"):
+        check_config_files([p])
