@@ -31,7 +31,7 @@ def test_alias_bomb_refused_without_expanding_it(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=60)
     assert proc.returncode == 3, proc.stderr
-    assert "aliases expand to 1.23e+12 values" in proc.stdout and str(p) in proc.stdout
+    assert "holds 1.23e+12 values, aliases expanded" in proc.stdout and str(p) in proc.stdout
 
 
 def test_recursive_alias_and_small_aliases(tmp_path):

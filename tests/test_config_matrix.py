@@ -135,9 +135,12 @@ BAD = [
                                         "stop": "spring_deformation"}],
      "is the same relaxation path as paths"),
     # a scene named like a folder of the workflow's own files (case 5)
-    ("scenes.benchmarks", SMALL["scenes"]["ratio"], "scenes.benchmarks: this name is taken"),
-    ("scenes.configs", SMALL["scenes"]["ratio"], "scenes.configs: this name is taken"),
-    ("scenes.figures", SMALL["scenes"]["ratio"], "scenes.figures: this name is taken"),
+    ("scenes.benchmarks", copy.deepcopy(SMALL["scenes"]["ratio"]),
+     "scenes.benchmarks: this name is taken"),
+    ("scenes.configs", copy.deepcopy(SMALL["scenes"]["ratio"]),
+     "scenes.configs: this name is taken"),
+    ("scenes.figures", copy.deepcopy(SMALL["scenes"]["ratio"]),
+     "scenes.figures: this name is taken"),
     # sweeps refused at parse time with their count, starts with their energy (cases 9, 10)
     ("scenes.ratio.disturbance.gamma", [0.01 + 1e-5 * i for i in range(20000)],
      r"the scenes ask for 40\d\d\d NVE jobs \(the most: scenes.ratio, 20000 cases x 2 "
