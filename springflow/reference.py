@@ -97,9 +97,6 @@ def staleness(ref: Path | None = None, root: Path = ROOT,
     if have["provenance"].get("config_hash") != want["config_hash"]:
         out.append(f"config hash {have['provenance'].get('config_hash')} shipped, "
                    f"{want['config_hash']} from config.yaml + {PAPER_CONFIG} now")
-    if have["claim_ids"] != want["claim_ids"]:
-        out.append(f"claim ids differ: shipped {have['claim_ids']}, the report now "
-                   f"{want['claim_ids']}")
     if sorted(have["products"]) != sorted(want["products"]):
         out.append(f"products differ: shipped {sorted(have['products'])}, enabled now "
                    f"{sorted(want['products'])}")
@@ -108,9 +105,22 @@ def staleness(ref: Path | None = None, root: Path = ROOT,
             gone = sorted(set(have["products"][name]) - set(keys))
             new = sorted(set(keys) - set(have["products"][name]))
             out.append(f"product {name}: keys {new} new, {gone} gone")
+    if out:  # the products themselves are not what the code and config give: a run
+        return out + ["rerun the paper config and ship it (README: the paper-fidelity "
+                      "reference), or say in the commit why the shipped run still stands"]
+    if not (ref / "products" / "SHA256SUMS").is_file():
+        return [f"{ref}/products/SHA256SUMS: missing (the shipped report cannot be rebuilt "
+                "from checked products)"]
+    from .report.rebuild import differences
+
+    # the claims are read from the shipped products: a new claim, a changed rule or
+    # reading needs the report rebuilt, not a run
+    if gone := sorted(set(have["claim_ids"]) - set(want["claim_ids"])):
+        out.append(f"claims {gone} shipped but no longer in the report")
+    out += differences(ref)
     if out:
-        out.append("rerun the paper config and ship it (README: the paper-fidelity "
-                   "reference), or say in the commit why the shipped run still stands")
+        out.append("rebuild the shipped report from its products (no run): python -m "
+                   "springflow.report.rebuild reference/paper-fidelity --why '...'")
     return out
 
 
@@ -200,7 +210,10 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
     (tmp / "products").mkdir(parents=True)
     for name in REPORT_FILES:
         shutil.copyfile(res / "report" / name, tmp / name)
+    from .integrity import checked
+
     for f in figures:
+        checked(f)  # the product is the one its job wrote (its manifest vouches for it)
         shutil.copyfile(f, tmp / "products" / f.name)
         for extra in (f.with_suffix(".png"), f.with_suffix(".caption.md")):
             if extra.is_file():
@@ -230,6 +243,11 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
                            "counts": prev.get("counts")}
         out["changes_from_previous"] = verdict_changes(prev, rep)
     write_json(tmp / "provenance.json", out)
+    from .report.rebuild import write as rebuild_report
+    from .report.rebuild import write_sums
+
+    write_sums(tmp / "products")  # what the shipped report is rebuilt from, and checked by
+    rebuild_report(tmp)  # links into products/, commands with --configfile
     if dest.exists():
         shutil.rmtree(dest)
     tmp.rename(dest)

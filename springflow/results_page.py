@@ -105,6 +105,21 @@ def reference_changes(prov: dict | None) -> list[str]:
                      r["measured"], r["why"]] for r in rows])]
 
 
+def reference_rebuilds(prov: dict | None) -> list[str]:
+    """The verdicts of the shipped reference that changed when its report was rebuilt from
+    its products by newer code (its provenance's ``rebuilds``), and why."""
+    out = []
+    for rb in (prov or {}).get("rebuilds") or []:
+        out += [f"### Verdicts changed by rebuilding the reference's report at "
+                f"{(rb.get('commit') or 'unknown')[:12]} (no run: the shipped products)", "",
+                f"Why: {rb['why']}. Counts before: {rb.get('counts_before')}; after: "
+                f"{rb.get('counts')}.", "",
+                *table(["claim", "previous", "measured then", "now", "measured", "why"],
+                       [[r["id"], r["previous"] or "–", r["previous_measured"], r["now"],
+                         r["measured"], r["why"]] for r in rb.get("changes") or []])]
+    return out
+
+
 def performance_targets(results_md: str, source: str = "benchmarks/RESULTS.md") -> list[str]:
     """The last ``### Targets`` section of a benchmarks RESULTS.md (heading, table, each
     target met or missed with its measurement) as a section of the results page; [] when
@@ -188,7 +203,8 @@ def page(root: Path, title: str = "Results of the default workflow",
         ref = json.loads((Path(reference) / "reproduction.json").read_text())
         run = Path(reference) / "provenance.json"
         prov = json.loads(run.read_text()) if run.is_file() else None
-        lines += side_by_side(rep, ref, run=prov) + reference_changes(prov)
+        lines += side_by_side(rep, ref, run=prov) + reference_changes(prov) + \
+            reference_rebuilds(prov)
     if stress_free_scale is not None:
         from .stress_free_scale import page_lines
 

@@ -3,6 +3,7 @@ code and config.paper.yaml give, computed without running anything; and the chec
 catching each kind of staleness."""
 
 import json
+import re
 import shutil
 
 import pytest
@@ -31,8 +32,9 @@ def _pending(problems: list[str]) -> None:
 
 
 def test_shipped_reference_is_current(root):
-    """Fails when a change alters the paper config's hash, the report's claim ids or the
-    products the paper config enables: rerun the paper config and ship it, or decide."""
+    """Fails when a change alters the paper config's hash or the products the paper config
+    enables (rerun the paper config and ship it, or decide), or when the report the current
+    code gives on the shipped products is not the shipped one (rebuild it: no run)."""
     _pending(staleness(root=root))
 
 
@@ -85,7 +87,8 @@ def test_shipped_reference_holds_its_contract(root):
     # only small files: no dumps, logs or intermediate results
     for f in ref.rglob("*"):
         if f.is_file():
-            assert f.suffix in {".json", ".md", ".html", ".png", ".yaml"}, f
+            assert f.suffix in {".json", ".md", ".html", ".png", ".yaml"} or \
+                f.name == "SHA256SUMS", f
             assert f.stat().st_size < 5_000_000, f  # the crumpling JSON: 2.5 MB
     # the config it ran with is config.paper.yaml merged onto config.yaml
     import yaml
@@ -110,14 +113,71 @@ def test_staleness_catches_a_new_config_hash(copy_ref, root):
 
 
 def test_staleness_catches_changed_claims_and_products(copy_ref, root):
-    rep = json.loads((copy_ref / "reproduction.json").read_text())
-    rep["claims"] = rep["claims"][1:]
-    (copy_ref / "reproduction.json").write_text(json.dumps(rep))
     first = sorted((copy_ref / "products").glob("*.json"))[0]
     first.unlink()
     problems = staleness(copy_ref, root)
-    assert any("claim ids differ" in p for p in problems)
     assert any("products differ" in p for p in problems)
+    assert "rerun the paper config" in problems[-1]
+
+
+def test_a_shipped_report_edited_by_hand_is_stale(copy_ref, root):
+    rep = json.loads((copy_ref / "reproduction.json").read_text())
+    rep["claims"] = rep["claims"][1:]
+    rep["claims"][0]["verdict"] = "agrees" if rep["claims"][0]["verdict"] != "agrees" \
+        else "disagrees"
+    (copy_ref / "reproduction.json").write_text(json.dumps(rep))
+    problems = staleness(copy_ref, root)
+    assert any("not in the shipped report" in p for p in problems), problems
+    assert any(f"claim {rep['claims'][0]['id']}: " in p and "verdict" in p
+               for p in problems), problems
+    assert "rebuild the shipped report" in problems[-1]
+
+
+def test_a_shipped_product_changed_after_shipping_is_refused(copy_ref, root):
+    from springflow.io import CorruptFile
+
+    p = copy_ref / "products" / "energy_ratio.json"
+    p.write_text(p.read_text().replace("1", "2", 1))
+    with pytest.raises(CorruptFile, match="energy_ratio.json: its sha256 is not the one"):
+        staleness(copy_ref, root)
+
+
+def test_a_claim_over_a_shipped_reading_needs_a_rebuild_not_a_run(copy_ref, root,
+                                                                 monkeypatch):
+    """Adding a claim whose reading a shipped product holds: stale until the report is
+    rebuilt from the shipped products (0.2 s), then current, with no run of the paper
+    config; the rebuilt report links its figures inside the reference and writes its
+    commands with the paper config."""
+    import dataclasses
+
+    import springflow.report as report
+    from springflow.report.rebuild import write
+
+    base = next(c for c in report.CLAIMS if c.id == "omega_M_regularity")
+    extra = dataclasses.replace(base, id="omega_M_regularity_copy")
+    monkeypatch.setattr(report, "CLAIMS", [*report.CLAIMS, extra])
+    problems = staleness(copy_ref, root)
+    assert any("claim omega_M_regularity_copy: not in the shipped report" in p
+               for p in problems), problems
+    assert not any("rerun the paper config" in p for p in problems)
+    rep = write(copy_ref)
+    assert staleness(copy_ref, root) == []
+    row = next(c for c in rep["claims"] if c["id"] == "omega_M_regularity_copy")
+    assert row["verdict"] == next(c["verdict"] for c in rep["claims"]
+                                  if c["id"] == "omega_M_regularity")
+    md = (copy_ref / "reproduction.md").read_text()
+    for link in re.findall(r"\]\(([^)]+\.png)\)", md):
+        assert (copy_ref / link).is_file(), link
+    assert all("--configfile config.paper.yaml" in c["command"] for c in rep["claims"])
+
+
+def test_the_shipped_report_links_resolve_and_commands_carry_its_config(root):
+    ref = root / REFERENCE_DIR
+    md = (ref / "reproduction.md").read_text()
+    links = re.findall(r"\]\(([^)]+\.png)\)", md)
+    assert links and all((ref / link).is_file() for link in links), links
+    rep = json.loads((ref / "reproduction.json").read_text())
+    assert all("--configfile config.paper.yaml" in c["command"] for c in rep["claims"])
 
 
 def test_staleness_catches_changed_key_sets(copy_ref, root):

@@ -7,7 +7,11 @@ from springflow.report import CLAIMS, Tolerance, verdict
 @pytest.mark.parametrize("m,p,tol,u,expected", [
     (1.05, 1.0, Tolerance("abs", 0.1), None, "agrees"),
     (1.2, 1.0, Tolerance("abs", 0.1), None, "disagrees"),
-    (1.2, 1.0, Tolerance("abs", 0.1), 0.06, "agrees"),  # within tolerance + 2 sigma
+    # an uncertainty never widens the band: 1.2 +- 0.12 straddles 1.1 (4416eec: agrees)
+    (1.2, 1.0, Tolerance("abs", 0.1), 0.06, "inconclusive"),
+    (1.05, 1.0, Tolerance("abs", 0.1), 0.02, "agrees"),     # [1.01, 1.09] inside
+    (1.05, 1.0, Tolerance("abs", 0.1), 0.03, "inconclusive"),  # [0.99, 1.11]
+    (1.3, 1.0, Tolerance("abs", 0.1), 0.05, "disagrees"),   # [1.2, 1.4] outside
     (330.0, 300.0, Tolerance("rel", 0.2), None, "agrees"),
     (0.45, 1.0, Tolerance("log", 0.3), None, "disagrees"),
     (0.6, 1.0, Tolerance("log", 0.3), None, "agrees"),
@@ -19,6 +23,48 @@ def test_verdict_rules(m, p, tol, u, expected):
     v, reason = verdict(m, p, tol, u)
     assert v == expected
     assert (reason == "") == (expected == "agrees")
+
+
+@pytest.mark.parametrize("tol, paper", [(Tolerance("abs", 0.1), 1.0),
+                                        (Tolerance("rel", 0.2), 300.0),
+                                        (Tolerance("log", 0.3), 1.0),
+                                        (Tolerance("min", 0.0), 2.0),
+                                        (Tolerance("max", 0.5), 1.0)])
+def test_more_noise_moves_a_verdict_to_inconclusive_never_to_agrees(tol, paper):
+    """A synthetic measurement at many values, each with growing noise: once a verdict is
+    inconclusive, more noise never makes it agree or disagree again, and noise never turns
+    a disagreement into an agreement (the rule of 4416eec did: tolerance + 2 u)."""
+    import numpy as np
+
+    rank = {"agrees": 0, "disagrees": 0, "inconclusive": 1}
+    lo, hi = tol.band(paper)
+    span = (hi if np.isfinite(hi) else paper * 3) - (lo if np.isfinite(lo) else 0.0)
+    for m in np.linspace(paper - 2 * span, paper + 2 * span, 41):
+        if tol.kind == "log" and m <= 0:
+            continue
+        verdicts = [verdict(float(m), paper, tol, float(u))[0]
+                    for u in np.linspace(0.0, span, 30)]
+        base = verdicts[0]
+        assert base in ("agrees", "disagrees")
+        for a, b in zip(verdicts, verdicts[1:], strict=False):
+            assert rank[b] >= rank[a], (m, verdicts)  # never back from inconclusive
+            assert b in (base, "inconclusive"), (m, verdicts)  # never to the other side
+
+
+def test_a_lower_bound_decides_only_where_the_bound_alone_does():
+    band = Tolerance("abs", 100.0)
+    assert verdict(1000.0, 1000.0, band, 10.0, lower_bound=True)[0] == "inconclusive"
+    assert verdict(1200.0, 1000.0, band, 10.0, lower_bound=True)[0] == "disagrees"
+    assert verdict(500.0, 1000.0, band, 10.0, lower_bound=True)[0] == "inconclusive"
+    assert verdict(5.0, 2.0, Tolerance("min", 0.0), 1.0, lower_bound=True)[0] == "agrees"
+
+
+def test_an_inconclusive_verdict_says_what_sample_would_decide_it():
+    from springflow.report.base import sample_factor
+
+    v, reason = verdict(1.08, 1.0, Tolerance("abs", 0.1), 0.02)  # [1.04, 1.12] vs 1.1
+    assert v == "inconclusive" and "about 4 times the present sample" in reason
+    assert sample_factor(1.08, (1.04, 1.12), (0.9, 1.1)) == pytest.approx(4.0)
 
 
 def test_at_least_fifteen_claims_from_all_sections():
@@ -55,7 +101,8 @@ def test_every_claim_is_one_complete_record():
         assert c.unit and c.section and c.claim, c.id
         assert c.product in PRODUCTS, c.id
         assert set(c.depends_on) <= set(ids) - {c.id}, c.id
-        assert callable(c.kind) or c.kind in ("physics", "identity", "convergence"), c.id
+        assert callable(c.kind) or c.kind in ("physics", "identity", "convergence", "bound"), \
+            c.id
         if c.network is not None:
             assert c.network_name == networks.canonical_name(networks.normalize(c.network))
 
@@ -97,8 +144,11 @@ def test_kinds_and_dependencies_are_counted_apart():
     assert set(by_id["strain_law"].depends_on) == {"ek_ep_regular", "ek_ep_amorphous"}
     assert by_id["critical_strain_regular"].depends_on == ("gamma_c_ratio",)
     rep = build_report({})
-    assert set(rep["counts_by_kind"]) == {"physics", "identity", "convergence",
+    assert set(rep["counts_by_kind"]) == {"physics", "identity", "convergence", "bound",
                                           "physics_independent"}
+    # the two claims a theorem guarantees are bounds, each with its theorem in one line
+    for cid in ("omega_M_above_two_body", "omega_M_above_omega_g"):
+        assert by_id[cid].kind == "bound" and "Rayleigh quotient" in by_id[cid].theorem
     c = next(x for x in rep["claims"] if x["id"] == "strain_law")
     assert c["depends_on"] and c["quote"] and c["statistic"]
 
@@ -109,8 +159,8 @@ def test_the_report_opens_with_a_summary_in_words():
     from springflow.report import build_report, to_markdown, verdict
 
     v, reason = verdict(149.0, 300.0, Tolerance("rel", 0.3), 10.0)
-    assert v == "disagrees" and reason == ("measured 149, paper 300: off by 50.3%, more "
-                                           "than 30% and twice its uncertainty 10")
+    assert v == "disagrees" and reason == ("measured 149, paper 300: outside the band "
+                                           "[210, 390] (95% interval [129, 169])")
     products = {"speeds": {"cases": [{"replicas": 4, "completion_time": 0.45,
                                       "relaxation_time": 0.3,
                                       "gof_time": 1.0, "noise_floor_time": 1.1,

@@ -302,6 +302,20 @@ def test_bad_config_rejected_before_any_job(tmp_path, root, patch, message):
     assert not (tmp_path / "results").exists()
 
 
+def equivalence(rec: dict) -> str:
+    """A verdict recomputed from a report row's recorded band and interval alone."""
+    if rec["interval"] is None:
+        return "not measured"
+    lo, hi = (-float("inf") if rec["band"][0] is None else rec["band"][0],
+              float("inf") if rec["band"][1] is None else rec["band"][1])
+    a, b = rec["interval"]
+    if rec.get("lower_bound"):
+        return "disagrees" if a > hi else "agrees" if a >= lo and hi == float("inf") \
+            else "inconclusive"
+    return "agrees" if lo <= a and b <= hi else "disagrees" if b < lo or a > hi \
+        else "inconclusive"
+
+
 def test_every_verdict_follows_from_its_numbers(small_run):
     rep = json.loads((small_run / "results/report/reproduction.json").read_text())
     assert len(rep["claims"]) == len(CLAIMS)
@@ -309,16 +323,19 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         assert {"id", "section", "claim", "paper_value", "measured_value", "uncertainty",
                 "product", "verdict", "reason"} <= set(c)
         tol = Tolerance(c["tolerance"]["kind"], c["tolerance"]["value"])
-        assert c["kind"] in ("identity", "physics", "convergence")
+        assert c["kind"] in ("identity", "physics", "convergence", "bound")
         if c["verdict"] == "not comparable":
             assert c["reason"] and c["id"] == "v_p"
         else:
             assert verdict(c["measured_value"], c["paper_value"], tol,
-                           c["uncertainty"])[0] == c["verdict"], c["id"]
+                           c["uncertainty"], c["lower_bound"])[0] == c["verdict"], c["id"]
+            assert equivalence(c) == c["verdict"], c["id"]
         assert c["readings"][0]["verdict"] == c["verdict"]  # the primary reading
         for r in c["readings"]:
             assert {"definition", "measured_value", "uncertainty", "unit", "verdict",
-                    "reason"} <= set(r)
+                    "reason", "band", "interval", "setup"} <= set(r)
+            if r["verdict"] in ("agrees", "disagrees", "inconclusive"):
+                assert equivalence(r) == r["verdict"], (c["id"], r["definition"])
     assert {c["id"] for c in rep["claims"] if c["kind"] == "identity"} >= {"V_and_f",
                                                                           "f_amorphous"}
     for key in ("springflow_version", "commit", "dirty", "config_hash", "config_file",

@@ -10,13 +10,24 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .base import KINDS, VERDICTS, Claim, Reading, Tolerance, verdict
+from .base import KINDS, VERDICTS, Claim, Reading, Tolerance, interval, verdict
 from .claims import CLAIMS
 from .render import to_html, to_markdown
 
 
+def _band(tol: Tolerance, paper: float) -> list:
+    lo, hi = tol.band(paper)
+    return [lo if math.isfinite(lo) else None, hi if math.isfinite(hi) else None]
+
+
+def _interval(m, u) -> list | None:
+    if m is None or not math.isfinite(m):
+        return None
+    return list(interval(m, u))
+
+
 def _reading_row(r: Reading) -> dict:
-    v, reason = verdict(r.measured, r.reference, r.tolerance, r.uncertainty)
+    v, reason = verdict(r.measured, r.reference, r.tolerance, r.uncertainty, r.lower_bound)
 
     def fin(x):
         return None if x is None or not math.isfinite(x) else float(x)
@@ -24,7 +35,11 @@ def _reading_row(r: Reading) -> dict:
     return {"definition": r.definition, "measured_value": fin(r.measured),
             "uncertainty": fin(r.uncertainty), "unit": r.unit,
             "reference_value": r.reference, "reference_is": r.reference_is,
-            "tolerance": r.tolerance.describe(), "verdict": v, "reason": reason}
+            "tolerance": r.tolerance.describe(),
+            "band": _band(r.tolerance, r.reference), "interval": _interval(r.measured,
+                                                                           r.uncertainty),
+            "lower_bound": r.lower_bound, "setup": r.setup,
+            "verdict": v, "reason": reason}
 
 
 def _load(product_jsons: dict[str, str], config: dict | None = None) -> dict:
@@ -43,22 +58,29 @@ def _load(product_jsons: dict[str, str], config: dict | None = None) -> dict:
     return out
 
 
-def build_report(product_jsons: dict[str, str], products: dict | None = None) -> dict:
+def build_report(product_jsons: dict[str, str], products: dict | None = None,
+                 figures: str = "../figures", configfiles: tuple[str, ...] = ()) -> dict:
     """Evaluate every claim against the product JSONs {product name: path} (``products``:
-    the same, already read)."""
+    the same, already read). ``figures``: where the report's figure links point (relative
+    to the report); ``configfiles``: the ``--configfile`` files of the run, written into
+    every claim's command."""
     if products is None:
         products = _load(product_jsons)
     claims = []
     for c in CLAIMS:
+        flags: dict = {}
         try:
-            m, u, how = c.measure(products, c)
+            m, u, how, *rest = c.measure(products, c)
+            flags = rest[0] if rest else {}
         except (KeyError, IndexError, TypeError, ValueError) as exc:
             m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
-        v, reason = verdict(m, c.paper_value, c.tolerance, u)
+        lower = bool(flags.get("lower_bound"))
+        v, reason = verdict(m, c.paper_value, c.tolerance, u, lower)
         if c.not_comparable:
             v, reason = "not comparable", c.not_comparable
         readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
-                                         c.paper_value, c.tolerance, c.unit))]
+                                         c.paper_value, c.tolerance, c.unit,
+                                         lower_bound=lower, setup="paper"))]
         if c.not_comparable:
             readings[0].update(verdict=v, reason=reason)
         if c.readings is not None:
@@ -79,13 +101,18 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
                        "measured_value": None if m is None or not math.isfinite(m) else m,
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
                        "no_uncertainty": c.exact or None,
+                       "theorem": c.theorem or None,
+                       "band": _band(c.tolerance, c.paper_value),
+                       "interval": _interval(m, u), "lower_bound": lower,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
                        "unit": c.unit, "product": c.product, "how": how,
                        "quote": c.quote, "statistic": c.statistic,
                        "depends_on": list(c.depends_on),
                        "note": c.note,
-                       "command": f"snakemake --cores 2 results/figures/{c.product}.json",
+                       "command": "snakemake --cores 2 " + "".join(
+                           f"--configfile {f} " for f in configfiles)
+                       + f"results/figures/{c.product}.json",
                        "verdict": v, "reason": reason, "readings": readings,
                        "readings_agreeing": [r["definition"] for r in readings
                                              if r["verdict"] == "agrees"]})
@@ -113,6 +140,7 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None) ->
         k: sum(c["verdict"] == k for c in claims if c["kind"] == "physics"
                and not c["depends_on"]) for k in VERDICTS}
     return {"claims": claims, "counts": counts, "counts_by_kind": by_kind,
+            "figures": figures,
             "changed_from_previous_primary": changed,
             "reconciliation": reconciliation(claims),
             "products": product_jsons, "replicas": replicas}
@@ -126,9 +154,14 @@ def reconciliation(claims: list[dict]) -> list[dict]:
         if c["verdict"] != "disagrees":
             continue
         fits = [r["definition"] for r in c["readings"][1:] if r["verdict"] == "agrees"
-                and r.get("reference_value") == c["paper_value"]]
+                and r.get("reference_value") == c["paper_value"]
+                and r.get("setup") == "paper"]
+        sensitivity = [r["definition"] for r in c["readings"][1:] if r["verdict"] == "agrees"
+                       and r.get("reference_value") == c["paper_value"]
+                       and r.get("setup") != "paper"]
         out.append({"id": c["id"], "claim": c["claim"], "measured": c["measured_value"],
                     "paper": c["paper_value"], "reproduces_under": fits,
+                    "agrees_under_sensitivity_readings": sensitivity,
                     "why": c["note"] or c["reason"]})
     return out
 

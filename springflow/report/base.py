@@ -12,72 +12,122 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-VERDICTS = ("agrees", "disagrees", "not measured", "not comparable")
+VERDICTS = ("agrees", "disagrees", "inconclusive", "not measured", "not comparable")
+
+INTERVAL_SIGMAS = 2.0
+"""A primary's 95% interval: its measured value +- this many standard uncertainties."""
 
 
 @dataclass(frozen=True)
 class Tolerance:
-    """How close a measurement must be to the paper's value to agree.
+    """The band of values the paper's words allow around its value (an equivalence band).
 
-    kind: "abs" (|m - p| <= value + 2 u), "rel" (|m - p| <= value |p| + 2 u),
-    "log" (|log10(m/p)| <= value), "max" (m <= p + value: the paper gives a bound),
-    "min" (m >= p - value: the paper says the quantity is larger than p).
+    kind: "abs" ([p - value, p + value]), "rel" ([p - value |p|, p + value |p|]),
+    "log" ([p / 10^value, p 10^value]), "max" ((-inf, p + value]: the paper gives a bound),
+    "min" ([p - value, inf): the paper says the quantity is larger than p). An uncertainty
+    never widens the band: it makes the measurement's interval, which must lie inside the
+    band to agree (:func:`verdict`).
     """
 
     kind: str
     value: float
 
+    def band(self, paper: float) -> tuple[float, float]:
+        """(low, high) of the band around the paper's value ``paper``."""
+        p, t = float(paper), float(self.value)
+        if self.kind == "abs":
+            return p - t, p + t
+        if self.kind == "rel":
+            return p - t * abs(p), p + t * abs(p)
+        if self.kind == "log":
+            return p / 10 ** t, p * 10 ** t
+        if self.kind == "max":
+            return -math.inf, p + t
+        if self.kind == "min":
+            return p - t, math.inf
+        raise ValueError(f"unknown tolerance kind {self.kind!r}")
+
     def describe(self) -> str:
-        return {"abs": f"|measured - paper| <= {self.value:g} + 2 uncertainty",
-                "rel": f"|measured - paper| <= {self.value:g} x |paper| + 2 uncertainty",
-                "log": f"|log10(measured / paper)| <= {self.value:g}",
-                "max": f"measured <= paper + {self.value:g}",
-                "min": f"measured >= paper - {self.value:g}"}[self.kind]
+        return {"abs": f"band paper +- {self.value:g}",
+                "rel": f"band paper x (1 +- {self.value:g})",
+                "log": f"band paper x 10^(+-{self.value:g})",
+                "max": f"band measured <= paper + {self.value:g}",
+                "min": f"band measured >= paper - {self.value:g}"}[self.kind] + \
+            " (agrees: the 95% interval inside it; disagrees: outside it)"
+
+
+def interval(measured: float, uncertainty: float | None) -> tuple[float, float]:
+    """The measurement's 95% interval: measured +- 2 uncertainties (the measured value
+    alone where it carries no uncertainty: a count, a construction, one relaxed shape)."""
+    m = float(measured)
+    u = 0.0 if uncertainty is None or not math.isfinite(uncertainty) else abs(uncertainty)
+    return m - INTERVAL_SIGMAS * u, m + INTERVAL_SIGMAS * u
 
 
 def verdict(measured: float | None, paper: float, tol: Tolerance,
-            uncertainty: float | None = None) -> tuple[str, str]:
-    """(verdict, reason): 'agrees', 'disagrees' or 'not measured'."""
+            uncertainty: float | None = None, lower_bound: bool = False) -> tuple[str, str]:
+    """(verdict, reason) by the equivalence rule: 'agrees' when the measurement's 95%
+    interval (:func:`interval`) lies inside the band (:meth:`Tolerance.band`),
+    'disagrees' when it lies wholly outside, 'inconclusive' when it straddles an edge
+    (the reason says how many times the sample would decide it); 'not measured' without a
+    finite measurement. More noise widens the interval, never the band: it can move a
+    verdict to inconclusive, never to agrees. ``lower_bound``: the measurement bounds the
+    quantity from below (a mean restricted to a window some replicas outlived); it decides
+    only where the bound alone does (agrees with a band open above, disagrees when its
+    interval lies above the band)."""
     if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
         return "not measured", "the workflow's products hold no finite value for it"
-    u = 0.0 if uncertainty is None or not math.isfinite(uncertainty) else float(uncertainty)
-    m, p = float(measured), float(paper)
-    if tol.kind == "abs":
-        ok, dev = abs(m - p) <= tol.value + 2 * u, abs(m - p)
-    elif tol.kind == "rel":
-        ok, dev = abs(m - p) <= tol.value * abs(p) + 2 * u, abs(m - p) / abs(p)
-    elif tol.kind == "log":
-        ok = m > 0 and p > 0 and abs(math.log10(m / p)) <= tol.value
-        dev = abs(math.log10(m / p)) if m > 0 and p > 0 else float("inf")
-    elif tol.kind == "max":
-        ok, dev = m <= p + tol.value, m - p
-    elif tol.kind == "min":
-        ok, dev = m >= p - tol.value, p - m
-    else:
-        raise ValueError(f"unknown tolerance kind {tol.kind!r}")
-    if ok:
+    lo, hi = tol.band(paper)
+    a, b = interval(measured, uncertainty)
+    if lower_bound:
+        if a > hi:
+            return "disagrees", human_reason(float(measured), float(paper), tol, (a, b),
+                                             (lo, hi)) + "; a lower bound, above the band"
+        if a >= lo and not math.isfinite(hi):
+            return "agrees", ""
+        return "inconclusive", (f"measured {float(measured):.4g} is a lower bound (censored "
+                                f"at the window): the quantity may lie anywhere above "
+                                f"{a:.4g}, inside or beyond the band "
+                                f"[{lo:.4g}, {hi:.4g}]; a longer window would decide it")
+    if lo <= a and b <= hi:
         return "agrees", ""
-    return "disagrees", human_reason(m, p, tol, u, dev)
+    if b < lo or a > hi:
+        return "disagrees", human_reason(float(measured), float(paper), tol, (a, b),
+                                         (lo, hi))
+    return "inconclusive", undecided_reason(float(measured), (a, b), (lo, hi))
 
 
-def human_reason(m: float, p: float, tol: Tolerance, u: float, dev: float) -> str:
-    """Why a measurement disagrees, in words: by how much, against what allowance."""
-    unc = f" and twice its uncertainty {u:.2g}" if u > 0 else " (no uncertainty estimated)"
-    if tol.kind == "abs":
-        allowed = f"the tolerance {tol.value:.3g}{unc}" if tol.value > 0 else \
-            f"an exact match{unc}" if u > 0 else "an exact match"
-        return f"measured {m:.4g}, paper {p:.4g}: off by {dev:.3g}, more than {allowed}"
-    if tol.kind == "rel":
-        return (f"measured {m:.4g}, paper {p:.4g}: off by {100 * dev:.3g}%, more than "
-                f"{100 * tol.value:.3g}%{unc}")
-    if tol.kind == "log":
-        return (f"measured {m:.4g}, paper {p:.4g}: a factor {10 ** dev:.3g} apart, more "
-                f"than the factor {10 ** tol.value:.3g} allowed")
-    if tol.kind == "min":
-        return (f"measured {m:.4g} is below the paper's {p:.4g}"
-                + (f" by more than {tol.value:.3g}" if tol.value else ""))
-    return (f"measured {m:.4g} is above the paper's bound {p:.4g}"
-            + (f" by more than {tol.value:.3g}" if tol.value else ""))
+def sample_factor(measured: float, iv: tuple[float, float],
+                  band: tuple[float, float]) -> float:
+    """How many times the present sample would shrink the interval (as 1/sqrt(n)) until it
+    no longer straddles the band's nearest edge: inf when the value sits on the edge."""
+    half = (iv[1] - iv[0]) / 2
+    edges = [e for e in band if math.isfinite(e)]
+    margin = min(abs(measured - e) for e in edges)
+    return math.inf if margin == 0 else max(1.0, (half / margin) ** 2)
+
+
+def undecided_reason(m: float, iv: tuple[float, float], band: tuple[float, float]) -> str:
+    f = sample_factor(m, iv, band)
+    more = ("no sample decides it: the value sits on the band's edge" if not math.isfinite(f)
+            else f"about {f:.2g} times the present sample (replicas or networks) would "
+                 "decide it")
+    return (f"measured {m:.4g}, 95% interval [{iv[0]:.4g}, {iv[1]:.4g}] straddles the band "
+            f"[{band[0]:.4g}, {band[1]:.4g}]: {more}")
+
+
+def human_reason(m: float, p: float, tol: Tolerance, iv: tuple[float, float],
+                 band: tuple[float, float]) -> str:
+    """Why a measurement disagrees, in words: its interval against the band."""
+    where = (f"95% interval [{iv[0]:.4g}, {iv[1]:.4g}]" if iv[1] > iv[0] else
+             "no uncertainty: an exact value")
+    lo, hi = band
+    text = (f"[{lo:.4g}, {hi:.4g}]" if math.isfinite(lo) and math.isfinite(hi) else
+            f"<= {hi:.4g}" if math.isfinite(hi) else f">= {lo:.4g}")
+    if tol.kind == "log" and m > 0 and p > 0:
+        return (f"measured {m:.4g}, paper {p:.4g}: a factor {max(m / p, p / m):.3g} apart, "
+                f"outside the band {text} ({where})")
+    return f"measured {m:.4g}, paper {p:.4g}: outside the band {text} ({where})"
 
 
 Measure = Callable[["dict", "Claim"], tuple[float | None, float | None, str]]
@@ -128,6 +178,8 @@ class Claim:
     exact: str = ""
     """Why the primary carries no uncertainty where it is not a statistic (one relaxed
     shape, a bound over runs); the report states it beside the measurement."""
+    theorem: str = ""
+    """For a ``bound`` claim: the theorem that guarantees it, in one line."""
     previous: str = ""
     """Where the primary reading changed: the start of the definition of the reading that
     was the primary before (the report lists the claims whose verdict that changed)."""
@@ -140,10 +192,11 @@ class Claim:
         return None if self.network is None else canonical_name(self.network)
 
 
-KINDS = ("physics", "identity", "convergence")
+KINDS = ("physics", "identity", "convergence", "bound")
 """The kinds of claim, counted apart: ``physics`` (a measurement that could disagree),
 ``identity`` (holds by construction), ``convergence`` (a value a stop criterion or
-tolerance of the workflow fixes)."""
+tolerance of the workflow fixes), ``bound`` (a theorem guarantees it for any network: its
+agreement tests the code, not the paper's physics; :attr:`Claim.theorem` says which)."""
 
 
 def _words(text: str) -> str:
@@ -196,3 +249,9 @@ class Reading:
     tolerance: Tolerance
     unit: str = ""
     reference_is: str = "paper"
+    lower_bound: bool = False
+    """The measurement bounds the quantity from below (censored at a window)."""
+    setup: str = "sensitivity"
+    """``paper`` when the reading is the paper's setup (network, Gamma, statistic and
+    protocol as the paper states them), else ``sensitivity``: only paper-setup readings can
+    say under which reading a disagreement reproduces."""

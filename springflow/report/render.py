@@ -13,21 +13,26 @@ def _provenance_line(p: dict | None) -> list[str]:
             f"{p.get('config_hash')}); LAMMPS {p.get('lammps_version')}; {p.get('date')}.", ""]
 
 
+def _count(d: dict | None) -> str:
+    d = d or {}
+    return (f"{d.get('agrees', 0)} agree, {d.get('disagrees', 0)} disagree, "
+            f"{d.get('inconclusive', 0)} inconclusive")
+
+
 def kinds_line(rep: dict) -> list[str]:
     k = rep.get("counts_by_kind")
     if not k:
         return []
-    ph, idn = k["physics"], k["identity"]
-    cv = k.get("convergence") or {"agrees": 0, "disagrees": 0}
+    ph = k["physics"]
     ind = k.get("physics_independent")
     dep = "" if ind is None else (
-        f" ({ind['agrees']} of the agreements and {ind['disagrees']} of the disagreements "
-        "independent: the others reuse another claim's measurement)")
-    return [f"Physics claims: {ph['agrees']} agree, {ph['disagrees']} disagree, "
-            f"{ph['not measured']} not measured{dep}. Identities of the construction (counted "
-            f"apart): {idn['agrees']} agree, {idn['disagrees']} disagree. Convergence checks "
-            f"(values a stop criterion or tolerance of the workflow fixes, counted apart): "
-            f"{cv['agrees']} agree, {cv['disagrees']} disagree.", ""]
+        f" ({ind.get('agrees', 0)} of the agreements and {ind.get('disagrees', 0)} of the "
+        "disagreements independent: the others reuse another claim's measurement)")
+    return [f"Physics claims: {_count(ph)}, {ph.get('not measured', 0)} not measured{dep}. "
+            f"Counted apart: identities of the construction {_count(k['identity'])}; "
+            "convergence checks (values a stop criterion or tolerance of the workflow "
+            f"fixes) {_count(k.get('convergence'))}; bounds a theorem guarantees for any "
+            f"network {_count(k.get('bound'))}.", ""]
 
 
 def _replica_line(rep: dict) -> list[str]:
@@ -69,6 +74,12 @@ def summary(rep: dict) -> list[str]:
             dep = f" Reuses {', '.join(c['depends_on'])}." if c.get("depends_on") else ""
             lines.append(f"- **{c['id']}** ({c['claim']}): {c['reason']}.{alt}{few}{dep}")
         lines.append("")
+    open_ = [c for c in phys if c["verdict"] == "inconclusive"]
+    if open_:
+        lines += ["Inconclusive (the measurement's 95% interval straddles the paper's band: "
+                  "neither agreement nor disagreement is shown):", ""]
+        lines += [f"- **{c['id']}** ({c['claim']}): {c['reason']}." for c in open_]
+        lines.append("")
     rest = [c["id"] for c in phys if c["verdict"] in ("not measured", "not comparable")]
     if rest:
         lines += [f"Not measured or not comparable: {', '.join(rest)}.", ""]
@@ -78,9 +89,14 @@ def summary(rep: dict) -> list[str]:
 def to_markdown(rep: dict) -> str:
     lines = ["# Reproduction report", "",
              "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
-             "topology* beside what this workflow measures. Verdicts are computed from the "
-             "product JSONs with the stated tolerance (springflow/report/).", "",
+             "topology* beside what this workflow measures. Verdicts are equivalence tests "
+             "computed from the product JSONs (springflow/report/): a claim agrees when the "
+             "95% interval of its measurement (measured +- 2 uncertainties; the value alone "
+             "where it is exact) lies inside the band the paper's words allow, disagrees when "
+             "it lies outside, and is inconclusive otherwise. An uncertainty never widens a "
+             "band.", "",
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
+             f"inconclusive: {rep['counts'].get('inconclusive', 0)}, "
              f"not measured: {rep['counts']['not measured']}, not comparable: "
              f"{rep['counts'].get('not comparable', 0)}.", "",
              *kinds_line(rep), *_replica_line(rep),
@@ -107,7 +123,8 @@ def to_markdown(rep: dict) -> str:
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{unc} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{_replicas_cell(c)} | {cell(why + note)} | "
-                     f"[{c['product']}](../figures/{c['product']}.png) | `{c['command']}` |")
+                     f"[{c['product']}]({rep.get('figures', '../figures')}/{c['product']}.png) | "
+                     f"`{c['command']}` |")
     lines += changed_lines(rep) + reconciliation_lines(rep)
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
@@ -182,7 +199,8 @@ def to_html(md_table: str) -> str:
                   for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
         head = "".join(f"<th>{c}</th>" for c in cells[0])
         def td(c):
-            m = re.fullmatch(r"<strong>(agrees|disagrees|not measured|not comparable)"
+            m = re.fullmatch(r"<strong>(agrees|disagrees|inconclusive|not measured|"
+                             r"not comparable)"
                              r"</strong>", c)
             return f"<td class='{m.group(1).replace(' ', '-')}'>{c}</td>" if m else \
                 f"<td>{c}</td>"
@@ -215,6 +233,7 @@ def to_html(md_table: str) -> str:
             "td,th{border:1px solid #bbb;padding:3px 6px;font-size:13px;vertical-align:top;"
             "overflow-wrap:anywhere}th{background:#f2f2f2}td:nth-child(4){min-width:16em}"
             "td.agrees{background:#e3f4e3}td.disagrees{background:#fbe0e0}"
+            "td.inconclusive{background:#fff4d6}"
             "td.not-measured,td.not-comparable{background:#eeeeee}"
             "code{font-size:11px}li{margin:.3em 0}</style></head><body>"
             f"{''.join(parts)}</body></html>\n")

@@ -55,7 +55,8 @@ def _tau_c(p, c):
             if d["censored"] else "")
     return d["mean"], d["sem"], (
         f"(7,0), {d['statistic']} (sd {d['sd']:.3g}) over {d['replicas']} replicas of the "
-        f"time until R_g^2/R^2 < {key} (the end of the collapse){cens}")
+        f"time until R_g^2/R^2 < {key} (the end of the collapse){cens}"), {
+        "lower_bound": bool(d["censored"])}
 
 
 def _tau_c_readings(p, c):
@@ -73,16 +74,19 @@ def _tau_c_readings(p, c):
                 else f"the first time R_g^2/R^2 < {key}")
         sd = rd["sd_collapsed"] if rd["sd_collapsed"] is not None else float("nan")
         n = max(rd["collapsed"], 1)
+        censored = rd["collapsed"] < rd["replicas"]  # the means are then lower bounds
         out.append(Reading(f"{what}: mean over the {rd['collapsed']} of {rd['replicas']} "
                            "replicas collapsed (the paper's statistic)",
-                           rd["mean_collapsed"], sd / math.sqrt(n), paper, tol, unit))
+                           rd["mean_collapsed"], sd / math.sqrt(n), paper, tol, unit,
+                           lower_bound=censored))
         lo, hi = rd["km_low"], rd["km_high"]
         u = (hi - lo) / 4 if lo is not None and hi is not None and \
             math.isfinite(lo) and math.isfinite(hi) else None
         out.append(Reading(f"{what}: Kaplan-Meier median (censored at {rd['window']:g})",
                            rd["km_median"], u, paper, tol, unit))
         out.append(Reading(f"{what}: restricted mean up to {rd['window']:g}",
-                           rd["restricted_mean"], None, paper, tol, unit))
+                           rd["restricted_mean"], None, paper, tol, unit,
+                           lower_bound=censored))
     return out
 
 

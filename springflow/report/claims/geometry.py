@@ -63,18 +63,21 @@ def _stress_free_fraction(p, c):
         return k / len(rows), None, (f"{k} of {len(rows)} amorphous networks, pooled (V = "
                                      f"{sorted({r['V'] for r in rows})})")
     m = direct[-1]
-    return m["fraction"], (m["high"] - m["low"]) / 4, (
+    return m["fraction"], None, (
         f"one descent from each built network at V = {m['V']}: {m['stress_free']} of "
-        f"{m['tried']} stress-free (95% Wilson [{m['low']:.2f}, {m['high']:.2f}])")
+        f"{m['tried']} stress-free (a count: one counterexample refutes 'all'; 95% Wilson "
+        f"[{m['low']:.2f}, {m['high']:.2f}] for the fraction)")
 
 
 def _stress_free_readings(p, c):
     out = []
     for method, what in (("direct", "one descent"), ("multistart", "multi-start")):
         for m in _method_rows(p, method):
-            out.append(Reading(f"{what}, V = {m['V']}: {m['stress_free']} of {m['tried']}",
-                               m["fraction"], (m["high"] - m["low"]) / 4, c.paper_value,
-                               c.tolerance, c.unit))
+            out.append(Reading(f"{what}, V = {m['V']}: {m['stress_free']} of {m['tried']} "
+                               "(a count)", m["fraction"], None, c.paper_value,
+                               c.tolerance, c.unit,
+                               setup="paper" if method == "direct" and m["V"] >= 100
+                               else "sensitivity"))
     rows = get(p, STUDY)["networks"]
     if rows:
         k = sum(r["stress_free"] for r in rows)
@@ -177,7 +180,9 @@ CLAIMS = [
           quote=("It is found that all of the lowest-energy amorphous spring networks consist "
                  "of regular triangles, whose sides are equal to the rest length within a "
                  "small numerical tolerance."),
-          statistic="all of the amorphous networks relaxed (sample not stated)"),
+          statistic="all of the amorphous networks relaxed (sample not stated)",
+          exact="a count of networks: 'all' is refuted by one counterexample and holds "
+                "while none is found"),
     Claim("max_strain_10_0", "III A", "(10,0) relaxes with max spring deformation ~1e-10 l0",
           paper_value=paper(PRODUCT, "max_strain_10_0"), unit="l0",
           tolerance=Tolerance("max", 9e-10), product=PRODUCT,

@@ -214,14 +214,21 @@ CLAIMS = [
           quote=("Note that $\\omega_M$ is also larger than the eigenfrequency of the "
                  "free-standing system of two identical masses $m$ connected by a spring of "
                  "stiffness $k_0$."),
-          statistic="omega_M of every network and Gamma against 2 sqrt(2 k0/m)"),
+          statistic="omega_M of every network and Gamma against 2 sqrt(2 k0/m)",
+          kind="bound",
+          theorem=("for any network omega_max^2 >= 2 k0/m (the Rayleigh quotient of one "
+                   "bond's stretch), and the E_K spectrum's top line sits at 2 omega_max, so "
+                   "omega_M >= 2 sqrt(2) > sqrt(2): it holds for every network")),
     Claim("omega_M_above_omega_g", "III B", "omega_M is much larger than omega_g", 1.0,
           "1 (ratio)", Tolerance("min", 0.0), PRODUCT, _omega_M_over_omega_g,
           quote=("For comparison, $\\omega_M$ is much larger than the frequency of the global "
                  "breathing mode ($\\omega_g$)."),
           statistic="the smallest omega_M over the breathing-mode frequency (ratio above 1)",
           network={"kind": "regular", "p": 7, "q": 0},
-          depends_on=("omega_g",)),
+          depends_on=("omega_g",), kind="bound",
+          theorem=("omega_max^2 >= omega_g^2 (the Rayleigh quotient of the breathing mode "
+                   "is at most the largest eigenvalue), and omega_M ~ 2 omega_max, so "
+                   "omega_M / omega_g >= 2 for any network")),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
           "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_range,
           readings=_period_readings, previous="small Gamma only",
