@@ -105,7 +105,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             ax.axvline(gc["gamma_c"], color="0.45", ls=":", lw=0.9,
                        label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
                              + (", upper bound)" if gc.get("upper_bound") else ")"))
-        ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0$)",
+        ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
                ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI", title=f"{fam} networks")
         ax.legend(fontsize=6)
         caption(ax, f"Collapse time τ_c (first crossing of R_g²/R² = {threshold:g}) of the "
@@ -146,7 +146,7 @@ def plot_dt_check(ax, dt_eq) -> None:
         title += (f"\npooled {p['ratio']:.3f} [{p['low']:.3f}, {p['high']:.3f}]: "
                   + ("equivalent" if p["equivalent"] else "not shown equivalent"))
     dts = rows[0]["dt_test"], rows[0]["dt_reference"]
-    ax.set(xlabel=r"disturbance $\Gamma$ ($v_0$)",
+    ax.set(xlabel=r"disturbance $\Gamma$ (dimensionless)",
            ylabel=rf"$\bar\tau_c$(dt = {dts[0]:g}) / $\bar\tau_c$(dt = {dts[1]:g})",
            title=title)
     ax.legend(fontsize=6)

@@ -87,7 +87,8 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
         pred = np.array([s["predicted"] for s in rows])
         ax.plot(g, pred, "-", lw=0.8, color=f"C{k}",
                 label="(V/2E) Γ² (each network's V, E)" if k == 0 else None)
-    ax.set(xscale="log", yscale="log", xlabel=r"disturbance $\Gamma$ ($v_0 = \ell_0/\tau_0$)",
+    ax.set(xscale="log", yscale="log",
+           xlabel=r"disturbance $\Gamma$ (dimensionless: $v = \Gamma v_0 \xi$)",
            ylabel=r"late-time $\langle\Delta\ell^2\rangle/\ell_0^2$",
            title="bond-strain law")
     readable_log_axis(ax.xaxis)
@@ -165,7 +166,7 @@ def _gamma_panel(ax, rows):
             ax.plot(g, [r["predicted_soft_modes_crossover"] for r in sel], ls=ls,
                     color=f"C{k}", lw=1.6, alpha=0.35)
         ax.plot([], [], "s", color=f"C{k}", label=_short(name, rows))
-    ax.set(xscale="log", xlabel=r"disturbance $\Gamma$ ($\ell_0/\tau_0$)",
+    ax.set(xscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
            ylabel=r"late $E_K/(E_P - E_{\min})$", title="late ratio against Γ")
     if rows:
         readable_log_axis(ax.xaxis)
