@@ -76,6 +76,16 @@ class Run(Record):
             self._series["energies"] = (t, v[:, :, 0], v[:, :, 1])
         return self._series["energies"]
 
+    def virial(self) -> dict[str, np.ndarray]:
+        """The virial observables (``virial.txt``, written with the energies): ``t`` (T,),
+        ``W`` (T, R) the bond virial trace sum_b l_b dU_b/dl_b (k0 l0^2), ``rv`` (T, R)
+        sum m r.v, ``com`` and ``vcm`` (T, R, 3)."""
+        if "virial" not in self._series:
+            t, v = self._vector("virial")
+            self._series["virial"] = {"t": t, "W": v[:, :, 0], "rv": v[:, :, 1],
+                                      "com": v[:, :, 2:5], "vcm": v[:, :, 5:8]}
+        return self._series["virial"]
+
     def kinetic(self, replica: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """(t, E_K(t)) of one replica."""
         t, ek, _ = self.energies()

@@ -6,7 +6,9 @@ Only the observables a scene asks for are switched on, each at its own cadence:
 observable         LAMMPS output                               file
 =================  ==========================================  ======================
 ``energies``       ke/atom + pe/atom bond, reduce/chunk         ``energies.txt``
-                   molecule, fix ave/time (per replica)
+                   molecule, fix ave/time (per replica); with   ``virial.txt``
+                   them the virial observables (obs.virial:
+                   bond virial trace, sum m r.v, com, vcm)
 ``rg``             gyration/chunk molecule, fix ave/time        ``rg.txt``
 ``velocities``     dump custom id mol vx vy vz (linear or log)  ``velocities.dump``
 ``frames``         dump custom id mol x y z                     ``frames.dump``
@@ -259,8 +261,11 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     files = {}
     names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
              "frames": "frames.dump", "speeds": "speeds.txt"}
-    for k in obs:
-        p = workdir / names[k]
+    wanted = {k: names[k] for k in obs}
+    if "energies" in obs:  # obs.virial rides on the energies cadence
+        wanted["virial"] = "virial.txt"
+    for k, name in wanted.items():
+        p = workdir / name
         if not p.is_file():
             raise LammpsError(f"NVE run {label}: expected output {p.name} is missing", run.log)
         files[k] = str(p)

@@ -28,11 +28,11 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     against the averaging window."""
     plt.rcParams.update(STYLE)
     names = list(dict.fromkeys(run["network"]["name"] for run, *_ in series))
-    ncol = max(len(names), 4)
+    ncol = max(len(names), 5)
     fig = plt.figure(figsize=(3.6 * ncol, 7.4), constrained_layout=True)
     top, bottom = fig.subfigures(2, 1)  # one row per network, one of four summaries
     axes = list(np.atleast_1d(top.subplots(1, max(len(names), 1)))[:len(names)]) \
-        + list(bottom.subplots(1, 4))
+        + list(bottom.subplots(1, 5))
     colours = plt.get_cmap("viridis")
     gammas = sorted({c["gamma"] for c in cases})
     for ax, name in zip(axes, names, strict=False):
@@ -101,7 +101,43 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     _gamma_panel(axes[len(names) + 1], gamma_scan)
     _window_panel(axes[len(names) + 2], window_scan)
     _references_panel(axes[len(names) + 3], cases)
+    _virial_panel(axes[len(names) + 4], cases)
     return fig
+
+
+def _virial_panel(ax, cases):
+    """E_K/(E_P - E_min) - 1 of every case beside its two measured terms of the virial
+    identity, the mean extension A and the boundary term B, against Gamma per network."""
+    rows = [c for c in cases if c.get("virial_identity")]
+    names = list(dict.fromkeys(c["name"] for c in rows))
+    for k, name in enumerate(names):
+        sel = sorted((c for c in rows if c["name"] == name and c["remove_momentum"] == "none"),
+                     key=lambda c: c["gamma"]) or sorted(
+            (c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
+        g = [c["gamma"] for c in sel]
+        vi = [c["virial_identity"] for c in sel]
+        ax.plot(g, [v["ratio"] - 1 for v in vi], "o", color=f"C{k}", ms=4,
+                label=_short(name, rows))
+        ax.plot(g, [v["extension"] for v in vi], "-", color=f"C{k}", lw=1.0)
+        ax.plot(g, [v["boundary"] for v in vi], ":", color=f"C{k}", lw=1.0)
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.plot([], [], "o", color="0.3", ms=4, label="<K'>/<E_P - E_min> - 1")
+    ax.plot([], [], "-", color="0.3", lw=1.0, label="A: mean bond extension")
+    ax.plot([], [], ":", color="0.3", lw=1.0, label="B: boundary term [G]/(2T<E_P - E_min>)")
+    ax.set(xscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
+           ylabel="excess over 1", title="the excess, term by term")
+    if rows:
+        readable_log_axis(ax.xaxis)
+        ax.legend(fontsize=5.5)
+    else:
+        ax.text(0.5, 0.5, "no run with the virial observables", ha="center",
+                transform=ax.transAxes)
+    caption(ax, "The exact virial identity ⟨K′⟩/⟨E_P − E_min⟩ = 1 + A + B over each case's "
+                "late window (K′: kinetic energy in the centre-of-mass frame), measured term "
+                "by term from the run's own files: points, the excess over 1; lines, the "
+                "mean-extension term A = ℓ0⟨Σ(Δℓ − Δℓ0)⟩/⟨Σ(Δℓ² − Δℓ0²)⟩; dotted, the "
+                "boundary term B = [G(t2) − G(t1)]/(2T⟨E_P − E_min⟩), G = Σ m r·v. The "
+                "identity's residual is in energy_ratio.json (virial_identity).")
 
 
 def _references_panel(ax, cases):

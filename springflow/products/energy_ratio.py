@@ -21,6 +21,7 @@ from ..analysis.energy import (
     rigid_body_prediction,
 )
 from ..analysis.modes import equipartition_ratio, soft_modes_explaining
+from ..analysis.virial import virial_terms
 from ..defaults import section
 from ..records import net_spec, network_of
 from .base import need_scenes, prestress_comparison
@@ -73,6 +74,52 @@ def options(config: dict) -> dict:
             "series_scene": er["series_scene"], "windows": [float(w) for w in er["windows"]]}
 
 
+def virial_case(run, late_time: float, t_end: float | None, modes: dict) -> dict | None:
+    """The virial identity of one run over its late window (None for a run recorded
+    without the virial observables): <K'>/<E_P - E_min> = 1 + A + B, each term per replica
+    and pooled, the residual, and the window against the network's slowest mode."""
+    if "virial" not in (run.get("files") or {}) and "virial" not in run._series:
+        return None
+    t, ek, ep = run.energies()
+    v = run.virial()
+    vt = virial_terms(t, ek, ep, v["W"], v["rv"], v["com"], v["vcm"],
+                      float(run["replica_mass"]), float(run["minimum_energy"]), late_time,
+                      t_end)
+    slow = (modes.get(run["network"]["name"]) or {}).get("lowest_nonzero_omegas") or [None]
+    period = None if not slow[0] else 2 * np.pi / float(slow[0])
+    T = vt.window[1] - vt.window[0]
+    return {"window": list(vt.window), "samples": vt.samples,
+            "ratio": vt.pooled["ratio"], "extension": vt.pooled["extension"],
+            "boundary": vt.pooled["boundary"], "residual": vt.pooled["residual"],
+            "per_replica": {"ratio": vt.ratio.tolist(), "extension": vt.extension.tolist(),
+                            "boundary": vt.boundary.tolist(),
+                            "residual": vt.residual.tolist()},
+            "max_abs_residual": float(np.max(np.abs(vt.residual))),
+            "slowest_mode_period": period,
+            "window_over_slowest_period": None if period is None else T / period}
+
+
+VIRIAL_DEFINITION = (
+    "<K'>/<E_P - E_min> = 1 + A + B over the late window, exact for phantom springs "
+    "(dG/dt = 2K' - sum_b l_b dU_b/dl_b, G = sum m r.v in the centre-of-mass frame): "
+    "A = l0<sum(dl - dl0)>/<sum(dl^2 - dl0^2)> the mean bond extension, "
+    "B = [G(t2) - G(t1)]/(2T<E_P - E_min>) the boundary term; residual = ratio - 1 - A - B "
+    "(integration error and the trapezoid quadrature of the sampled averages)")
+
+
+def virial_summary(cases: list[dict]) -> dict:
+    """The identity over every energy case: its terms per case and the largest residual."""
+    rows = [{"name": c["name"], "scene": c["scene"], "gamma": c["gamma"],
+             "remove_momentum": c["remove_momentum"], "stress_free": c["stress_free"],
+             "excess": c["virial_identity"]["ratio"] - 1.0,
+             **{k: c["virial_identity"][k] for k in ("extension", "boundary", "residual",
+                                                     "max_abs_residual", "window",
+                                                     "window_over_slowest_period")}}
+            for c in cases if c.get("virial_identity")]
+    return {"definition": VIRIAL_DEFINITION, "cases": rows,
+            "max_abs_residual": max((r["max_abs_residual"] for r in rows), default=None)}
+
+
 def ratio_case(run, modes: dict, late_time: float, blocks: int,
                t_end: float | None = None) -> dict:
     """The late-time E_K/E_P of one run (E_P above the minimum) beside its predictions."""
@@ -94,10 +141,15 @@ def ratio_case(run, modes: dict, late_time: float, blocks: int,
     zero, quartic = _quartic_count(m, g)
     left = bool(run["left_basin"])
     crumpled = crumpled_replicas(run, late_time)
+    vir = virial_case(run, late_time, t_end, modes)
     return {
         "network": net_spec(run), "name": run["network"]["name"], "scene": run["scene"],
         "V": V, "E": E, "gamma": g, "replicas": run["replicas"], "remove_momentum": proto,
         "late_ratio": lr.mean, "late_ratio_err": lr.error, "late_ratio_raw": raw.mean,
+        "virial_identity": vir,
+        # the boundary term is a sampling error of the window's ratio: with it
+        "late_ratio_err_with_boundary": None if vir is None else float(
+            np.hypot(lr.error, vir["boundary"])),
         "late_ratio_per_replica": per_rep.tolist(),
         "late_window": [late_time, float(t[sel][-1])],
         "paper_prediction": V / (V - 2),
@@ -202,6 +254,7 @@ def measure(records: dict, options: dict) -> dict:
                       "lowest_nonzero_omegas": m.get("lowest_nonzero_omegas")}
                for name, m in modes.items()}
     return {"product": NAME, "late_time": late_time, "blocks": blocks, "cases": cases,
+            "virial_identity": virial_summary(cases + window_cases),
             "crossover_model": model,
             "gamma_scan": gamma_scan, "window_scan": window_scan,
             "window_cases": window_cases,
@@ -263,6 +316,20 @@ def check(config: dict) -> None:
                                  f"({o['blocks']} x {every})")
 
 
+def virial_lines(vi: dict | None) -> list[str]:
+    """The results page's table of the virial identity, one row per energy case."""
+    if not vi or not vi.get("cases"):
+        return []
+    return [f"The excess term by term (the virial identity: {vi['definition']}); the "
+            f"largest residual of any replica: {vi['max_abs_residual']:.2g}.", "",
+            *table(["network", "scene", "momentum removed", "Gamma", "ratio - 1",
+                    "A (mean extension)", "B (boundary)", "residual (pooled)",
+                    "largest replica residual", "window / slowest period"],
+                   [[r["name"], r["scene"], r["remove_momentum"], r["gamma"], r["excess"],
+                     r["extension"], r["boundary"], r["residual"], r["max_abs_residual"],
+                     r["window_over_slowest_period"]] for r in vi["cases"]])]
+
+
 def page(data: dict) -> list[str]:
     """Its section of the results page."""
     er = data
@@ -284,6 +351,7 @@ def page(data: dict) -> list[str]:
                      c.get("predicted_collective_crossover"), c.get("crumpled_replicas"),
                      c["left_basin"]]
                     for c in er["cases"]]),
+            *virial_lines(er.get("virial_identity")),
             *crossover_model_lines(er.get("crossover_model") or {}),
             "Late ratio against the averaging window (from t = late_time):", "",
             *table(["network", "Gamma", "window (tau0)", "late ratio", "error"],

@@ -130,6 +130,9 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "rigid_body_kinetic_linear_angular": [list(k) for k in k_rb],
         "disturbance_energy": res.disturbance_energy.tolist(),
         "minimum_energy": start.energy,
+        # the mass of one replica (m), for its centre-of-mass kinetic energy in the virial
+        # identity (springflow.analysis.virial); one atom type, from the relaxed data file
+        "replica_mass": float(start.V * float(np.asarray(relaxed.masses)[0])),
         "residual_energy": start.energy,
         "residual_force_max": start.residual_force,
         "releasable_energy": releasable,

@@ -16,6 +16,12 @@ STRAIN_LAW_MIN_GAMMA = 0.01
 
 PRODUCT = "energy_ratio"
 """The product the claims of this section read."""
+EXCESS = ("the excess over 1 is, exactly, the virial identity's mean-extension term A plus "
+          "its boundary term B (energy_ratio.json virial_identity, measured term by term "
+          "from each run's files; the primary's 'how' gives them): a phantom network's "
+          "springs stretch on average under the disturbance, and a window shorter than the "
+          "slowest mode leaves B; the soft-mode crossover model is a rejected alternative "
+          "(its chi^2 among the readings)")
 
 
 def _paper_ratio(spec: dict) -> float:
@@ -41,7 +47,22 @@ def _ratio(p, claim):
         f"STRAINED (max strain {100 * c['max_strain']:.2g}%; no stress-free network of this "
         "V exists in the run)")
     return c["late_ratio"], c["late_ratio_err"], (
-        f"{name}, {state}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)")
+        f"{name}, {state}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)"
+        + identity_terms(c))
+
+
+def identity_terms(c: dict) -> str:
+    """The excess of a case as the virial identity splits it, in words (empty for a case
+    recorded without the virial observables)."""
+    v = c.get("virial_identity")
+    if not v:
+        return ""
+    return (f"; by the exact virial identity <K'>/<E_P - E_min> = 1 + A + B over "
+            f"[{v['window'][0]:g}, {v['window'][1]:g}] tau0: {v['ratio']:.4f} = 1 + "
+            f"{v['extension']:.4f} (A, the mean bond extension) + {v['boundary']:.4f} (B, "
+            f"the boundary term [G]/(2T<E_P - E_min>)), residual {v['residual']:.1e}; the "
+            f"window is {v['window_over_slowest_period'] or float('nan'):.3g} periods of the "
+            "slowest mode")
 
 
 def _ratio_readings(p, claim):
@@ -52,7 +73,12 @@ def _ratio_readings(p, claim):
     if c is None:
         return []
     u = claim.unit
-    out = [Reading("same runs, against the equipartition value for no momentum removal "
+    v = c.get("virial_identity")
+    ident = [] if not v else [
+        Reading("the late ratio with the boundary term B as a sampling error (late_ratio_err "
+                "and |B| in quadrature)", c["late_ratio"], c["late_ratio_err_with_boundary"],
+                claim.paper_value, RATIO_TOL, u, "paper")]
+    out = [*ident, Reading("same runs, against the equipartition value for no momentum removal "
                    "(V + 2)/(V - 2)", c["late_ratio"], c["late_ratio_err"],
                    c["predicted_equipartition"], RATIO_TOL, u, "equipartition, protocol"),
            Reading("same runs, against 1 + 2 K_rb/(E0 - K_rb) from each replica's "
@@ -65,7 +91,9 @@ def _ratio_readings(p, claim):
     model = get(p, PRODUCT).get("crossover_model") or {}
     if c.get("predicted_collective_crossover") is not None and model.get("fitted"):
         role = "fitted on" if name in model["fit_set"] else "held out from the fit on"
-        out.append(Reading(f"collective crossover model: {c['quartic_modes_collective']} modes "
+        out.append(Reading(f"rejected alternative, the collective crossover model (chi^2 of "
+                           f"its fit {model.get('chi2_fit', float('nan')):.4g}): "
+                           f"{c['quartic_modes_collective']} modes "
                            f"with omega^2 < c Gamma quartic, c = {model['c']:.3g} ({role} "
                            f"{', '.join(model['fit_set'])}; held out: {model['held_out_fit']})",
                            c["late_ratio"], c["late_ratio_err"],
@@ -159,14 +187,14 @@ CLAIMS = [
                     "Gamma",
           depends_on=("ek_ep_regular", "ek_ep_amorphous")),
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
-          _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
+          _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio, note=EXCESS,
           readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01},
           quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
                  "(typically $t > 10$), regardless of the disturbance strength, the "
                  "regularity and the size of the spring networks."),
           statistic="E_K/E_P in time of one run each (Fig. 4), against V/(V - 2) (Eq. therm)"),
     Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
-          _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio,
+          _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio, note=EXCESS,
           readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1},
           quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
                  "(typically $t > 10$), regardless of the disturbance strength, the "
