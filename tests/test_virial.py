@@ -22,10 +22,10 @@ REST = (1.0, 2.5)
 def _energy(x, bonds, l0):
     x = x.reshape(-1, 3)
     d = x[bonds[:, 1]] - x[bonds[:, 0]]
-    l = np.linalg.norm(d, axis=1)
-    dl = l - l0
+    length = np.linalg.norm(d, axis=1)
+    dl = length - l0
     grad = np.zeros_like(x)
-    g = (dl / l)[:, None] * d
+    g = (dl / length)[:, None] * d
     np.add.at(grad, bonds[:, 1], g)
     np.add.at(grad, bonds[:, 0], -g)
     return 0.5 * float(dl @ dl), grad.ravel()
