@@ -46,7 +46,7 @@ def test_energy_conserved_and_only_requested_outputs(tmp_path, relaxed):
                   energy_tolerance=1e-4)
     # velocity-Verlet: bounded error of order dt^2
     assert 0 < res.max_rel_energy_error < 1e-4
-    assert set(res.files) == {"energies"}
+    assert set(res.files) == {"energies", "virial"}  # the virial observables ride on it
     produced = {p.name for p in tmp_path.iterdir()}
     assert not produced & {"velocities.dump", "frames.dump", "rg.txt"}
     log = (tmp_path / "nve.log").read_text()
