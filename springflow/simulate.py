@@ -172,6 +172,9 @@ class NVERun:
     bond_types: np.ndarray | None = None
     speed_width: float | None = None
     minimum_energy: float = 0.0
+    virial: bool = True
+    """With ``energies``, also the virial observables (``virial.txt``; off only to
+    measure their cost: benchmarks/virial_cost.py)."""
     releasable_energy: float | None = None
     residual_fraction: float = DEFAULTS["scene"]["residual_fraction"]
     residual_force: float | None = None
@@ -232,6 +235,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         "comm_cutoff": ghost_cutoff(ensemble.positions, ensemble.bonds),
         "progress_every": progress,
         "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
+        "virial": int(bool(spec.virial)),
         "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
         "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
         "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
@@ -262,7 +266,7 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
              "frames": "frames.dump", "speeds": "speeds.txt"}
     wanted = {k: names[k] for k in obs}
-    if "energies" in obs:  # obs.virial rides on the energies cadence
+    if "energies" in obs and spec.virial:  # obs.virial rides on the energies cadence
         wanted["virial"] = "virial.txt"
     for k, name in wanted.items():
         p = workdir / name
