@@ -331,3 +331,25 @@ def test_spectra_claims_flag_crumpled_gammas_from_the_crumpling_runs():
     u = boot_ratio(hi, lo)
     assert 0 < u < 0.05
     assert boot_ratio({"a": 1.0}, {"a": 1.0}) is None
+
+
+def test_ultrasoft_modes_are_counted_against_each_window():
+    """Known spectrum: six rigid zeros, then omega^2 = 1e-8, 1e-4, 1: below 2 pi / 100 (omega^2
+    < 3.9e-3) two modes, below 2 pi / 1e4 (3.9e-7) one; the rigid ones never count."""
+    from springflow.analysis.modes import ultrasoft_modes
+
+    omega2 = [1e-16, -1e-16, 0.0, 2e-16, -3e-16, 1e-17, 1e-8, 1e-4, 1.0]
+    rows = ultrasoft_modes(omega2, [100.0, 1e4])
+    assert [r["count"] for r in rows] == [2, 1]
+    assert rows[0]["omega_below"] == pytest.approx(2 * np.pi / 100)
+
+
+def test_the_icosahedron_has_no_ultrasoft_mode():
+    """The relaxed icosahedron (every spring at rest length, isostatic): its slowest
+    vibrational mode has a period near 7 tau0, so no mode is too slow for a 100 tau0 window."""
+    from springflow.analysis.modes import normal_modes, ultrasoft_modes
+    from springflow.mesh import regular
+
+    m = regular(1, 0)
+    w2 = normal_modes(m.positions, m.bonds).omega2
+    assert ultrasoft_modes(w2, [100.0, 1e6])[0]["count"] == 0

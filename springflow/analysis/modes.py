@@ -208,6 +208,30 @@ def soft_mode_counts(omega2: np.ndarray, thresholds: list[float]) -> dict[str, i
     return {f"{t:g}": int(np.count_nonzero(omega2 < t)) - 6 for t in thresholds}
 
 
+def ultrasoft_modes(omega2, windows) -> list[dict]:
+    """The vibrational modes too slow for each averaging window: omega < 2 pi / window
+    (less than one period in the window), beyond the six rigid-body modes (the six
+    smallest omega^2). At harmonic order such a mode's deformation costs almost no energy
+    over the window: omega^2 of it, k0/m units, is the energy per unit squared amplitude.
+
+    Parameters
+    ----------
+    omega2 : every eigenvalue of the Hessian (3V of them), k0/m
+    windows : averaging windows, tau0
+
+    Returns
+    -------
+    [{"window", "omega_below", "omega2_below", "count"}] one per window
+    """
+    w2 = np.sort(np.asarray(omega2, float))[6:]
+    out = []
+    for w in windows:
+        cut = 2 * np.pi / float(w)
+        out.append({"window": float(w), "omega_below": cut, "omega2_below": cut * cut,
+                    "count": int(np.count_nonzero(w2 < cut * cut))})
+    return out
+
+
 def breathing_rayleigh_omega(positions: np.ndarray, H) -> float:
     """sqrt of the Rayleigh quotient of a uniform radial (breathing) displacement: its
     frequency if it were a normal mode (tau0^-1)."""

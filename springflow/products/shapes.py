@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import layout, networks
+from ..analysis.modes import ultrasoft_modes
 from ..analysis.shape import (
     angle_deficits,
     bond_strain,
@@ -37,6 +38,7 @@ def inputs(config: dict) -> dict[str, list[str]]:
     return {"relax": layout.relaxed_files(names, "relax.json"),
             "mesh": layout.mesh_files(names, "mesh.npz"),
             "data": layout.relaxed_files(names, "minimized.data"),
+            "modes": layout.modes_files(names),
             "paths": relax_path_files(config)}
 
 
@@ -56,7 +58,15 @@ def relax_path_spec(config: dict, label: str) -> dict | None:
 
 
 def options(config: dict) -> dict:
-    return {}
+    """The averaging windows the ultrasoft-mode counts are stated against: the energy
+    ratio's windows and its series scenes' durations."""
+    from ..defaults import section
+
+    er = section("energy_ratio", config)
+    scenes = config.get("scenes") or {}
+    spans = [float(scenes[s]["duration"]) for s in
+             [er.get("series_scene"), *(er.get("series_scenes") or [])] if s in scenes]
+    return {"windows": sorted({*map(float, er["windows"]), *spans})}
 
 
 def shape_row(rec: dict, mesh, x: np.ndarray, data_path: str) -> dict:
@@ -97,9 +107,15 @@ def shape_row(rec: dict, mesh, x: np.ndarray, data_path: str) -> dict:
 
 def measure(records: dict, options: dict) -> dict:
     rows, shapes = [], []
-    for r, mesh, data in zip(records["relax"], records["mesh"], records["data"], strict=True):
+    modes = records.get("modes") or [None] * len(records["relax"])
+    for r, mesh, data, m in zip(records["relax"], records["mesh"], records["data"], modes,
+                                strict=True):
         data_path = str(Path(r.path).with_name("minimized.data")) if r.path else None
         rows.append(shape_row(r, mesh, data.positions, data_path))
+        if m is not None:
+            rows[-1]["ultrasoft_modes"] = ultrasoft_modes(m["omega2"],
+                                                          options.get("windows") or [])
+            rows[-1]["zero_modes"] = m.get("zero_modes")
         shapes.append(mesh.with_positions(data.positions))
     paths = [{k: v for k, v in dict(p).items() if k != "provenance"}
              for p in records.get("paths", [])]

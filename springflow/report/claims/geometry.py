@@ -152,6 +152,37 @@ def _flat_start_readings(key, tol):
     return f
 
 
+def _ultrasoft(p, c):
+    """The vibrational modes of the relaxed network too slow for the longest averaging
+    window (omega < 2 pi / window): at harmonic order, deforming along them costs almost
+    no energy over any window the runs average."""
+    r = _row(p, c.network_name)
+    if r is None or not r.get("ultrasoft_modes"):
+        return None, None, "no normal modes of this network in the shapes product"
+    u = max(r["ultrasoft_modes"], key=lambda x: x["window"])
+    return float(u["count"]), None, (
+        f"{c.network_name}: {u['count']} vibrational modes with omega < 2 pi / "
+        f"{u['window']:g} tau0 (omega^2 < {u['omega2_below']:.2g} k0/m: less than one period "
+        f"in the longest averaging window), beyond the six rigid-body modes; "
+        f"{r.get('zero_modes')} with omega^2 < 1e-10 (the numerical zero)")
+
+
+def _ultrasoft_readings(p, c):
+    out = []
+    for r in get(p, PRODUCT)["networks"]:
+        for u in r.get("ultrasoft_modes") or []:
+            out.append(Reading(f"{r['name']}: modes with omega < 2 pi / {u['window']:g} tau0",
+                               float(u["count"]), None, c.paper_value, c.tolerance, c.unit,
+                               setup="paper" if r["name"] == c.network_name and u[
+                                   "window"] == max(x["window"] for x in r[
+                                       "ultrasoft_modes"]) else "sensitivity"))
+        if r.get("zero_modes") is not None:
+            out.append(Reading(f"{r['name']}: modes with omega^2 < 1e-10 (f = 0 as a count "
+                               "needs none)", float(r["zero_modes"]), None, c.paper_value,
+                               c.tolerance, c.unit))
+    return out
+
+
 def stress_free_identity(p, c):
     """identity where the network is stress-free (every triangle equilateral, so every
     deficit is fixed by the triangles: pi/3 at a five-fold vertex, 0 elsewhere)."""
@@ -171,6 +202,14 @@ CLAIMS = [
                  "is no floppy mode in the spring network of spherical topology regardless of "
                  "the defect distribution."),
           statistic="exact counts of every amorphous network built"),
+    Claim("deforming_costs_energy", "III A", "with no floppy mode, it always costs energy to "
+          "deform the lowest-energy network (judged at harmonic order: no vibrational mode "
+          "too slow for the averaging windows)", 0.0, "count", Tolerance("abs", 0.0),
+          PRODUCT, _ultrasoft, readings=_ultrasoft_readings, network=REGULAR_7_0,
+          exact="a count of Hessian eigenvalues below the window's threshold",
+          quote=("The absence of floppy mode indicates that it always costs energy to deform "
+                 "a spring network in the lowest-energy state."),
+          statistic="the paper's inference from f = 0 (no measurement stated)"),
     Claim("amorphous_stress_free", "III A", "all amorphous networks relax to stress-free "
           "polyhedra (max|l - l0| ~ 1e-10)",
           paper_value=paper(STUDY, "stress_free_fraction"), unit="fraction",
