@@ -30,6 +30,18 @@ def scene_jobs(config: dict) -> list[tuple[str, str, str]]:
     return out
 
 
+def case_seed(seed: int, network: str, case: str) -> int:
+    """The seed of one (network, case) of a scene with ``seed``: every case of a scene
+    draws its own velocities (4416eec drew one set per scene and scaled it by Gamma, so
+    harmonic runs at two Gamma were scaled copies of one trajectory). Scenes with the same
+    seed share a (network, case)'s start, as a dt check must (its pairs are the same
+    starts at two dt). Stable across machines: SHA-256 of "seed/network/case", 62 bits."""
+    import hashlib
+
+    digest = hashlib.sha256(f"{int(seed)}/{network}/{case}".encode()).digest()
+    return int.from_bytes(digest[:8], "little") >> 2
+
+
 def cadence_steps(every_tau0: float, dt: float) -> int:
     """An output cadence in tau0 as a whole number of steps (at least 1)."""
     return max(1, int(round(float(every_tau0) / float(dt))))

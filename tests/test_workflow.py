@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -716,3 +717,38 @@ def test_the_readmes_job_count_and_time_are_a_measured_runs(small_run, root):
     proc = subprocess.run([sys.executable, "-m", "springflow.runstats", str(small_run / "nowhere")],
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "no finished Snakemake run" in proc.stderr
+
+
+def test_every_case_draws_its_own_start(small_run):
+    """Independent starts (#39 part 5): within a scene no two (network, case) runs share a
+    seed, and no run's E_K series is a scaled copy of another's (4416eec drew one set of
+    velocities per scene: harmonic runs at two Gamma were scaled copies); scenes with one
+    seed share each (network, case)'s start, as the crumpling dt check pairs them."""
+    from springflow.lammps.outputs import read_ave_time_vector
+    from springflow.scenes import case_seed
+
+    runs = [json.loads(p.read_text()) | {"_path": p} for p in
+            sorted((small_run / "results").glob("*/*/*/run.json"))]
+    by_scene = {}
+    for r in runs:
+        by_scene.setdefault(r["scene"], []).append(r)
+        assert [s[0] for s in r["seeds"]] == [case_seed(r["scene_seed"], r["network"]["name"],
+                                                        r["case"])] * r["replicas"]
+    for scene, rs in by_scene.items():
+        seeds = [r["seeds"][0][0] for r in rs]
+        assert len(set(seeds)) == len(seeds), scene
+        series = []
+        for r in rs:
+            if "energies" not in r["files"]:
+                continue
+            e = read_ave_time_vector(small_run / r["files"]["energies"])[1][:, 0, 0]
+            series.append(e[: min(len(e), 200)])
+        for i in range(len(series)):
+            for j in range(i + 1, len(series)):
+                a, b = series[i], series[j]
+                n = min(len(a), len(b))
+                if n > 2 and np.std(a[:n]) > 0 and np.std(b[:n]) > 0:
+                    assert abs(np.corrcoef(a[:n], b[:n])[0, 1]) < 1 - 1e-6, (scene, i, j)
+    crumple = {(r["network"]["name"], r["case"]): r["seeds"] for r in by_scene["crumple"]}
+    for r in by_scene["crumple_dt"]:
+        assert r["seeds"] == crumple[(r["network"]["name"], r["case"])]

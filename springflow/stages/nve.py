@@ -69,6 +69,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     from ..analysis.energy import protocol
     from ..dynamics.ensemble import build_ensemble
     from ..dynamics.start import measure_start, replica_start_energies
+    from ..scenes import case_seed
     from ..simulate import run_nve
     from ..stability import check_dt, dt_limit, predicted_error
 
@@ -85,7 +86,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     c = float(error_coefficient)
     dt, from_budget = scene_timestep(scene, plan_json, c, config)
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
-                         int(scene["replicas"]), int(scene["seed"]),
+                         int(scene["replicas"]),
+                         case_seed(int(scene["seed"]), network, case),
                          remove_momentum=proto)
     label = f"scene {scene_name}, network {network}, {case}"
     check_dt(dt, start.omega_max, float(scene["energy_tolerance"]), c, where=label)
@@ -105,6 +107,7 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": start.V, "E": int(len(relaxed.bonds)),
         "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
+        "scene_seed": int(scene["seed"]),  # the case's own seed is case_seed(it, network, case)
         "remove_momentum": proto,
         "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
         "R": start.R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
