@@ -97,6 +97,27 @@ def _shape_value(key):
     return f
 
 
+def _out_of_plane(p, c):
+    """The out-of-plane maximum of the relaxed network, with what makes it depend on the
+    path: the modes along which its lowest-energy shape is degenerate (the relaxation paths
+    and starts are its readings)."""
+    m, u, how = _shape_value("out_of_plane_max")(p, c)
+    r = _row(p, c.network_name)
+    if r is None or m is None:
+        return m, u, how
+    soft = r.get("ultrasoft_modes") or []
+    slow = max(soft, key=lambda x: x["window"]) if soft else None
+    paths = [x["out_of_plane_max"] for x in get(p, PRODUCT).get("relaxation_paths") or []
+             if x["network"] == c.network_name and x.get("out_of_plane_max") is not None]
+    spread = (f"; the relaxation paths reach {min(paths):.4g} to {max(paths):.4g}"
+              if paths else "")
+    modes = ("" if r.get("zero_modes") is None else
+             f"; the relaxed shape is degenerate along {r['zero_modes']} modes with "
+             "omega^2 < 1e-10" + (f" ({slow['count']} too slow for {slow['window']:g} tau0)"
+                                  if slow else "") + ", so the maximum depends on the path")
+    return m, u, f"{how}: the relaxation's own minimizer{modes}{spread}"
+
+
 def _disclination_curvature(p, c):
     r = _row(p, c.network_name)
     k = np.array(r["disclination_curvature"])
@@ -124,7 +145,9 @@ def _path_readings(key, tol):
                     else "stopped on max|l - l0| < dl_c")
             out.append(Reading(f"{r['minimizer']} to dl_c = {r['dl_c']:g}, {stop} "
                                f"({r['iterations']} iterations; soft modes: {soft})", r[key],
-                               None, c.paper_value, tol, "l0"))
+                               None, c.paper_value, tol, "l0",
+                               # steepest descent from the built network: the paper's method
+                               setup="paper" if r["minimizer"] == "sd" else "sensitivity"))
         return out
     return f
 
@@ -242,7 +265,7 @@ CLAIMS = [
           "triangles is about 10% of l0",
           paper_value=paper(PRODUCT, "out_of_plane_7_0"), unit="l0",
           tolerance=Tolerance("abs", 0.03), product=PRODUCT,
-          measure=_shape_value("out_of_plane_max"), network=REGULAR_7_0,
+          measure=_out_of_plane, network=REGULAR_7_0,
           readings=_flat_start_readings("out_of_plane_max", Tolerance("abs", 0.03)),
           exact="one relaxed shape of one network: the minimizer's result, no sampling",
           quote=("Quantitative measurement shows that the maximum deviation from the flat "
