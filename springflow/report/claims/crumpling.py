@@ -251,9 +251,82 @@ def _tau_c_size(p, c):
         "(uncertainty: at the median's Gamma, from the two means' standard errors)")
 
 
+SIZE_SLOPE_BAND = 0.2
+"""'almost unaffected by the system size': |d log tau_c / d log V| <= 0.2, a change of at
+most a quarter (3^0.2 = 1.25) over the factor of about 3 in V the families span."""
+
+
+def size_slopes(p) -> list[dict]:
+    """Per family and Gamma where every network of the family collapsed all its replicas
+    (complete means, no censoring), the weighted least-squares slope of log tau_c against
+    log V with its standard error (from the means' standard errors)."""
+    from ...analysis.crumpling import duration_mean
+
+    out = []
+    rows = [r for r in get(p, PRODUCT)["collapse"] if r.get("tau_c_by_reading")]
+    for fam in dict.fromkeys(r["family"] for r in rows):
+        own = [r for r in rows if r["family"] == fam]
+        names = {r["name"] for r in own}
+        for g in sorted({r["gamma"] for r in own}):
+            at = [r for r in own if r["gamma"] == g]
+            pts = []
+            for r in at:
+                rd = r["tau_c_by_reading"][_deepest(r)]
+                d = duration_mean(rd["times"], [not x for x in rd["censored"]], rd["window"])
+                if d["complete"] and d["mean"] > 0 and d["sem"]:
+                    pts.append((math.log(r["V"]), math.log(d["mean"]), d["sem"] / d["mean"]))
+            if {r["name"] for r in at} != names or len(pts) != len(at) or len(
+                    {x for x, _, _ in pts}) < 2:
+                continue
+            x, y, sy = (np.array(c) for c in zip(*pts, strict=True))
+            w = 1 / sy ** 2
+            S, Sx, Sy, Sxx, Sxy = w.sum(), w @ x, w @ y, w @ (x * x), w @ (x * y)
+            det = S * Sxx - Sx * Sx
+            slope = (S * Sxy - Sx * Sy) / det
+            resid = y - (Sy - slope * Sx) / S - slope * x
+            # networks scatter about the line more than their means' errors say: the
+            # error grows by sqrt(reduced chi^2) when it is above 1
+            chi2 = float(w @ (resid * resid)) / max(len(pts) - 2, 1)
+            out.append({"family": fam, "gamma": g, "networks": len(pts),
+                        "V": sorted(int(round(math.exp(v))) for v in x),
+                        "slope": float(slope), "reduced_chi2": chi2,
+                        "slope_err": float(math.sqrt(S / det * max(1.0, chi2)))})
+    return out
+
+
+def _tau_c_size_slope(p, c):
+    """The primary: the slope of log tau_c on log V, per family and Gamma where every
+    network of the family collapsed; the one whose 95% interval reaches farthest from 0
+    (inside the band, every slope is; outside it, that one is)."""
+    sl = size_slopes(p)
+    if not sl:
+        return None, None, "no family with two sizes collapsed completely at one Gamma"
+    far = max(sl, key=lambda s: abs(s["slope"]) + 2 * s["slope_err"])
+    fams = sorted({s["family"] for s in sl})
+    return far["slope"], far["slope_err"], (
+        f"d log tau_c / d log V over {len(sl)} (family, Gamma) pairs of {', '.join(fams)} "
+        f"networks; the one reaching farthest from 0: {far['family']}, Gamma = "
+        f"{far['gamma']:g}, V {far['V'][0]} to {far['V'][-1]} (weighted least squares, "
+        "uncertainty from the means' standard errors, times sqrt(reduced chi^2) where the "
+        "networks scatter more)")
+
+
+def _tau_c_size_readings(p, c):
+    out = [Reading(f"{s['family']}, Gamma = {s['gamma']:g}: slope of log tau_c on log V "
+                   f"(V {s['V'][0]} to {s['V'][-1]}, {s['networks']} networks)", s["slope"],
+                   s["slope_err"], c.paper_value, c.tolerance, c.unit, setup="paper")
+           for s in size_slopes(p)]
+    m, u, how = _tau_c_size(p, c)
+    out.append(Reading(f"the largest over the smallest mean tau_c of the regular networks: "
+                       f"{how}", m, u, 1.0, Tolerance("abs", 0.25), "1 (ratio)"))
+    return out
+
+
 CLAIMS = [
     Claim("tau_c_size", "III C", "the collapse time is almost unaffected by the system size",
-          1.0, "1 (ratio)", Tolerance("abs", 0.25), PRODUCT, _tau_c_size,
+          0.0, "1 (slope of log tau_c on log V)", Tolerance("abs", SIZE_SLOPE_BAND), PRODUCT,
+          _tau_c_size_slope, readings=_tau_c_size_readings,
+          previous="the largest over the smallest mean tau_c of the regular networks",
           quote="The collapse time is almost unaffected by the system size.",
           statistic="tau_c(Gamma) curves of networks of several V, 60 runs each",
           depends_on=("tau_c_013", "tau_c_016")),
