@@ -55,8 +55,13 @@ BENCHMARKS = {
     "nve": "results/benchmarks/nve/{scene}/{network}/{case}.tsv",
     "work_precision": "results/benchmarks/work_precision/{network}.tsv",
     "stability": "results/benchmarks/stability.tsv",
+    "build_mesh": "results/benchmarks/build_mesh/{network}.tsv",
+    "plan": "results/benchmarks/plan/{network}.tsv",
+    "modes": "results/benchmarks/modes/{network}.tsv",
+    "product": "results/benchmarks/products/{product}.tsv",
+    "reproduction_report": "results/benchmarks/reproduction_report.tsv",
 }
-"""Snakemake's ``benchmark:`` file of each LAMMPS job kind (benchmarks/predict_cost.py and
+"""Snakemake's ``benchmark:`` file of every rule (benchmarks/predict_cost.py and
 workflow_share.py read them)."""
 
 

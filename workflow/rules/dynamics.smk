@@ -57,5 +57,7 @@ rule modes:
         identity=job_identity("modes"),
     log:
         "logs/modes/{network}.log",
+    benchmark:
+        layout.BENCHMARKS["modes"]
     script:
         "../scripts/modes.py"

@@ -34,6 +34,8 @@ rule build_mesh:
         identity=job_identity("build"),
     log:
         "logs/build_mesh/{network}.log",
+    benchmark:
+        layout.BENCHMARKS["build_mesh"]
     script:
         "../scripts/build_mesh.py"
 
@@ -48,5 +50,7 @@ rule plan:
         identity=job_identity("plan"),
     log:
         "logs/plan/{network}.log",
+    benchmark:
+        layout.BENCHMARKS["plan"]
     script:
         "../scripts/plan.py"

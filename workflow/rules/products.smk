@@ -25,5 +25,7 @@ for _name in enabled_products(config):
             options=_product.options(config),
         log:
             f"logs/{_name}.log",
+        benchmark:
+            layout.BENCHMARKS["product"].format(product=_name)
         script:
             "../scripts/product.py"

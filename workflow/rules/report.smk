@@ -11,5 +11,7 @@ rule reproduction_report:
         json=layout.REPORT.format(ext="json"),
     log:
         "logs/reproduction_report.log",
+    benchmark:
+        layout.BENCHMARKS["reproduction_report"]
     script:
         "../scripts/reproduction_report.py"

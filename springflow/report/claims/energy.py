@@ -131,12 +131,21 @@ def _strain_mean(rows, key="ratio_to_predicted"):
     return float(v.mean()), float(v.std() / np.sqrt(len(v))) if len(v) > 1 else None
 
 
+STRAIN_TOL = Tolerance("abs", RATIO_TOL.value / 2)
+"""The strain law shares the late ratio's measurement: with energy conserved,
+<dl^2>/((V/2E) Gamma^2) = 2 (E0'/E0) / (1 + E_K/E_P), whose slope in E_K/E_P is -1/2 near
+1, so the E_K/E_P claims' band of 0.01 is 0.005 on the strain ratio (4416eec judged it
+with 0.05: a band of 0.10 on the same E_K/E_P)."""
+
+
 def _strain_law(p, c):
     rows = [r for r in get(p, PRODUCT)["strain_law"]
             if r["gamma"] >= STRAIN_LAW_MIN_GAMMA]
     m, u = _strain_mean(rows)
     return m, u, (f"mean measured/predicted over {len(rows)} runs with Gamma >= "
-                  f"{STRAIN_LAW_MIN_GAMMA:g}, <dl^2> = 2 <E_P - E_min>/(k0 E)")
+                  f"{STRAIN_LAW_MIN_GAMMA:g}, <dl^2> = 2 <E_P - E_min>/(k0 E): the shared "
+                  "quantity is the late E_K/E_P, measured/predicted = 2 (E0'/E0) / (1 + "
+                  "E_K/E_P), so its band is the E_K/E_P claims' halved")
 
 
 def _strain_readings(p, c):
@@ -201,7 +210,7 @@ CLAIMS = [
                  "regularity and the size of the spring networks."),
           statistic="E_K/E_P in time of one run each (Fig. 4), against V/(V - 2) (Eq. therm)"),
     Claim("strain_law", "III C", "<dl^2>/l0^2 = (V/2E) Gamma^2 ~ Gamma^2/6", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.05), PRODUCT, _strain_law,
+          "1 (ratio)", STRAIN_TOL, PRODUCT, _strain_law,
           "measured/predicted ratio", readings=_strain_readings,
           depends_on=("ek_ep_regular", "ek_ep_amorphous"),
           quote=("Equation~(\\ref{ell}) establishes the relation between the mean squared "
