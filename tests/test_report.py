@@ -201,3 +201,29 @@ def test_tau_c_primary_is_the_papers_mean_duration_with_censoring_said():
     assert by["tau_c_016"]["verdict"] == "agrees"
     assert by["tau_c_013"]["measured_value"] == pytest.approx(1500.0)  # 2000 for the censored
     assert "1 of 3 censored at the window: a lower bound" in by["tau_c_013"]["how"]
+
+
+DERIVED_BANDS = {"strain_law": "the E_K/E_P claims' band halved (the shared measurement)",
+                 "tau_c_size": "the words' band on a ratio as a slope over a factor 3 in V"}
+"""Claims whose band is derived from their words' band, with how."""
+
+
+def test_every_band_comes_from_the_papers_words_through_one_table():
+    """Each claim names the words its band comes from; the band is the table's for them
+    (or derived from it, for the claims listed with how); the words stand in the quote
+    where they are words, not a count of figures; every phrase has its reasoning."""
+    from springflow.report.bands import BANDS, SYNONYMS, band, reasoning
+
+    for c in CLAIMS:
+        assert c.words, c.id
+        assert reasoning(c.words), c.id
+        if c.id in DERIVED_BANDS:
+            continue
+        key = SYNONYMS.get(c.words, c.words)
+        want = band(c.words, c.paper_value,
+                    0.1 if key == "+-" else None)
+        assert c.tolerance == want, (c.id, c.tolerance, want)
+        if not c.words.startswith("=") and c.words not in ("exact", "all",
+                                                           "read off a figure"):
+            assert c.words.lower() in " ".join(c.quote.lower().split()), (c.id, c.words)
+    assert all(b.reasoning for b in BANDS.values())

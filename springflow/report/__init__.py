@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from .bands import reasoning
 from .base import KINDS, VERDICTS, Claim, Reading, Tolerance, interval, verdict
 from .claims import CLAIMS
 from .render import to_html, to_markdown
@@ -102,6 +103,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
                        "uncertainty": None if u is None or not math.isfinite(u) else u,
                        "no_uncertainty": c.exact or None,
                        "theorem": c.theorem or None,
+                       "words": c.words or None,
+                       "band_reasoning": reasoning(c.words) if c.words else None,
                        "band": _band(c.tolerance, c.paper_value),
                        "interval": _interval(m, u), "lower_bound": lower,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,

@@ -178,6 +178,8 @@ class Claim:
     exact: str = ""
     """Why the primary carries no uncertainty where it is not a statistic (one relaxed
     shape, a bound over runs); the report states it beside the measurement."""
+    words: str = ""
+    """The words of the quote the band comes from (:mod:`springflow.report.bands`)."""
     theorem: str = ""
     """For a ``bound`` claim: the theorem that guarantees it, in one line."""
     previous: str = ""

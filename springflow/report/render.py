@@ -119,7 +119,9 @@ def to_markdown(rep: dict) -> str:
         unc = fmt(c["uncertainty"]) if c["uncertainty"] is not None or not c.get(
             "no_uncertainty") else cell(f"none: {c['no_uncertainty']}")
         lines.append(f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
-                     f"{cell(c['claim'])} | "
+                     f"{cell(c['claim'])}"
+                     + (f" (band from the words '{cell(c['words'])}')" if c.get("words")
+                        else "") + " | "
                      f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
                      f"{unc} | {c.get('unit', '')} | **{c['verdict']}** | "
                      f"{_replicas_cell(c)} | {cell(why + note)} | "

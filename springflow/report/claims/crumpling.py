@@ -8,11 +8,12 @@ import math
 import numpy as np
 
 from ...defaults import DEFAULTS
+from ..bands import band
 from ..base import Claim, Reading, Tolerance, get, paper, same_gamma
 
 REGULAR_7_0 = {"kind": "regular", "p": 7, "q": 0}
-TAU_C_TOLERANCE = Tolerance("rel", 0.3)
-STRAIN_TOLERANCE = Tolerance("abs", 0.005)
+TAU_C_TOLERANCE = band("about")
+STRAIN_TOLERANCE = band("= (two figures)")
 
 PRODUCT = "crumpling"
 """The product the claims of this section read."""
@@ -251,9 +252,10 @@ def _tau_c_size(p, c):
         "(uncertainty: at the median's Gamma, from the two means' standard errors)")
 
 
-SIZE_SLOPE_BAND = 0.2
-"""'almost unaffected by the system size': |d log tau_c / d log V| <= 0.2, a change of at
-most a quarter (3^0.2 = 1.25) over the factor of about 3 in V the families span."""
+SIZE_SLOPE_BAND = math.log(1 + band("almost unaffected").value) / math.log(3)
+"""'almost unaffected by the system size': the words' band on a ratio (a quarter) as a
+slope of log tau_c on log V over the factor of about 3 in V the families span:
+|slope| <= log(1.25)/log(3) = 0.20."""
 
 
 def size_slopes(p) -> list[dict]:
@@ -327,6 +329,7 @@ CLAIMS = [
           0.0, "1 (slope of log tau_c on log V)", Tolerance("abs", SIZE_SLOPE_BAND), PRODUCT,
           _tau_c_size_slope, readings=_tau_c_size_readings,
           previous="the largest over the smallest mean tau_c of the regular networks",
+          words="almost unaffected",
           quote="The collapse time is almost unaffected by the system size.",
           statistic="tau_c(Gamma) curves of networks of several V, 60 runs each",
           depends_on=("tau_c_013", "tau_c_016")),
@@ -334,6 +337,7 @@ CLAIMS = [
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.13"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
           readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.13},
+          words="read off a figure",
           quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
                  "decreases from $1500$ to $300$."),
           statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
@@ -343,6 +347,7 @@ CLAIMS = [
           paper_value=paper(PRODUCT, "tau_c_7_0", "0.16"), unit="tau0",
           tolerance=TAU_C_TOLERANCE, product=PRODUCT, measure=_tau_c,
           readings=_tau_c_readings, network=REGULAR_7_0, params={"gamma": 0.16},
+          words="read off a figure",
           quote=("As $\\Gamma$ is increased from $0.13$ to $0.16$, the value for $\\tau_c$ "
                  "decreases from $1500$ to $300$."),
           statistic="mean and standard deviation of 60 runs of \"the duration of the collapse "
@@ -350,8 +355,9 @@ CLAIMS = [
           previous="the first time R_g^2/R^2 < 0.5: Kaplan-Meier median"),
     Claim("gamma_c_ratio", "III C", "Gamma_c of regular networks is 20% larger than of "
           "amorphous ones", paper_value=paper(PRODUCT, "gamma_c_regular_over_amorphous"),
-          unit="1 (ratio)", tolerance=Tolerance("abs", 0.1), product=PRODUCT,
+          unit="1 (ratio)", tolerance=band("larger by"), product=PRODUCT,
           measure=_gamma_c_ratio, readings=_gamma_c_ratio_readings,
+          words="larger by",
           quote=("$\\Gamma_c$ for regular spring networks is larger by $20\\%$ compared with "
                  "that for amorphous spring networks."),
           statistic="where tau_c(Gamma) diverges (the red vertical lines), networks of "
@@ -361,6 +367,7 @@ CLAIMS = [
           0.04, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "amorphous"},
           depends_on=("gamma_c_ratio",),
+          words="= (two figures)",
           quote=("we obtain the critical values: $\\sqrt{\\langle \\Delta \\ell^2 "
                  "\\rangle_c}/\\ell_0 \\approx 4\\%$ and $4.8\\%$ for amorphous and regular "
                  "spring networks, respectively."),
@@ -369,6 +376,7 @@ CLAIMS = [
           0.048, "1 (strain)", STRAIN_TOLERANCE, PRODUCT, _critical_strain,
           readings=_critical_strain_readings, params={"family": "regular"},
           depends_on=("gamma_c_ratio",),
+          words="= (two figures)",
           quote=("we obtain the critical values: $\\sqrt{\\langle \\Delta \\ell^2 "
                  "\\rangle_c}/\\ell_0 \\approx 4\\%$ and $4.8\\%$ for amorphous and regular "
                  "spring networks, respectively."),

@@ -6,9 +6,10 @@ from __future__ import annotations
 import numpy as np
 
 from ... import networks
+from ..bands import band
 from ..base import Claim, Reading, Tolerance, get, same_gamma
 
-RATIO_TOL = Tolerance("abs", 0.01)
+RATIO_TOL = band("approaches unity")
 REGULAR_7_3 = {"kind": "regular", "p": 7, "q": 3}
 AMORPHOUS_1000 = {"kind": "amorphous", "n": 1000, "seed": 1}
 STRAIN_LAW_MIN_GAMMA = 0.01
@@ -189,6 +190,7 @@ CLAIMS = [
     Claim("ek_ep_regardless", "III C", "E_K/E_P approaches unity for t > 10 regardless of "
           "Gamma, regularity and size", 1.0, "1 (ratio)", RATIO_TOL, PRODUCT,
           _ratio_farthest,
+          words="approaches unity",
           quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
                  "(typically $t > 10$), regardless of the disturbance strength, the regularity "
                  "and the size of the spring networks."),
@@ -198,6 +200,7 @@ CLAIMS = [
     Claim("ek_ep_regular", "III C", "E_K/E_P -> V/(V - 2) at late times, (7,3), Gamma = 0.01",
           _paper_ratio(REGULAR_7_3), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio, note=EXCESS,
           readings=_ratio_readings, network=REGULAR_7_3, params={"gamma": 0.01},
+          words="approaches unity",
           quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
                  "(typically $t > 10$), regardless of the disturbance strength, the "
                  "regularity and the size of the spring networks."),
@@ -205,6 +208,7 @@ CLAIMS = [
     Claim("ek_ep_amorphous", "III C", "E_K/E_P -> V/(V - 2), amorphous V = 1000, Gamma = 0.1",
           _paper_ratio(AMORPHOUS_1000), "1 (ratio)", RATIO_TOL, PRODUCT, _ratio, note=EXCESS,
           readings=_ratio_readings, network=AMORPHOUS_1000, params={"gamma": 0.1},
+          words="approaches unity",
           quote=("It is found that the ratio $E_K/E_P$ approaches unity in the long run "
                  "(typically $t > 10$), regardless of the disturbance strength, the "
                  "regularity and the size of the spring networks."),
@@ -213,6 +217,7 @@ CLAIMS = [
           "1 (ratio)", STRAIN_TOL, PRODUCT, _strain_law,
           "measured/predicted ratio", readings=_strain_readings,
           depends_on=("ek_ep_regular", "ek_ep_amorphous"),
+          words="approaches unity",
           quote=("Equation~(\\ref{ell}) establishes the relation between the mean squared "
                  "bond strain and the disturbance strength $\\Gamma$ for the system in "
                  "equilibrium."),

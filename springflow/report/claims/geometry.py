@@ -8,7 +8,8 @@ import math
 import numpy as np
 
 from ... import networks
-from ..base import Claim, Reading, Tolerance, get, paper
+from ..bands import band
+from ..base import Claim, Reading, get, paper
 
 REGULAR_7_0 = {"kind": "regular", "p": 7, "q": 0}
 REGULAR_10_0 = {"kind": "regular", "p": 10, "q": 0}
@@ -215,30 +216,34 @@ def stress_free_identity(p, c):
 
 CLAIMS = [
     Claim("V_and_f", "II, III A", "Caspar-Klug networks have V = 10T + 2 and f = 3V - 6 - E = 0",
-          0.0, "count", Tolerance("abs", 0.0), PRODUCT, _f_regular, kind="identity",
+          0.0, "count", band("exact"), PRODUCT, _f_regular, kind="identity",
+          words="exact",
           quote=("The number of particles is $V=10T + 2$, where the triangulation number "
                  "$T = p^2 + q^2 + pq$."),
           statistic="exact counts of every regular network built"),
     Claim("f_amorphous", "III A", "f = 0 for any closed triangulation (amorphous networks)",
-          0.0, "count", Tolerance("abs", 0.0), PRODUCT, _f_amorphous, kind="identity",
+          0.0, "count", band("exact"), PRODUCT, _f_amorphous, kind="identity",
+          words="exact",
           quote=("By combining Eqs.(\\ref{f})-(\\ref{ef}), we have $f=0$. To conclude, there "
                  "is no floppy mode in the spring network of spherical topology regardless of "
                  "the defect distribution."),
           statistic="exact counts of every amorphous network built"),
     Claim("deforming_costs_energy", "III A", "with no floppy mode, it always costs energy to "
           "deform the lowest-energy network (judged at harmonic order: no vibrational mode "
-          "too slow for the averaging windows)", 0.0, "count", Tolerance("abs", 0.0),
+          "too slow for the averaging windows)", 0.0, "count", band("all"),
           PRODUCT, _ultrasoft, readings=_ultrasoft_readings, network=REGULAR_7_0,
           exact="a count of Hessian eigenvalues below the window's threshold",
+          words="all",
           quote=("The absence of floppy mode indicates that it always costs energy to deform "
                  "a spring network in the lowest-energy state."),
           statistic="the paper's inference from f = 0 (no measurement stated)"),
     Claim("amorphous_stress_free", "III A", "all amorphous networks relax to stress-free "
           "polyhedra (max|l - l0| ~ 1e-10)",
           paper_value=paper(STUDY, "stress_free_fraction"), unit="fraction",
-          tolerance=Tolerance("abs", 0.0), product=STUDY, measure=_stress_free_fraction,
+          tolerance=band("all"), product=STUDY, measure=_stress_free_fraction,
           readings=_stress_free_readings, previous="every network of the study pooled",
           note="fraction of amorphous networks with max strain <= 1e-9",
+          words="all",
           quote=("It is found that all of the lowest-energy amorphous spring networks consist "
                  "of regular triangles, whose sides are equal to the rest length within a "
                  "small numerical tolerance."),
@@ -247,34 +252,39 @@ CLAIMS = [
                 "while none is found"),
     Claim("max_strain_10_0", "III A", "(10,0) relaxes with max spring deformation ~1e-10 l0",
           paper_value=paper(PRODUCT, "max_strain_10_0"), unit="l0",
-          tolerance=Tolerance("max", 9e-10), product=PRODUCT,
+          tolerance=band("as small as", paper(PRODUCT, "max_strain_10_0")), product=PRODUCT,
           measure=_shape_value("max_strain"), network=REGULAR_10_0,
+          words="as small as",
           quote=("The rippled spring network consists of regular triangles; the maximum "
                  "deformation of the springs is as small as $10^{-10}\\ell_0$."),
           statistic="one relaxed (10,0) network", kind="convergence"),
     Claim("max_strain_7_0", "III A", "(7,0) relaxes with max spring deformation ~1e-6 l0 at "
           "dl_c = 1e-7 and below at 1e-10",
           paper_value=paper(PRODUCT, "max_strain_7_0"), unit="l0",
-          tolerance=Tolerance("max", 0.0), product=PRODUCT,
+          tolerance=band("as small as", paper(PRODUCT, "max_strain_7_0")), product=PRODUCT,
           measure=_shape_value("max_strain"), network=REGULAR_7_0,
-          readings=_path_readings("max_strain", Tolerance("max", 0.0)),
+          readings=_path_readings("max_strain", band("as small as",
+                                                     paper(PRODUCT, "max_strain_7_0"))),
+          words="as small as",
           quote=("In contrast, the maximum deviation of the spring length from the rest "
                  "length is as small as about $10^{-6}\\ell_0$."),
           statistic="one relaxed (7,0) network at dl_c = 1e-7", kind="convergence"),
     Claim("out_of_plane_7_0", "III A", "the largest deviation of (7,0) from its reference "
           "triangles is about 10% of l0",
           paper_value=paper(PRODUCT, "out_of_plane_7_0"), unit="l0",
-          tolerance=Tolerance("abs", 0.03), product=PRODUCT,
+          tolerance=band("as large as"), product=PRODUCT,
           measure=_out_of_plane, network=REGULAR_7_0,
-          readings=_flat_start_readings("out_of_plane_max", Tolerance("abs", 0.03)),
+          readings=_flat_start_readings("out_of_plane_max", band("as large as")),
           exact="one relaxed shape of one network: the minimizer's result, no sampling",
+          words="as large as",
           quote=("Quantitative measurement shows that the maximum deviation from the flat "
                  "triangle spanned by the red lines (the reference triangle) is as large as "
                  "$10\\%$ of the rest length of the spring."),
           statistic="the maximum over the particles of one relaxed (7,0) network"),
     Claim("disclination_curvature", "III A", "the Gaussian curvature at each disclination of "
-          "(7,0) is very close to pi/3", math.pi / 3, "rad", Tolerance("rel", 1e-3),
+          "(7,0) is very close to pi/3", math.pi / 3, "rad", band("very close to"),
           PRODUCT, _disclination_curvature, network=REGULAR_7_0,
+          words="very close to",
           quote=("Simulations show that the value of the Gaussian curvature at each "
                  "disclination for the shape in Fig.~\\ref{shape}(b) is very close to "
                  "$\\pi/3$."),
@@ -282,8 +292,10 @@ CLAIMS = [
           kind=stress_free_identity),
     Claim("total_curvature", "III A", "the curvature sums to 4 pi within 1.6e-3 %",
           paper_value=paper(PRODUCT, "total_curvature_deviation"), unit="1 (relative)",
-          tolerance=Tolerance("max", 0.0), product=PRODUCT, measure=_total_curvature_dev,
+          tolerance=band("as small as", paper(PRODUCT, "total_curvature_deviation")),
+          product=PRODUCT, measure=_total_curvature_dev,
           network=REGULAR_7_0,
+          words="as small as",
           quote=("The summation of these values is very close to $4\\pi$; the relative "
                  "deviation is as small as $1.6\\times 10^{-3}\\%$."),
           statistic="the sum over the 12 disclinations of one relaxed (7,0) network",

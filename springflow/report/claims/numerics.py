@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from ..base import Claim, Reading, Tolerance, get, paper
+from ..bands import band
+from ..base import Claim, Reading, get, paper
 
 PAPER_DT = 1e-4
 """The paper's timestep (tau0)."""
@@ -37,8 +38,9 @@ def _energy_at_paper_dt(p, c):
 CLAIMS = [
     Claim("energy_conservation", "II", "at dt = 1e-4 the relative energy variation is ~1e-8 "
           "(1e-6 %)", paper_value=paper(PRODUCT, "energy_error_at_dt_1e-4"),
-          unit="1 (relative)", tolerance=Tolerance("log", 1.0), product=PRODUCT,
+          unit="1 (relative)", tolerance=band("at the order"), product=PRODUCT,
           measure=_energy_measured_at_paper_dt, readings=_energy_readings,
+          words="at the order",
           quote=("Specifically, for the typical spring network system consisting of about "
                  "1000 particles, the relative variation of the total energy is at the order "
                  "$10^{-6}\\%$ during ten million simulation steps."),

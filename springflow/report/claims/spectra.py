@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ... import networks
-from ..base import Claim, Reading, Tolerance, get, paper
+from ..bands import band
+from ..base import Claim, Reading, get, paper
 from .breathing import omega_g_primary, omega_g_readings
 from .spectra_support import boot_ratio, crumpled, crumpled_flags, period_error, resolution
 
@@ -204,13 +205,15 @@ def _period_regularity_ratio(p, c):
 
 CLAIMS = [
     Claim("T_i_rhythm_gamma", "III B", "the T_i rhythm is almost invariant over Gamma",
-          1.0, "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _t_i_ratio,
+          1.0, "1 (ratio)", band("almost invariant"), PRODUCT, _t_i_ratio,
+          words="almost invariant",
           quote=("it is almost invariant as the strength of the disturbance is varied by "
                  "several orders of magnitude."),
           statistic="the dominant rhythm of the T_i series, Gamma over several decades"),
     Claim("omega_M_above_two_body", "III B", "omega_M is larger than the two-body E_K "
-          "frequency 2 sqrt(2) = 2.8", 2 * np.sqrt(2), "1/tau0", Tolerance("min", 0.0),
+          "frequency 2 sqrt(2) = 2.8", 2 * np.sqrt(2), "1/tau0", band("larger than"),
           PRODUCT, _omega_M_min,
+          words="larger than",
           quote=("Note that $\\omega_M$ is also larger than the eigenfrequency of the "
                  "free-standing system of two identical masses $m$ connected by a spring of "
                  "stiffness $k_0$."),
@@ -220,7 +223,8 @@ CLAIMS = [
                    "bond's stretch), and the E_K spectrum's top line sits at 2 omega_max, so "
                    "omega_M >= 2 sqrt(2) > sqrt(2): it holds for every network")),
     Claim("omega_M_above_omega_g", "III B", "omega_M is much larger than omega_g", 1.0,
-          "1 (ratio)", Tolerance("min", 0.0), PRODUCT, _omega_M_over_omega_g,
+          "1 (ratio)", band("much larger"), PRODUCT, _omega_M_over_omega_g,
+          words="much larger",
           quote=("For comparison, $\\omega_M$ is much larger than the frequency of the global "
                  "breathing mode ($\\omega_g$)."),
           statistic="the smallest omega_M over the breathing-mode frequency (ratio above 1)",
@@ -230,27 +234,32 @@ CLAIMS = [
                    "is at most the largest eigenvalue), and omega_M ~ 2 omega_max, so "
                    "omega_M / omega_g >= 2 for any network")),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
-          "networks", 1.4, "tau0", Tolerance("abs", 0.1), PRODUCT, _period_range,
+          "networks", 1.4, "tau0", band("in the range of", value=0.1), PRODUCT, _period_range,
           readings=_period_readings, previous="small Gamma only",
+          words="in the range of",
           quote=("The period corresponding to the maximum frequency $\\omega_M$ is in the "
                  "range of $1.4\\pm 0.1$."),
           statistic="the range over (7,q) and amorphous networks of identical V, Gamma in "
                     "[1e-6, 0.2]"),
     Claim("omega_M_gamma", "III B", "omega_M is insensitive to Gamma (1e-6 to 0.2)", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_gamma_ratio,
+          "1 (ratio)", band("insensitive"), PRODUCT, _period_gamma_ratio,
           readings=_gamma_ratio_readings,
+          words="insensitive",
           quote=("The value of the maximum frequency is insensitive to the disturbance "
                  "strength $\\Gamma$."),
           statistic="the spectral bound over Gamma = 1e-6 to 0.2"),
     Claim("omega_M_regularity", "III B", "omega_M is independent of regularity", 1.0,
-          "1 (ratio)", Tolerance("abs", 0.1), PRODUCT, _period_regularity_ratio,
+          "1 (ratio)", band("independent"), PRODUCT, _period_regularity_ratio,
+          words="independent",
           quote=("Here, we emphasize that this dominant frequency is independent of the "
                  "regularity of the spring network"),
           statistic="regular against amorphous networks of identical V"),
     Claim("omega_g", "III B", "breathing-mode frequency omega_g = 0.86 for (7,0)",
           paper(PRODUCT, "omega_g_7_0"),
-          "1/tau0", Tolerance("rel", 0.1), PRODUCT, omega_g_primary, readings=omega_g_readings,
+          "1/tau0", band("= (two figures)"), PRODUCT, omega_g_primary,
+          readings=omega_g_readings,
           network={"kind": "regular", "p": 7, "q": 0},
+          words="= (two figures)",
           quote=("The resulting eigenfrequency is $\\omega_g=0.86$ for the case of $(7, "
                  "0)$ configuration."),
           statistic="one run of (7,0) from a uniform radial displacement"),

@@ -8,13 +8,14 @@ import math
 import numpy as np
 
 from ... import networks
+from ..bands import band
 from ..base import Claim, Reading, Tolerance, get, same_gamma
 
 VP_GAMMA = 0.1
 """The Gamma of the paper's v_p values."""
 PAPER_VP = {"regular": 15.99, "amorphous": 15.96}
 """The paper's v_p on (10,0) and on the amorphous network at Gamma = 0.1 (no unit)."""
-RELAX_TOL = Tolerance("log", 0.3)
+RELAX_TOL = band("in about one")
 
 PRODUCT = "speeds"
 """The product the claims of Sec. III D read (the Appendix's: ``speeds_gaussian``)."""
@@ -125,31 +126,35 @@ def _relax_spread(p, claim):
 
 CLAIMS = [
     Claim("relaxation_insensitive", "III D", "the relaxation time is insensitive to Gamma and "
-          "to regularity", 1.0, "1 (ratio)", Tolerance("abs", 0.25), PRODUCT, _relax_spread,
+          "to regularity", 1.0, "1 (ratio)", band("insensitive"), PRODUCT, _relax_spread,
+          words="insensitive",
           quote=("indicates that the relaxation time $\\tau_{r}$ is insensitive to the "
                  "disturbance strength $\\Gamma$ and the regularity of the spring network."),
           statistic="the coincidence of the delta_f curves of regular and amorphous networks, "
                     "Gamma in [0.001, 0.2]",
           depends_on=("relaxation_uniform",)),
     Claim("v_p", "III D", "v_p = 15.99 on (10,0) at Gamma = 0.1", PAPER_VP["regular"],
-          "v0 = l0/tau0", Tolerance("rel", 0.05), PRODUCT, _vp,
+          "v0 = l0/tau0", band("= (four figures)"), PRODUCT, _vp,
           "the paper states no unit for v_p",
           not_comparable="the paper's 15.99 has no unit, and no unit of this study (l0/tau0 "
           "at Gamma = 0.1 gives v_p ~ 0.06) makes it comparable; the readings compare the "
           "unit-free quantities its statements imply", readings=_vp_readings,
           params={"gamma": VP_GAMMA},
+          words="= (four figures)",
           quote=("$v_p=15.99$ and $15.96$ in Figs.~\\ref{v}(b) and \\ref{v}(c), "
                  "respectively."),
           statistic="a Maxwell-Boltzmann fit of the late speed distribution, Gamma = 0.1"),
     Claim("relaxation_uniform", "III D", "the speed distribution relaxes to Maxwell-Boltzmann "
           "in about one tau0", 1.0, "tau0", RELAX_TOL, PRODUCT, _relax_time,
           readings=_relax_time_readings, previous="1/e time",
+          words="in about one",
           quote=("Figure~\\ref{v}(d) shows the rapid relaxation of the speed distribution to "
                  "the Maxwell-Boltzmann distribution in about one characteristic time."),
           statistic="delta f(t) of regular and amorphous networks, Gamma in [0.001, 0.2]"),
     Claim("relaxation_gaussian", "Appendix", "Gaussian-speed starts also relax in about one "
           "tau0", 1.0, "tau0", RELAX_TOL, "speeds_gaussian", _relax_time,
           readings=_relax_time_readings, previous="1/e time",
+          words="rapidly",
           quote=("Both Fig.~\\ref{gaussian} and Fig.~\\ref{v}(d) show that the initial speed "
                  "distributions rapidly decay to the equilibrium Maxwell-Boltzmann "
                  "distribution in about one characteristic time."),
