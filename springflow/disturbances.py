@@ -42,15 +42,55 @@ def _radial(x: np.ndarray, spec: dict) -> np.ndarray:
     return x + float(spec["amplitude"]) * r / np.linalg.norm(r, axis=1, keepdims=True)
 
 
-def _uniform_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
-    from .dynamics.disturbance import uniform
+def uniform(n: int, gamma: float, rng: np.random.Generator, v0: float = 1.0) -> np.ndarray:
+    """The paper's disturbance v = Gamma v0 xi, components of xi iid uniform in [-1, 1].
 
+    Parameters
+    ----------
+    n : number of particles
+    gamma : Gamma > 0, dimensionless strength
+    rng : numpy Generator
+    v0 : characteristic speed l0/tau0 (1 in reduced units)
+
+    Returns
+    -------
+    (n, 3) velocities. E_K(0) = n m v0^2 Gamma^2 / 2 on average.
+    """
+    if not (np.isfinite(gamma) and gamma > 0):
+        raise ValueError(f"gamma must be a positive number, got {gamma!r}")
+    if n < 1:
+        raise ValueError(f"n must be >= 1, got {n}")
+    return gamma * v0 * rng.uniform(-1.0, 1.0, size=(n, 3))
+
+
+def gaussian_speed(n: int, mu: float, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    """Isotropic velocities with Gaussian speeds |v| ~ N(mu, sigma) (paper's Appendix).
+
+    No cutoff: a negative draw reverses the direction, as a signed speed along a uniformly
+    random axis. Directions are uniform on the sphere by inverse-transform sampling,
+    theta = arccos(1 - 2u), phi uniform in [0, 2 pi).
+
+    Returns
+    -------
+    (n, 3) velocities, v0.
+    """
+    if not (np.isfinite(mu) and mu > 0):
+        raise ValueError(f"mu must be a positive number, got {mu!r}")
+    if not (np.isfinite(sigma) and sigma >= 0):
+        raise ValueError(f"sigma must be a non-negative number, got {sigma!r}")
+    speed = rng.normal(mu, sigma, size=n)
+    theta = np.arccos(1.0 - 2.0 * rng.uniform(0.0, 1.0, size=n))
+    phi = rng.uniform(0.0, 2.0 * np.pi, size=n)
+    direction = np.column_stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi),
+                                 np.cos(theta)])
+    return speed[:, None] * direction
+
+
+def _uniform_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
     return uniform(n, float(spec["gamma"]), rng)
 
 
 def _gaussian_v(n: int, spec: dict, rng: np.random.Generator) -> np.ndarray:
-    from .dynamics.disturbance import gaussian_speed
-
     return gaussian_speed(n, float(spec["mu"]), float(spec["sigma"]), rng)
 
 

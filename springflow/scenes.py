@@ -20,16 +20,6 @@ def scene_cases(scene: dict) -> dict[str, dict]:
     return out
 
 
-def scene_jobs(config: dict) -> list[tuple[str, str, str]]:
-    """Every (scene, network, case) the configured scenes ask for."""
-    out = []
-    for name, sc in (config.get("scenes") or {}).items():
-        for net in sc["networks"]:
-            for case in scene_cases(sc):
-                out.append((name, net, case))
-    return out
-
-
 def case_seed(seed: int, network: str, case: str) -> int:
     """The seed of one (network, case) of a scene with ``seed``: every case of a scene
     draws its own velocities (4416eec drew one set per scene and scaled it by Gamma, so

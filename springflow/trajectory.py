@@ -148,11 +148,6 @@ def iter_velocities(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndar
     return frames(open_universe(data, dump, dt), "velocities")
 
 
-def iter_positions(data, dump, dt) -> Iterator[tuple[float, np.ndarray, np.ndarray]]:
-    """Stream (time, molecule ids, positions) of a dump frame by frame."""
-    return frames(open_universe(data, dump, dt), "positions")
-
-
 def export_extxyz(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
                   out: str | os.PathLike, replica: int | None = None) -> int:
     """Write the frames of a dump as extended XYZ (ASE), one replica or all of them.

@@ -1,8 +1,12 @@
-"""Random disturbances of a relaxed network: initial velocities, in units of v0 = l0/tau0."""
+"""Random disturbances of a relaxed network: each replica's generator and the rigid motion
+a start can have removed; the velocity draws of each kind are the registry's
+(:mod:`springflow.disturbances`)."""
 
 from __future__ import annotations
 
 import numpy as np
+
+from ..disturbances import gaussian_speed, uniform  # noqa: F401 - the draws, owned there
 
 
 def replica_rng(seed: int, replica: int) -> np.random.Generator:
@@ -13,50 +17,6 @@ def replica_rng(seed: int, replica: int) -> np.random.Generator:
     if seed < 0 or replica < 0:
         raise ValueError(f"seed and replica must be >= 0, got seed={seed}, replica={replica}")
     return np.random.default_rng([int(seed), int(replica)])
-
-
-def uniform(n: int, gamma: float, rng: np.random.Generator, v0: float = 1.0) -> np.ndarray:
-    """The paper's disturbance v = Gamma v0 xi, components of xi iid uniform in [-1, 1].
-
-    Parameters
-    ----------
-    n : number of particles
-    gamma : Gamma > 0, dimensionless strength
-    rng : numpy Generator
-    v0 : characteristic speed l0/tau0 (1 in reduced units)
-
-    Returns
-    -------
-    (n, 3) velocities. E_K(0) = n m v0^2 Gamma^2 / 2 on average.
-    """
-    if not (np.isfinite(gamma) and gamma > 0):
-        raise ValueError(f"gamma must be a positive number, got {gamma!r}")
-    if n < 1:
-        raise ValueError(f"n must be >= 1, got {n}")
-    return gamma * v0 * rng.uniform(-1.0, 1.0, size=(n, 3))
-
-
-def gaussian_speed(n: int, mu: float, sigma: float, rng: np.random.Generator) -> np.ndarray:
-    """Isotropic velocities with Gaussian speeds |v| ~ N(mu, sigma) (paper's Appendix).
-
-    No cutoff: a negative draw reverses the direction, as a signed speed along a uniformly
-    random axis. Directions are uniform on the sphere by inverse-transform sampling,
-    theta = arccos(1 - 2u), phi uniform in [0, 2 pi).
-
-    Returns
-    -------
-    (n, 3) velocities, v0.
-    """
-    if not (np.isfinite(mu) and mu > 0):
-        raise ValueError(f"mu must be a positive number, got {mu!r}")
-    if not (np.isfinite(sigma) and sigma >= 0):
-        raise ValueError(f"sigma must be a non-negative number, got {sigma!r}")
-    speed = rng.normal(mu, sigma, size=n)
-    theta = np.arccos(1.0 - 2.0 * rng.uniform(0.0, 1.0, size=n))
-    phi = rng.uniform(0.0, 2.0 * np.pi, size=n)
-    direction = np.column_stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi),
-                                 np.cos(theta)])
-    return speed[:, None] * direction
 
 
 def remove_rigid_motion(positions: np.ndarray, velocities: np.ndarray,

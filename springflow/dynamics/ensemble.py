@@ -31,11 +31,6 @@ class Ensemble:
     seeds: list
 
 
-def disturbance_velocities(n: int, disturbance: dict, rng: np.random.Generator) -> np.ndarray:
-    """Velocities of one replica for a disturbance case spec (:mod:`springflow.disturbances`)."""
-    return disturbances.velocities(n, disturbance, rng)
-
-
 def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
                    replicas: int, seed: int, remove_momentum: bool | str = False,
                    first_replica: int = 0) -> Ensemble:
@@ -60,7 +55,7 @@ def build_ensemble(positions: np.ndarray, bonds: np.ndarray, disturbance: dict,
     xs, vs, seeds = [], [], []
     for k in range(first_replica, first_replica + replicas):
         rng = replica_rng(seed, k)
-        v = disturbance_velocities(n, disturbance, rng)
+        v = disturbances.velocities(n, disturbance, rng)
         xk = disturbances.displace(x, disturbance)
         if proto != "none":
             v = remove_rigid_motion(xk, v, angular=proto == "linear+angular")

@@ -9,10 +9,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
+"""The LAMMPS input scripts (``in.*``, ``obs.*``) of the package; the runner starts them."""
+
 
 def _inputs_dir() -> Path:
-    from .runner import INPUTS_DIR
-
     return INPUTS_DIR
 
 

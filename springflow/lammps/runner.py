@@ -18,14 +18,12 @@ from pathlib import Path
 import numpy as np
 
 from .process import (  # noqa: F401 - the process helpers the runner uses
+    INPUTS_DIR,
     _kill_group,
     die_with_parent,
     portable_command,
     sweep_shared_memory,
 )
-
-INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
-"""Directory of the LAMMPS input scripts shipped with springflow."""
 
 
 class LammpsError(RuntimeError):
