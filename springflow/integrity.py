@@ -281,10 +281,6 @@ def stage_params(stage: str, config: dict, **w) -> dict:
     if stage == "stability":
         return {"options": section("stability", config),
                 "error_coefficient": section("integrator", config)["error_coefficient"]}
-    if stage == "product":  # a product's options (the report reads them as its rule does)
-        from .products import PRODUCTS
-
-        return PRODUCTS[w["product"]].options(config)
     if stage == "nve":
         return {"scene": job_params(config["scenes"][w["scene"]], w["case"]), "spec": spec(),
                 "error_coefficient": section("integrator", config)["error_coefficient"]}

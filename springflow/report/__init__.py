@@ -53,10 +53,31 @@ def _load(product_jsons: dict[str, str], config: dict | None = None) -> dict:
     for k, v in product_jsons.items():
         if Path(v).is_file():
             out[k] = read_json(v, config)
+            if config is not None:
+                check_options(k, v, config)
             if not isinstance(out[k], dict):
                 raise CorruptFile(f"{v}: not a product record (a JSON "
                                   f"{type(out[k]).__name__}, not an object)")
     return out
+
+
+def check_options(name: str, path: str, config: dict) -> None:
+    """A product read by the report was made with the options ``config`` gives it (its
+    manifest's params are the hash of them): one made under another config and copied in
+    with its manifest is refused, naming the file."""
+    from ..integrity import find_manifest, params_hash
+    from ..io import CorruptFile
+    from ..products import PRODUCTS
+
+    if name not in PRODUCTS:
+        return
+    m, data, _ = find_manifest(path)
+    have = (data.get("identity") or {}).get("params")
+    want = params_hash(PRODUCTS[name].options(config))
+    if have != want:
+        raise CorruptFile(f"{path}: its manifest {m} is of another job (params {have!r}, "
+                          f"expected {want!r}): the product was made with other options "
+                          "(another config) or copied from elsewhere; delete it and rerun")
 
 
 def build_report(product_jsons: dict[str, str], products: dict | None = None,
