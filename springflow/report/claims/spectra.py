@@ -9,7 +9,15 @@ from ... import networks
 from ..bands import band
 from ..base import Claim, Reading, get, paper
 from .breathing import omega_g_primary, omega_g_readings
-from .spectra_support import boot_ratio, crumpled, crumpled_flags, period_error, resolution
+from .spectra_support import (
+    BOOTSTRAP,
+    SEED,
+    boot_ratio,
+    crumpled,
+    crumpled_flags,
+    period_error,
+    resolution,
+)
 
 SMALL_GAMMA = 0.01
 """The primary period_M reading pools Gamma <= this."""
@@ -53,6 +61,28 @@ def _period_range(p, c):
         f"{len({r['gamma'] for r in t})} Gamma in [{_g(GAMMA_LOW)}, {_g(GAMMA_HIGH)}], "
         f"{inside} of {len(v)} inside 1.4 +- 0.1; farthest: {far['name']} at Gamma = "
         f"{far['gamma']:g} (uncertainty: its spectral resolution P^2/T); {crumpled_flags(p, t)}")
+
+
+def _period_median(p, c):
+    """The primary: the period of omega_M as a median over the networks (each network's
+    median over its Gammas in the paper's range, spectra the crumpling product flags as
+    crumpled left out), its uncertainty a bootstrap over the networks."""
+    t = [r for r in _in_range(p) if not crumpled(p, r["name"], r["gamma"])]
+    if not t:
+        return None, None, "no uncrumpled spectra in the paper's Gamma range"
+    per = {}
+    for r in t:
+        per.setdefault(r["name"], []).append(r["period_M"])
+    med = {n: float(np.median(v)) for n, v in per.items()}
+    v = np.array(list(med.values()))
+    rng = np.random.default_rng(SEED)
+    boot = np.median(v[rng.integers(0, len(v), (BOOTSTRAP, len(v)))], axis=1) \
+        if len(v) > 1 else None
+    return float(np.median(v)), None if boot is None else float(boot.std(ddof=1)), (
+        f"median over {len(v)} networks of each network's median period over its "
+        f"uncrumpled spectra with Gamma in [{_g(GAMMA_LOW)}, {_g(GAMMA_HIGH)}] (spread "
+        f"over networks {v.min():.3g} to {v.max():.3g}; uncertainty: bootstrap over the "
+        "networks)")
 
 
 def _period_range_uncrumpled(p, c):
@@ -107,7 +137,10 @@ def _t_i_period(p, gamma_pred):
 
 def _period_readings(p, claim):
     m, u, how = _period_small_gamma(p, claim)
-    out = [Reading(f"small Gamma only: {how}", m, u, claim.paper_value, claim.tolerance,
+    r, ru, rhow = _period_range(p, claim)
+    out = [Reading(f"every spectrum (the paper's 'in the range', all inside): {rhow}", r,
+                   ru, claim.paper_value, claim.tolerance, claim.unit),
+           Reading(f"small Gamma only: {how}", m, u, claim.paper_value, claim.tolerance,
                    claim.unit)]
     if (un := _period_range_uncrumpled(p, claim)) is not None:
         out.append(un)
@@ -234,8 +267,9 @@ CLAIMS = [
                    "is at most the largest eigenvalue), and omega_M ~ 2 omega_max, so "
                    "omega_M / omega_g >= 2 for any network")),
     Claim("period_M", "III B", "the period of omega_M is 1.4 +- 0.1 for (7,q) and amorphous "
-          "networks", 1.4, "tau0", band("in the range of", value=0.1), PRODUCT, _period_range,
-          readings=_period_readings, previous="small Gamma only",
+          "networks", 1.4, "tau0", band("in the range of", value=0.1), PRODUCT,
+          _period_median, readings=_period_readings,
+          previous="every spectrum (the paper's 'in the range'",
           words="in the range of",
           quote=("The period corresponding to the maximum frequency $\\omega_M$ is in the "
                  "range of $1.4\\pm 0.1$."),
