@@ -277,3 +277,31 @@ def test_predict_cost_answers_a_user_error_in_one_line(root, tmp_path, args, mes
     proc = _predict(root, *args)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr
     assert re.search(message, proc.stderr), proc.stderr
+
+
+def test_breakdown_sums_every_rules_benchmark_files(root, tmp_path):
+    """benchmarks/breakdown.py: jobs, wall and CPU seconds by rule and by NVE scene from
+    the benchmark files of a run, with the atom-steps its run records hold."""
+    import importlib.util
+    import json
+
+    spec = importlib.util.spec_from_file_location("breakdown",
+                                                  root / "benchmarks" / "breakdown.py")
+    bd = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bd)
+    head = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+    files = {"nve/ratio/net/gamma0.1.tsv": (2.0, 1.5), "nve/ratio/net/gamma0.2.tsv": (3.0, 2.5),
+             "products/energy_ratio.tsv": (1.0, 0.8), "minimize/net.tsv": (4.0, 3.0)}
+    for rel, (s, cpu) in files.items():
+        p = tmp_path / "benchmarks" / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(head + f"{s}\t0:00:0{int(s)}\t1\t1\t1\t1\t0\t0\t50\t{cpu}\n")
+    run = tmp_path / "ratio" / "net" / "gamma0.1" / "run.json"
+    run.parent.mkdir(parents=True)
+    run.write_text(json.dumps({"provenance": {"atom_steps": 1000}}))
+    b = bd.breakdown(tmp_path)
+    assert b["jobs"] == 4 and b["cpu_s"] == pytest.approx(7.8)
+    assert b["by_rule"]["nve"]["jobs"] == 2 and b["by_rule"]["nve"]["wall_s"] == 5.0
+    assert b["by_rule"]["product energy_ratio"]["cpu_s"] == pytest.approx(0.8)
+    assert b["by_scene"]["ratio"]["atom_steps"] == 1000
+    assert list(b["by_rule"]) == ["nve", "minimize", "product energy_ratio"]  # by CPU
