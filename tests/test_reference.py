@@ -24,7 +24,8 @@ from springflow.reference import (
 def _pending(problems: list[str]) -> None:
     """While a re-ship is pending, what differs is an expected failure, printed; once it
     is not, the check is strict. Pending with nothing differing fails too: clear
-    RESHIP_PENDING."""
+    RESHIP_PENDING (the key sets, which only a run of the current code shows, are where a
+    pending re-ship is seen: tests/test_workflow.py)."""
     if RESHIP_PENDING:
         assert problems, "the reference is current: set reference.RESHIP_PENDING = None"
         pytest.xfail(f"{RESHIP_PENDING}; it differs in:\n" + "\n".join(problems))
@@ -34,8 +35,9 @@ def _pending(problems: list[str]) -> None:
 def test_shipped_reference_is_current(root):
     """Fails when a change alters the paper config's hash or the products the paper config
     enables (rerun the paper config and ship it, or decide), or when the report the current
-    code gives on the shipped products is not the shipped one (rebuild it: no run)."""
-    _pending(staleness(root=root))
+    code gives on the shipped products is not the shipped one (rebuild it: no run). This
+    part is strict even while a re-ship is pending: the report is always rebuilt."""
+    assert staleness(root=root) == []
 
 
 def test_shipped_figures_passed_the_review_and_hold_no_machine_path(root):
@@ -58,7 +60,7 @@ def test_shipped_figures_passed_the_review_and_hold_no_machine_path(root):
                 if f'"{prefix}' in text or f" {prefix}" in text or f"({prefix}" in text:
                     problems.append(f"{f.relative_to(ref)} names a path under {prefix}")
                     break
-    _pending(problems)
+    assert problems == []
 
 
 def test_every_statistical_primary_of_the_shipped_report_has_an_uncertainty(root):
@@ -70,7 +72,7 @@ def test_every_statistical_primary_of_the_shipped_report_has_an_uncertainty(root
                 and c["measured_value"] is not None and c["verdict"] != "not comparable"
                 and c["uncertainty"] is None and not c.get("no_uncertainty")
                 and "no uncertainty" not in c["how"]]
-    _pending([f"no uncertainty: {problems}"] if problems else [])
+    assert problems == [], f"no uncertainty: {problems}"
 
 
 def test_shipped_reference_holds_its_contract(root):
