@@ -5,6 +5,7 @@ integration error, shrinking as dt^2."""
 
 import numpy as np
 import pytest
+from scipy.integrate import simpson
 from scipy.optimize import minimize
 
 from springflow.analysis.virial import centre_of_mass_frame, virial_terms
@@ -103,8 +104,8 @@ def test_the_virial_observables_are_the_direct_sums(prestressed, tmp_path):
     t = steps * 0.005
     vt = virial_terms(t, en[:, :, 0], en[:, :, 1], vir[:, :, 0], vir[:, :, 1],
                       vir[:, :, 2:5], vir[:, :, 5:8], 12.0, e_min, 0.0)
-    direct = (np.trapezoid(np.array(ext_num), t, axis=0) /
-              np.trapezoid(np.array(ext_den), t, axis=0))
+    direct = (simpson(np.array(ext_num), x=t, axis=0) /
+              simpson(np.array(ext_den), x=t, axis=0))  # the time averages, as the identity
     np.testing.assert_allclose(vt.extension, direct, rtol=1e-4)
     # without E_min (the raw form) the split is another one: the E_min form is the one used
     raw = virial_terms(t, en[:, :, 0], en[:, :, 1], vir[:, :, 0], vir[:, :, 1],

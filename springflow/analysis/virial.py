@@ -12,11 +12,17 @@ energy E_min = (k0/2) sum dl0_b^2):
       = (<W> - 2 <E_P - E_min>) / (2 <E_P - E_min>)         (mean-extension term)
     B = [G(t2) - G(t1)] / (2 T <E_P - E_min>)                (boundary term)
 
-(k0 l0 sum dl = W - 2 E_P for any rest lengths.) The residual R - 1 - A - B is the
-integration error of the run and the quadrature of the sampled averages (trapezoid rule on
-the energies cadence). Every quantity comes from the run's own files: E_K, E_P per replica
+(k0 l0 sum dl = W - 2 E_P for any rest lengths.) A relaxed file is a minimum only to its
+residual forces: W0, the virial of the relaxed positions, enters as a force term
+F = W0 / (2 <E_P - E_min>), so that R = 1 + A + B + F with A measured against the relaxed
+strains; F is nothing at an exact minimum and matters only where E_P - E_min is tiny. The
+residual R - 1 - A - B - F is the integration error of the run and the quadrature of the
+sampled averages (Simpson's rule, scipy.integrate.simpson, on the energies cadence: the
+trapezoid's error on the O(Gamma) oscillation of W, divided by the O(Gamma^2) energy, reached
+1e-2 at Gamma = 1e-5). Every quantity comes from the run's own files: E_K, E_P per replica
 (``energies.txt``), W, sum m r.v, the centre of mass and its velocity (``virial.txt``), the
-replica's mass and E_min from its record.
+replica's mass, E_min and W0 from its record (measured by the NVE job on the relaxed data
+file it read).
 """
 
 from __future__ import annotations
@@ -32,24 +38,27 @@ class VirialTerms:
 
     Attributes
     ----------
-    ratio, extension, boundary, residual : (R,) per replica: <K'>/<E_P - E_min>, A, B and
-        ratio - 1 - A - B
-    pooled : the same four for sums over the replicas (the late ratio's statistic)
+    ratio, extension, boundary, force, residual : (R,) per replica: <K'>/<E_P - E_min>,
+        A, B, F and ratio - 1 - A - B - F
+    pooled : the same five for sums over the replicas (the late ratio's statistic)
     window : (t1, t2), tau0; samples : number of samples in the window
     """
 
     ratio: np.ndarray
     extension: np.ndarray
     boundary: np.ndarray
+    force: np.ndarray
     residual: np.ndarray
     pooled: dict
     window: tuple[float, float]
     samples: int
 
 
-def _trapezoid_mean(t: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """The time average of ``y`` (T, ...) over ``t`` by the trapezoid rule."""
-    return np.trapezoid(y, t, axis=0) / (t[-1] - t[0])
+def time_mean(t: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """The time average of ``y`` (T, ...) over ``t`` by Simpson's rule."""
+    from scipy.integrate import simpson
+
+    return simpson(y, x=t, axis=0) / (t[-1] - t[0])
 
 
 def centre_of_mass_frame(ek: np.ndarray, rv: np.ndarray, com: np.ndarray, vcm: np.ndarray,
@@ -69,14 +78,15 @@ def centre_of_mass_frame(ek: np.ndarray, rv: np.ndarray, com: np.ndarray, vcm: n
 
 def virial_terms(t: np.ndarray, ek: np.ndarray, ep: np.ndarray, w: np.ndarray,
                  rv: np.ndarray, com: np.ndarray, vcm: np.ndarray, mass: float,
-                 e_min: float | np.ndarray, t1: float, t2: float | None = None
-                 ) -> VirialTerms:
+                 e_min: float | np.ndarray, t1: float, t2: float | None = None,
+                 w_min: float | np.ndarray = 0.0) -> VirialTerms:
     """The identity's terms over [t1, t2] (``t2``: the end of the series).
 
     Parameters
     ----------
     t : (T,) sample times (tau0); ek, ep, w, rv : (T, R); com, vcm : (T, R, 3)
     mass : one replica's mass (m); e_min : E_min of each replica (k0 l0^2)
+    w_min : W0, the virial of the relaxed positions (k0 l0^2; 0 at an exact minimum)
 
     Raises
     ------
@@ -98,18 +108,20 @@ def virial_terms(t: np.ndarray, ek: np.ndarray, ep: np.ndarray, w: np.ndarray,
             np.all(np.isfinite(ws))):
         raise ValueError("a replica retired inside the window (NaN samples)")
     T = ts[-1] - ts[0]
-    k_mean, p_mean, w_mean = (_trapezoid_mean(ts, y) for y in (kp, above, ws))
+    k_mean, p_mean, w_mean = (time_mean(ts, y) for y in (kp, above, ws))
     dg = g[-1] - g[0]
+    w0 = np.broadcast_to(np.asarray(w_min, float), k_mean.shape)
 
-    def terms(k, p, wm, d):
+    def terms(k, p, wm, d, w0):
         ratio = k / p
-        ext = (wm - 2.0 * p) / (2.0 * p)
+        ext = (wm - w0 - 2.0 * p) / (2.0 * p)
         bnd = d / (2.0 * T * p)
-        return ratio, ext, bnd, ratio - 1.0 - ext - bnd
+        force = w0 / (2.0 * p)
+        return ratio, ext, bnd, force, ratio - 1.0 - ext - bnd - force
 
-    per = terms(k_mean, p_mean, w_mean, dg)
-    pooled = dict(zip(("ratio", "extension", "boundary", "residual"),
+    per = terms(k_mean, p_mean, w_mean, dg, w0)
+    pooled = dict(zip(("ratio", "extension", "boundary", "force", "residual"),
                       (float(x) for x in terms(k_mean.sum(), p_mean.sum(), w_mean.sum(),
-                                               dg.sum())), strict=True))
+                                               dg.sum(), w0.sum())), strict=True))
     return VirialTerms(*per, pooled=pooled, window=(float(ts[0]), float(ts[-1])),
                        samples=int(sel.sum()))

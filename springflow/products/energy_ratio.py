@@ -84,15 +84,17 @@ def virial_case(run, late_time: float, t_end: float | None, modes: dict) -> dict
     v = run.virial()
     vt = virial_terms(t, ek, ep, v["W"], v["rv"], v["com"], v["vcm"],
                       float(run["replica_mass"]), float(run["minimum_energy"]), late_time,
-                      t_end)
+                      t_end, float(run.get("relaxed_virial") or 0.0))
     slow = (modes.get(run["network"]["name"]) or {}).get("lowest_nonzero_omegas") or [None]
     period = None if not slow[0] else 2 * np.pi / float(slow[0])
     T = vt.window[1] - vt.window[0]
     return {"window": list(vt.window), "samples": vt.samples,
             "ratio": vt.pooled["ratio"], "extension": vt.pooled["extension"],
-            "boundary": vt.pooled["boundary"], "residual": vt.pooled["residual"],
+            "boundary": vt.pooled["boundary"], "force": vt.pooled["force"],
+            "residual": vt.pooled["residual"],
+            "relaxed_virial": float(run.get("relaxed_virial") or 0.0),
             "per_replica": {"ratio": vt.ratio.tolist(), "extension": vt.extension.tolist(),
-                            "boundary": vt.boundary.tolist(),
+                            "boundary": vt.boundary.tolist(), "force": vt.force.tolist(),
                             "residual": vt.residual.tolist()},
             "max_abs_residual": float(np.max(np.abs(vt.residual))),
             "slowest_mode_period": period,
@@ -103,8 +105,11 @@ VIRIAL_DEFINITION = (
     "<K'>/<E_P - E_min> = 1 + A + B over the late window, exact for phantom springs "
     "(dG/dt = 2K' - sum_b l_b dU_b/dl_b, G = sum m r.v in the centre-of-mass frame): "
     "A = l0<sum(dl - dl0)>/<sum(dl^2 - dl0^2)> the mean bond extension, "
-    "B = [G(t2) - G(t1)]/(2T<E_P - E_min>) the boundary term; residual = ratio - 1 - A - B "
-    "(integration error and the trapezoid quadrature of the sampled averages)")
+    "B = [G(t2) - G(t1)]/(2T<E_P - E_min>) the boundary term, F = W0/(2<E_P - E_min>) the "
+    "relaxed file's residual forces (W0 its virial); residual = ratio - 1 - A - B - F "
+    "(integration error and Simpson's quadrature of the sampled averages). At Gamma <= 1e-4 "
+    "A and B are each large and cancel: the window is shorter than the slowest modes, "
+    "whose linear part enters <sum dl> and G alike")
 
 
 def virial_summary(cases: list[dict]) -> dict:
@@ -112,7 +117,8 @@ def virial_summary(cases: list[dict]) -> dict:
     rows = [{"name": c["name"], "scene": c["scene"], "gamma": c["gamma"],
              "remove_momentum": c["remove_momentum"], "stress_free": c["stress_free"],
              "excess": c["virial_identity"]["ratio"] - 1.0,
-             **{k: c["virial_identity"][k] for k in ("extension", "boundary", "residual",
+             **{k: c["virial_identity"][k] for k in ("extension", "boundary", "force",
+                                                     "residual",
                                                      "max_abs_residual", "window",
                                                      "window_over_slowest_period")}}
             for c in cases if c.get("virial_identity")]
@@ -323,10 +329,12 @@ def virial_lines(vi: dict | None) -> list[str]:
     return [f"The excess term by term (the virial identity: {vi['definition']}); the "
             f"largest residual of any replica: {vi['max_abs_residual']:.2g}.", "",
             *table(["network", "scene", "momentum removed", "Gamma", "ratio - 1",
-                    "A (mean extension)", "B (boundary)", "residual (pooled)",
+                    "A (mean extension)", "B (boundary)", "F (residual forces)",
+                    "residual (pooled)",
                     "largest replica residual", "window / slowest period"],
                    [[r["name"], r["scene"], r["remove_momentum"], r["gamma"], r["excess"],
-                     r["extension"], r["boundary"], r["residual"], r["max_abs_residual"],
+                     r["extension"], r["boundary"], r["force"], r["residual"],
+                     r["max_abs_residual"],
                      r["window_over_slowest_period"]] for r in vi["cases"]])]
 
 

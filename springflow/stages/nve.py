@@ -53,6 +53,16 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
         **{k: lammps[k] for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
 
 
+def relaxed_virial(relaxed) -> float:
+    """W0 = sum_b k0_b dl_b l_b of a relaxed data file's positions (k0 l0^2): the trace of
+    its bond virial, zero at an exact minimum (springflow.analysis.virial)."""
+    x, b = np.asarray(relaxed.positions), np.asarray(relaxed.bonds)
+    types = np.asarray(relaxed.bond_types) - 1
+    length = np.linalg.norm(x[b[:, 1]] - x[b[:, 0]], axis=1)
+    k0, l0 = np.asarray(relaxed.k0)[types], np.asarray(relaxed.l0)[types]
+    return float(np.sum(k0 * (length - l0) * length))
+
+
 def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
                     relaxed_data: str, relax_json: str, out_json: str, workdir: str,
                     config: dict, plan_json: str | None = None,
@@ -136,6 +146,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
         # the mass of one replica (m), for its centre-of-mass kinetic energy in the virial
         # identity (springflow.analysis.virial); one atom type, from the relaxed data file
         "replica_mass": float(start.V * float(np.asarray(relaxed.masses)[0])),
+        # the virial of the relaxed positions (0 at an exact minimum: the residual forces)
+        "relaxed_virial": relaxed_virial(relaxed),
         "residual_energy": start.energy,
         "residual_force_max": start.residual_force,
         "releasable_energy": releasable,

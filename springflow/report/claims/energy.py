@@ -61,7 +61,10 @@ def identity_terms(c: dict) -> str:
     return (f"; by the exact virial identity <K'>/<E_P - E_min> = 1 + A + B over "
             f"[{v['window'][0]:g}, {v['window'][1]:g}] tau0: {v['ratio']:.4f} = 1 + "
             f"{v['extension']:.4f} (A, the mean bond extension) + {v['boundary']:.4f} (B, "
-            f"the boundary term [G]/(2T<E_P - E_min>)), residual {v['residual']:.1e}; the "
+            f"the boundary term [G]/(2T<E_P - E_min>))"
+            + (f" + {v['force']:.2g} (F, the relaxed file's residual forces)"
+               if v.get("force") else "")
+            + f", residual {v['residual']:.1e}; the "
             f"window is {v['window_over_slowest_period'] or float('nan'):.3g} periods of the "
             "slowest mode")
 
