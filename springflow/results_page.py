@@ -79,8 +79,9 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
             f"{prov.get('config_hash')}), shipped under reference/paper-fidelity/. Replicas: "
             "per product, the fewest and most of its runs (statistical claims only).", "",
             *cost,
-            f"This run: {cr['agrees']} agree, {cr['disagrees']} disagree; the reference: "
-            f"{cf['agrees']} agree, {cf['disagrees']} disagree.", "",
+            f"This run: {cr['agrees']} agree, {cr['disagrees']} disagree, "
+            f"{cr.get('inconclusive', 0)} inconclusive; the reference: {cf['agrees']} agree, "
+            f"{cf['disagrees']} disagree, {cf.get('inconclusive', 0)} inconclusive.", "",
             *table(["claim", "paper", "this run", "verdict", "replicas",
                      "reference", "verdict", "replicas"], rows),
             f"Disagreements that survive at the paper's statistics: "
