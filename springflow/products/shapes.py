@@ -159,9 +159,14 @@ def check(config: dict) -> None:
 
 def page(data: dict) -> list[str]:
     """Its section of the results page."""
+    def slow(r):
+        u = r.get("ultrasoft_modes") or []
+        return ", ".join(f"{x['count']} (T = {x['window']:g})" for x in u) or "–"
+
     return ["## Relaxed shapes (`shapes`)", "", *table(
         ["network", "V", "max strain", "stress-free", "out of plane max (l0)",
-         "sum of deficits / 4 pi"],
+         "sum of deficits / 4 pi", "modes with omega^2 < 1e-10",
+         "modes with omega < 2 pi / T"],
         [[label(r["network"]), r["V"], r["max_strain"], r["stress_free"],
-          r["out_of_plane_max"], r["total_curvature_over_4pi"]]
-         for r in data["networks"]])]
+          r["out_of_plane_max"], r["total_curvature_over_4pi"], r.get("zero_modes"),
+          slow(r)] for r in data["networks"]])]
