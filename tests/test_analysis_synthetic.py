@@ -353,3 +353,20 @@ def test_the_icosahedron_has_no_ultrasoft_mode():
     m = regular(1, 0)
     w2 = normal_modes(m.positions, m.bonds).omega2
     assert ultrasoft_modes(w2, [100.0, 1e6])[0]["count"] == 0
+
+
+def test_the_weight_edge_of_a_two_line_spectrum():
+    """A known spectrum: lines at omega 1 (amplitude 3, power 9) and 4 (amplitude 1, power
+    1): 90% of the weight lies up to omega 1, all of it up to omega 4; no amplitude cut."""
+    from springflow.analysis.spectra import Spectrum, weight_edge
+
+    omega = np.linspace(0.0, 6.0, 61)
+    amp = np.zeros_like(omega)
+    amp[10], amp[40] = 3.0, 1.0
+    spec = Spectrum(omega=omega, amplitude=amp)
+    assert weight_edge(spec, 0.5) == pytest.approx(1.0)
+    assert weight_edge(spec, 0.9) == pytest.approx(1.0)
+    assert weight_edge(spec, 0.95) == pytest.approx(4.0)
+    assert weight_edge(spec, 1.0) == pytest.approx(4.0)
+    with pytest.raises(ValueError, match="fraction"):
+        weight_edge(spec, 0.0)

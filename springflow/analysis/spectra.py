@@ -63,6 +63,22 @@ def maximum_frequency(spec: Spectrum, fraction: float = 0.01, prominence: float 
     return float(spec.omega[strong].max())
 
 
+def weight_edge(spec: Spectrum, fraction: float = 0.99) -> float:
+    """The frequency below which ``fraction`` of the spectrum's weight (power, amplitude^2,
+    the zero-frequency bin left out) lies: a top of the spectrum that needs no amplitude cut
+    on its peaks (tau0^-1).
+
+    Raises ValueError for a spectrum without weight or a fraction outside (0, 1].
+    """
+    if not 0 < fraction <= 1:
+        raise ValueError(f"fraction must be in (0, 1], got {fraction!r}")
+    w = np.asarray(spec.amplitude, float)[1:] ** 2
+    if not w.sum() > 0:
+        raise ValueError("the spectrum has no weight")
+    c = np.cumsum(w) / w.sum()
+    return float(np.asarray(spec.omega)[1:][int(np.searchsorted(c, fraction))])
+
+
 def maxima_separations(t: np.ndarray, y: np.ndarray, interpolate: bool = True
                         ) -> tuple[np.ndarray, np.ndarray]:
     """Times of the local maxima of y(t) (``signal.find_peaks``) and the separations T_i of

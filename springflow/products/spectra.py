@@ -48,6 +48,11 @@ def options(config: dict) -> dict:
             "fractions": [float(f) for f in s["fractions"]], "dominant": SPECTRA_DOMINANT}
 
 
+WEIGHT_EDGES = (0.9, 0.99, 0.999)
+"""Fractions of the spectral weight whose edge each table row records (0.99 the reading
+the claims use; the others show how it moves with the fraction)."""
+
+
 def by_cut(spec, fractions: list[float]) -> dict:
     """omega_M of one spectrum for each amplitude cut (keyed "0.01", "0.05", ...)."""
     return {f"{f:g}": sp.maximum_frequency(spec, f) for f in fractions}
@@ -95,6 +100,10 @@ def table_row(run, fraction: float, modes: dict, fractions: list[float] | None =
             "omega_M_by_cut": cuts,
             "period_M_by_cut": {k: 2 * np.pi / v for k, v in cuts.items()},
             "omega_max_hessian": run["omega_max"],
+            # a top without an amplitude cut: the frequency under which a stated fraction
+            # of the spectral weight lies, beside the small-Gamma bound 2 omega_max
+            "omega_weight_edge": {f"{q:g}": sp.weight_edge(spec, q) for q in WEIGHT_EDGES},
+            "two_omega_max": 2.0 * float(run["omega_max"]),
             "stress_free": run["stress_free"], "max_strain": run["max_strain"],
             "run": run.path}
 

@@ -85,6 +85,44 @@ def _period_median(p, c):
         "networks)")
 
 
+WEIGHT_EDGE = "0.99"
+"""The spectral-weight fraction of the cut-free top of a spectrum the readings use."""
+
+
+def _edge_periods(p, pred, key=WEIGHT_EDGE) -> dict:
+    """{network: median over its uncrumpled spectra passing ``pred`` of 2 pi over the
+    frequency under which ``key`` of the spectral weight lies}."""
+    per = {}
+    for r in get(p, PRODUCT)["table"]:
+        if "omega_weight_edge" in r and pred(r) and not crumpled(p, r["name"], r["gamma"]):
+            per.setdefault(r["name"], []).append(2 * np.pi / r["omega_weight_edge"][key])
+    return {n: float(np.median(v)) for n, v in per.items()}
+
+
+def _edge_readings(p, c, pred, what: str) -> list:
+    """The period of the spectrum's cut-free top (each weight fraction) and of its
+    small-Gamma bound 2 omega_max, medians over networks."""
+    out = []
+    keys = sorted({k for r in get(p, PRODUCT)["table"] for k in r.get("omega_weight_edge",
+                                                                       {})})
+    for key in keys:
+        med = _edge_periods(p, pred, key)
+        if med:
+            v = np.array(list(med.values()))
+            out.append(Reading(f"no amplitude cut: 2 pi over the frequency under which {key} "
+                               f"of the spectral weight lies, median over {len(v)} networks "
+                               f"({what}; spread {v.min():.3g} to {v.max():.3g})",
+                               float(np.median(v)), float(v.std(ddof=1)) if len(v) > 1 else
+                               None, c.paper_value, c.tolerance, c.unit))
+    bound = [np.pi / r["omega_max_hessian"] for r in get(p, PRODUCT)["table"]
+             if pred(r) and r.get("omega_max_hessian")]
+    if bound:
+        out.append(Reading(f"the small-Gamma bound: pi / omega_max of the Hessian (the top line "
+                           f"at 2 omega_max), median over {len(bound)} spectra ({what})",
+                           float(np.median(bound)), None, c.paper_value, c.tolerance, c.unit))
+    return out
+
+
 def _period_range_uncrumpled(p, c):
     """The range reading on the spectra the crumpling product does not flag as crumpled."""
     t = [r for r in _in_range(p) if not crumpled(p, r["name"], r["gamma"])]
@@ -144,6 +182,8 @@ def _period_readings(p, claim):
                    claim.unit)]
     if (un := _period_range_uncrumpled(p, claim)) is not None:
         out.append(un)
+    out += _edge_readings(p, claim, lambda r: GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH,
+                          f"Gamma in [{_g(GAMMA_LOW)}, {_g(GAMMA_HIGH)}]")
     for cut in _cuts(p):
         v = _cut_periods(p, lambda r: r["gamma"] <= SMALL_GAMMA, cut)
         if len(v):
@@ -168,6 +208,14 @@ def _gamma_ratio_readings(p, claim):
                                f"over Gamma = {_g(GAMMA_LOW)}",
                                float(np.median(hi) / np.median(lo)), None, claim.paper_value,
                                claim.tolerance, claim.unit))
+    hi = _edge_periods(p, lambda r: r["gamma"] >= GAMMA_HIGH)
+    lo = _edge_periods(p, lambda r: r["gamma"] <= GAMMA_LOW)
+    if hi and lo:
+        out.append(Reading(f"no amplitude cut: the {WEIGHT_EDGE} spectral-weight edge's period "
+                           f"at Gamma = {_g(GAMMA_HIGH)} over Gamma = {_g(GAMMA_LOW)}, "
+                           "medians over the networks, uncrumpled spectra only",
+                           float(np.median(list(hi.values())) / np.median(list(lo.values()))),
+                           boot_ratio(hi, lo), claim.paper_value, claim.tolerance, claim.unit))
     ti = _t_i_period(p, lambda g: True)
     hi = [per for c, per in ti if c["gamma"] >= GAMMA_HIGH]
     lo = [per for c, per in ti if c["gamma"] <= GAMMA_LOW]
