@@ -47,8 +47,12 @@ def _ratio(p, claim):
     state = "stress-free" if c["stress_free"] else (
         f"STRAINED (max strain {100 * c['max_strain']:.2g}%; no stress-free network of this "
         "V exists in the run)")
-    return c["late_ratio"], c["late_ratio_err"], (
-        f"{name}, {state}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed)"
+    with_b = c.get("late_ratio_err_with_boundary")  # the boundary term is a sampling error
+    err = c["late_ratio_err"] if with_b is None else with_b
+    return c["late_ratio"], err, (
+        f"{name}, {state}, Gamma = {gamma:g}, <E_K>/<E_P - E_min> (no momentum removed; "
+        + ("uncertainty: block error" if with_b is None else
+           "uncertainty: block error and the boundary term B in quadrature") + ")"
         + identity_terms(c))
 
 
@@ -79,9 +83,19 @@ def _ratio_readings(p, claim):
     u = claim.unit
     v = c.get("virial_identity")
     ident = [] if not v else [
-        Reading("the late ratio with the boundary term B as a sampling error (late_ratio_err "
-                "and |B| in quadrature)", c["late_ratio"], c["late_ratio_err_with_boundary"],
-                claim.paper_value, RATIO_TOL, u, "paper")]
+        Reading("the late ratio with its block error alone (the boundary term B left out)",
+                c["late_ratio"], c["late_ratio_err"], claim.paper_value, RATIO_TOL, u,
+                "paper")]
+    for w in get(p, PRODUCT).get("window_cases") or []:
+        if w["name"] == name and same_gamma(w["gamma"], gamma) and \
+                w.get("remove_momentum", "none") == "none" and w.get("virial_identity"):
+            v = w["virial_identity"]
+            ident.append(Reading(
+                f"the long run ({w['scene']}) over [{v['window'][0]:g}, {v['window'][1]:g}] "
+                f"tau0, {v['window_over_slowest_period']:.3g} periods of the slowest mode: "
+                f"1 + A + B = 1 + {v['extension']:.4f} + {v['boundary']:.4f} (block error "
+                "and B in quadrature)", w["late_ratio"], w["late_ratio_err_with_boundary"],
+                claim.paper_value, RATIO_TOL, u, "paper", setup="paper"))
     out = [*ident, Reading("same runs, against the equipartition value for no momentum removal "
                    "(V + 2)/(V - 2)", c["late_ratio"], c["late_ratio_err"],
                    c["predicted_equipartition"], RATIO_TOL, u, "equipartition, protocol"),
