@@ -227,3 +227,28 @@ def test_every_band_comes_from_the_papers_words_through_one_table():
                                                            "read off a figure"):
             assert c.words.lower() in " ".join(c.quote.lower().split()), (c.id, c.words)
     assert all(b.reasoning for b in BANDS.values())
+
+
+def test_the_out_of_plane_claim_says_the_shape_is_path_dependent():
+    """A synthetic shapes product with a degenerate (7,0): the primary states its zero and
+    ultrasoft modes and the span the relaxation paths reach; the steepest-descent paths are
+    the paper's setup, the cg path a sensitivity reading (#39 part 7)."""
+    from springflow.report import build_report
+
+    net = {"kind": "regular", "p": 7, "q": 0}
+    shapes = {"networks": [{"network": net, "name": "regular_p7_q0", "out_of_plane_max": 0.1724,
+                            "zero_modes": 3, "max_strain": 1e-10, "stress_free": True,
+                            "ultrasoft_modes": [{"window": 1000.0, "count": 60,
+                                                 "omega_below": 0.006, "omega2_below": 4e-5}],
+                            "disclination_curvature": [1.047] * 12}],
+              "relaxation_paths": [
+                  {"network": "regular_p7_q0", "minimizer": m, "dl_c": 1e-7, "iterations": 10,
+                   "soft_modes": {"1e-06": 0}, "out_of_plane_max": v, "max_strain": 1e-7}
+                  for m, v in (("sd", 0.1786), ("cg", 0.1724))]}
+    rep = build_report({}, {"shapes": shapes})
+    c = next(x for x in rep["claims"] if x["id"] == "out_of_plane_7_0")
+    assert "degenerate along 3 modes with omega^2 < 1e-10 (60 too slow for 1000 tau0)" in c["how"]
+    assert "the relaxation paths reach 0.1724 to 0.1786" in c["how"]
+    setups = {r["definition"].split(" ")[0]: r["setup"] for r in c["readings"][1:]}
+    assert setups == {"sd": "paper", "cg": "sensitivity"}
+    assert c["verdict"] == "disagrees"  # 0.1724 outside 0.10 +- 30%
