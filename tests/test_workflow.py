@@ -125,7 +125,19 @@ def test_energy_ratio_contract(small_run):
                       ).read_text())
     for key in ("config_hash", "lammps_version", "lammps_command", "wall_seconds"):
         assert run["provenance"][key]
-    assert run["seeds"] == [[1, 0], [1, 1]] and run["dt"] == 0.02
+    from springflow.scenes import case_seed
+
+    own = case_seed(1, canon("r20"), "gamma0.1")  # the scene's seed 1, this case's own draw
+    assert run["scene_seed"] == 1 and run["seeds"] == [[own, 0], [own, 1]]
+    assert run["dt"] == 0.02
+    # the virial identity closes on every energy case (residual: integration error)
+    vi = data["virial_identity"]
+    assert len(vi["cases"]) == len(data["cases"]) + len(data["window_cases"])
+    assert vi["max_abs_residual"] < 1e-3, vi["max_abs_residual"]
+    for c in data["cases"]:
+        v = c["virial_identity"]
+        assert v["ratio"] - 1 == pytest.approx(v["extension"] + v["boundary"] + v["force"]
+                                               + v["residual"], abs=1e-12)
     assert run["residual_check"] == "ok" and len(run["min_ep_above_minimum"]) == 2
     assert run["releasable_energy"] is not None and not run["left_basin"]
 
