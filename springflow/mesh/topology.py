@@ -6,8 +6,6 @@ from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import shortest_path
 
 from .base import Mesh
 
@@ -119,6 +117,9 @@ def graph_distances(bonds: np.ndarray, n_particles: int, sources: np.ndarray) ->
     data = np.ones(2 * len(b))
     rows = np.concatenate([b[:, 0], b[:, 1]])
     cols = np.concatenate([b[:, 1], b[:, 0]])
+    from scipy.sparse import csr_matrix  # here: a job that never asks pays no import
+    from scipy.sparse.csgraph import shortest_path
+
     adj = csr_matrix((data, (rows, cols)), shape=(n_particles, n_particles))
     return shortest_path(adj, unweighted=True, indices=np.asarray(sources))
 
