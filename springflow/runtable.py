@@ -1,6 +1,7 @@
 """A table of every NVE run of a results tree, to query rather than open JSON files.
 
-    python -m springflow.runtable [WORKDIR] [--csv runs.csv]
+    springflow runs [WORKDIR] [--where 'gamma == 0.1'] [--sort=-max_rel_energy_error]
+                    [--format table|csv|json] [--csv runs.csv]
 
 One row per run (``results/<scene>/<network>/<case>/run.json``, each vouched for by its
 manifest): scene, network, case, V, replicas, dt, steps, energy error against its
@@ -17,7 +18,8 @@ from pathlib import Path
 
 from .cli import tool
 
-COLUMNS = ("scene", "network", "case", "V", "replicas", "dt", "dt_from_budget", "steps",
+COLUMNS = ("scene", "network", "case", "disturbance", "gamma", "V", "replicas", "dt",
+           "dt_from_budget", "steps",
            "steps_run", "halted", "max_rel_energy_error", "energy_tolerance", "status",
            "stress_free", "max_strain", "loop_seconds", "lammps_wall_seconds",
            "atom_steps_per_second", "job_seconds", "job_cpu_seconds", "job_max_rss_mb",
@@ -57,8 +59,13 @@ def run_rows(workdir: str | Path = ".") -> list[dict]:
         err, tol = rec.get("max_rel_energy_error"), rec.get("energy_tolerance")
         bench = root / layout.BENCHMARKS["nve"].format(scene=scene, network=network,
                                                        case=case)
+        dist = rec.get("disturbance") or {}
         rows.append({
-            "scene": scene, "network": network, "case": case, "V": rec.get("V"),
+            "scene": scene, "network": network, "case": case,
+            "disturbance": dist.get("kind"),
+            # the case's strength as a number: Gamma, mu or the radial amplitude
+            "gamma": next((dist[k] for k in ("gamma", "mu", "amplitude") if k in dist), None),
+            "V": rec.get("V"),
             "replicas": rec.get("replicas"), "dt": rec.get("dt"),
             "dt_from_budget": rec.get("dt_from_budget"), "steps": rec.get("steps"),
             "steps_run": rec.get("steps_run"), "halted": rec.get("halted"),
@@ -94,9 +101,69 @@ def write_csv(rows: list[dict], out: str | Path) -> None:
         w.writerows(rows)
 
 
+SHORT = ("scene", "network", "case", "gamma", "replicas", "dt", "steps_run",
+         "max_rel_energy_error", "status", "job_seconds")
+"""The columns of the table printed on a terminal (every column in CSV and JSON)."""
+_OPS = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
+        "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+
+
+def _value(text: str):
+    try:
+        return float(text)
+    except ValueError:
+        return text.strip("'\"")
+
+
+def where(rows: list[dict], expr: str) -> list[dict]:
+    """The rows for which ``expr`` holds: ``column op value`` clauses joined by ``and``
+    (op one of == != < <= > >=; a number compares as a number)."""
+    import re
+
+    from .cli import UserError
+
+    clauses = []
+    for part in re.split(r"\s+and\s+", expr.strip()):
+        m = re.fullmatch(r"\s*(\w+)\s*(==|!=|<=|>=|<|>)\s*(.+?)\s*", part)
+        if not m or m.group(1) not in COLUMNS:
+            raise UserError(f"--where {expr!r}: each clause is 'column op value' with a "
+                            f"column of {', '.join(COLUMNS)} and op one of ==, !=, <, <=, "
+                            ">, >= (clauses joined by 'and')")
+        clauses.append((m.group(1), _OPS[m.group(2)], _value(m.group(3))))
+
+    def keep(r):
+        for col, op, v in clauses:
+            x = r.get(col)
+            if x is None:
+                return False
+            try:
+                if not op(float(x) if isinstance(v, float) else str(x), v):
+                    return False
+            except (TypeError, ValueError):
+                return False
+        return True
+    return [r for r in rows if keep(r)]
+
+
+def _cell(v) -> str:
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return "" if v is None else str(v)
+
+
+def print_table(rows: list[dict], columns=SHORT) -> None:
+    """A readable fixed-width table of ``rows`` on stdout."""
+    cells = [[_cell(r.get(c)) for c in columns] for r in rows]
+    width = [max([len(c)] + [len(x[i]) for x in cells]) for i, c in enumerate(columns)]
+    print("  ".join(c.ljust(w) for c, w in zip(columns, width, strict=True)))
+    for x in cells:
+        print("  ".join(v.ljust(w) for v, w in zip(x, width, strict=True)))
+
+
 @tool("springflow.runtable")
 def main(argv: list[str] | None = None) -> int:
     import argparse
+    import json
 
     from .cli import UserError
 
@@ -104,6 +171,13 @@ def main(argv: list[str] | None = None) -> int:
                                  description=__doc__.splitlines()[0])
     ap.add_argument("workdir", nargs="?", default=".", type=Path)
     ap.add_argument("--csv", type=Path, default=None, help="write the table as CSV here")
+    ap.add_argument("--format", choices=("table", "csv", "json"), default=None,
+                    help="stdout format (default: a table on a terminal, CSV when piped)")
+    ap.add_argument("--where", default=None,
+                    help="keep the rows where this holds, e.g. 'gamma == 0.1 and scene == "
+                         "ratio'")
+    ap.add_argument("--sort", default=None, help="sort by this column (descending with a "
+                                                 "leading '-': --sort=-max_rel_energy_error)")
     args = ap.parse_args(argv)
     if not (args.workdir / "results").is_dir():
         raise UserError(f"{args.workdir}: no results/ folder here (give the workflow "
@@ -112,14 +186,30 @@ def main(argv: list[str] | None = None) -> int:
     if not rows:
         raise UserError(f"{args.workdir}/results: no NVE runs (no results/<scene>/<network>/"
                         "<case>/run.json): the workflow has not run its scenes yet")
+    if args.where:
+        rows = where(rows, args.where)
+    if args.sort:
+        key = args.sort.lstrip("-")
+        if key not in COLUMNS:
+            raise UserError(f"--sort {args.sort!r}: not a column ({', '.join(COLUMNS)})")
+        rows.sort(key=lambda r: (r.get(key) is None, r.get(key) if r.get(key) is not None
+                                 else 0), reverse=args.sort.startswith("-"))
+        if args.sort.startswith("-"):  # missing values last either way
+            rows.sort(key=lambda r: r.get(key) is None)
     if args.csv:
         write_csv(rows, args.csv)
         print(f"wrote {len(rows)} runs to {args.csv}")
+        return 0
+    fmt = args.format or ("table" if sys.stdout.isatty() else "csv")
+    if fmt == "json":
+        print(json.dumps(rows, indent=1))
+    elif fmt == "table":
+        print_table(rows)
     else:
         w = csv.DictWriter(sys.stdout, fieldnames=list(COLUMNS))
         w.writeheader()
         w.writerows(rows)
-        sys.stdout.flush()
+    sys.stdout.flush()
     return 0
 
 

@@ -121,3 +121,39 @@ def test_a_case_the_config_does_not_have_is_no_rule_not_a_keyerror(tmp_path):
     out = proc.stdout + proc.stderr
     assert "No rule to produce results/spec/regular_p2_q0/gamma1e-320/run.json" in out, out
     assert "KeyError" not in out and "InputFunctionException" not in out
+
+
+def _disturbed_runs(work: Path) -> None:
+    for i, (g, err) in enumerate(((0.01, 3e-5), (0.1, 9e-5), (0.1, 1e-5))):
+        rec = work / "results" / "s" / f"net{i}" / f"gamma{g}" / "run.json"
+        rec.parent.mkdir(parents=True)
+        rec.write_text(json.dumps({"V": 12, "replicas": 2, "dt": 0.01, "steps": 10,
+                                   "disturbance": {"kind": "uniform", "gamma": g},
+                                   "max_rel_energy_error": err, "energy_tolerance": 1e-3}))
+        write_manifest(rec, [], {"stage": "nve", "scene": "s", "network": f"net{i}",
+                                 "case": f"gamma{g}"})
+
+
+def test_springflow_runs_filters_sorts_and_formats(tmp_path):
+    """`springflow runs`: the disturbance value as a number, --where and --sort, a table,
+    CSV or JSON; a bad clause named in one line."""
+    _disturbed_runs(tmp_path)
+
+    def runs(*args):
+        return subprocess.run([SPRINGFLOW, "runs", str(tmp_path), *args], capture_output=True,
+                              text=True, timeout=120)
+
+    js = runs("--where", "gamma == 0.1", "--sort=-max_rel_energy_error", "--format", "json")
+    assert js.returncode == 0, js.stderr
+    rows = json.loads(js.stdout)
+    assert [r["network"] for r in rows] == ["net1", "net2"]
+    assert all(r["gamma"] == 0.1 and r["disturbance"] == "uniform" for r in rows)
+    table = runs("--where", "gamma < 0.05", "--format", "table")
+    lines = table.stdout.splitlines()
+    assert lines[0].split()[:4] == ["scene", "network", "case", "gamma"] and len(lines) == 2
+    piped = runs()  # not a terminal: CSV
+    assert piped.stdout.splitlines()[0].startswith("scene,network,case,disturbance,gamma")
+    bad = runs("--where", "gamma = 1")
+    _one_line(bad, "--where 'gamma = 1': each clause is 'column op value'")
+    unknown = runs("--sort", "colour")
+    _one_line(unknown, "--sort 'colour': not a column")
