@@ -121,6 +121,9 @@ def _virial_panel(ax, cases):
         ax.plot(g, [v["extension"] for v in vi], "-", color=f"C{k}", lw=1.0)
         ax.plot(g, [v["boundary"] for v in vi], ":", color=f"C{k}", lw=1.0)
     ax.axhline(0.0, color="0.6", lw=0.6)
+    # symmetric log: the excess (about 0.01 to 0.2) and the large, cancelling A and B of
+    # the harmonic cases (a window shorter than the slowest modes) on one axis
+    ax.set_yscale("symlog", linthresh=0.01, linscale=0.5)
     ax.plot([], [], "o", color="0.3", ms=4, label="<K'>/<E_P - E_min> - 1")
     ax.plot([], [], "-", color="0.3", lw=1.0, label="A: mean bond extension")
     ax.plot([], [], ":", color="0.3", lw=1.0, label="B: boundary term [G]/(2T<E_P - E_min>)")
@@ -136,7 +139,9 @@ def _virial_panel(ax, cases):
                 "late window (K′: kinetic energy in the centre-of-mass frame), measured term "
                 "by term from the run's own files: points, the excess over 1; lines, the "
                 "mean-extension term A = ℓ0⟨Σ(Δℓ − Δℓ0)⟩/⟨Σ(Δℓ² − Δℓ0²)⟩; dotted, the "
-                "boundary term B = [G(t2) − G(t1)]/(2T⟨E_P − E_min⟩), G = Σ m r·v. The "
+                "boundary term B = [G(t2) − G(t1)]/(2T⟨E_P − E_min⟩), G = Σ m r·v. "
+                "Symmetric logarithmic axis (linear within ±0.01): at Γ ≤ 1e-4 A and B are "
+                "each large and cancel, the window being shorter than the slowest modes. The "
                 "identity's residual is in energy_ratio.json (virial_identity).")
 
 
