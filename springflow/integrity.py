@@ -64,7 +64,7 @@ def job_inputs(paths) -> dict[str, str]:
             m = find_manifest(p)[0]
         except CorruptFile:
             continue
-        out[str(m.resolve())] = sha256(m)
+        out[str(m.resolve())] = manifest_digest(m)
     _JOB_INPUTS.clear()
     _JOB_INPUTS.update(out)
     return dict(out)
@@ -162,30 +162,38 @@ def input_problems(manifest: Path, data: dict, root: Path | None = None) -> list
     inputs = data.get("inputs") or {}
     if not isinstance(inputs, dict):
         return [f"{manifest}: its inputs are malformed: not a manifest springflow wrote"]
-    st = Path(manifest).stat()
-    return list(_input_problems(str(manifest), st.st_mtime_ns, st.st_size,
-                                json.dumps(inputs, sort_keys=True),
-                                None if root is None else str(Path(root).resolve())))
+    m = Path(manifest)
+    redo = f"delete {m.parent / Path(m.name).stem} and rerun the workflow"
+    out = []
+    for rel, digest in sorted(inputs.items()):
+        p = Path(os.path.normpath(m.parent / str(rel)))
+        if root is not None and not inside(p, root):
+            out.append(f"{m}: its input {rel!r} points outside the tree {root}: refused")
+        elif not p.is_file():
+            out.append(f"{m}: its job was made from {p}, which is missing: {redo}")
+        elif manifest_digest(p) != digest:
+            out.append(f"{m}: its job was made from {p} as it was then, and that input has "
+                       "changed since (remade, or these files were copied from a tree made "
+                       f"with another config, relaxation or input): {redo}")
+    return out
+
+
+def inside(path: str | os.PathLike, root: str | os.PathLike) -> bool:
+    """``path`` (symbolic links and ``..`` resolved) lies in ``root``."""
+    r = Path(path).resolve()
+    return Path(root).resolve() in (r, *r.parents)
+
+
+def manifest_digest(path: str | os.PathLike) -> str:
+    """The SHA-256 of a manifest, computed once per version of the file (a product's runs
+    share their input manifests)."""
+    st = Path(path).stat()
+    return _digest(str(Path(path).resolve()), st.st_mtime_ns, st.st_size)
 
 
 @functools.lru_cache(maxsize=1024)
-def _input_problems(manifest: str, mtime_ns: int, size: int, inputs: str,
-                    root: str | None) -> tuple[str, ...]:
-    m = Path(manifest)
-    out = []
-    for rel, digest in sorted(json.loads(inputs).items()):
-        p = Path(os.path.normpath(m.parent / str(rel)))
-        if root is not None and Path(root) not in (p.resolve(), *p.resolve().parents):
-            out.append(f"{m}: its input {rel!r} points outside the tree {root}: refused")
-        elif not p.is_file():
-            out.append(f"{m}: its job was made from {p}, which is missing: delete "
-                       f"{m.parent / Path(m.name).stem} and rerun the workflow")
-        elif sha256(p) != digest:
-            out.append(f"{m}: its job was made from {p} as it was then, and that input has "
-                       "changed since (remade, or these files were copied from a tree made "
-                       "with another config, relaxation or input): delete "
-                       f"{m.parent / Path(m.name).stem} and rerun the workflow")
-    return tuple(out)
+def _digest(path: str, mtime_ns: int, size: int) -> str:
+    return sha256(path)
 
 
 def checked(path: str | os.PathLike, config: dict | None = None) -> Path:

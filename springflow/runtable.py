@@ -192,10 +192,9 @@ def main(argv: list[str] | None = None) -> int:
         key = args.sort.lstrip("-")
         if key not in COLUMNS:
             raise UserError(f"--sort {args.sort!r}: not a column ({', '.join(COLUMNS)})")
-        rows.sort(key=lambda r: (r.get(key) is None, r.get(key) if r.get(key) is not None
-                                 else 0), reverse=args.sort.startswith("-"))
-        if args.sort.startswith("-"):  # missing values last either way
-            rows.sort(key=lambda r: r.get(key) is None)
+        have = sorted((r for r in rows if r.get(key) is not None), key=lambda r: r[key],
+                      reverse=args.sort.startswith("-"))
+        rows = have + [r for r in rows if r.get(key) is None]  # missing values last
     if args.csv:
         write_csv(rows, args.csv)
         print(f"wrote {len(rows)} runs to {args.csv}")

@@ -22,7 +22,7 @@ import sys
 from pathlib import Path
 
 from .cli import tool
-from .integrity import SUFFIX, check_bytes, input_problems, read_manifest, stage_of
+from .integrity import SUFFIX, check_bytes, input_problems, inside, read_manifest, stage_of
 from .io import CorruptFile
 
 NOT_RECORDS = ("benchmarks", "configs")
@@ -41,11 +41,6 @@ def _entry_problem(m: Path, rel, entry, root: Path) -> str | None:
         return (f"{m}: entry {rel!r} points outside the tree {root}: refused (a manifest "
                 "vouches only for files of its own tree)")
     return None
-
-
-def inside(path: Path, root: Path) -> bool:
-    """``path`` (symbolic links and ``..`` resolved) lies in ``root``."""
-    return Path(root).resolve() in (Path(path).resolve(), *Path(path).resolve().parents)
 
 
 def _identity_problem(m: Path, data: dict) -> str | None:

@@ -63,17 +63,24 @@ def _period_range(p, c):
         f"{far['gamma']:g} (uncertainty: its spectral resolution P^2/T); {crumpled_flags(p, t)}")
 
 
+def _network_medians(p, pred, value) -> dict:
+    """{network: median of ``value(row)`` over its uncrumpled spectra passing ``pred``}
+    (the spectra the crumpling product flags as crumpled left out)."""
+    per = {}
+    for r in get(p, PRODUCT)["table"]:
+        if pred(r) and not crumpled(p, r["name"], r["gamma"]):
+            per.setdefault(r["name"], []).append(value(r))
+    return {n: float(np.median(v)) for n, v in per.items()}
+
+
 def _period_median(p, c):
     """The primary: the period of omega_M as a median over the networks (each network's
-    median over its Gammas in the paper's range, spectra the crumpling product flags as
-    crumpled left out), its uncertainty a bootstrap over the networks."""
-    t = [r for r in _in_range(p) if not crumpled(p, r["name"], r["gamma"])]
-    if not t:
+    median over its uncrumpled spectra with Gamma in the paper's range), its uncertainty a
+    bootstrap over the networks."""
+    med = _network_medians(p, lambda r: GAMMA_LOW <= r["gamma"] <= GAMMA_HIGH,
+                           lambda r: r["period_M"])
+    if not med:
         return None, None, "no uncrumpled spectra in the paper's Gamma range"
-    per = {}
-    for r in t:
-        per.setdefault(r["name"], []).append(r["period_M"])
-    med = {n: float(np.median(v)) for n, v in per.items()}
     v = np.array(list(med.values()))
     rng = np.random.default_rng(SEED)
     boot = np.median(v[rng.integers(0, len(v), (BOOTSTRAP, len(v)))], axis=1) \
@@ -92,11 +99,8 @@ WEIGHT_EDGE = "0.99"
 def _edge_periods(p, pred, key=WEIGHT_EDGE) -> dict:
     """{network: median over its uncrumpled spectra passing ``pred`` of 2 pi over the
     frequency under which ``key`` of the spectral weight lies}."""
-    per = {}
-    for r in get(p, PRODUCT)["table"]:
-        if "omega_weight_edge" in r and pred(r) and not crumpled(p, r["name"], r["gamma"]):
-            per.setdefault(r["name"], []).append(2 * np.pi / r["omega_weight_edge"][key])
-    return {n: float(np.median(v)) for n, v in per.items()}
+    return _network_medians(p, lambda r: "omega_weight_edge" in r and pred(r),
+                            lambda r: 2 * np.pi / r["omega_weight_edge"][key])
 
 
 def _edge_readings(p, c, pred, what: str) -> list:
