@@ -317,7 +317,7 @@ def test_completion_time_is_measured_from_the_floor_and_stable_under_thinning():
 
 
 def test_spectra_claims_flag_crumpled_gammas_from_the_crumpling_runs():
-    from springflow.report.claims.spectra_support import boot_ratio, crumpled
+    from springflow.products.tables.spectra_support import boot_ratio, crumpled
 
     p = {"crumpling": {"collapse": [
         {"name": "regular_p7_q0", "gamma": 0.14, "fraction_collapsed": 1.0},

@@ -1,4 +1,7 @@
 
+import math
+from pathlib import Path
+
 import pytest
 
 from springflow.report import CLAIMS, Tolerance, verdict
@@ -101,10 +104,12 @@ def test_every_claim_is_one_complete_record():
         assert c.unit and c.section and c.claim, c.id
         assert c.product in PRODUCTS, c.id
         assert set(c.depends_on) <= set(ids) - {c.id}, c.id
-        assert callable(c.kind) or c.kind in ("physics", "identity", "convergence", "bound"), \
-            c.id
-        if c.network is not None:
-            assert c.network_name == networks.canonical_name(networks.normalize(c.network))
+        assert c.kind in ("physics", "identity", "convergence", "bound"), c.id
+        for sel in (*c.primaries, *c.readings, *filter(None, [c.identity_when])):
+            assert sel.observable and (sel.product or c.product) in PRODUCTS, c.id
+            if sel.network is not None:
+                assert networks.canonical_name(networks.normalize(sel.network)) == \
+                    sel.describe()["network"], c.id
 
 
 def test_claims_read_their_paper_values_from_their_products():
@@ -252,3 +257,114 @@ def test_the_out_of_plane_claim_says_the_shape_is_path_dependent():
     setups = {r["definition"].split(" ")[0]: r["setup"] for r in c["readings"][1:]}
     assert setups == {"sd": "paper", "cg": "sensitivity"}
     assert c["verdict"] == "disagrees"  # 0.1724 outside 0.10 +- 30%
+
+
+def test_claims_are_data_with_no_measuring_code():
+    """A claim is a record of selectors into the products' table: no module of
+    report/claims reads a product (no function takes products or a product's JSON),
+    or imports numpy or scipy; the numbers are the products' own."""
+    import ast
+
+    import springflow.report.claims as pkg
+
+    for path in Path(pkg.__file__).parent.glob("*.py"):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import | ast.ImportFrom):
+                names = [a.name for a in node.names] + [getattr(node, "module", "") or ""]
+                assert not any(n.split(".")[0] in ("numpy", "scipy") for n in names), path
+            if isinstance(node, ast.FunctionDef):
+                args = {a.arg for a in node.args.args}
+                assert not args & {"p", "products", "data", "claim", "c"}, (path, node.name)
+
+
+def _table_case():
+    """A synthetic products tree: one energy_ratio case, the same reading under two
+    claims' selectors."""
+    case = {"name": "regular_p7_q3", "network": {"kind": "regular", "p": 7, "q": 3},
+            "gamma": 0.01, "V": 792, "stress_free": True, "max_strain": 0.0,
+            "late_ratio": 1.02, "late_ratio_err": 0.001, "late_ratio_raw": 1.02,
+            "predicted_equipartition": 794 / 790, "predicted_from_rigid_body": 1.0,
+            "paper_prediction": 792 / 790}
+    return {"energy_ratio": {"cases": [case], "strain_law": []}}
+
+
+def test_a_claim_selects_its_reading_from_the_products_table(monkeypatch):
+    """The primary is the table's row, value and uncertainty unchanged; a reading with its
+    own reference is judged against that reference; a selector that finds no row leaves
+    the claim not measured, naming why; the whole table is published in the report."""
+    import dataclasses
+
+    import springflow.report as report
+    from springflow.products.tables import table
+    from springflow.report.base import select
+
+    products = _table_case()
+    rows = table(products)
+    late = next(r for r in rows if r["statistic"] == "late")
+    assert (late["value"], late["uncertainty"]) == (1.02, 0.001)
+    assert late["network"] == "regular_p7_q3" and late["case"]["gamma"] == 0.01
+    rep = report.build_report({}, products)
+    row = next(c for c in rep["claims"] if c["id"] == "ek_ep_regular")
+    assert (row["measured_value"], row["uncertainty"]) == (1.02, 0.001)
+    eq = next(r for r in row["readings"] if r["definition"].startswith("same runs, against "
+                                                                       "the equipartition"))
+    assert eq["reference_value"] == pytest.approx(794 / 790)
+    assert eq["reference_is"] == "equipartition, protocol"
+    assert rep["readings"] == rows
+    base = next(c for c in report.CLAIMS if c.id == "ek_ep_regular")
+    monkeypatch.setattr(report, "CLAIMS", [dataclasses.replace(
+        base, primary=select("late_ratio", "late", gamma=0.5))])
+    lost = report.build_report({}, products)["claims"][0]
+    assert lost["verdict"] == "not measured"
+    assert "no reading in the products' tables" in lost["how"]
+
+
+def test_every_table_row_is_complete(root):
+    """Every row of the shipped reference's table names its observable, statistic and
+    setup, carries a finite value or None, and a reference where it has one with a band
+    the verdict rule reads."""
+    from springflow.products.tables import table
+    from springflow.report.base import Tolerance
+    from springflow.report.rebuild import checked_products
+
+    rows = table(checked_products(root / "reference/paper-fidelity/products"))
+    assert rows and not [r for r in rows if r["observable"] == "error"]
+    for r in rows:
+        assert r["observable"] and r["statistic"] and r["how"], r
+        assert r["setup"] in ("paper", "sensitivity"), r
+        assert r["value"] is None or math.isfinite(r["value"]), r
+        if r["reference"] is not None:
+            Tolerance(*r["reference"]["tolerance"]).band(r["reference"]["value"])
+
+
+def test_gamma_c_ratio_reads_its_window_dependence():
+    """The half-collapsed Gamma_c ratio with each run's window cut to a fraction of itself
+    is a sensitivity reading of gamma_c_ratio, one per fraction, from the product's own
+    window-cut Gamma_c."""
+    from springflow.report import build_report
+
+    gc = {"regular": {"gamma_c": 0.12, "by_window_fraction": {"0.25": 0.14, "0.5": 0.13,
+                                                              "1": 0.12}},
+          "amorphous": {"gamma_c": 0.1, "by_window_fraction": {"0.25": 0.125, "0.5": 0.11,
+                                                               "1": 0.1}}}
+    rep = build_report({}, {"crumpling": {"collapse": [], "gamma_c": gc}})
+    c = next(c for c in rep["claims"] if c["id"] == "gamma_c_ratio")
+    assert c["measured_value"] == pytest.approx(1.2)  # no divergence fit: half collapsed
+    windows = {r["definition"].split(" of each")[0][-4:]: r for r in c["readings"]
+               if "of each run's window" in r["definition"]}
+    assert set(windows) == {"0.25", " 0.5"}
+    assert windows["0.25"]["measured_value"] == pytest.approx(0.14 / 0.125)
+    assert windows[" 0.5"]["measured_value"] == pytest.approx(0.13 / 0.11)
+    assert all(r["setup"] == "sensitivity" for r in windows.values())
+
+
+def test_the_tables_bands_on_predictions_are_the_claims_own():
+    """A table row judged against a prediction carries its claim's band from the paper's
+    words (the late ratio's predictions 'approaches unity', tau_c's max/min ratio 'almost
+    unaffected'), so a reading and its claim never judge one number by two bands."""
+    from springflow.products.tables import crumpling, energy_ratio
+    from springflow.report.bands import band
+
+    assert energy_ratio.RATIO_BAND == band("approaches unity").value
+    assert crumpling.SIZE_RATIO_BAND == band("almost unaffected").value

@@ -12,6 +12,8 @@ A product is a module of :mod:`springflow.products` with
   grouped as in ``inputs``), numbers out, no files. Keys starting with ``_`` hold what
   only the figure needs and are not written to the JSON;
 - ``plot(result) -> Figure``;
+- optionally ``readings(data, products) -> [row]``: its table of readings, from its JSON
+  alone (:mod:`springflow.products.tables`), the numbers the report's claims select;
 - its definitions and the paper's values as data (``PAPER``, ``DEFINITION``).
 """
 

@@ -9,6 +9,7 @@ from ..defaults import DEFAULTS, DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
 from .base import need_scenes, prestress_comparison
 from .page import label, prestress, table
+from .tables.crumpling import readings  # noqa: F401  (its table of readings)
 
 NAME = "crumpling"
 CATEGORY = "Dynamics"
@@ -171,7 +172,7 @@ def measure(records: dict, options: dict) -> dict:
                              options.get("plateau", _C["plateau"]),
                              bonds.get(run["network"]["name"]))
                 for run in runs]
-    readings = []
+    gc_rows = []
     keys = list(collapse[0]["tau_c_by_reading"]) if collapse else []
     groups = [("name", n, [c for c in collapse if c["name"] == n])
               for n in dict.fromkeys(c["name"] for c in collapse)]
@@ -184,9 +185,9 @@ def measure(records: dict, options: dict) -> dict:
                                       options.get("min_replicas", _C["min_replicas_interval"]),
                                       options.get("bootstrap", _C["bootstrap"]))
             for reading, r in res.items():
-                readings.append({key_name: value, "reading": reading, "threshold": thr,
-                                 "window": windows[0] if len(windows) == 1 else windows,
-                                 **r})
+                gc_rows.append({key_name: value, "reading": reading, "threshold": thr,
+                                "window": windows[0] if len(windows) == 1 else windows,
+                                **r})
     series = [(run, *run.rg2_over_R2()) for run in runs
               if run["network"]["name"] == options["series_network"]]
     gamma_c = {}
@@ -208,7 +209,7 @@ def measure(records: dict, options: dict) -> dict:
     return {"dt_equivalence": dt_eq, "product": NAME, "threshold": threshold, "collapse": collapse,
             "gamma_c": gamma_c, "definition": definition(threshold),
             "gamma_c_family_ratio": ratio,
-            "gamma_c_readings": readings, "readings_note": READINGS_NOTE,
+            "gamma_c_readings": gc_rows, "readings_note": READINGS_NOTE,
             "prestress": {v: prestress_comparison(collapse, v)
                           for v in ("fraction_collapsed", "median_tau_c")},
             "snapshot_times": [t for t, _ in snapshots], "paper": PAPER,

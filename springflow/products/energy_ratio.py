@@ -35,6 +35,7 @@ from .energy_ratio_hypotheses import (
     summarize,
 )
 from .page import label, prestress, table
+from .tables.energy_ratio import readings  # noqa: F401  (its table of readings)
 
 NAME = "energy_ratio"
 CATEGORY = "Dynamics"

@@ -19,6 +19,7 @@ from ..defaults import STRESS_FREE_STRAIN
 from ..mesh.topology import coordination
 from ..records import net_spec
 from .page import label, table
+from .tables.shapes import readings  # noqa: F401  (its table of readings)
 
 NAME = "shapes"
 CATEGORY = "Geometry"

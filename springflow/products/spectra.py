@@ -11,6 +11,7 @@ from ..defaults import SPECTRA_DOMINANT, section
 from ..records import net_spec, network_of, provenance
 from .base import need_scenes, prestress_comparison
 from .page import label, prestress, table
+from .tables.spectra import readings  # noqa: F401  (its table of readings)
 
 NAME = "spectra"
 CATEGORY = "Dynamics"

@@ -10,6 +10,7 @@ from .. import disturbances, layout
 from ..records import net_spec, provenance
 from .base import need_scenes, prestress_comparison
 from .page import label, prestress, table
+from .tables.speeds import readings  # noqa: F401  (its table of readings)
 
 NAME = "speeds"
 CATEGORY = "Dynamics"

@@ -28,6 +28,7 @@ def measure(records: dict, options: dict) -> dict:
 
 
 plot = speeds.plot
+readings = speeds.readings
 REPLICA_ROWS = speeds.REPLICA_ROWS
 
 

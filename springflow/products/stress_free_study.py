@@ -10,6 +10,7 @@ from ..defaults import FOLDED_RG_OVER_R, N7_BINS, STRESS_FREE_STRAIN
 from ..records import net_spec
 from ..search import METHODS
 from .page import table
+from .tables.stress_free_study import readings  # noqa: F401  (its table of readings)
 
 NAME = "stress_free_study"
 CATEGORY = "Geometry"

@@ -9,6 +9,7 @@ from ..analysis.precision import fit_slope
 from ..defaults import section
 from ..records import net_spec
 from .page import fmt
+from .tables.work_precision import readings  # noqa: F401  (its table of readings)
 
 NAME = "work_precision"
 CATEGORY = "Numerics"

@@ -80,23 +80,65 @@ def check_options(name: str, path: str, config: dict) -> None:
                           "(another config) or copied from elsewhere; delete it and rerun")
 
 
+def _primary(c: Claim, table: list[dict]) -> dict | None:
+    """The table row the claim's primary selects: the first row of the first selector
+    that finds one."""
+    for sel in c.primaries:
+        if (r := next((r for r in table if sel.matches(r, c.product)), None)) is not None:
+            return r
+    return None
+
+
+def _further(c: Claim, table: list[dict], primary: dict | None) -> list[Reading]:
+    """The readings the claim's selectors find beside its primary, each row once, against
+    its own reference where it carries one, else the claim's paper value and band."""
+    out, seen = [], {id(primary)}
+    for sel in c.readings:
+        for r in table:
+            if id(r) in seen or not sel.matches(r, c.product):
+                continue
+            seen.add(id(r))
+            ref = r.get("reference")
+            tol = c.tolerance if ref is None else Tolerance(*ref["tolerance"])
+            out.append(Reading(r["how"], r["value"], r["uncertainty"],
+                               c.paper_value if ref is None else ref["value"], tol,
+                               r.get("unit") or c.unit,
+                               "paper" if ref is None else ref["is"], r["lower_bound"],
+                               sel.setup or r["setup"]))
+    return out
+
+
+def _missing(c: Claim, table: list[dict]) -> str:
+    errors = [r["how"] for r in table if r["observable"] == "error"
+              and r["product"] in {s.product or c.product for s in c.primaries}]
+    return "no reading in the products' tables" + (f" ({'; '.join(errors)})" if errors else "")
+
+
+def _kind(c: Claim, table: list[dict]) -> str:
+    if c.identity_when is not None:
+        r = next((r for r in table if c.identity_when.matches(r, c.product)), None)
+        if r is not None and r["value"]:
+            return "identity"
+    return c.kind
+
+
 def build_report(product_jsons: dict[str, str], products: dict | None = None,
                  figures: str = "../figures", configfiles: tuple[str, ...] = ()) -> dict:
     """Evaluate every claim against the product JSONs {product name: path} (``products``:
-    the same, already read). ``figures``: where the report's figure links point (relative
-    to the report); ``configfiles``: the ``--configfile`` files of the run, written into
-    every claim's command."""
+    the same, already read): each claim's selectors pick its readings from the products'
+    table (:func:`springflow.products.tables.table`). ``figures``: where the report's
+    figure links point (relative to the report); ``configfiles``: the ``--configfile``
+    files of the run, written into every claim's command."""
+    from ..products.tables import table as readings_table
+
     if products is None:
         products = _load(product_jsons)
+    table = readings_table(products)
     claims = []
     for c in CLAIMS:
-        flags: dict = {}
-        try:
-            m, u, how, *rest = c.measure(products, c)
-            flags = rest[0] if rest else {}
-        except (KeyError, IndexError, TypeError, ValueError) as exc:
-            m, u, how = None, None, f"not available ({type(exc).__name__}: {exc})"
-        lower = bool(flags.get("lower_bound"))
+        prim = _primary(c, table)
+        m, u, how, lower = (None, None, _missing(c, table), False) if prim is None else (
+            prim["value"], prim["uncertainty"], prim["how"], prim["lower_bound"])
         v, reason = verdict(m, c.paper_value, c.tolerance, u, lower)
         if c.not_comparable:
             v, reason = "not comparable", c.not_comparable
@@ -105,23 +147,11 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
                                          lower_bound=lower, setup="paper"))]
         if c.not_comparable:
             readings[0].update(verdict=v, reason=reason)
-        if c.readings is not None:
-            try:
-                readings += [_reading_row(r) for r in c.readings(products, c)]
-            except (KeyError, IndexError, TypeError, ValueError) as exc:
-                readings.append({"definition": "further readings", "measured_value": None,
-                                 "uncertainty": None, "unit": c.unit,
-                                 "reference_value": None, "reference_is": "",
-                                 "tolerance": "", "verdict": "not measured",
-                                 "reason": f"{type(exc).__name__}: {exc}"})
-        try:
-            kind = c.kind(products, c) if callable(c.kind) else c.kind
-        except (KeyError, IndexError, TypeError, ValueError):
-            kind = "physics"
-        claims.append({"id": c.id, "section": c.section, "claim": c.claim, "kind": kind,
+        readings += [_reading_row(r) for r in _further(c, table, prim)]
+        claims.append({"id": c.id, "section": c.section, "claim": c.claim,
+                       "kind": _kind(c, table),
                        "paper_value": c.paper_value,
-                       "measured_value": None if m is None or not math.isfinite(m) else m,
-                       "uncertainty": None if u is None or not math.isfinite(u) else u,
+                       "measured_value": m, "uncertainty": u,
                        "no_uncertainty": c.exact or None,
                        "theorem": c.theorem or None,
                        "words": c.words or None,
@@ -131,6 +161,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
                        "unit": c.unit, "product": c.product, "how": how,
+                       "selects": {"primary": [s.describe() for s in c.primaries],
+                                   "readings": [s.describe() for s in c.readings]},
                        "quote": c.quote, "statistic": c.statistic,
                        "depends_on": list(c.depends_on),
                        "note": c.note,
@@ -167,7 +199,7 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
             "figures": figures,
             "changed_from_previous_primary": changed,
             "reconciliation": reconciliation(claims),
-            "products": product_jsons, "replicas": replicas}
+            "products": product_jsons, "replicas": replicas, "readings": table}
 
 
 def reconciliation(claims: list[dict]) -> list[dict]:

@@ -1,16 +1,16 @@
 """What a claim is: its record, its readings, its tolerance and the verdict rule.
 
-A claim is one record (:class:`Claim`): the paper's words and section, the paper's value,
-its unit and tolerance, its kind, the claims it depends on, the product and the network it
-reads, how its primary reading is measured and its further readings. The claims
-themselves are data in :mod:`.claims`, one module per section of the paper.
+A claim is one declarative record (:class:`Claim`): the paper's words and section, the
+paper's value, its unit and band, its kind, the claims it depends on, and selectors
+(:class:`Select`) into the products' table of readings for its primary and further
+readings. The claims are data in :mod:`.claims`, one module per section of the paper; the
+measurements are the products' (:mod:`springflow.products.tables`).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 VERDICTS = ("agrees", "disagrees", "inconclusive", "not measured", "not comparable")
 
@@ -130,17 +130,81 @@ def human_reason(m: float, p: float, tol: Tolerance, iv: tuple[float, float],
     return f"measured {m:.4g}, paper {p:.4g}: outside the band {text} ({where})"
 
 
-Measure = Callable[["dict", "Claim"], tuple[float | None, float | None, str]]
+@dataclass(frozen=True)
+class Select:
+    """A selector into the products' table of readings (:mod:`springflow.products.tables`):
+    the rows of ``product`` (default: the claim's) with this ``observable``, ``statistic``
+    (None: any; a trailing ``*``: any with that prefix), ``network`` (a spec: its
+    canonical name; None: any) and case keys (``gamma`` matched to
+    :data:`GAMMA_RTOL`, others exactly; ``below``: strictly below). ``setup``
+    ``"sensitivity"`` marks the selected readings as such whatever their row says (rows
+    of other networks than the claim's, say)."""
+
+    observable: str
+    statistic: str | None = None
+    network: dict | None = None
+    product: str | None = None
+    case: tuple = ()
+    below: tuple = ()
+    setup: str | None = None
+
+    def matches(self, r: dict, product: str) -> bool:
+        """Whether table row ``r`` is selected (``product``: the claim's)."""
+        if r.get("product") != (self.product or product) or r["observable"] != self.observable:
+            return False
+        st = self.statistic
+        if st is not None and not (r["statistic"].startswith(st[:-1]) if st.endswith("*")
+                                   else r["statistic"] == st):
+            return False
+        if self.network is not None and r["network"] != network_name(self.network):
+            return False
+        case = r.get("case") or {}
+        for k, v in self.case:
+            have = case.get(k)
+            if have is None or not (same_gamma(have, v) if _number(v) else have == v):
+                return False
+        return all(case.get(k) is not None and case[k] < v and not same_gamma(case[k], v)
+                   for k, v in self.below)
+
+    def describe(self) -> dict:
+        """The selector as data (the report's JSON)."""
+        return {k: v for k, v in (("product", self.product), ("observable", self.observable),
+                                  ("statistic", self.statistic),
+                                  ("network", None if self.network is None
+                                   else network_name(self.network)),
+                                  ("case", dict(self.case) or None),
+                                  ("below", dict(self.below) or None),
+                                  ("setup", self.setup)) if v is not None}
+
+
+def select(observable: str, statistic: str | None = None, *, network: dict | None = None,
+           product: str | None = None, setup: str | None = None, below: dict | None = None,
+           **case) -> Select:
+    """A :class:`Select`, its case keys as keyword arguments (``gamma=0.13``)."""
+    return Select(observable, statistic, network, product, tuple(sorted(case.items())),
+                  tuple(sorted((below or {}).items())), setup)
+
+
+def _number(v) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+def network_name(spec: dict) -> str:
+    """The canonical name of a network spec (``regular_p7_q0``)."""
+    from ..networks import canonical_name
+
+    return canonical_name(spec)
 
 
 @dataclass(frozen=True)
 class Claim:
-    """One quantitative claim of the paper, as one record.
+    """One quantitative claim of the paper, as one declarative record.
 
-    ``measure(products, claim)`` gives the primary reading (measured, uncertainty, how)
-    against ``paper_value``; ``readings(products, claim)`` the further readings. Both read
-    the claim's own fields (``network``, ``params``, ``paper_value``), so each fact is
-    stated once, here.
+    ``primary`` selects the row of the products' table of readings the claim is judged on
+    (a tuple: the first selector that finds a row, for products made before a reading
+    existed), ``readings`` the further rows shown beside it; each compared with
+    ``paper_value`` and ``tolerance`` unless its row carries its own reference. No
+    measuring code: the numbers are the products' (:mod:`springflow.products.tables`).
     """
 
     id: str
@@ -151,24 +215,22 @@ class Claim:
     """The unit of the paper value and the measurement (l0, tau0 = sqrt(m/k0), v0)."""
     tolerance: Tolerance
     product: str
-    measure: Measure
+    primary: Select | tuple[Select, ...]
     note: str = ""
-    readings: Callable[[dict, Claim], list[Reading]] | None = None
-    """More readings of the claim beside the primary one (``measure`` against
-    ``paper_value``): other definitions of the quantity, or the same measurement against
-    another prediction (e.g. the equipartition value for the run's protocol)."""
+    readings: tuple[Select, ...] = ()
+    """More readings of the claim beside the primary one: other definitions of the
+    quantity, or the same measurement against another prediction (e.g. the equipartition
+    value for the run's protocol)."""
     not_comparable: str = ""
     """Why the paper's value cannot be compared with any measurement (verdict
     ``not comparable``); its readings still compare what can be."""
-    kind: str | Callable[[dict, Claim], str] = "physics"
-    """``identity`` for a claim that holds by construction (V = 10T + 2, f = 0, the
-    curvature of a stress-free network); ``convergence`` for a value a stop criterion or
-    tolerance of the workflow fixes; ``physics`` otherwise; or a function of the products
-    that decides."""
-    network: dict | None = None
-    """The spec of the network the claim is about (its name: :attr:`network_name`)."""
-    params: dict = field(default_factory=dict)
-    """The claim's own parameters (e.g. ``gamma``), read by its measure and readings."""
+    kind: str = "physics"
+    """``identity`` for a claim that holds by construction (V = 10T + 2, f = 0);
+    ``convergence`` for a value a stop criterion or tolerance of the workflow fixes;
+    ``bound`` for one a theorem guarantees; ``physics`` otherwise."""
+    identity_when: Select | None = None
+    """A row whose nonzero value makes the claim an ``identity`` (the curvature of a
+    network that relaxed stress-free, fixed by its equilateral triangles)."""
     quote: str = ""
     """The paper's sentence, verbatim (filled by the verdicts work)."""
     statistic: str = ""
@@ -187,11 +249,14 @@ class Claim:
     was the primary before (the report lists the claims whose verdict that changed)."""
 
     @property
-    def network_name(self) -> str | None:
-        """The canonical name of :attr:`network` (``regular_p7_q0``)."""
-        from ..networks import canonical_name
+    def primaries(self) -> tuple[Select, ...]:
+        return self.primary if isinstance(self.primary, tuple) else (self.primary,)
 
-        return None if self.network is None else canonical_name(self.network)
+    @property
+    def network_name(self) -> str | None:
+        """The canonical name of the network the primary selects (None: several)."""
+        net = self.primaries[0].network
+        return None if net is None else network_name(net)
 
 
 KINDS = ("physics", "identity", "convergence", "bound")
@@ -230,13 +295,6 @@ def paper(product: str, *keys: str) -> float:
     for k in keys:
         value = value[k]
     return float(value)
-
-
-def get(products: dict, name: str) -> dict:
-    """A product's JSON; KeyError (the claim is not measured) when it is absent."""
-    if name not in products:
-        raise KeyError(name)
-    return products[name]
 
 
 @dataclass(frozen=True)

@@ -125,7 +125,7 @@ def differences(ref: Path) -> list[str]:
             keys = sorted(k for k in set(c) | set(old[c["id"]])
                           if c.get(k) != old[c["id"]].get(k))
             out.append(f"claim {c['id']}: {', '.join(keys)} differ")
-    for k in ("counts", "counts_by_kind", "reconciliation"):
+    for k in ("counts", "counts_by_kind", "reconciliation", "readings"):
         if have.get(k) != want.get(k):
             out.append(f"the report's {k} differ")
     return out

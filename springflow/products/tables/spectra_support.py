@@ -1,4 +1,4 @@
-"""What the spectra claims need beside their readings: the spectral resolution, a bootstrap
+"""What the spectra readings need beside the table: the spectral resolution, a bootstrap
 over networks for ratios, and which spectra ran at a Gamma where the network crumples."""
 
 from __future__ import annotations
