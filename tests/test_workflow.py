@@ -329,6 +329,25 @@ def equivalence(rec: dict) -> str:
         else "inconclusive"
 
 
+def test_every_verdict_of_the_rebuilt_reference_follows_from_its_numbers(root):
+    """The shipped reference's report (rebuilt from its products): each claim's and each
+    reading's verdict is the equivalence rule on its recorded band and interval alone, and
+    every claim's primary is the row its selector picks from the published table."""
+    from springflow.reference import REFERENCE_DIR
+
+    rep = json.loads((root / REFERENCE_DIR / "reproduction.json").read_text())
+    assert len(rep["claims"]) == len(CLAIMS) and rep["readings"]
+    for c in rep["claims"]:
+        if c["verdict"] not in ("not comparable", "not measured"):
+            assert equivalence(c) == c["verdict"], c["id"]
+        for r in c["readings"]:
+            if r["verdict"] in ("agrees", "disagrees", "inconclusive"):
+                assert equivalence(r) == r["verdict"], (c["id"], r["definition"])
+        if c["measured_value"] is not None:
+            assert any(row["how"] == c["how"] and row["value"] == c["measured_value"]
+                       for row in rep["readings"]), c["id"]
+
+
 def test_every_verdict_follows_from_its_numbers(small_run):
     rep = json.loads((small_run / "results/report/reproduction.json").read_text())
     assert len(rep["claims"]) == len(CLAIMS)
