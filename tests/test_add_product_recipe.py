@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -114,10 +115,7 @@ def _walk_recipe(project: Path) -> None:
 def _run(project: Path, work: Path, *args, config=CONFIG):
     (work / "config.yaml").write_text(yaml.safe_dump(config))
     env = {**os.environ, "PYTHONPATH": str(project)}
-    exe = Path(sys.executable).parent / "snakemake"
-    return subprocess.run([str(exe), "--snakefile", str(project / "Snakefile"), "--directory",
-                           str(work), "--cores", "2", *args], capture_output=True, text=True,
-                          env=env, cwd=work)
+    return snakemake(work, project, *args, env=env)
 
 
 def test_the_add_a_product_recipe_makes_a_toy_product(tmp_path, root):

@@ -1,12 +1,10 @@
 """The SLURM profile renders every job's submission resources (dry run, no cluster here)."""
 
 import re
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import yaml
+from conftest import snakemake
 
 from springflow.costs import nve_minutes as estimated_minutes
 from springflow.lammps.runner import mpi_launcher
@@ -25,10 +23,7 @@ def test_slurm_dry_run_renders_resources(tmp_path, root):
                             "energy_tolerance": 1e-3, "observables": {"energies": 1.0}}},
            "energy_ratio": {"series_scene": "s", "strain_scenes": ["s"]}}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    exe = Path(sys.executable).parent / "snakemake"
-    proc = subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
-                           str(tmp_path), "--profile", str(root / "profiles/slurm"), "-n"],
-                          capture_output=True, text=True)
+    proc = snakemake(tmp_path, root, "-n", profile=root / "profiles/slurm")
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout + proc.stderr
     nve = re.search(r"rule nve:.*?resources: ([^\n]+)", out, re.S)

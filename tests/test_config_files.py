@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import snakemake
 
 from springflow.configfiles import check_config_files, check_schema
 
@@ -82,10 +83,7 @@ def test_snakemake_prints_one_line_for_a_config_error(tmp_path, root):
     cfg = _config(root)
     cfg["shapes"]["networkz"] = cfg["shapes"].pop("networks")
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    exe = Path(sys.executable).parent / "snakemake"
-    proc = subprocess.run([str(exe), "-n", "--snakefile", str(root / "Snakefile"),
-                           "--directory", str(tmp_path), "--cores", "1"],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    proc = snakemake(tmp_path, root, "-n", cores=1, timeout=300)
     assert proc.returncode == 1
     err = [ln for ln in proc.stderr.splitlines() if "profile" not in ln]
     assert err == ["springflow config error: shapes.networkz: unknown key; did you mean "

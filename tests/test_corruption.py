@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
 
@@ -34,13 +35,6 @@ CFG = {
 }
 RUN = f"results/ratio/{NET}/gamma0.1/run.json"
 BUDGET_RUN = f"results/budget/{NET}/gamma0.1/run.json"
-
-
-def snakemake(work: Path, root: Path, *args: str):
-    exe = Path(sys.executable).parent / "snakemake"
-    return subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
-                           str(work), "--cores", "2", *args], capture_output=True, text=True,
-                          timeout=900, cwd=work)
 
 
 @pytest.fixture(scope="module")

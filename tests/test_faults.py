@@ -7,12 +7,12 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 import yaml
+from conftest import snakemake
 
 from springflow.dynamics import build_ensemble
 from springflow.io import write_json
@@ -35,15 +35,6 @@ CFG = {
 }
 RELAXED = "results/relaxed/regular_p2_q0"
 RUN = "results/ratio/regular_p2_q0/gamma0.1/run.json"
-
-
-def snakemake(work: Path, root: Path, *args: str, **kw):
-    exe = Path(sys.executable).parent / "snakemake"
-    cmd = [str(exe), "--snakefile", str(root / "Snakefile"), "--directory", str(work),
-           "--cores", "2", *args]
-    if kw.get("wait", True):
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
 def _trim(path: Path, n: int = 2) -> None:

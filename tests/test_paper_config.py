@@ -5,6 +5,7 @@ import re
 
 import pytest
 import yaml
+from conftest import snakemake
 from snakemake.utils import validate
 
 from springflow.config import check_config, merged_config
@@ -206,17 +207,12 @@ def test_a_reduced_paper_config_makes_the_paper_configs_new_fields(root, tmp_pat
     networks each, retirement on), on a few Gamma: the family ratio with networks of both
     families, its pairs and per-family intervals; retired replicas recorded and masked."""
     import json
-    import subprocess
     import sys
-    from pathlib import Path
 
     cfg = _reduced_paper_config(root)
     validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    exe = Path(sys.executable).parent / "snakemake"
-    proc = subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
-                           str(tmp_path), "--cores", "2", "results/figures/crumpling.json"],
-                          capture_output=True, text=True)
+    proc = snakemake(tmp_path, root, "results/figures/crumpling.json")
     assert proc.returncode == 0, proc.stderr[-3000:]
     out = json.loads((tmp_path / "results/figures/crumpling.json").read_text())
     fr = out["gamma_c_family_ratio"]

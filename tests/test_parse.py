@@ -1,12 +1,10 @@
 """Parsing a config builds nothing: a dry run on networks far too large to build is fast and
 leaves no file, and the dt checks of parse time use only the cheap bounds."""
 
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import yaml
+from conftest import snakemake
 
 from springflow.config import check_scene_dt
 from springflow.stability import DtRefused
@@ -31,9 +29,7 @@ HUGE = {
 
 def test_dry_run_builds_nothing(tmp_path, root):
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(HUGE))
-    exe = Path(sys.executable).parent / "snakemake"
-    proc = subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
-                           str(tmp_path), "-n", "--cores", "2"], capture_output=True, text=True)
+    proc = snakemake(tmp_path, root, "-n")
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout + proc.stderr
     assert "regular_p2000_q0" in out and "amorphous_n10000000_s1" in out

@@ -3,13 +3,12 @@
 import json
 import signal
 import subprocess
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from conftest import snakemake_cmd
 
 from springflow.dynamics import build_ensemble
 from springflow.lammps.datafile import write_data
@@ -85,14 +84,12 @@ CFG = {
 
 @pytest.mark.workflow
 def test_interrupted_workflow_finishes_identically(tmp_path, root):
-    exe = str(Path(sys.executable).parent / "snakemake")
     runs = {}
     for name in ("straight", "interrupted"):
         work = tmp_path / name
         work.mkdir()
         (work / "config.yaml").write_text(yaml.safe_dump(CFG))
-        cmd = [exe, "--snakefile", str(root / "Snakefile"), "--directory", str(work),
-               "--cores", "2"]
+        cmd = snakemake_cmd(work, root)
         if name == "interrupted":
             # SIGINT at its default in the child: a test run started in the background by a
             # non-interactive shell inherits SIGINT ignored, and Snakemake would never stop

@@ -10,13 +10,13 @@ import json
 import os
 import re
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from conftest import snakemake as run_snakemake
 
 from springflow import networks
 from springflow.compare import compare
@@ -56,15 +56,13 @@ def slurm_env():
 
 def snakemake(work: Path, root: Path, env: dict, *args: str, slurm: bool = True,
               wait: bool = True):
-    exe = Path(sys.executable).parent / "snakemake"
-    cmd = [str(exe), "--snakefile", str(root / "Snakefile"), "--directory", str(work)]
-    cmd += ["--profile", str(root / "profiles/slurm"), *LOCAL_FLAGS] if slurm else \
-        ["--cores", "2"]
-    cmd += list(args)
-    if not wait:
-        return subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, text=True)
-    return subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1200)
+    """The tests' Snakemake (conftest) on the cluster's profile (``slurm``) or local."""
+    if slurm:
+        return run_snakemake(work, root, *LOCAL_FLAGS, *args, env=env, wait=wait,
+                             stdout=subprocess.PIPE, timeout=1200,
+                             profile=root / "profiles/slurm")
+    return run_snakemake(work, root, *args, env=env, wait=wait, stdout=subprocess.PIPE,
+                         timeout=1200)
 
 
 def last_job_id(env) -> int:

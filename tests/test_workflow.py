@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import snakemake
 
 from springflow import networks
 from springflow.report import CLAIMS, Tolerance, verdict
@@ -29,13 +30,6 @@ def canon(name: str) -> str:
 SHAPES_KEYS = {"network", "V", "E", "F", "max_strain", "residual_energy", "out_of_plane_max",
                "out_of_plane_mean", "disclination_curvature", "total_curvature", "stress_free",
                "minimizer", "iterations", "minimized_data"}
-
-
-def snakemake(workdir: Path, root: Path, *args: str) -> subprocess.CompletedProcess:
-    exe = Path(sys.executable).parent / "snakemake"
-    return subprocess.run([str(exe), "--snakefile", str(root / "Snakefile"), "--directory",
-                           str(workdir), "--cores", "2", *args],
-                          capture_output=True, text=True)
 
 
 @pytest.fixture(scope="module")
