@@ -1,4 +1,5 @@
 
+import json
 import math
 from pathlib import Path
 
@@ -368,3 +369,34 @@ def test_the_tables_bands_on_predictions_are_the_claims_own():
 
     assert energy_ratio.RATIO_BAND == band("approaches unity").value
     assert crumpling.SIZE_RATIO_BAND == band("almost unaffected").value
+
+
+def test_the_summary_figure_places_each_measurement_on_its_band():
+    """band_position maps a band's edges to -1 and +1 (a log band in log space, a one-sided
+    band's open side beyond its edge, an exact band's misses beyond the axis), so a marker
+    inside the grey span is inside the band; the shipped reference's summary figure passes
+    the figure review."""
+    from springflow.plotting.claims import CLIP, band_position
+
+    assert band_position(1.1, [1.1, 1.3], "abs", 1.2) == pytest.approx(-1)
+    assert band_position(1.3, [1.1, 1.3], "abs", 1.2) == pytest.approx(1)
+    assert band_position(1.2, [1.1, 1.3], "abs", 1.2) == pytest.approx(0)
+    assert band_position(10.0, [1.0, 100.0], "log", 10.0) == pytest.approx(0)
+    assert band_position(100.0, [1.0, 100.0], "log", 10.0) == pytest.approx(1)
+    assert band_position(2.0, [2.0, None], "min", 2.0) == pytest.approx(-1)
+    assert band_position(5.0, [2.0, None], "min", 2.0) > -1
+    assert band_position(1.0, [2.0, None], "min", 2.0) < -1
+    assert band_position(1e-9, [None, 1e-9], "max", 1e-10) == pytest.approx(1)
+    assert band_position(1e-10, [None, 1e-9], "max", 1e-10) == pytest.approx(0)
+    assert band_position(0.5, [1.0, 1.0], "abs", 1.0) < -CLIP
+    assert band_position(1.0, [1.0, 1.0], "abs", 1.0) == 0
+    assert band_position(None, [1.0, 2.0], "abs", 1.5) is None
+
+
+def test_the_shipped_report_has_its_summary_figure(root):
+    from springflow.reference import REFERENCE_DIR
+
+    ref = root / REFERENCE_DIR
+    rep = json.loads((ref / "reproduction.json").read_text())
+    assert (ref / rep["summary_figure"]).is_file() and rep["summary_figure_review"] == []
+    assert f"]({rep['summary_figure']})" in (ref / "reproduction.md").read_text()

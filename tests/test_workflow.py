@@ -656,6 +656,10 @@ window.addEventListener('load', () => {
   const out = {claim_column: col, viewport: window.innerWidth,
                claim_widths: cells.map(c => c.getBoundingClientRect().width),
                font_px: parseFloat(getComputedStyle(cells[0]).fontSize), links: {}};
+  out.images = [...document.images].map(i => [i.getAttribute('src'), i.naturalWidth,
+                                              i.getBoundingClientRect().width]);
+  out.anchors = [...document.querySelectorAll('nav a')].map(
+    a => [a.getAttribute('href'), !!document.getElementById(a.getAttribute('href').slice(1))]);
   let left = links.length;
   const done = () => { const p = document.createElement('pre'); p.id = 'layout';
                        p.textContent = JSON.stringify(out); document.body.appendChild(p); };
@@ -670,14 +674,9 @@ window.addEventListener('load', () => {
 </script>"""
 
 
-@pytest.mark.skipif(CHROMIUM is None and not os.environ.get("SPRINGFLOW_REQUIRE_BROWSER"),
-                    reason="no Chromium (.ci/run installs Debian's chromium)")
-def test_the_report_reads_in_a_real_browser(small_run, tmp_path):
-    """The reproduction report's HTML, laid out by headless Chromium at 1280 px: every claim
-    cell at least 12 characters wide (no three-words-a-line column), verdict cells coloured,
-    and every figure link loads as an image (measured in the page, from the files)."""
+def browser_layout(page: Path, tmp_path: Path) -> dict:
+    """What headless Chromium measures in ``page`` at 1280 px (:data:`LAYOUT_PROBE`)."""
     assert CHROMIUM, "SPRINGFLOW_REQUIRE_BROWSER is set but no chromium is installed"
-    page = small_run / "results/report/reproduction.html"
     probe = page.with_name("layout-probe.html")
     probe.write_text(page.read_text().replace("</body>", LAYOUT_PROBE + "</body>"))
     try:
@@ -694,12 +693,48 @@ def test_the_report_reads_in_a_real_browser(small_run, tmp_path):
     assert m, (proc.returncode, proc.stderr[-2000:])
     import html as _html
 
-    layout = json.loads(_html.unescape(m.group(1)))
+    return json.loads(_html.unescape(m.group(1)))
+
+
+def check_layout(layout: dict, figures: int) -> None:
+    """Every claim cell at least 12 characters wide (no three-words-a-line column), every
+    figure link and inline image loaded (the summary figure and one per product), no image
+    wider than the page, every section of the navigation bar an anchor of the page."""
     assert layout["claim_column"] >= 0 and layout["claim_widths"]
     narrowest = min(layout["claim_widths"])
     assert narrowest >= 12 * layout["font_px"], (narrowest, layout["font_px"])
     assert layout["links"] and all(w > 0 for w in layout["links"].values()), layout["links"]
+    assert len(layout["images"]) == figures + 1, layout["images"]
+    assert all(natural > 0 and 0 < shown <= layout["viewport"]
+               for _, natural, shown in layout["images"]), layout["images"]
+    assert layout["anchors"] and all(ok for _, ok in layout["anchors"]), layout["anchors"]
+
+
+@pytest.mark.skipif(CHROMIUM is None and not os.environ.get("SPRINGFLOW_REQUIRE_BROWSER"),
+                    reason="no Chromium (.ci/run installs Debian's chromium)")
+def test_the_report_reads_in_a_real_browser(small_run, tmp_path):
+    """The reproduction report's HTML, laid out by headless Chromium at 1280 px (measured
+    in the page, from the files): readable claim cells, verdict cells coloured, the
+    summary figure and every product's figure inline and loaded, sections navigable."""
+    page = small_run / "results/report/reproduction.html"
+    rep = json.loads(page.with_suffix(".json").read_text())
+    check_layout(browser_layout(page, tmp_path),
+                 len({c["product"] for c in rep["claims"]} & set(rep["products"])))
     assert "td.disagrees{background" in page.read_text()
+
+
+@pytest.mark.skipif(CHROMIUM is None and not os.environ.get("SPRINGFLOW_REQUIRE_BROWSER"),
+                    reason="no Chromium (.ci/run installs Debian's chromium)")
+def test_the_shipped_reference_report_reads_in_a_real_browser(root, tmp_path):
+    """The same browser check on the shipped reference's report (in a copy of it), whose
+    figures live in its products/ folder."""
+    from springflow.reference import REFERENCE_DIR
+
+    ref = tmp_path / "ref"
+    shutil.copytree(root / REFERENCE_DIR, ref)
+    rep = json.loads((ref / "reproduction.json").read_text())
+    check_layout(browser_layout(ref / "reproduction.html", tmp_path),
+                 len({c["product"] for c in rep["claims"]} & set(rep["products"])))
 
 
 def test_lint_leaves_only_the_remarks_the_readme_explains(root, tmp_path):

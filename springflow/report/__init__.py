@@ -242,11 +242,33 @@ __all__ = ["CLAIMS", "Claim", "Reading", "Tolerance", "build_report", "to_html",
            "verdict", "write_report"]
 
 
+SUMMARY = "reproduction.summary.png"
+"""The report's summary figure, beside it (every claim against its band)."""
+
+
+def write_summary(rep: dict, png: str) -> list[str]:
+    """Draw the report's summary figure (:func:`springflow.plotting.claims.plot_claims`)
+    to ``png`` (atomically); returns what the figure review finds in it."""
+    import matplotlib.pyplot as plt
+
+    from ..io import atomic_path
+    from ..plotting.claims import plot_claims
+    from ..plotting.review import review
+
+    fig = plot_claims(rep)
+    found = review(fig)
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, format="png", dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    return found
+
+
 def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: str,
-                 config: dict | None = None) -> dict:
+                 config: dict | None = None, summary_png: str | None = None) -> dict:
     """Build the report from the product JSONs (each read once), add the provenance block
     (the LAMMPS versions behind the products), and write it as md, html and json, each
-    atomically."""
+    atomically, with its summary figure (``summary_png``; default :data:`SUMMARY` beside
+    ``md``)."""
     from ..io import atomic_path, write_json
     from ..provenance import provenance
 
@@ -258,6 +280,9 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
         versions.update([v] if isinstance(v, str) else v or [])
     rep["provenance"] = provenance(config, (versions.pop() if len(versions) == 1
                                             else sorted(versions) or None))
+    summary_png = summary_png or str(Path(md).with_name(SUMMARY))
+    rep["summary_figure"] = Path(summary_png).name
+    rep["summary_figure_review"] = write_summary(rep, summary_png)
     text = to_markdown(rep)
     for path, content in ((md, text), (html, to_html(text))):
         with atomic_path(path) as tmp:
@@ -265,5 +290,5 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
     write_json(out_json, rep)
     from ..integrity import write_manifest
 
-    write_manifest(out_json, [md, html], {"stage": "report"})
+    write_manifest(out_json, [md, html, summary_png], {"stage": "report"})
     return rep

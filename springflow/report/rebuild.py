@@ -80,7 +80,7 @@ def write(ref: Path, why: str | None = None) -> dict:
     where the measured value is the same."""
     from ..io import atomic_path, write_json
     from ..provenance import source_state
-    from . import to_html, to_markdown
+    from . import SUMMARY, to_html, to_markdown, write_summary
 
     ref = Path(ref)
     rep = rebuild(ref)
@@ -88,6 +88,8 @@ def write(ref: Path, why: str | None = None) -> dict:
         ref / "reproduction.json").is_file() else {}
     rep["provenance"] = {**(old.get("provenance") or {}),
                          "rebuilt_from_products_by": source_state()[0]}
+    rep["summary_figure"] = SUMMARY
+    rep["summary_figure_review"] = write_summary(rep, ref / SUMMARY)
     text = to_markdown(rep)
     for name, content in (("reproduction.md", text), ("reproduction.html", to_html(text))):
         with atomic_path(ref / name) as tmp:

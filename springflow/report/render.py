@@ -101,7 +101,7 @@ def to_markdown(rep: dict) -> str:
              f"{rep['counts'].get('not comparable', 0)}.", "",
              *kinds_line(rep), *_replica_line(rep),
              *_provenance_line(rep.get("provenance")),
-             *summary(rep),
+             *summary(rep), *summary_figure(rep),
              "## Claim by claim", "",
              "| id | kind | section | claim | paper | measured | uncertainty | unit | verdict "
              "| replicas | reason | figure | command |",
@@ -127,7 +127,7 @@ def to_markdown(rep: dict) -> str:
                      f"{_replicas_cell(c)} | {cell(why + note)} | "
                      f"[{c['product']}]({rep.get('figures', '../figures')}/{c['product']}.png) | "
                      f"`{c['command']}` |")
-    lines += changed_lines(rep) + reconciliation_lines(rep)
+    lines += changed_lines(rep) + reconciliation_lines(rep) + figure_lines(rep)
     more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
     if more:
         lines += ["", "## Readings", "",
@@ -147,6 +147,33 @@ def to_markdown(rep: dict) -> str:
                              f"{fmt(r['uncertainty'])} | {r['unit']} | **{r['verdict']}** | "
                              f"{cell(r['reason'])} |")
     return "\n".join(lines) + "\n"
+
+
+def summary_figure(rep: dict) -> list[str]:
+    """The summary figure (every claim against its band), with what it shows."""
+    if not rep.get("summary_figure"):
+        return []
+    return ["## Measured against the paper", "",
+            f"![every claim's measurement against the paper's band]({rep['summary_figure']})",
+            "", "Each claim's measurement (marker; open: a lower bound) and 95% interval "
+            "(bar) against the band the paper's words allow (grey, its edges at -1 and +1; a "
+            "log band in log space, a one-sided band's open side scaled by its edge's "
+            "distance from the paper's value), coloured by verdict; an arrow at the axis "
+            "edge: beyond it.", ""]
+
+
+def figure_lines(rep: dict) -> list[str]:
+    """One section per product: its figure inline and the claims it decides."""
+    made = rep.get("products") or {}
+    products = [n for n in dict.fromkeys(c["product"] for c in rep["claims"]) if n in made]
+    out = ["", "## Figures", "",
+           "Each product's figure, with the claims judged on its numbers."]
+    for name in products:
+        out += ["", f"### {name}", "",
+                f"![{name}]({rep.get('figures', '../figures')}/{name}.png)", ""]
+        out += [f"- **{c['id']}**: {c['verdict']} ({c['claim']})" for c in rep["claims"]
+                if c["product"] == name]
+    return out
 
 
 def changed_lines(rep: dict) -> list[str]:
@@ -209,7 +236,10 @@ def to_html(md_table: str) -> str:
         body = "".join("<tr>" + "".join(td(c) for c in r) + "</tr>" for r in cells[1:])
         return f"<table><tr>{head}</tr>{body}</table>"
 
-    parts, block, items = [], [], []
+    def slug(text: str) -> str:
+        return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
+
+    parts, block, items, sections = [], [], [], []
     for ln in md_table.splitlines() + [""]:
         if ln.startswith("|"):
             block.append(ln)
@@ -223,12 +253,19 @@ def to_html(md_table: str) -> str:
         if items:
             parts.append(f"<ul>{''.join(items)}</ul>")
             items = []
-        if ln.startswith("## "):
-            parts.append(f"<h2>{inline(ln[3:])}</h2>")
+        if (img := re.fullmatch(r"!\[([^\]]*)\]\(([^)\s]+)\)", ln)):
+            parts.append(f"<figure><img src='{html.escape(img.group(2))}' "
+                         f"alt='{html.escape(img.group(1))}'></figure>")
+        elif ln.startswith("### "):
+            parts.append(f"<h3 id='{slug(ln[4:])}'>{inline(ln[4:])}</h3>")
+        elif ln.startswith("## "):
+            sections.append(ln[3:])
+            parts.append(f"<h2 id='{slug(ln[3:])}'>{inline(ln[3:])}</h2>")
         elif ln.startswith("# "):
             parts.append(f"<h1>{inline(ln[2:])}</h1>")
         elif ln:
             parts.append(f"<p>{inline(ln)}</p>")
+    nav = "".join(f"<a href='#{slug(t)}'>{html.escape(t)}</a>" for t in sections)
     return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
             "</title><style>body{font-family:sans-serif;max-width:1400px;margin:auto;"
             "padding:0 1em;line-height:1.35}table{border-collapse:collapse;width:100%}"
@@ -237,5 +274,8 @@ def to_html(md_table: str) -> str:
             "td.agrees{background:#e3f4e3}td.disagrees{background:#fbe0e0}"
             "td.inconclusive{background:#fff4d6}"
             "td.not-measured,td.not-comparable{background:#eeeeee}"
-            "code{font-size:11px}li{margin:.3em 0}</style></head><body>"
-            f"{''.join(parts)}</body></html>\n")
+            "code{font-size:11px}li{margin:.3em 0}figure{margin:1em 0}"
+            "figure img{max-width:100%;height:auto}nav{position:sticky;top:0;"
+            "background:#fff;padding:.4em 0;border-bottom:1px solid #ddd;font-size:13px}"
+            "nav a{margin-right:1em}</style></head><body>"
+            f"<nav>{nav}</nav>{''.join(parts)}</body></html>\n")

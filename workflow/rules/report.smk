@@ -9,6 +9,7 @@ rule reproduction_report:
         html=report(layout.REPORT.format(ext="html"), caption="../report/reproduction.rst",
                     category="Reproduction report"),
         json=layout.REPORT.format(ext="json"),
+        summary=layout.REPORT.format(ext="summary.png"),
     log:
         "logs/reproduction_report.log",
     benchmark:

@@ -10,4 +10,4 @@ from springflow.report import write_report  # noqa: E402
 
 sm = snakemake  # noqa: F821
 write_report({Path(p).stem: p for p in sm.input}, sm.output.md, sm.output.html,
-             sm.output.json, config=sm.config)
+             sm.output.json, config=sm.config, summary_png=sm.output.summary)
