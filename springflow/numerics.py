@@ -125,7 +125,7 @@ def stability_cases(workdir: str, meshes: dict,
                     c: float = DEFAULTS["integrator"]["error_coefficient"],
                     large_p: int = DEFAULTS["stability"]["large_p"], executable=None,
                     timeouts: dict | None = None) -> list[dict]:
-    """The stiff and extreme cases of the ``stability`` product (see README).
+    """The stiff and extreme cases of the ``stability`` product (docs/outputs.md).
 
     ``meshes``: the built networks {"base": (3,1), "smallest": (1,0), "large":
     (large_p, 0)} (:data:`STABILITY_NETWORKS`).

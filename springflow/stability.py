@@ -4,7 +4,7 @@ Velocity-Verlet is stable for dt < 2/omega_max, omega_max the largest normal-mod
 frequency (:func:`springflow.analysis.modes.largest_frequency`). Below the limit its
 relative energy error is a bounded oscillation of amplitude ~ C dt^2 (no drift); the
 error model used here is C = c omega_max^2 with c measured by the ``work_precision``
-product (README).
+product (docs/methods.md).
 """
 
 from __future__ import annotations

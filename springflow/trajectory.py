@@ -194,7 +194,7 @@ def ovito_pipeline(data: str | os.PathLike, dump: str | os.PathLike,
     "frames")[:2])`` (files vouched for by the run's manifest).
 
     Needs OVITO's Python module (``pip install -e ".[ovito]"``); the same recipe in OVITO's
-    desktop program is in the README ("Following a run")."""
+    desktop program is in docs/outputs.md ("Following a run, opening its trajectories")."""
     from ovito.io import import_file
     from ovito.modifiers import (
         DeleteSelectedModifier,

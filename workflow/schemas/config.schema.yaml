@@ -5,6 +5,7 @@ additionalProperties: false
 required: [networks, relaxation, shapes]
 properties:
   lammps:
+    description: "how LAMMPS is run: its executable, MPI ranks, timeouts and progress lines"
     type: object
     additionalProperties: false
     properties:
@@ -13,6 +14,7 @@ properties:
         description: LAMMPS binary; null uses the lmp of the installed lammps wheel
         default: null
       nprocs:
+        description: "MPI ranks of each NVE LAMMPS run (1: serial, bitwise reproducible)"
         type: integer
         minimum: 1
         maximum: 1024
@@ -42,7 +44,7 @@ properties:
       type: object
       required: [kind]
       properties:
-        kind: {enum: [regular, flatfaced, blended, amorphous, stressfree]}
+        kind: {enum: [regular, flatfaced, blended, amorphous, stressfree], description: "network kind: regular (Caspar-Klug p, q), flatfaced, blended, amorphous (n, seed) or stressfree (n)"}
       allOf:
         - if: {properties: {kind: {const: regular}}}
           then:
@@ -87,7 +89,7 @@ properties:
             properties:
               kind: {const: amorphous}
               n: {type: integer, minimum: 4, description: number of particles}
-              seed: {type: integer, minimum: 0}
+              seed: {type: integer, minimum: 0, description: "seed of the amorphous network's random points (one network per n and seed)"}
         - if: {properties: {kind: {const: stressfree}}}
           then:
             required: [n]
@@ -112,6 +114,7 @@ properties:
         default: 300.0
         description: CPU seconds the search may spend per network
   relaxation:
+    description: "how every network is relaxed to its lowest-energy shape (LAMMPS minimize)"
     type: object
     additionalProperties: false
     properties:
@@ -121,19 +124,20 @@ properties:
         maximum: 0.1
         default: 1.0e-10
         description: target max|l - l0| in l0 (the paper uses 1e-5, 1e-7, 1e-10)
-      minimizer: {enum: [sd, cg, fire, quickmin, hftn], default: cg}
-      polish: {enum: [sd, cg, fire, quickmin, hftn, null], default: fire}
-      maxiter: {type: integer, minimum: 1, default: 100000}
-      starts: {type: integer, minimum: 0, default: 0}
+      minimizer: {enum: [sd, cg, fire, quickmin, hftn], default: cg, description: "LAMMPS min_style of the relaxation"}
+      polish: {enum: [sd, cg, fire, quickmin, hftn, null], default: fire, description: "min_style that continues a run that stalled above dl_c (null: none)"}
+      maxiter: {type: integer, minimum: 1, default: 100000, description: "largest number of minimizer iterations of one attempt"}
+      starts: {type: integer, minimum: 0, default: 0, description: "extra attempts from compressed, jittered, annealed starts (0: the built positions only); the attempt with the smallest max|l - l0| is kept"}
       compressions:
+        description: "radial scale factors of the extra attempts' starts"
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, maximum: 1.5}
         default: [0.95, 0.9, 0.85]
-      jitter: {type: number, minimum: 0, default: 0.05}
-      anneal_steps: {type: integer, minimum: 0, default: 0}
-      anneal_T: {type: number, exclusiveMinimum: 0, default: 1.0e-2}
-      seed: {type: integer, minimum: 1, maximum: 899999999, default: 1}
+      jitter: {type: number, minimum: 0, default: 0.05, description: "standard deviation of the random displacement of each extra start, l0"}
+      anneal_steps: {type: integer, minimum: 0, default: 0, description: "cooled Langevin steps before minimizing an extra attempt (0: no annealing)"}
+      anneal_T: {type: number, exclusiveMinimum: 0, default: 1.0e-2, description: "initial annealing temperature, k0 l0^2"}
+      seed: {type: integer, minimum: 1, maximum: 899999999, default: 1, description: "seeds the jitter and the annealing of the extra attempts"}
       restart_above:
         type: number
         exclusiveMinimum: 0
@@ -151,11 +155,13 @@ properties:
           true: a network that misses dl_c is reported with what it reached;
           false: the minimization job fails with the value reached
   shapes:
+    description: "the shapes product (paper Fig. 1): which networks are drawn and measured"
     type: object
     additionalProperties: false
     required: [networks]
     properties:
       networks:
+        description: "names of the networks the shapes product relaxes, measures and draws"
         type: array
         minItems: 1
         uniqueItems: true
@@ -167,31 +173,35 @@ properties:
           relax these networks along each path (one minimizer, no polish, no multi-start)
           and compare what each reaches (shapes.json relaxation_paths)
         properties:
-          networks: {type: array, uniqueItems: true, items: {type: string}}
+          networks: {type: array, uniqueItems: true, items: {type: string}, description: "networks relaxed along each path"}
           paths:
+            description: "relaxation paths: a minimizer, its dl_c, stop criterion and iteration cap"
             type: array
             items:
               type: object
               additionalProperties: false
               required: [minimizer, dl_c]
               properties:
-                minimizer: {enum: [sd, cg, fire, quickmin, hftn]}
-                dl_c: {type: number, exclusiveMinimum: 0}
+                minimizer: {enum: [sd, cg, fire, quickmin, hftn], description: "LAMMPS min_style of the path"}
+                dl_c: {type: number, exclusiveMinimum: 0, description: "the path's stop threshold, l0 (or k0 l0 for stop: net_force)"}
                 stop:
                   enum: [spring_deformation, net_force]
                   description: >-
                     stop when the largest spring deformation (default) or the largest net
                     force on a particle over k0 is below dl_c
-                maxiter: {type: integer, minimum: 1}
+                maxiter: {type: integer, minimum: 1, description: "iteration cap of the path (default: relaxation.maxiter)"}
   stress_free_study:
+    description: "the fraction of amorphous networks that relax stress-free, against V (paper Sec. III A)"
     type: object
     additionalProperties: false
     properties:
       sizes:
+        description: "particle numbers V of the study's amorphous networks"
         type: array
         uniqueItems: true
         items: {type: integer, minimum: 4}
       seeds:
+        description: "seeds of the study's amorphous networks (one network per size and seed)"
         type: array
         uniqueItems: true
         items: {type: integer, minimum: 0}
@@ -209,16 +219,18 @@ properties:
           type: object
           additionalProperties: false
           properties:
-            starts: {type: integer, minimum: 0}
-            anneal_steps: {type: integer, minimum: 0}
-            anneal_T: {type: number, exclusiveMinimum: 0}
+            starts: {type: integer, minimum: 0, description: "extra relaxation attempts of the method (relaxation.starts)"}
+            anneal_steps: {type: integer, minimum: 0, description: "cooled Langevin steps of each attempt (relaxation.anneal_steps)"}
+            anneal_T: {type: number, exclusiveMinimum: 0, description: "initial annealing temperature, k0 l0^2 (relaxation.anneal_T)"}
             compressions:
+              description: "radial scale factors of the attempts' starts (relaxation.compressions)"
               type: array
               minItems: 1
               items: {type: number, exclusiveMinimum: 0, maximum: 1.5}
-            jitter: {type: number, minimum: 0}
-            pool: {type: integer, minimum: 1}
+            jitter: {type: number, minimum: 0, description: "random displacement of each start, l0 (relaxation.jitter)"}
+            pool: {type: integer, minimum: 1, description: "defect_selected: seeds built to choose the network from"}
       method_sizes:
+        description: "the V at which each method runs"
         type: array
         uniqueItems: true
         items: {type: integer, minimum: 4}
@@ -239,15 +251,17 @@ properties:
       required: [networks, disturbance, replicas, duration, energy_tolerance, observables]
       properties:
         networks:
+          description: "names of the networks the scene runs (one job per network and case)"
           type: array
           minItems: 1
           uniqueItems: true
           items: {type: string}
         disturbance:
+          description: "the start: uniform (Gamma values), gaussian (mu, sigma_over_mu) or breathing (radial amplitudes); one case per value"
           type: object
           required: [kind]
           properties:
-            kind: {enum: [uniform, gaussian, breathing]}
+            kind: {enum: [uniform, gaussian, breathing], description: "uniform: v = Gamma v0 xi, xi uniform in [-1, 1] (Gamma dimensionless); gaussian: isotropic Gaussian speeds; breathing: a uniform radial displacement"}
           allOf:
             - if: {properties: {kind: {const: uniform}}}
               then:
@@ -256,6 +270,7 @@ properties:
                 properties:
                   kind: {const: uniform}
                   gamma:
+                    description: "disturbance strengths Gamma (dimensionless; v = Gamma v0 xi), one case each"
                     type: array
                     minItems: 1
                     uniqueItems: true
@@ -267,11 +282,13 @@ properties:
                 properties:
                   kind: {const: gaussian}
                   mu:
+                    description: "mean speeds mu of the Gaussian starts, v0, one case each"
                     type: array
                     minItems: 1
                     uniqueItems: true
                     items: {type: number, exclusiveMinimum: 0}
                   sigma_over_mu:
+                    description: "widths sigma/mu of the Gaussian speed distribution, one case each"
                     type: array
                     minItems: 1
                     uniqueItems: true
@@ -283,12 +300,13 @@ properties:
                 properties:
                   kind: {const: breathing}
                   amplitude:
+                    description: "radial displacement amplitudes of the breathing start, l0, one case each"
                     type: array
                     minItems: 1
                     uniqueItems: true
                     items: {type: number, exclusiveMinimum: 0}
-        replicas: {type: integer, minimum: 1, maximum: 10000}
-        seed: {type: integer, minimum: 0, default: 1}
+        replicas: {type: integer, minimum: 1, maximum: 10000, description: "independent replicas of each case, run together in one LAMMPS job"}
+        seed: {type: integer, minimum: 0, default: 1, description: "seed of the replicas' disturbances (each case derives its own from it)"}
         duration: {type: number, exclusiveMinimum: 0, description: simulated time, tau0}
         dt:
           type: number
@@ -315,7 +333,7 @@ properties:
             refuse a job whose relaxed network would still release more than this
             fraction of the disturbance energy in a further minimization (an unfinished
             relaxation); the stored energy of a force-free strained minimum is not counted
-        velocity_log_per_decade: {type: integer, minimum: 0, default: 0}
+        velocity_log_per_decade: {type: integer, minimum: 0, default: 0, description: "velocities or speeds written log-spaced in time, this many frames per decade (0: at the observable's cadence)"}
         halt_below:
           type: number
           exclusiveMinimum: 0
@@ -341,10 +359,10 @@ properties:
           additionalProperties: false
           description: output cadence of each observable the scene needs, tau0
           properties:
-            energies: {type: number, exclusiveMinimum: 0}
-            rg: {type: number, exclusiveMinimum: 0}
-            velocities: {type: number, exclusiveMinimum: 0}
-            frames: {type: number, exclusiveMinimum: 0}
+            energies: {type: number, exclusiveMinimum: 0, description: "cadence of E_K and E_P per replica, tau0"}
+            rg: {type: number, exclusiveMinimum: 0, description: "cadence of each replica's radius of gyration, tau0"}
+            velocities: {type: number, exclusiveMinimum: 0, description: "cadence of the velocity dump, tau0"}
+            frames: {type: number, exclusiveMinimum: 0, description: "cadence of the position dump, tau0"}
             speeds:
               type: number
               exclusiveMinimum: 0
@@ -382,6 +400,7 @@ properties:
           bounded from the disturbance values alone; far above it the springs' energies
           overflow LAMMPS's thermo output
   integrator:
+    description: "the velocity-Verlet error model behind every timestep choice"
     type: object
     additionalProperties: false
     properties:
@@ -391,10 +410,12 @@ properties:
         default: 0.08
         description: c in max|dE|/E = c (omega_max dt)^2, measured by work_precision
   modes:
+    description: "the Hessian of each relaxed network (modes.json)"
     type: object
     additionalProperties: false
     properties:
       soft_thresholds:
+        description: "omega^2 thresholds (k0/m) below which vibrational modes are counted soft"
         type: array
         minItems: 1
         uniqueItems: true
@@ -408,6 +429,7 @@ properties:
           vibrational modes with omega^2 below this get a quartic coefficient and a
           crossover Gamma (energy_ratio's explanation)
   energy_ratio:
+    description: "the E_K/E_P product (paper Fig. 4): its scenes and averaging"
     type: object
     additionalProperties: false
     required: [series_scene, strain_scenes]
@@ -435,17 +457,18 @@ properties:
         items: {type: number, exclusiveMinimum: 0}
         default: [100.0, 300.0, 1000.0, 3000.0]
         description: averaging windows from late_time, tau0
-      late_time: {type: number, minimum: 0, default: 50.0}
-      blocks: {type: integer, minimum: 2, default: 10}
+      late_time: {type: number, minimum: 0, default: 50.0, description: "late averages start here, tau0"}
+      blocks: {type: integer, minimum: 2, default: 10, description: "blocks of the late window behind each block-average error"}
   spectra:
+    description: "the kinetic-energy spectra product (paper Fig. 2): its scenes and the omega_M rule"
     type: object
     additionalProperties: false
     required: [main_scene, table_scene, breathing_scene]
     properties:
-      main_scene: {type: string}
-      table_scene: {type: string}
-      breathing_scene: {type: string}
-      fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01}
+      main_scene: {type: string, description: "scene of the E_K(t) series and spectra of the main panels"}
+      table_scene: {type: string, description: "scene of the period of omega_M over networks and Gamma"}
+      breathing_scene: {type: string, description: "scene of the breathing-mode runs (omega_g)"}
+      fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01, description: "omega_M is the highest frequency whose amplitude exceeds this fraction of the largest peak's"}
       fractions:
         type: array
         minItems: 1
@@ -454,23 +477,26 @@ properties:
         default: [0.01, 0.05, 0.1]
         description: amplitude cuts of the omega_M rule, one reading each (omega_M_by_cut)
       windows:
+        description: "spectrum windows [0, W], tau0; omega_M is reported for the largest"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [1000, 2000, 5000]
   crumpling:
+    description: "the crumpling product (paper Fig. 3): collapse times and Gamma_c"
     type: object
     additionalProperties: false
     required: [scenes, threshold, series_network]
     properties:
       scenes:
+        description: "scenes whose runs give collapse times (each with rg and halt_below)"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: string}
-      threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-      series_network: {type: string}
+      threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a replica has collapsed once R_g^2/R^2 is below this"}
+      series_network: {type: string, description: "network of the R_g^2/R^2(t) panel and the dt check"}
       snapshot_gamma:
         type: [number, "null"]
         exclusiveMinimum: 0
@@ -494,7 +520,7 @@ properties:
         minimum: 2
         default: 20
         description: Gamma_c gets a bootstrap interval only with this many replicas per Gamma
-      bootstrap: {type: integer, minimum: 10, default: 500}
+      bootstrap: {type: integer, minimum: 10, default: 500, description: "bootstrap resamples behind the Gamma_c intervals"}
       dt_check:
         type: [object, "null"]
         additionalProperties: false
@@ -504,42 +530,47 @@ properties:
           a scene of the series network at a larger dt (same Gammas, window and seeds as the
           crumpling scenes): its mean collapse times against theirs (null - no check)
         properties:
-          scene: {type: string}
+          scene: {type: string, description: "the scene at the larger dt"}
           margin:
             type: number
             exclusiveMinimum: 0
             exclusiveMaximum: 1
             description: equivalence margin (default springflow.defaults.DT_CHECK_MARGIN, 0.1)
   speeds:
+    description: "the speed-distribution product (paper Fig. 5)"
     type: object
     additionalProperties: false
     required: [scene]
     properties:
-      scene: {type: string}
+      scene: {type: string, description: "scene of uniform starts whose speeds are measured (observable speeds or velocities)"}
   speeds_gaussian:
+    description: "the Gaussian-start speed product (paper Fig. 6)"
     type: object
     additionalProperties: false
     required: [scene]
     properties:
-      scene: {type: string}
+      scene: {type: string, description: "scene of gaussian starts whose speeds are measured"}
   work_precision:
+    description: "the energy error against dt and run time (a user request)"
     type: object
     additionalProperties: false
     required: [networks, gamma, dt, duration]
     properties:
-      networks: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
+      networks: {type: array, minItems: 1, uniqueItems: true, items: {type: string}, description: "networks of the sweep"}
       gamma:
+        description: "Gamma values of the sweep (dimensionless)"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       dt:
+        description: "timesteps of the sweep, tau0 (at least two, for the dt^2 slope)"
         type: array
         minItems: 2
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
-      duration: {type: number, exclusiveMinimum: 0}
-      thermo_every: {type: number, exclusiveMinimum: 0, default: 0.02}
+      duration: {type: number, exclusiveMinimum: 0, description: "simulated time of each run, tau0"}
+      thermo_every: {type: number, exclusiveMinimum: 0, default: 0.02, description: "cadence of the energy rows the error is measured on, tau0"}
       paper_dt_scene:
         type: ["string", "null"]
         default: null
@@ -547,8 +578,9 @@ properties:
           a scene run at the paper's dt = 1e-4 whose measured energy error the product
           reports directly (energy_conservation claim)
   stability:
+    description: "the stiff and extreme cases (a user request)"
     type: object
     additionalProperties: false
     properties:
-      energy_budget: {type: number, exclusiveMinimum: 0, default: 1.0e-4}
-      large_p: {type: integer, minimum: 1, default: 32}
+      energy_budget: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "energy tolerance the cases' dt is chosen for"}
+      large_p: {type: integer, minimum: 1, default: 32, description: "p of the large (p, 0) network of the experiment"}
