@@ -1,5 +1,5 @@
 """The ``springflow`` command: ``springflow run``, ``verify``, ``compare``, ``runs``,
-``export``, ``page``, ``ship``, ``seedcheck`` (each ``--help``). ``python -m springflow.X``
+``export``, ``page``, ``ship``, ``seedcheck``, ``predict`` (each ``--help``). ``python -m springflow.X``
 keeps working; both follow one error convention (:mod:`springflow.cli`)."""
 
 from __future__ import annotations
@@ -22,6 +22,8 @@ COMMANDS = {
     "page": ("springflow.results_page", "the results page of a results tree"),
     "ship": ("springflow.reference", "ship a finished paper run as the reference"),
     "seedcheck": ("springflow.seedcheck", "which verdicts flip between two seeds' runs"),
+    "predict": (None, "the predicted cost of a config (benchmarks/predict_cost.py: springflow "
+                      "predict config.paper.yaml --calibrate=results)"),
 }
 
 VALUE_OPTIONS = ("--configfile", "--configfiles", "--directory", "-d", "--snakefile", "-s")
@@ -77,6 +79,22 @@ def run(argv: list[str]) -> int:
     return 0  # not reached
 
 
+def predict(argv: list[str]) -> int:
+    """Run the project's cost predictor (``benchmarks/predict_cost.py``) with ``argv``."""
+    import runpy
+
+    script = Path(__file__).resolve().parents[1] / "benchmarks" / "predict_cost.py"
+    if not script.is_file():
+        raise UserError(f"{script}: not here (springflow predict needs the project folder: "
+                        "install it with pip install -e .)")
+    sys.argv = [str(script), *argv]
+    try:
+        runpy.run_path(str(script), run_name="__main__")
+    except SystemExit as exc:
+        return int(exc.code or 0) if not isinstance(exc.code, str) else 2
+    return 0
+
+
 def usage() -> str:
     width = max(map(len, COMMANDS))
     lines = ["usage: springflow COMMAND [OPTIONS]  (springflow COMMAND --help)", "",
@@ -96,6 +114,8 @@ def main(argv: list[str] | None = None) -> int:
         raise UserError(f"unknown command {cmd!r}: one of {', '.join(COMMANDS)}")
     if cmd == "run":
         return run(rest)
+    if cmd == "predict":
+        return predict(rest)
     module = importlib.import_module(COMMANDS[cmd][0])
     return module.main(rest)
 

@@ -79,12 +79,25 @@ def test_every_tool_answers_a_missing_path_in_one_line(tmp_path, args, message):
 def test_the_springflow_command_lists_and_dispatches_its_subcommands(tmp_path):
     top = subprocess.run([SPRINGFLOW, "--help"], capture_output=True, text=True)
     assert top.returncode == 0
-    for cmd in ("run", "verify", "compare", "runs", "export", "page", "ship"):
+    for cmd in ("run", "verify", "compare", "runs", "export", "page", "ship", "seedcheck",
+                "predict"):
         assert f"  {cmd} " in top.stdout
         sub = subprocess.run([SPRINGFLOW, cmd, "--help"], capture_output=True, text=True)
         assert sub.returncode == 0 and "usage" in sub.stdout, (cmd, sub.stderr)
     bad = subprocess.run([SPRINGFLOW, "frobnicate"], capture_output=True, text=True)
     assert bad.returncode == 2 and "unknown command 'frobnicate'" in bad.stderr
+
+
+def test_springflow_predict_prices_a_config_and_refuses_a_missing_one(root):
+    """`springflow predict` is benchmarks/predict_cost.py: the .test config's NVE jobs
+    priced, a missing file one line with exit 2."""
+    ok = subprocess.run([SPRINGFLOW, "predict", str(root / ".test/config.yaml")],
+                        capture_output=True, text=True, cwd=root)
+    assert ok.returncode == 0 and "predicted:" in ok.stdout, ok.stderr
+    bad = subprocess.run([SPRINGFLOW, "predict", "nothere.yaml"], capture_output=True,
+                         text=True, cwd=root)
+    assert bad.returncode == 2 and "nothere.yaml: no such file" in bad.stderr
+    assert "Traceback" not in bad.stderr
 
 
 @pytest.mark.parametrize("extra, message", [
