@@ -1,6 +1,7 @@
 """The ``springflow`` command: ``springflow run``, ``verify``, ``compare``, ``runs``,
-``export``, ``page``, ``ship``, ``seedcheck``, ``predict`` (each ``--help``). ``python -m springflow.X``
-keeps working; both follow one error convention (:mod:`springflow.cli`)."""
+``export``, ``page``, ``ship``, ``seedcheck``, ``predict`` (each ``--help``).
+``python -m springflow.X`` keeps working; both follow one error convention
+(:mod:`springflow.cli`)."""
 
 from __future__ import annotations
 

@@ -111,7 +111,8 @@ def staleness(ref: Path | None = None, root: Path = ROOT,
             out.append(f"product {name}: keys {new} new, {gone} gone")
     if out:  # the products themselves are not what the code and config give: a run
         return out + ["rerun the paper config and ship it (docs/benchmarks.md: the "
-                      "paper-fidelity reference), or say in the commit why the shipped run still stands"]
+                      "paper-fidelity reference), or say in the commit why the shipped run "
+                      "still stands"]
     if not (ref / "products" / "SHA256SUMS").is_file():
         return [f"{ref}/products/SHA256SUMS: missing (the shipped report cannot be rebuilt "
                 "from checked products)"]

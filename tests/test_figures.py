@@ -12,10 +12,15 @@ import pytest  # noqa: E402
 from springflow.plotting import caption, panel_captions, panel_letters  # noqa: E402
 from springflow.plotting.legends import settle_legends  # noqa: E402
 from springflow.plotting.review import (  # noqa: E402
+    REFERENCE,
+    close_colours,
     empty_panels,
     internal_names,
     legends_over_data,
+    markers_outside,
+    overlapping_intervals,
     overlapping_texts,
+    panels_without_data,
     review,
 )
 
@@ -104,3 +109,88 @@ def test_captions_follow_the_panel_letters(n):
     panel_letters(fig)
     assert panel_captions(fig) == [(f"({chr(97 + k)})", f"panel number {k}")
                                    for k in range(n)]
+
+
+def test_markers_outside_the_axes_are_found():
+    """A marker beyond the view (hidden by the clip) or drawn unclipped over the frame is a
+    fault; a curve that leaves the view, clipped, is not (a zoom)."""
+    fig, ax = plt.subplots()
+    ax.plot([0, 1, 2], [0, 1, 2], "-")
+    ax.set_xlim(0, 1.5)
+    assert markers_outside(fig) == []
+    ax.plot([0.5, 1.0], [0.5, 5.0], "o", clip_on=False, label="late mean")
+    ax.set_ylim(0, 2)
+    faults = markers_outside(fig)
+    assert faults == ["axes 0: 1 of 2 markers of 'late mean' outside the axes"]
+    assert review(fig) == faults
+    fig, ax = plt.subplots()
+    ax.plot([1, 2], [0.0, 1.0], "^")  # zero on a log axis: a datum nobody sees
+    ax.set_yscale("log")
+    ax.set_ylim(0.1, 2)
+    assert markers_outside(fig)
+
+
+def test_a_panel_without_data_is_found():
+    """Reference lines, spans and a note alone are no data; a prediction drawn as a line is
+    marked as a reference (gid) and does not count either."""
+    fig, axes = plt.subplots(1, 2)
+    axes[0].plot([0, 1], [0, 1], "o")
+    axes[1].axhline(1.0)
+    axes[1].axvspan(0.2, 0.4)
+    axes[1].plot([0, 1], [1.05, 1.05], "--", gid=REFERENCE, label="V/(V - 2)")
+    axes[1].text(0.5, 0.5, "no case at Gamma <= 1e-3")
+    assert panels_without_data(fig) == ["axes 1 draws no data (only reference lines, spans "
+                                        "or text)"]
+    axes[1].errorbar([0.5], [1.02], yerr=[0.01], fmt="o")
+    assert panels_without_data(fig) == []
+
+
+def test_error_bars_of_two_series_drawn_over_each_other_are_found():
+    """Two series' bars at one x sharing most of their length are a fault; side by side
+    (dodged), or overlapping by less than half the shorter, they are not."""
+    from springflow.plotting import dodge
+
+    fig, ax = plt.subplots()
+    x = np.array([0.1, 0.2, 0.3])
+    ax.errorbar(x, [1, 2, 3], yerr=0.5, fmt="o", label="a")
+    ax.errorbar(x, [1.1, 2.1, 3.1], yerr=0.5, fmt="s", label="b")
+    faults = overlapping_intervals(fig)
+    assert len(faults) == 1 and faults[0].startswith("axes 0: 3 pairs of error bars of 2 "
+                                                     "series")
+    fig, ax = plt.subplots()
+    for i, y in enumerate(([1, 2, 3], [1.1, 2.1, 3.1])):
+        ax.errorbar(dodge(x, i, 2, 0.01, log=False), y, yerr=0.5, fmt="o", label=f"s{i}")
+    assert overlapping_intervals(fig) == []
+    fig, ax = plt.subplots()
+    ax.errorbar(x, [1, 2, 3], yerr=0.5, fmt="o", label="a")
+    ax.errorbar(x, [1.8, 2.8, 3.8], yerr=0.5, fmt="s", label="b")  # 0.2 of 1.0 shared
+    assert overlapping_intervals(fig) == []
+
+
+def test_series_told_apart_by_close_colours_alone_are_found():
+    """Two series with one marker and line style whose colours differ by less than the
+    stated CIELAB distance are a fault (viridis at 1e-5 and 1e-4 of a 40-step scale);
+    another marker, or colours far apart, tell them apart."""
+    from matplotlib import cm
+
+    from springflow.plotting.review import MIN_COLOUR_DISTANCE, lab
+
+    assert np.linalg.norm(lab((1, 0, 0)) - lab((0, 0, 1))) > MIN_COLOUR_DISTANCE
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1], "o-", color=cm.viridis(0.0), label="Γ = 1e-5")
+    ax.plot([0, 1], [1, 0], "o-", color=cm.viridis(1 / 40), label="Γ = 1e-4")
+    faults = close_colours(fig)
+    assert len(faults) == 1 and "'Γ = 1e-5' and 'Γ = 1e-4' differ by colour alone" in faults[0]
+    ax.lines[1].set_marker("s")
+    assert close_colours(fig) == []
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1], "o-", color="C0", label="a")
+    ax.plot([0, 1], [1, 0], "o-", color="C1", label="b")
+    assert close_colours(fig) == []
+
+
+def test_overlapping_tick_labels_are_found():
+    fig, ax = plt.subplots(figsize=(2, 2))
+    ax.set_xticks(np.arange(10))
+    ax.set_xticklabels([f"label number {k}" for k in range(10)])
+    assert any("tick" in f and "overlaps" in f for f in overlapping_texts(fig))

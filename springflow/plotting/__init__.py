@@ -54,6 +54,22 @@ def readable_log_axis(axis) -> None:
     axis.set_minor_formatter(NullFormatter())
 
 
+def dodge(x, i: int, n: int, step: float, log: bool = True):
+    """``x`` of series ``i`` of ``n`` that share their x values, shifted so their markers
+    and error bars stand side by side: by ``step`` decades (``log``) or ``step`` data
+    units, centred on the true x (the caption says so)."""
+    import numpy as np
+
+    shift = step * (i - (n - 1) / 2)
+    x = np.asarray(x, float)
+    return x * 10 ** shift if log else x + shift
+
+
+DODGE_NOTE = ("series that share an x value are drawn side by side, shifted a little "
+              "about it")
+"""The caption words of a dodged panel."""
+
+
 def caption(ax, text: str) -> None:
     """What panel ``ax`` shows, in words, for the product's caption file (symbols defined,
     markers and shading explained); :func:`panel_letters` puts its letter before it."""

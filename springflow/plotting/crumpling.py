@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import networks
-from . import STYLE, caption, network_title, strain_tag
+from . import DODGE_NOTE, STYLE, caption, dodge, network_title, strain_tag
 
 
 def _adjacent_segments(g: np.ndarray, grid: list[float]) -> list[slice]:
@@ -73,29 +73,33 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         rows = [c for c in collapse if c["family"] == fam]
         names = list(dict.fromkeys(c["name"] for c in rows))
         grid = sorted({c["gamma"] for c in rows})
-        censored_shown = False
+        censored_shown = partial_shown = False
         for j, name in enumerate(names):
             sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
             g = np.array([c["gamma"] for c in sel])
-            med = np.array([c["median_tau_c"] for c in sel], float)
-            lo = np.array([c["ci_low"] for c in sel], float)
-            hi = np.array([c["ci_high"] for c in sel], float)
             win = np.array([c["window"] for c in sel], float)
-            hi_plot = np.where(np.isnan(hi), win, hi)
-            lo_plot = np.where(np.isnan(lo), med, lo)
-            ok = ~np.isnan(med)
-            ax.errorbar(g[ok], med[ok], yerr=[med[ok] - lo_plot[ok], hi_plot[ok] - med[ok]],
-                        fmt="o", ms=3, capsize=2, color=f"C{j}",
-                        label=network_title(sel[0]["network"], sel[0]["V"])
-                        + strain_tag(sel[0]))
+            mean, err, part, none = _durations(sel)
+            ok = ~none
+            step = 0.5 * (grid[-1] - grid[0]) / max(1, len(grid) - 1) / max(1, len(names))
+            gx = dodge(g, j, len(names), step, log=False)
+            label = network_title(sel[0]["network"], sel[0]["V"]) + strain_tag(sel[0])
+            for sub, mfc in ((ok & ~part, f"C{j}"), (ok & part, "white")):
+                if sub.any():
+                    ax.errorbar(gx[sub], mean[sub], yerr=err[sub], fmt="o", ms=3, capsize=2,
+                                color=f"C{j}", mfc=mfc, ls="none",
+                                label=label if mfc != "white" or not (ok & ~part).any()
+                                else None)
             for seg in _adjacent_segments(g[ok], grid):
-                ax.plot(g[ok][seg], med[ok][seg], "-", lw=0.9, color=f"C{j}")
-            cen = ~ok
-            if cen.any():
-                ax.plot(g[cen], win[cen], "v", color=f"C{j}", mfc="none")
+                ax.plot(gx[ok][seg], mean[ok][seg], "-", lw=0.9, color=f"C{j}")
+            if none.any():
+                ax.plot(gx[none], win[none], "v", color=f"C{j}", mfc="none")
                 censored_shown = True
+            partial_shown = partial_shown or bool((ok & part).any())
         if censored_shown:
-            ax.plot([], [], "v", color="0.4", mfc="none", label="no median within the window")
+            ax.plot([], [], "v", color="0.4", mfc="none", label="none collapsed within the window")
+        if partial_shown:
+            ax.plot([], [], "o", color="k", mfc="white",
+                    label="some outlived the window: a lower bound")
         div = ((family_ratio or {}).get("family_gamma_c") or {}).get(fam)
         if div is not None:
             ax.axvline(div, color="k", ls="--", lw=0.9,
@@ -106,13 +110,15 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                        label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
                              + (", upper bound)" if gc.get("upper_bound") else ")"))
         ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
-               ylabel=r"median $\tau_c$ ($\tau_0$), KM 95% CI", title=f"{fam} networks")
+               ylabel=r"mean $\tau_c$ ($\tau_0$), 95% interval", title=f"{fam} networks")
         ax.legend(fontsize=6)
-        caption(ax, f"Collapse time τ_c (first crossing of R_g²/R² = {threshold:g}) of the "
-                    f"{fam} networks against Γ: Kaplan-Meier median over the replicas with its "
-                    "95% interval (replicas not collapsed within the window are censored; an "
-                    "interval reaching the window's end is open). Open triangles at the "
-                    "window's length: fewer than half collapsed, no median. Lines join only "
+        caption(ax, f"Collapse time τ_c of the {fam} networks against Γ, the report's "
+                    "statistic: the mean over the replicas of the time until R_g²/R² passes "
+                    "the deepest threshold (the end of the collapse), with its 95% interval "
+                    "(± 2 standard errors); open circles: some replicas outlived the window, "
+                    "so the mean is restricted to it, a lower bound. Open triangles at the "
+                    "window's length: no replica collapsed. " + DODGE_NOTE.capitalize()
+                    + " (the networks share the Γ grid). Lines join only "
                     "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c where τ_c(Γ) "
                     "diverges (the paper's red lines: 1/τ_c extrapolated to zero per network, "
                     "the mean over the family's size-matched networks); dotted: the Γ at "
@@ -120,6 +126,23 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
     if width == 4:
         plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
     return fig
+
+
+def _durations(rows: list[dict]):
+    """(mean, 2 standard errors, restricted, none collapsed) arrays of collapse rows: the
+    report's mean duration (``tau_c_mean``), or for a product without it the Kaplan-Meier
+    median and its interval's half-width."""
+    if all(r.get("tau_c_mean") for r in rows):
+        d = [r["tau_c_mean"] for r in rows]
+        mean = np.array([x["mean"] for x in d], float)
+        err = 2 * np.nan_to_num(np.array([x["sem"] for x in d], float))
+        part = np.array([0 < x["censored"] for x in d])
+        none = np.array([x["censored"] == x["replicas"] for x in d])
+        return mean, err, part & ~none, none
+    med = np.array([r["median_tau_c"] for r in rows], float)
+    half = np.nan_to_num((np.array([r["ci_high"] for r in rows], float)
+                          - np.array([r["ci_low"] for r in rows], float)) / 2)
+    return med, half, np.zeros(len(rows), bool), np.isnan(med)
 
 
 def plot_dt_check(ax, dt_eq) -> None:

@@ -5,7 +5,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import STYLE, caption, network_title, readable_log_axis
+from . import DODGE_NOTE, STYLE, caption, dodge, network_title, readable_log_axis
+from .review import REFERENCE
 
 
 def _label(net: dict, V: int) -> str:
@@ -31,8 +32,9 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     ncol = max(len(names), 5)
     fig = plt.figure(figsize=(3.6 * ncol, 7.4), constrained_layout=True)
     top, bottom = fig.subfigures(2, 1)  # one row per network, one of four summaries
+    harmonic = any(c["gamma"] <= HARMONIC_GAMMA for c in cases)  # the references panel
     axes = list(np.atleast_1d(top.subplots(1, max(len(names), 1)))[:len(names)]) \
-        + list(bottom.subplots(1, 5))
+        + list(bottom.subplots(1, 5 if harmonic else 4))
     colours = plt.get_cmap("viridis")
     gammas = sorted({c["gamma"] for c in cases})
     for ax, name in zip(axes, names, strict=False):
@@ -48,27 +50,32 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
             ax.plot(t[ok], ratio[ok], color=col, lw=0.5, label=rf"$\Gamma$ = {g:g}")
         case = next(c for c in cases if c["name"] == name)
         V = case["V"]
-        ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: panel h)")
+        ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: their own panel)")
         ax.axvspan(late_time, t[-1], color="0.9", zorder=0, label="late window")
         own = [c for c in cases if c["name"] == name]
         for j, c in enumerate(own):
-            ax.errorbar(t[-1] * 1.15, c["late_ratio"], yerr=c["late_ratio_err"], fmt="o",
-                        ms=3, capsize=2, clip_on=False,
+            ax.errorbar(dodge(t[-1] * 1.15, j, len(own), 0.04), c["late_ratio"],
+                        yerr=c["late_ratio_err"], fmt="o", ms=3, capsize=2,
                         label="late mean (shaded window)" if j == 0 else None,
                         color=colours(gammas.index(c["gamma"]) / max(1, len(gammas) - 1)
                                       * 0.85))
+        top_y = max([1.3] + [1.03 * (c["late_ratio"] + (c["late_ratio_err"] or 0))
+                             for c in own])
+        low_y = min([0.8] + [0.97 * (c["late_ratio"] - (c["late_ratio_err"] or 0))
+                             for c in own])
         sf = "stress-free" if case["stress_free"] else \
             f"strained, max strain {100 * case['max_strain']:.2g}%"
         ax.set(xscale="log", xlabel=r"time $t$ ($\tau_0$)",
                ylabel=r"$E_K/(E_P - E_{\min})$",
                title=f"{_label(case['network'], V)}\n{sf}".replace(" (", "\n("),
-               ylim=(0.8, 1.3))
+               ylim=(low_y, top_y))
         caption(ax, f"E_K/(E_P − E_min) of {_label(case['network'], V)} ({sf}) against "
                     "time, the mean over replicas, one colour per Γ (E_min: the relaxed "
                     "network's energy). Shaded: the late window the late means are taken "
                     f"over (t ≥ {late_time:g} τ0); points at the right edge: those late means "
-                    "with their block-averaged standard errors. Red: 1; the equipartition "
-                    "references are told apart in (h).")
+                    "with their block-averaged standard errors, one per Γ side by side. Red: "
+                    "1; the equipartition references are told apart in the 'equipartition "
+                    "references' panel.")
     if names:  # the same Gamma colours in every panel: one legend, under the top row
         handles, labels = axes[0].get_legend_handles_labels()
         top.legend(handles, labels, loc="outside lower center", ncol=len(labels),
@@ -82,7 +89,7 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
         err = np.array([s["mean_sq_strain_err"] or 0.0 for s in rows])
         mk = "os^D"[k % 4]
         sf = "stress-free" if rows[0].get("stress_free") else "strained"
-        ax.errorbar(g, y, yerr=err, fmt=mk, ms=4, capsize=2,
+        ax.errorbar(dodge(g, k, len(snames), 0.03), y, yerr=err, fmt=mk, ms=4, capsize=2,
                     label=f"{_label(rows[0]['network'], rows[0]['V'])}, {sf}")
         pred = np.array([s["predicted"] for s in rows])
         ax.plot(g, pred, "-", lw=0.8, color=f"C{k}",
@@ -97,12 +104,18 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     caption(ax, "Late-time mean squared bond strain ⟨Δℓ²⟩/ℓ0² the disturbance adds (E_P "
                 "above E_min), against Γ, one marker per network (standard errors over "
                 "replicas); line: the equipartition law (V/2E) Γ² with each network's V and "
-                "number of springs E.")
+                f"number of springs E; {DODGE_NOTE}.")
     _gamma_panel(axes[len(names) + 1], gamma_scan)
     _window_panel(axes[len(names) + 2], window_scan)
-    _references_panel(axes[len(names) + 3], cases)
-    _virial_panel(axes[len(names) + 4], cases)
+    if harmonic:
+        _references_panel(axes[len(names) + 3], cases)
+    _virial_panel(axes[-1], cases)
     return fig
+
+
+HARMONIC_GAMMA = 1e-3
+"""The references panel draws the late ratios of the harmonic cases, Gamma <= this (a run
+without one has no such panel)."""
 
 
 def _virial_panel(ax, cases):
@@ -155,8 +168,8 @@ def _references_panel(ax, cases):
         c0 = next(c for c in cases if c["name"] == name)
         for lab, f, col, ls in refs:
             ax.plot([k - 0.35, k + 0.35], [f(c0["V"])] * 2, color=col, ls=ls, lw=1.2,
-                    label=lab if k == 0 else None)
-        low = sorted((c for c in cases if c["name"] == name and c["gamma"] <= 1e-3),
+                    label=lab if k == 0 else None, gid=REFERENCE)
+        low = sorted((c for c in cases if c["name"] == name and c["gamma"] <= HARMONIC_GAMMA),
                      key=lambda c: (c["remove_momentum"], c["gamma"]))
         for j, c in enumerate(low):
             mk = next(m for p, m, _ in PROTOCOLS if p == c["remove_momentum"])
@@ -176,7 +189,7 @@ def _references_panel(ax, cases):
                 "equipartition references of each network: 1 (red), V/(V−2) (the paper's, "
                 "dashed) and (V+2)/(V−2) (dash-dot: the start's rigid-body kinetic energy kept, "
                 "never shared with the springs). "
-                "Markers: the momentum-removal protocol, as in (f).")
+                "Markers: the momentum-removal protocol, as in the 'late ratio against Γ' panel.")
 
 
 PROTOCOLS = (("none", "o", "-"), ("linear", "s", "--"), ("linear+angular", "^", ":"))
@@ -193,6 +206,8 @@ def _protocol_key(ax, protocols) -> None:
 
 def _gamma_panel(ax, rows):
     names = list(dict.fromkeys(r["name"] for r in rows))
+    series = [(n, p) for n in names for p, _, _ in PROTOCOLS
+              if any(r["name"] == n and r["remove_momentum"] == p for r in rows)]
     for k, name in enumerate(names):
         for proto, mk, ls in PROTOCOLS:
             sel = sorted((r for r in rows if r["name"] == name and r["remove_momentum"] == proto),
@@ -200,7 +215,8 @@ def _gamma_panel(ax, rows):
             if not sel:
                 continue
             g = [r["gamma"] for r in sel]
-            ax.errorbar(g, [r["late_ratio"] for r in sel], yerr=[r["late_ratio_err"] for r in sel],
+            ax.errorbar(dodge(g, series.index((name, proto)), len(series), 0.03),
+                        [r["late_ratio"] for r in sel], yerr=[r["late_ratio_err"] for r in sel],
                         fmt=mk, color=f"C{k}", ms=3.5, capsize=2, ls="none")
             ax.plot(g, [r["predicted_from_rigid_body"] for r in sel], ls=ls, color=f"C{k}",
                     lw=0.7)
@@ -219,7 +235,8 @@ def _gamma_panel(ax, rows):
                 "protocol (marker: none, linear, linear+angular), standard errors from block "
                 "averages. Thin lines: the harmonic prediction with the kinetic energy the "
                 "rigid-body motion keeps under each protocol; faint bands: the "
-                "prediction with the soft modes below the crossover counted as quartic.")
+                "prediction with the soft modes below the crossover counted as quartic; "
+                f"{DODGE_NOTE}.")
 
 
 def _window_panel(ax, rows):
@@ -227,7 +244,8 @@ def _window_panel(ax, rows):
     for k, (name, g, proto) in enumerate(keys):
         sel = sorted((r for r in rows if (r["name"], r["gamma"], r["remove_momentum"])
                       == (name, g, proto)), key=lambda r: r["window"])
-        ax.errorbar([r["window"] for r in sel], [r["late_ratio"] for r in sel],
+        ax.errorbar(dodge([r["window"] for r in sel], k, len(keys), 0.03),
+                    [r["late_ratio"] for r in sel],
                     yerr=[r["late_ratio_err"] for r in sel], fmt="o-", ms=3, capsize=2,
                     color=f"C{k}", lw=0.8,
                     label=f"{_short(name, rows)}, Γ = {g:g}"
@@ -241,4 +259,4 @@ def _window_panel(ax, rows):
         ax.text(0.5, 0.5, "no window scene", ha="center", transform=ax.transAxes)
     caption(ax, "Late E_K/(E_P − E_min) of the long runs against the averaging window "
                 "(from the late-time start): a ratio that still drifts with the window is not "
-                "converged.")
+                f"converged; {DODGE_NOTE}.")

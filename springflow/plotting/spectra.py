@@ -111,7 +111,8 @@ def plot_spectra(panels, table, breathing):
         if b.get("ek_line"):
             ax.plot(k, b["ek_line"], "+", color="C4", ms=7,
                     label="E_K line itself" if k == 0 else None)
-        for j, m in enumerate(b.get("hessian_radial_modes") or []):
+        radial = [m for m in b.get("hessian_radial_modes") or [] if m["omega"] > 0]
+        for j, m in enumerate(radial):  # zero modes (omega = 0) have no place on a log axis
             ax.plot(k + 0.15, m["omega"], "^", ms=3 + 4 * m["overlap"], color="C2",
                     label="modes most like a radial motion (size: overlap)"
                     if k == 0 and j == 0 else None)
@@ -125,6 +126,7 @@ def plot_spectra(panels, table, breathing):
                 "the Rayleigh quotient of the radial displacement on the Hessian (open "
                 "square), half the E_K line (cross), the E_K line itself (plus), the "
                 "Hessian modes with the largest overlap with a radial motion (triangles, "
-                "size: overlap) and the lowest Hessian frequencies (bars); dotted: the "
-                "paper's 0.86.")
+                "size: overlap; a zero mode of a flat-faced network, omega = 0, has no place "
+                "on the log axis and is left out) and the lowest Hessian frequencies (bars); "
+                "dotted: the paper's 0.86.")
     return fig

@@ -132,6 +132,10 @@ def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
     t, y = run.rg2_over_R2()
     times, collapsed = cr.collapse_times(t, y, threshold)
     s = cr.km_median(times, collapsed)
+    by_reading = cr.tau_c_readings(t, y, sorted(set(thresholds or [threshold]) | {threshold},
+                                                reverse=True), plateau, run["duration"])
+    deep = cr.deepest_reading(by_reading)
+    rd = by_reading.get(deep) if deep else None
     return {"network": net_spec(run), "name": run["network"]["name"],
             "family": networks.family(run["network"]), "V": run["V"],
             "gamma": run["disturbance"]["gamma"], "replicas": run["replicas"],
@@ -142,9 +146,12 @@ def collapse_row(run, threshold: float, thresholds: list[float] | None = None,
             "left_basin": run.get("left_basin"),
             "min_ep_above_minimum_total": run.get("min_ep_above_minimum_total"),
             "tau_c": times.tolist(), "censored": (~collapsed).tolist(),
-            "tau_c_by_reading": cr.tau_c_readings(t, y, sorted(set(thresholds or [threshold])
-                                                            | {threshold}, reverse=True),
-                                               plateau, run["duration"]),
+            "tau_c_by_reading": by_reading,
+            # the report's tau_c: the mean duration to the deepest threshold (restricted
+            # where replicas outlived the window), the statistic the figure draws
+            "tau_c_mean": None if rd is None else {
+                **cr.duration_mean(rd["times"], [not x for x in rd["censored"]],
+                                   rd["window"]), "threshold": deep},
             "rms_bond_strain": None if bonds is None else rms_bond_strain(run, bonds, threshold),
             "run": run.path}
 
