@@ -142,12 +142,19 @@ def gof_time(t: np.ndarray, p_values: np.ndarray, alpha: float = 0.05) -> float:
     return float("nan")
 
 
-def noise_floor_time(t: np.ndarray, df: np.ndarray, sigmas: float = 2.0) -> float:
-    """The first time delta_f comes within ``sigmas`` standard deviations of its noise
-    floor (median and spread of the last quarter of the series)."""
-    t = np.asarray(t, float)
+def noise_floor_level(df: np.ndarray, sigmas: float = 2.0) -> float:
+    """The noise floor of a delta_f series: the median of its last quarter plus ``sigmas``
+    of that quarter's standard deviations."""
     df = np.asarray(df, float)
     late = df[-max(2, len(df) // 4):]
-    level = float(np.median(late) + sigmas * late.std(ddof=1))
+    return float(np.median(late) + sigmas * late.std(ddof=1))
+
+
+def noise_floor_time(t: np.ndarray, df: np.ndarray, sigmas: float = 2.0) -> float:
+    """The first time delta_f comes within ``sigmas`` standard deviations of its noise
+    floor (:func:`noise_floor_level`)."""
+    t = np.asarray(t, float)
+    df = np.asarray(df, float)
+    level = noise_floor_level(df, sigmas)
     idx = np.flatnonzero(df <= level)
     return float(t[idx[0]]) if len(idx) else float("nan")

@@ -46,14 +46,16 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
     """
     plt.rcParams.update(STYLE)
     n = len(meshes)
-    fig = plt.figure(figsize=(3.2 * n, 3.9))
+    ncol = min(n, GRID_COLUMNS)
+    nrow = -(-n // ncol)
+    fig = plt.figure(figsize=(3.2 * ncol, 3.3 * nrow + 0.7))
     elev, azim = np.radians(view[0]), np.radians(view[1])
     eye = np.array([np.cos(elev) * np.cos(azim), np.cos(elev) * np.sin(azim), np.sin(elev)])
     cmap = plt.get_cmap("viridis")
     oop_max = max([r["out_of_plane_max"] or 0.0 for r in rows] + [1e-12])
     norm = colors.Normalize(0.0, oop_max)
     for k, (mesh, row) in enumerate(zip(meshes, rows, strict=True)):
-        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        ax = fig.add_subplot(nrow, ncol, k + 1, projection="3d")
         x = mesh.positions - mesh.positions.mean(axis=0)
         z = coordination(mesh.bonds, mesh.V)
         tri = mesh.triangles
@@ -63,6 +65,8 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
         else:
             face_c = np.tile(colors.to_rgba("0.85"), (len(tri), 1))
         draw_surface(ax, x, tri, face_c, eye)
+        if networks.icosahedral(row["network"]):
+            icosahedral_frame(ax, x, np.flatnonzero(z == 5), eye)
         outward = x / np.linalg.norm(x, axis=1, keepdims=True)
         front = outward @ eye > 0.1
         for zz, col in DEFECT_COLOURS.items():  # every disclination: behind the surface open
@@ -85,7 +89,9 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
                        "shape to the spherical projection. "
                        if row["network"].get("kind") == "blended" else "")
                     + ("Faces coloured by their particles' mean distance from the plane of "
-                       "the icosahedral reference triangle (colour bar). "
+                       "the icosahedral reference triangle (colour bar); red lines: the "
+                       "edges of those reference triangles between the twelve five-fold "
+                       "vertices, on the visible side (the paper's frame). "
                        if networks.icosahedral(row["network"]) else "Faces grey. ")
                     + "Disclinations marked by coordination (5-fold red, 7-fold blue); "
                       "those behind the surface open.")
@@ -99,8 +105,30 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
                    bbox_to_anchor=(0.01, 0.0))
     if any(networks.icosahedral(r["network"]) for r in rows):
         sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
-        cax = fig.add_axes([0.3, 0.04, 0.4, 0.025])
+        bottom = 0.55 / fig.get_figheight()
+        cax = fig.add_axes([0.3, 0.5 * bottom, 0.4, 0.12 / fig.get_figheight()])
         cb = fig.colorbar(sm, cax=cax, orientation="horizontal")
         cb.set_label(r"distance from the icosahedral reference triangle ($\ell_0$)")
-    fig.subplots_adjust(left=0.01, right=0.99, top=0.86, bottom=0.1, wspace=0.02)
+    fig.subplots_adjust(left=0.01, right=0.99, top=1 - 0.45 / fig.get_figheight(),
+                        bottom=0.75 / fig.get_figheight(), wspace=0.02, hspace=0.15)
     return fig
+
+
+GRID_COLUMNS = 4
+"""Panels per row of the shapes figure (a grid, legible at column width)."""
+
+
+def icosahedral_frame(ax, x: np.ndarray, fives: np.ndarray, eye: np.ndarray) -> None:
+    """The 30 edges of the icosahedron spanned by the twelve five-fold vertices ``fives``
+    (each joined to its five nearest), red, those facing the viewer ``eye`` only."""
+    if len(fives) != 12:
+        return
+    p = x[fives]
+    d = np.linalg.norm(p[:, None] - p[None], axis=-1)
+    for i in range(12):
+        for j in np.argsort(d[i])[1:6]:
+            if j > i:
+                mid = (p[i] + p[j]) / 2
+                if mid @ eye > 0:
+                    seg = 1.01 * np.array([p[i], p[j]])
+                    ax.plot(*seg.T, color="r", lw=0.9, zorder=5)

@@ -6,11 +6,20 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import disturbances, networks
+from ..analysis.speeds import noise_floor_level
 from . import STYLE, caption, family_linestyle, family_linestyle_key, strain_tag
 
 
 def _case(run):
     return disturbances.label(run["disturbance"])
+
+
+def _reach(x, f, fraction: float = 1e-3) -> float:
+    """The largest ``x`` where ``f`` is above ``fraction`` of its maximum (the axis ends
+    there, not at the histogram's empty top bins)."""
+    x, f = np.asarray(x, float), np.asarray(f, float)
+    idx = np.flatnonzero(f > fraction * np.nanmax(f))
+    return float(x[idx[-1]]) if len(idx) else float(np.nanmax(x))
 
 
 def plot_speeds(results, kind):
@@ -46,7 +55,8 @@ def plot_speeds(results, kind):
             ax0.step(r["centres"], r["f_first"], where="mid",
                      label=f"{networks.label(run['network'])}, t = 0")
             ax0.set(xlabel=r"speed $v$ ($v_0$)", ylabel=r"$f(v)$ ($v_0^{-1}$)",
-                    title=f"initial\n{pick}")
+                    title=f"initial\n{pick}", xlim=(0, 1.15 * _reach(r["centres"],
+                                                                    r["f_first"])))
             ax0.legend(fontsize=7)
             caption(ax0, f"The speed distribution f(v) of every particle of every replica at "
                          f"t = 0 ({pick}).")
@@ -59,10 +69,12 @@ def plot_speeds(results, kind):
             ax.step(rr["centres"] / rr["v_p"], rr["f_last"] * rr["v_p"], where="mid",
                     lw=0.9, color=f"C{j % 10}",
                     label=rf"{_case(rn)}, $v_p$ = {rr['v_p']:.3g} $v_0$")
-        u = np.linspace(0, 3.2, 200)
+        top = 1.1 * max([3.0] + [_reach(rr["centres"] / rr["v_p"], rr["f_last"])
+                                 for _, rr in own])
+        u = np.linspace(0, top, 200)
         ax.plot(u, 4 / np.sqrt(np.pi) * u * u * np.exp(-u * u), "k--", lw=0.9,
                 label="Maxwell-Boltzmann")
-        ax.set(xlabel=r"$v/v_p$", ylabel=r"$v_p\,f(v)$",
+        ax.set(xlabel=r"$v/v_p$", ylabel=r"$v_p\,f(v)$", xlim=(0, top),
                title=f"{networks.label(run['network'])}\nlate, every disturbance")
         ax.legend(fontsize=7)
         caption(ax, f"{networks.label(run['network'])}: the late speed distributions of every "
@@ -71,6 +83,7 @@ def plot_speeds(results, kind):
     ax = axes[3]
     cases = sorted({_case(run) for run, _ in results})
     first_family = networks.family(results[0][0]["network"]) if results else None
+    floors = []
     for run, r in results:
         if run["network"]["name"] not in names[:2]:
             continue
@@ -80,6 +93,10 @@ def plot_speeds(results, kind):
         ok = r["times"] > 0
         ax.plot(r["times"][ok], r["delta_f"][ok], ls, color=col, lw=0.9,
                 label=f"{_case(run)}" if fam == first_family else None)
+        floors.append(noise_floor_level(r["delta_f"][ok]))
+    if floors:
+        ax.axhline(float(np.median(floors)), color="0.4", lw=0.8, ls=(0, (1, 2)),
+                   label="noise floor (median over the curves)")
     ax.set(xscale="log", yscale="log", xlabel=r"$t$ ($\tau_0$)", ylabel=r"$\delta f(t)$",
            title=family_linestyle_key(networks.family(run["network"]) for run, _ in results
                                          if run["network"]["name"] in names[:2]))
@@ -87,7 +104,9 @@ def plot_speeds(results, kind):
     caption(ax, "δf(t) = ∫(f_t − f0)² dv / ∫f0² dv, the distance of the speed distribution at "
                 "time t from the Maxwell-Boltzmann fit f0 to the last frames, per disturbance "
                 "(colour); the line style tells the network family. Its fall to a noise floor "
-                "(set by the number of particles x replicas) is the relaxation.")
+                "(set by the number of particles x replicas; grey dots: the median over the "
+                "curves of each one's floor, the median of its last quarter plus two standard "
+                "deviations) is the relaxation.")
     if pair:
         ax = axes[4]
         for k, name in enumerate(pair):
