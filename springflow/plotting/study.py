@@ -18,12 +18,17 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     fig, axes = plt.subplots(1, 4, figsize=(15.5, 3.3), constrained_layout=True,
                              gridspec_kw={"width_ratios": [1, 1, 1.15, 1.7]})
     for ax, groups, key, xlabel in ((axes[0], by_V, "V", "number of particles V"),
-                                    (axes[1], by_n7, "n7", "number of seven-fold vertices")):
+                                    (axes[1], by_n7, "n7",
+                                     "number of seven-fold vertices (bins)")):
         xs = np.array([g[key] for g in groups], float)
         f = np.array([g["fraction"] for g in groups])
         err = np.array([[g["fraction"] - g["ci95_low"] for g in groups],
                         [g["ci95_high"] - g["fraction"] for g in groups]])
-        ax.errorbar(xs, f, yerr=err, fmt="o-", capsize=3,
+        bins = [g.get(f"{key}_range") for g in groups]
+        xerr = None if key == "V" or None in bins else np.array(
+            [[x - r[0] for x, r in zip(xs, bins, strict=True)],
+             [(r[1] if r[1] is not None else x) - x for x, r in zip(xs, bins, strict=True)]])
+        ax.errorbar(xs, f, yerr=err, xerr=xerr, fmt="o-", capsize=3,
                     label="after multi-start\n(method multistart in d)")
         for g in groups:
             ax.annotate(f"{g['stress_free']}/{g['networks']}", (g[key], g["fraction"]),
@@ -32,7 +37,10 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
         ax.legend(loc="upper right", fontsize=7)
         caption(ax, f"Fraction of the amorphous networks that relax stress-free (max strain ≤ "
                     f"{STRESS_FREE_STRAIN:g}) after the multi-start search, against {xlabel}, "
-                    "with 95% Wilson intervals; labels: stress-free/networks.")
+                    "with 95% Wilson intervals; labels: stress-free/networks."
+                    + (" The networks are binned by their seven-fold count: each point "
+                       "stands at its bin's mean count, its horizontal bar spanning the bin."
+                       if key == "n7" else ""))
     ax = axes[2]
     n7 = np.array([r["n7"] for r in rows])
     s = np.array([max(r["max_strain"], 1e-16) for r in rows])
@@ -67,16 +75,16 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                     color=f"C{k}", label=f"{name} ({cpu:.0f} CPU-s)")
         for xi, m in zip(x, sel, strict=True):
             ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
-                        textcoords="offset points", xytext=(0, 3), ha="center", va="bottom",
-                        rotation=90, fontsize=5.5, color=f"C{k}")
+                        textcoords="offset points", xytext=(0, 3 + 7 * (k % 2)), ha="center",
+                        va="bottom", fontsize=5, color=f"C{k}")
             if m.get("folded"):  # open marker: the stress-free ones that are not folded
                 ax.plot([xi], [m["stress_free_spherical"] / m["tried"]], "os^Dv"[k % 5],
                         mfc="none", color=f"C{k}", ms=6)
     ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels([str(v) for v in sizes])
-    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.3),
+    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.35),
            title="by method (95% Wilson)")
-    ax.plot([], [], "o", mfc="none", color="0.4", label="open: not folded only")
+    ax.plot([], [], "o", mfc="none", color="0.4", label="open: unfolded stress-free only")
     ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     caption(ax, "Each stress-free method's success rate against V (95% Wilson intervals; "
                 "labels: stress-free/tried; CPU seconds in the legend). Open markers: the "
