@@ -35,11 +35,15 @@ def plot_spectra(panels, table, breathing):
         lab = rf"$\Gamma$ = {g:g}, {networks.label(run['network'])}"
         ax = row[0]
         sel = t <= 200
-        ax.plot(t[sel], ek[sel], lw=0.5)
-        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$E_K$ ($k_0\ell_0^2$)", title=lab)
+        # the energy's decade in the axis label, not as an offset text over the inset
+        p = int(np.floor(np.log10(np.nanmax(np.abs(ek[sel])) or 1.0)))
+        p = p if abs(p) >= 3 else 0
+        unit = r"$k_0\ell_0^2$" if p == 0 else rf"$10^{{{p}}}\,k_0\ell_0^2$"
+        ax.plot(t[sel], ek[sel] / 10.0 ** p, lw=0.5)
+        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=rf"$E_K$ ({unit})", title=lab)
         ins = ax.inset_axes([0.55, 0.6, 0.42, 0.35])
         z = (t >= 100) & (t <= 110)
-        ins.plot(t[z], ek[z], lw=0.7)
+        ins.plot(t[z], ek[z] / 10.0 ** p, lw=0.7)
         ins.tick_params(labelsize=6)
         caption(ax, f"Kinetic energy E_K(t) of {lab.replace('$', '').replace(chr(92), '')} "
                     "(one replica) over the first 200 τ0; inset: 100 ≤ t ≤ 110.")
@@ -100,7 +104,8 @@ def plot_spectra(panels, table, breathing):
     ax = last[2]
     for k, b in enumerate(breathing):
         hw = b.get("hessian_omegas") or []
-        ax.plot([k] * len(hw), hw, "_", ms=12, label="lowest Hessian ω" if k == 0 else None)
+        ax.plot([k] * len(hw), hw, "_", ms=12, color="C0",
+                label="lowest Hessian ω" if k == 0 else None)
         ax.plot(k, b["omega_g"], "o", color="r", label="ω_g (measured)" if k == 0 else None)
         if b.get("hessian_breathing_rayleigh"):
             ax.plot(k, b["hessian_breathing_rayleigh"], "s", mfc="none", color="k",
@@ -121,6 +126,9 @@ def plot_spectra(panels, table, breathing):
     ax.set_xticklabels([f"{networks.label(b['network'])}, {b['amplitude']:g} ℓ0"
                         for b in breathing], rotation=90, fontsize=6)
     ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
+    ax.set_ylim(top=1.6 * max([0.86] + [y for line in ax.lines if line.get_gid() is None
+                                        for y in np.atleast_1d(line.get_ydata())
+                                        if np.isfinite(y) and y > 0]))
     ax.legend(fontsize=6)
     caption(ax, "The readings of ω_g per breathing run (x): the measured R_g frequency (red), "
                 "the Rayleigh quotient of the radial displacement on the Hessian (open "
