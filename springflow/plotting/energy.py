@@ -47,7 +47,8 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
             ok = (t > 0) & (above > 0)
             ratio = np.divide(ek.mean(axis=1), above, out=np.full_like(above, np.nan),
                               where=above > 0)
-            ax.plot(t[ok], ratio[ok], color=col, lw=0.5, label=rf"$\Gamma$ = {g:g}")
+            tb, rb = log_bins(t[ok], ratio[ok], TIME_BINS)
+            ax.plot(tb, rb, color=col, lw=1.1, label=rf"$\Gamma$ = {g:g}")
         case = next(c for c in cases if c["name"] == name)
         V = case["V"]
         ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: their own panel)")
@@ -70,7 +71,8 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
                title=f"{_label(case['network'], V)}\n{sf}".replace(" (", "\n("),
                ylim=(low_y, top_y))
         caption(ax, f"E_K/(E_P − E_min) of {_label(case['network'], V)} ({sf}) against "
-                    "time, the mean over replicas, one colour per Γ (E_min: the relaxed "
+                    "time, the mean over replicas averaged in each of "
+                    f"{TIME_BINS} logarithmic time bins, one colour per Γ (E_min: the relaxed "
                     "network's energy). Shaded: the late window the late means are taken "
                     f"over (t ≥ {late_time:g} τ0); points at the right edge: those late means "
                     "with their block-averaged standard errors, one per Γ side by side. Red: "
@@ -111,6 +113,22 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
         _references_panel(axes[len(names) + 3], cases)
     _virial_panel(axes[-1], cases)
     return fig
+
+
+TIME_BINS = 40
+"""Logarithmic time bins the E_K/E_P series are averaged in (the raw series is noise at the
+scale of the late excess)."""
+
+
+def log_bins(t: np.ndarray, y: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Means of ``y`` over ``n`` logarithmically spaced bins of ``t`` (> 0), at each bin's
+    mean time; empty bins left out."""
+    edges = np.geomspace(t.min(), t.max() * (1 + 1e-12), n + 1)
+    k = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, n - 1)
+    count = np.bincount(k, minlength=n)
+    keep = count > 0
+    return ((np.bincount(k, t, n)[keep] / count[keep]),
+            (np.bincount(k, y, n)[keep] / count[keep]))
 
 
 HARMONIC_GAMMA = 1e-3
