@@ -168,7 +168,8 @@ def stability_cases(workdir: str, meshes: dict,
                                  ("1.2 x limit", 1.2 * dt_limit(om), False),
                                  ("1.2 x limit, run anyway", 1.2 * dt_limit(om), True),
                                  ("0.5 x limit", 0.5 * dt_limit(om), True)):
-            r = row(f"stiff k0={k0:g}, {label}", net31, k0, 0.1, dt, om)
+            name = "reference k0=1 (the unit)" if k0 == 1.0 else f"stiff k0={k0:g}"
+            r = row(f"{name}, {label}", net31, k0, 0.1, dt, om)
             rows.append(case(r, lambda dt=dt, force=force, k0=k0, label=label: nve(
                 f"k{k0:g}_{label.replace(' ', '_').replace(',', '')}", relaxed, base.bonds,
                 dt, k0=k0, force=force)))

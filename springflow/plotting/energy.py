@@ -247,12 +247,13 @@ def _gamma_panel(ax, rows):
         readable_log_axis(ax.xaxis)
     _protocol_key(ax, {r["remove_momentum"] for r in rows})
     ax.plot([], [], color="0.3", lw=0.7, label="thin line: rigid-body share (harmonic)")
-    ax.plot([], [], color="0.3", lw=1.6, alpha=0.35, label="band: soft-mode crossover")
+    ax.plot([], [], color="0.3", lw=1.6, alpha=0.35,
+            label="thick faint line: soft-mode crossover")
     ax.legend(fontsize=5.5, loc="upper left")
     caption(ax, "Late E_K/(E_P − E_min) against Γ per network (colour) and momentum-removal "
                 "protocol (marker: none, linear, linear+angular), standard errors from block "
                 "averages. Thin lines: the harmonic prediction with the kinetic energy the "
-                "rigid-body motion keeps under each protocol; faint bands: the "
+                "rigid-body motion keeps under each protocol; thick faint lines: the "
                 "prediction with the soft modes below the crossover counted as quartic; "
                 f"{DODGE_NOTE}.")
 
