@@ -1,7 +1,8 @@
-"""docs/architecture.md's "Add a product" recipe, walked on a toy product: in a copy of the
-project, only the files the recipe names are edited, and real Snakemake (real LAMMPS for the
-relaxation it reads) makes the product, its results-page section, its config check and its
-replica counts in the report."""
+"""docs/architecture.md's "Add a product" and "Add a claim" recipes, walked on a toy product
+and a claim over its table of readings: in a copy of the project, only the files the recipes
+name are edited, and real Snakemake (real LAMMPS for the relaxation it reads) makes the
+product, its results-page section, its config check, its replica counts in the report and
+the new claim's verdict."""
 
 import json
 import os
@@ -24,6 +25,7 @@ from __future__ import annotations
 from .. import layout, networks
 from .base import need_scenes
 from .page import table
+from .tables.toy import readings  # noqa: F401
 
 NAME = "toy"
 CATEGORY = "Geometry"
@@ -71,6 +73,27 @@ def page(data):
                                            for r in data["rows"]])]
 '''
 
+TOY_TABLE = '''"""The toy product's readings: the scaled residual strain of each network."""
+
+from . import collect, row
+
+
+def strain(data, products):
+    return [row("toy_strain", "scaled", r["max_strain"], None, f"{r['name']}: scaled max strain",
+                network=r["name"], setup="paper") for r in data["rows"]]
+
+
+def readings(data, products):
+    return collect(data, products, (strain,))
+'''
+
+TOY_CLAIM = """    Claim("toy_strain", "III A", "the toy's scaled strain is as small as 1e-6", 1e-6,
+          "1 (strain)", band("as small as", 1e-6), "toy",
+          select("toy_strain", "scaled", network={"kind": "regular", "p": 1, "q": 0}),
+          words="as small as", kind="convergence"),
+]
+"""
+
 SCHEMA_SECTION = """  toy:
     type: object
     additionalProperties: false
@@ -112,17 +135,36 @@ def _walk_recipe(project: Path) -> None:
     schema.write_text(text.replace("\nproperties:\n", "\nproperties:\n" + SCHEMA_SECTION, 1))
 
 
+def _walk_claim_recipe(project: Path) -> None:
+    """The claim recipe's steps: the reading's row in the product's table module, one
+    Claim record in a section module; nothing else."""
+    (project / "springflow/products/tables/toy.py").write_text(TOY_TABLE)
+    section = project / "springflow/report/claims/geometry.py"
+    text = section.read_text()
+    assert text.rstrip().endswith("]"), "the section's CLAIMS list is not where the recipe says"
+    section.write_text(text.rstrip()[:-1] + TOY_CLAIM)
+
+
 def _run(project: Path, work: Path, *args, config=CONFIG):
     (work / "config.yaml").write_text(yaml.safe_dump(config))
     env = {**os.environ, "PYTHONPATH": str(project)}
     return snakemake(work, project, *args, env=env)
 
 
-def test_the_add_a_product_recipe_makes_a_toy_product(tmp_path, root):
+@pytest.fixture(scope="module")
+def toy(tmp_path_factory, root):
+    """A copy of the project with both recipes walked, and its work folder."""
+    tmp_path = tmp_path_factory.mktemp("recipes")
     project = _copy_project(root, tmp_path / "project")
     _walk_recipe(project)
+    _walk_claim_recipe(project)
     work = tmp_path / "work"
     work.mkdir()
+    return project, work
+
+
+def test_the_add_a_product_recipe_makes_a_toy_product(toy):
+    project, work = toy
     env = {**os.environ, "PYTHONPATH": str(project)}
     where = subprocess.run([sys.executable, "-c", "import springflow; print(springflow.__file__)"],
                            capture_output=True, text=True, env=env, cwd=work)
@@ -153,3 +195,20 @@ def test_the_add_a_product_recipe_makes_a_toy_product(tmp_path, root):
                           capture_output=True, text=True, env=env, cwd=work)
     assert page.returncode == 0, page.stderr
     assert "## Toy (`toy`)" in page.stdout and "regular_p1_q0" in page.stdout
+
+
+def test_the_add_a_claim_recipe_judges_a_claim_on_the_products_table(toy):
+    """The claim selects the toy product's row: its measured value is the product's own
+    number, its verdict the equivalence rule on it, and its selector is in the report."""
+    project, work = toy
+    if not (work / "results/report/reproduction.json").is_file():
+        assert _run(project, work).returncode == 0
+    rep = json.loads((work / "results/report/reproduction.json").read_text())
+    toy_json = json.loads((work / "results/figures/toy.json").read_text())
+    claim = next(c for c in rep["claims"] if c["id"] == "toy_strain")
+    assert claim["measured_value"] == toy_json["rows"][0]["max_strain"]
+    assert claim["kind"] == "convergence" and claim["verdict"] == "agrees"
+    assert claim["selects"]["primary"] == [{"observable": "toy_strain", "statistic": "scaled",
+                                            "network": "regular_p1_q0"}]
+    assert any(r["product"] == "toy" and r["observable"] == "toy_strain"
+               for r in rep["readings"])
