@@ -636,12 +636,15 @@ def test_the_html_report_colours_verdicts_and_links_every_figure(small_run):
     import html as html_lib
 
     page = (small_run / "results/report/reproduction.html").read_text()
-    assert "<h2>Summary</h2>" in page and "<ul>" in page
+    assert "<h2 id='summary'>Summary</h2>" in page and "<ul>" in page
     assert "class='agrees'" in page and "td.disagrees{" in page
-    links = re.findall(r"href='([^']+)'", page)
-    assert links
-    for href in links:  # every figure link resolves from the report's folder
+    links = re.findall(r"href='([^'#][^']*)'", page)
+    images = re.findall(r"<img src='([^']+)'", page)
+    assert links and images
+    for href in links + images:  # every figure link and image resolves from the report
         assert (small_run / "results/report" / html_lib.unescape(href)).is_file(), href
+    anchors = re.findall(r"href='#([^']+)'", page)
+    assert anchors and all(f"id='{a}'" in page for a in anchors), anchors
 
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
