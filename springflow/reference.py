@@ -29,7 +29,8 @@ ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_DIR = "reference/paper-fidelity"
 RESHIP_PENDING: str | None = (
     "the paper run predates this round's products: energy_ratio's virial identity "
-    "(virial_identity), shapes' ultrasoft-mode counts, and every case's own start "
+    "(virial_identity), shapes' ultrasoft-mode counts, crumpling's mean duration per "
+    "collapse row (tau_c_mean), and every case's own start "
     "(scenes.case_seed) need the re-run of the paper config (issue #41's last step); its "
     "report is rebuilt from its products at this round's rules meanwhile")
 """Why the shipped reference may differ from what the code and config give now: while set,
