@@ -1,12 +1,17 @@
-"""Where a run's time goes: job wall and CPU seconds by rule and by NVE scene, from the
-run's own ``benchmark:`` files, with the NVE atom-steps of each scene from its run.json.
+"""Where a run's time goes: job wall and CPU seconds by rule, by NVE scene and by product,
+from the run's own ``benchmark:`` files, with the NVE atom-steps of each scene from its
+run.json.
 
     python benchmarks/breakdown.py RESULTS [--json OUT]
 
 Every rule writes a Snakemake benchmark file under RESULTS/benchmarks/ (springflow.layout
 .BENCHMARKS); the first folder below it names the rule (``products/<product>.tsv``: the
 product's own job). Prints one row per rule and one per NVE scene: jobs, summed job wall
-seconds, CPU seconds, and their share of all jobs' CPU seconds.
+seconds, CPU seconds, and their share of all jobs' CPU seconds. By product (with the
+run's merged config, ``RESULTS/configs/*.yaml``): each product's own job, and each NVE job
+split equally among the products that read its run (:func:`springflow.products.PRODUCTS`
+``inputs``); the other stages' jobs (builds, relaxations, modes, ...) feed several products
+and NVE jobs at once and are counted as ``upstream (shared)``.
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ import csv
 import json
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def rows_of(results: Path) -> list[dict]:
@@ -34,6 +41,7 @@ def rows_of(results: Path) -> list[dict]:
         if row["rule"] == "nve":
             row["scene"] = rel[1]
             run = results / rel[1] / rel[2] / Path(rel[3]).stem / "run.json"
+            row["run"] = f"results/{rel[1]}/{rel[2]}/{Path(rel[3]).stem}/run.json"
             if run.is_file():
                 row["atom_steps"] = int((json.loads(run.read_text()).get("provenance") or {})
                                         .get("atom_steps") or 0)
@@ -60,8 +68,50 @@ def breakdown(results: Path) -> dict:
         return {k: {**v, "cpu_share": v["cpu_s"] / total}
                 for k, v in sorted(g.items(), key=lambda kv: -kv[1]["cpu_s"])}
 
-    return {"jobs": len(rows), "cpu_s": total, "by_rule": group("rule"),
-            "by_scene": group("scene")}
+    out = {"jobs": len(rows), "cpu_s": total, "by_rule": group("rule"),
+           "by_scene": group("scene")}
+    config = run_config(results)
+    if config is not None:
+        out["by_product"] = by_product(results, rows, config, total)
+    return out
+
+
+def run_config(results: Path) -> dict | None:
+    """The merged config the run wrote (``configs/<hash>.yaml``; the newest, if several)."""
+    import yaml
+
+    files = sorted((results / "configs").glob("*.yaml"), key=lambda f: f.stat().st_mtime)
+    return yaml.safe_load(files[-1].read_text()) if files else None
+
+
+def by_product(results: Path, rows: list[dict], config: dict, total: float) -> dict:
+    """CPU seconds and atom-steps per product: its own job, and its share of each NVE job
+    whose run it reads (split equally among the readers); the rest is shared upstream."""
+    from springflow.products import PRODUCTS, enabled_products
+
+    readers = collections.defaultdict(list)
+    for name in enabled_products(config):
+        for paths in PRODUCTS[name].inputs(config).values():
+            for path in paths:  # a run read by two of a product's groups is read once
+                if name not in readers[Path(path).as_posix()]:
+                    readers[Path(path).as_posix()].append(name)
+    g = collections.defaultdict(lambda: {"own_cpu_s": 0.0, "nve_jobs": 0, "nve_cpu_s": 0.0,
+                                         "atom_steps": 0.0})
+    for r in rows:
+        if r["rule"].startswith("product "):
+            g[r["rule"][len("product "):]]["own_cpu_s"] += r["cpu_s"]
+        elif r["rule"] == "nve":
+            names = readers.get(r["run"], [])
+            for name in names or ["nve read by no product"]:
+                g[name]["nve_jobs"] += 1
+                g[name]["nve_cpu_s"] += r["cpu_s"] / max(1, len(names))
+                g[name]["atom_steps"] += r["atom_steps"] / max(1, len(names))
+        else:
+            g["upstream (shared)"]["own_cpu_s"] += r["cpu_s"]
+    return {k: {**v, "cpu_s": v["own_cpu_s"] + v["nve_cpu_s"],
+                "cpu_share": (v["own_cpu_s"] + v["nve_cpu_s"]) / total}
+            for k, v in sorted(g.items(), key=lambda kv: -(kv[1]["own_cpu_s"]
+                                                         + kv[1]["nve_cpu_s"]))}
 
 
 def main(argv: list[str]) -> int:
@@ -76,6 +126,12 @@ def main(argv: list[str]) -> int:
               f"{'atom-steps':>11s}")
         for k, v in b[key].items():
             print(f"{k:32s} {v['jobs']:5d} {v['wall_s']:9.1f} {v['cpu_s']:9.1f} "
+                  f"{100 * v['cpu_share']:5.1f}% {v['atom_steps']:11.3g}")
+    if "by_product" in b:
+        print(f"\n{'product':32s} {'own CPU s':>9s} {'NVE jobs':>8s} {'NVE CPU s':>9s} "
+              f"{'share':>6s} {'atom-steps':>11s}")
+        for k, v in b["by_product"].items():
+            print(f"{k:32s} {v['own_cpu_s']:9.1f} {v['nve_jobs']:8d} {v['nve_cpu_s']:9.1f} "
                   f"{100 * v['cpu_share']:5.1f}% {v['atom_steps']:11.3g}")
     if "--json" in argv:
         Path(argv[argv.index("--json") + 1]).write_text(json.dumps(b, indent=1) + "\n")

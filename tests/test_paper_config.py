@@ -301,3 +301,32 @@ def test_breakdown_sums_every_rules_benchmark_files(root, tmp_path):
     assert b["by_rule"]["product energy_ratio"]["cpu_s"] == pytest.approx(0.8)
     assert b["by_scene"]["ratio"]["atom_steps"] == 1000
     assert list(b["by_rule"]) == ["nve", "minimize", "product energy_ratio"]  # by CPU
+
+
+def test_breakdown_attributes_nve_jobs_to_the_products_that_read_them(root):
+    """By product: a product's own job, plus each NVE job's CPU split equally among the
+    products whose inputs hold its run; other stages are shared upstream."""
+    import importlib.util
+
+    from springflow.config import merged_config
+    from springflow.products import PRODUCTS
+
+    spec = importlib.util.spec_from_file_location("breakdown",
+                                                  root / "benchmarks" / "breakdown.py")
+    bd = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bd)
+    cfg = merged_config(str(root / ".test/config.yaml"))
+    readers = {}
+    for name in ("energy_ratio", "crumpling"):
+        for paths in PRODUCTS[name].inputs(cfg).values():
+            for p in paths:
+                readers.setdefault(p, set()).add(name)
+    only = next(p for p, r in readers.items() if r == {"energy_ratio"} and p.endswith("run.json"))
+    rows = [{"rule": "nve", "run": only, "cpu_s": 2.0, "atom_steps": 10},
+            {"rule": "product energy_ratio", "cpu_s": 1.0, "atom_steps": 0},
+            {"rule": "minimize", "cpu_s": 3.0, "atom_steps": 0}]
+    b = bd.by_product(root, rows, cfg, 6.0)
+    assert b["energy_ratio"]["cpu_s"] == pytest.approx(3.0)
+    assert b["energy_ratio"]["nve_jobs"] == 1 and b["energy_ratio"]["atom_steps"] == 10
+    assert b["upstream (shared)"]["cpu_s"] == pytest.approx(3.0)
+    assert b["energy_ratio"]["cpu_share"] == pytest.approx(0.5)
