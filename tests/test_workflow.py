@@ -563,9 +563,12 @@ def test_readme_quick_start_commands_work_and_name_real_paths(tmp_path, root):
 
 def test_every_figure_passes_the_review_and_has_its_captions(small_run, monkeypatch):
     """Each product's figure, rendered again from this run's records, has no fault the
-    review finds (overlapping texts, legends over data, empty panels or slots, internal
-    network names), as its JSON recorded; its caption file gives every panel, lettered,
-    a caption of its own."""
+    review finds (overlapping texts, legends over data, empty panels or slots, panels
+    without data, markers outside the axes, error bars over each other, series told apart
+    by close colours alone, internal network names), as its JSON recorded; its caption
+    file gives every panel, lettered, a caption of its own."""
+    import matplotlib.pyplot as plt
+
     from springflow import records
     from springflow.plotting import panel_captions
     from springflow.plotting.review import review
@@ -591,6 +594,7 @@ def test_every_figure_passes_the_review_and_has_its_captions(small_run, monkeypa
         for letter, cap in panel_captions(fig):
             assert cap, f"{name} {letter} has no caption"
             assert f"- **{letter}** {cap}" in text, (name, letter)
+        plt.close(fig)
     assert not problems, "\n".join(problems)
 
 
