@@ -84,11 +84,10 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
             gx = dodge(g, j, len(names), step, log=False)
             label = network_title(sel[0]["network"], sel[0]["V"]) + strain_tag(sel[0])
             for sub, mfc in ((ok & ~part, f"C{j}"), (ok & part, "white")):
-                if sub.any():
+                if sub.any():  # the network's legend entry on the first set drawn
                     ax.errorbar(gx[sub], mean[sub], yerr=err[sub], fmt="o", ms=3, capsize=2,
-                                color=f"C{j}", mfc=mfc, ls="none",
-                                label=label if mfc != "white" or not (ok & ~part).any()
-                                else None)
+                                color=f"C{j}", mfc=mfc, ls="none", label=label)
+                    label = None
             for seg in _adjacent_segments(g[ok], grid):
                 ax.plot(gx[ok][seg], mean[ok][seg], "-", lw=0.9, color=f"C{j}")
             if none.any():

@@ -126,9 +126,7 @@ def plot_spectra(panels, table, breathing):
     ax.set_xticklabels([f"{networks.label(b['network'])}, {b['amplitude']:g} ℓ0"
                         for b in breathing], rotation=90, fontsize=6)
     ax.axhline(0.86, color="0.5", ls=":", lw=0.8, label="paper ω_g = 0.86")
-    ax.set_ylim(top=1.6 * max([0.86] + [y for line in ax.lines if line.get_gid() is None
-                                        for y in np.atleast_1d(line.get_ydata())
-                                        if np.isfinite(y) and y > 0]))
+    ax.set_ylim(top=1.6 * max(0.86, ax.dataLim.y1))  # the paper's line inside the axes
     ax.legend(fontsize=6)
     caption(ax, "The readings of ω_g per breathing run (x): the measured R_g frequency (red), "
                 "the Rayleigh quotient of the radial displacement on the Hessian (open "
