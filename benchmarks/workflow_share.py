@@ -48,7 +48,8 @@ def cpu_seconds(time_file: Path) -> tuple[float, float]:
 
 
 def rule_wall(snakemake_log: Path) -> dict[str, tuple[int, float]]:
-    """{rule: (jobs, summed wall seconds)} from a Snakemake log (1 s time stamps)."""
+    """{rule: (jobs, summed wall seconds)} from a Snakemake log (1 s time stamps); the NVE
+    rules of every scene (``nve_<scene>``) as one, ``nve``."""
     stamp = re.compile(r"^\[(\w{3} \w{3}\s+\d+ [\d:]+ \d{4})\]")
     start, rule_of = {}, {}
     jobs: dict[str, list] = collections.defaultdict(lambda: [0, 0.0])
@@ -56,8 +57,8 @@ def rule_wall(snakemake_log: Path) -> dict[str, tuple[int, float]]:
     for line in snakemake_log.read_text(errors="replace").splitlines():
         if m := stamp.match(line):
             ts = datetime.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
-        elif m := re.match(r"(?:local)?(?:rule|checkpoint) (\w+):", line):
-            rule = m.group(1)
+        elif m := re.match(r"(?:local)?(?:rule|checkpoint) (\S+):", line):
+            rule = "nve" if m.group(1).startswith("nve_") else m.group(1)  # one per scene
         elif (m := re.match(r"\s+jobid: (\d+)", line)) and rule:
             start[m.group(1)], rule_of[m.group(1)], rule = ts, rule, None
         elif (m := re.match(r"Finished jobid: (\d+)", line)) and m.group(1) in start:

@@ -17,6 +17,7 @@ trusted.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import json
@@ -45,11 +46,6 @@ def params_hash(params) -> str:
     return hashlib.sha256(blob).hexdigest()[:16]
 
 
-_JOB_INPUTS: dict[str, str] = {}
-"""{absolute manifest path: its SHA-256} of the declared inputs of the job this process runs
-(:func:`job_inputs`); every manifest the job writes records them."""
-
-
 def job_inputs(paths) -> dict[str, str]:
     """Record the manifests of a job's declared inputs (``snakemake.input``): each file's
     manifest and that manifest's SHA-256. A manifest holds its files' digests and its own
@@ -65,17 +61,17 @@ def job_inputs(paths) -> dict[str, str]:
         except CorruptFile:
             continue
         out[str(m.resolve())] = manifest_digest(m)
-    _JOB_INPUTS.clear()
-    _JOB_INPUTS.update(out)
-    return dict(out)
+    return out
 
 
 def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = None,
-                   known: dict | None = None) -> Path:
+                   known: dict | None = None, inputs: dict | None = None) -> Path:
     """Record the SHA-256 of ``record`` and of every path in ``files`` (the job's other
     outputs; directories: every file under them) with the job's ``identity``. Written last,
     atomically: a job interrupted before it has no manifest, so its outputs are refused.
-    ``known``: {path: sha256} the job computed already (large dumps are hashed once)."""
+    ``known``: {path: sha256} the job computed already (large dumps are hashed once);
+    ``inputs``: {input manifest: its SHA-256} (:func:`job_inputs`). The workflow's jobs
+    call it through :func:`job` alone."""
     record = Path(record)
     known = {Path(k).resolve(): v for k, v in (known or {}).items()}
     base = manifest_of(record).parent
@@ -91,13 +87,25 @@ def write_manifest(record: str | os.PathLike, files=(), identity: dict | None = 
     data = {"format": FORMAT, "record": os.path.relpath(record, base),
             "identity": identity or {}, "files": entries}
     out = manifest_of(record)
-    inputs = {os.path.relpath(k, base.resolve()): v for k, v in sorted(_JOB_INPUTS.items())
+    inputs = {os.path.relpath(k, base.resolve()): v for k, v in sorted((inputs or {}).items())
               if Path(k) != out.resolve()}
     if inputs:
         data["inputs"] = inputs
     with atomic_path(out) as tmp:
         tmp.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     return out
+
+
+@contextlib.contextmanager
+def job(spec):
+    """Run a job (:class:`springflow.stages.job.Job`): record the manifests of its declared
+    inputs (:func:`job_inputs`), then, once the body has returned, write the manifest of
+    its declared outputs with its identity; a body that raises leaves no manifest, so its
+    outputs are refused. The one writer of manifests."""
+    inputs = job_inputs(spec.inputs())
+    yield spec
+    write_manifest(spec.record, spec.outputs(), spec.identity, known=spec.known,
+                   inputs=inputs)
 
 
 def read_manifest(path: str | os.PathLike) -> dict:
@@ -239,14 +247,9 @@ def _pattern(template: str) -> re.Pattern:
 
 @functools.lru_cache(maxsize=1)
 def _records() -> list[tuple[str, re.Pattern]]:
-    from . import layout
+    from .stages.registry import STAGES
 
-    return [(stage, _pattern(t)) for stage, t in (
-        ("build", layout.MESH + "/topology.json"), ("minimize", layout.RELAXED + "/relax.json"),
-        ("plan", layout.PLAN), ("modes", layout.MODES), ("search", layout.SEARCH),
-        ("method", layout.METHOD), ("relax_path", layout.RELAX_PATH),
-        ("work_precision", layout.WORK_PRECISION_ROWS), ("stability", layout.STABILITY_ROWS),
-        ("nve", layout.RUN), ("product", layout.FIGURE.format(product="{product}", ext="json")))]
+    return [(name, _pattern(stage.record)) for name, stage in STAGES.items()]
 
 
 def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:
@@ -259,46 +262,27 @@ def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:
 
 
 def stage_params(stage: str, config: dict, **w) -> dict:
-    """The parameters a job of ``stage`` with wildcards ``w`` computes its outputs from:
-    the rule's parameters and the stage's identity come from here."""
-    from . import networks
-    from .defaults import section
-    from .scenes import job_params
+    """The parameters a job of ``stage`` with wildcards ``w`` computes its outputs from
+    (:func:`springflow.stages.registry.stage_params`)."""
+    from .stages.registry import stage_params
 
-    def spec():
-        return networks.resolve(w["network"], config)
+    return stage_params(stage, config, **w)
 
-    if stage in ("build", "plan"):
-        return {"spec": spec()}
-    if stage == "minimize":
-        return {"spec": spec(), "relaxation": section("relaxation", config)}
-    if stage == "modes":
-        return {"modes": section("modes", config)}
-    if stage == "search":
-        return {"spec": spec(), "relaxation": section("relaxation", config),
-                "search": section("stress_free_search", config)}
-    if stage == "method":
-        return {"study": section("stress_free_study", config),
-                "relaxation": section("relaxation", config)}
-    if stage == "relax_path":  # the path label names its minimizer and dl_c
-        return {"path": w["path"], "thresholds": section("modes", config)["soft_thresholds"]}
-    if stage == "work_precision":  # one network's sweep: not the list of networks
-        sweep = {k: v for k, v in section("work_precision", config).items()
-                 if k in ("gamma", "dt", "duration", "thermo_every")}
-        return {"spec": spec(), "sweep": sweep}
-    if stage == "stability":
-        return {"options": section("stability", config),
-                "error_coefficient": section("integrator", config)["error_coefficient"]}
-    if stage == "nve":
-        return {"scene": job_params(config["scenes"][w["scene"]], w["case"]), "spec": spec(),
-                "error_coefficient": section("integrator", config)["error_coefficient"]}
-    raise ValueError(f"unknown stage {stage!r}")
+
+def identity_of(stage: str, params: dict | None, **w) -> dict:
+    """The identity a job records in its manifest: stage, wildcards and the hash of its
+    parameters (a stage without parameters, the report, is its name alone)."""
+    from .stages.registry import STAGES
+
+    out = {"stage": stage, **{k: str(v) for k, v in w.items()}}
+    if STAGES[stage].params is not None:
+        out["params"] = params_hash(params)
+    return out
 
 
 def identity(stage: str, config: dict, **w) -> dict:
-    """The identity a job records in its manifest: stage, wildcards, parameter hash."""
-    return {"stage": stage, **{k: str(v) for k, v in w.items()},
-            "params": params_hash(stage_params(stage, config, **w))}
+    """The identity of the job of ``stage`` with wildcards ``w`` under ``config``."""
+    return identity_of(stage, stage_params(stage, config, **w), **w)
 
 
 def expected_identity(record: str | os.PathLike, config: dict) -> dict | None:

@@ -28,12 +28,10 @@ def _terminate(signum, frame):
     raise SystemExit(f"job ended by signal {signum} (Snakemake ended or the job was killed)")
 
 
-def log_to(path: str, inputs=(), workdir: str | None = None) -> None:
+def log_to(path: str, workdir: str | None = None) -> None:
     """Redirect this process's stdout, stderr and the logging module to ``path``; end the
     job with Snakemake. A failure is also copied to the original stderr, so that it is
-    seen when the log cannot be written (a full disk). ``inputs``: the job's declared
-    inputs (``snakemake.input``), whose manifests' digests every manifest the job writes
-    records (:func:`springflow.integrity.job_inputs`). ``workdir``: the job's LAMMPS working
+    seen when the log cannot be written (a full disk). ``workdir``: the job's LAMMPS working
     folder; a job that fails leaves nothing behind (Snakemake removes its declared outputs,
     this its working folder, after the last lines of its LAMMPS logs are copied into the
     job's log), so that a full disk is not left fuller."""
@@ -61,10 +59,6 @@ def log_to(path: str, inputs=(), workdir: str | None = None) -> None:
             _remove_workdir(workdir, fh)
 
     sys.excepthook = hook
-    if inputs:
-        from .integrity import job_inputs
-
-        job_inputs(list(inputs))
 
 
 def _remove_workdir(workdir: str, fh) -> None:

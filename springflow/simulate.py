@@ -41,11 +41,13 @@ from .dynamics.start import (  # noqa: F401 - re-exported: the NVE run's records
 from .io import check_inside
 from .lammps.datafile import write_data
 from .lammps.log import ProgressReporter, halt_fired, loop_time, thermo_blocks
+from .lammps.observables import OBSERVABLES as REGISTRY
 from .lammps.outputs import read_ave_time_vector
 from .lammps.runner import LammpsError, ghost_cutoff, run_lammps
 from .stability import check_residual
 
-OBSERVABLES = ("energies", "rg", "velocities", "frames", "speeds")
+OBSERVABLES = tuple(REGISTRY)
+"""The observables a scene can ask for (:mod:`springflow.lammps.observables`)."""
 
 
 class EnergyConservationError(RuntimeError):
@@ -263,11 +265,9 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     e_min_total = ensemble.replicas * minimum_energy
     err = relative_energy_error(E, e_min_total) if E[0] != e_min_total else float("nan")
     files = {}
-    names = {"energies": "energies.txt", "rg": "rg.txt", "velocities": "velocities.dump",
-             "frames": "frames.dump", "speeds": "speeds.txt"}
-    wanted = {k: names[k] for k in obs}
+    wanted = {k: REGISTRY[k].files[0] for k in obs}
     if "energies" in obs and spec.virial:  # obs.virial rides on the energies cadence
-        wanted["virial"] = "virial.txt"
+        wanted["virial"] = REGISTRY["energies"].files[1]
     for k, name in wanted.items():
         p = workdir / name
         if not p.is_file():

@@ -27,6 +27,8 @@ from .io import CorruptFile
 
 NOT_RECORDS = ("benchmarks", "configs")
 """Directories of a results tree that hold no job outputs of springflow's."""
+SNAKEMAKE_MARKER = ".snakemake_timestamp"
+"""The file Snakemake leaves in a job's directory output once the job has finished."""
 
 
 def _entry_problem(m: Path, rel, entry, root: Path) -> str | None:
@@ -86,7 +88,7 @@ def verify_tree(root: str | Path) -> tuple[int, list[str]]:
     skip = [(root / d).resolve() for d in NOT_RECORDS]
     for f in sorted(p for p in root.rglob("*") if p.is_file()):
         r = f.resolve()
-        if r in covered or any(s in r.parents for s in skip):
+        if r in covered or f.name == SNAKEMAKE_MARKER or any(s in r.parents for s in skip):
             continue
         problems.append(f"{f}: no manifest lists it (unverifiable: not written by a "
                         "springflow job, or written by an older springflow)")
@@ -100,8 +102,9 @@ def results_root(arg: Path) -> Path:
 
     if not arg.is_dir():
         raise UserError(f"{arg}: no such results folder")
-    if not any(arg.rglob("*" + SUFFIX)) and (arg / "results").is_dir():
-        arg = arg / "results"
+    inner = arg / "results"
+    if inner.is_dir() and not any(inner not in m.parents for m in arg.rglob("*" + SUFFIX)):
+        arg = inner  # a workflow directory: every manifest lies in its results/
     if not any(arg.rglob("*" + SUFFIX)):
         raise UserError(f"{arg}: no manifest (*{SUFFIX}) in this folder: not a springflow "
                         "results tree, or its jobs have not run; give the results/ folder "

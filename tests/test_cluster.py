@@ -26,7 +26,7 @@ def test_slurm_dry_run_renders_resources(tmp_path, root):
     proc = snakemake(tmp_path, root, "-n", profile=root / "profiles/slurm")
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout + proc.stderr
-    nve = re.search(r"rule nve:.*?resources: ([^\n]+)", out, re.S)
+    nve = re.search(r"rule nve_s:.*?resources: ([^\n]+)", out, re.S)
     assert nve, out[-2000:]
     res = dict(kv.split("=", 1) for kv in nve.group(1).split(", "))
     assert res["tasks"] == "2"

@@ -260,7 +260,7 @@ def test_a_failed_job_leaves_no_working_folder(done, root, tmp_path):
     cfg = yaml.safe_load((work / "config.yaml").read_text())
     cfg["lammps"] = {"timeout_floor_s": 0.01}
     (work / "config.yaml").write_text(yaml.safe_dump(cfg))
-    proc = snakemake(work, root, RUN, "--forcerun", "nve")
+    proc = snakemake(work, root, RUN, "--forcerun", "nve_ratio")
     assert proc.returncode != 0
     case = (work / RUN).parent
     assert not (work / RUN).exists() and not (case / "lammps").exists(), \

@@ -11,12 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from springflow import integrity, stages
+from springflow import integrity
 from springflow.analysis.modes import largest_frequency, normal_modes
 from springflow.dynamics import build_ensemble
 from springflow.io import OutsideWorkdir, atomic_path, remove_tree
 from springflow.lammps.runner import LammpsError, LammpsTimeout, run_lammps
 from springflow.mesh import regular
+from springflow.stages.job import Job, make_job, run
 
 ICO = {"kind": "regular", "p": 1, "q": 0}
 CONFIG = {"networks": {}, "relaxation": {"dl_c": 1e-10}}
@@ -78,20 +79,26 @@ def _hanging_lmp(tmp_path: Path) -> str:
     return str(exe)
 
 
+def _job(stage, w=None, params=None, config=None, lammps=None, workdir=None, **files):
+    """A job of ``stage`` run through the one job runner (springflow.stages.job)."""
+    return run(Job(stage, dict(w or {}), files.get("input", {}), files.get("output", {}),
+                   params or {}, config or {}, workdir, lammps or {}))
+
+
 @pytest.fixture
 def built(tmp_path, monkeypatch, lmp):
     """A built and a relaxed (1,0), relative paths as the workflow has them."""
     monkeypatch.chdir(tmp_path)
     mesh = "results/meshes/regular_p1_q0"
     net = {"network": "regular_p1_q0"}
-    stages.build_mesh_files("regular_p1_q0", ICO, f"{mesh}/network.data", f"{mesh}/mesh.npz",
-                            f"{mesh}/topology.json",
-                            identity=integrity.identity("build", CONFIG, **net))
+    run(make_job("build", CONFIG, net, output={
+        "data": f"{mesh}/network.data", "mesh": f"{mesh}/mesh.npz",
+        "info": f"{mesh}/topology.json"}))
     rel = "results/relaxed/regular_p1_q0"
-    stages.relax_files("regular_p1_q0", ICO, f"{mesh}/mesh.npz", f"{mesh}/topology.json",
-                       f"{rel}/minimized.data", f"{rel}/relax.json", CONFIG["relaxation"],
-                       f"{rel}/lammps", CONFIG,
-                       identity=integrity.identity("minimize", CONFIG, **net))
+    run(make_job("minimize", CONFIG, net, workdir=f"{rel}/lammps",
+                 input={"mesh": f"{mesh}/mesh.npz", "topology": f"{mesh}/topology.json"},
+                 output={"data": f"{rel}/minimized.data", "info": f"{rel}/relax.json",
+                         "lammps": f"{rel}/lammps"}))
     return {"npz": f"{mesh}/mesh.npz", "topology": f"{mesh}/topology.json",
             "data": f"{rel}/minimized.data", "relax": f"{rel}/relax.json"}
 
@@ -100,34 +107,47 @@ def test_every_lammps_job_kind_obeys_the_configured_timeout(built, tmp_path):
     lammps = {"executable": _hanging_lmp(tmp_path), "timeout_factor": 1e-9,
               "timeout_floor_s": 2.0}
     b = built
+    mesh = {"mesh": b["npz"], "topology": b["topology"]}
+    relaxed = {"data": b["data"], "relax": b["relax"]}
+    net = {"network": "regular_p1_q0"}
     jobs = {
-        "minimize": lambda: stages.relax_files(
-            "regular_p1_q0", ICO, b["npz"], b["topology"], "out/min.data", "out/relax.json",
-            {"dl_c": 1e-10}, "work/minimize", {}, lammps=lammps),
-        "stress_free_search": lambda: stages.search_files(
-            "stressfree_n20", {"kind": "stressfree", "n": 20}, "out/search.json",
-            {"dl_c": 1e-10}, {"max_seeds": 1, "cpu_budget_s": 60.0}, "work/search", {},
-            lammps=lammps),
-        "stress_free_method": lambda: stages.method_files(
-            "long_anneal", 20, {"seeds": [1], "methods": {"long_anneal": {}},
-                                "cpu_budget_s": 60.0},
-            {"dl_c": 1e-10}, "out/method.json", "work/method", {}, lammps=lammps),
-        "relax_path": lambda: stages.relax_path_files(
-            "regular_p1_q0", b["npz"], b["topology"], {"minimizer": "sd", "dl_c": 1e-5},
-            "out/path.json", "work/path", {"networks": {}}, [1e-6], lammps=lammps),
-        "nve": lambda: stages.run_scene_files(
-            "s", {"disturbance": {"kind": "uniform", "gamma": 0.1}, "replicas": 1,
-                  "duration": 1.0, "dt": 0.01, "energy_tolerance": 1e-3,
-                  "observables": {"energies": 0.1}},
-            "regular_p1_q0", ICO, "gamma0.1", b["data"], b["relax"], "out/run.json",
-            "work/nve", {}, lammps=lammps),
-        "work_precision": lambda: stages.work_precision_files(
-            "regular_p1_q0", ICO, b["data"], b["relax"],
-            {"gamma": [0.01], "dt": [0.01], "duration": 1.0, "thermo_every": 0.1},
-            "work/wp", "out/rows.json", lammps=lammps),
-        "stability": lambda: stages.stability_files(
-            {"energy_budget": 1e-4, "large_p": 2}, {"base": b["npz"]}, "work/stability",
-            "out/stability.json", 0.08, lammps=lammps),
+        "minimize": lambda: _job(
+            "minimize", net, {"spec": ICO, "relaxation": {"dl_c": 1e-10}}, lammps=lammps,
+            workdir="work/minimize", input=mesh,
+            output={"data": "out/min.data", "info": "out/relax.json"}),
+        "stress_free_search": lambda: _job(
+            "search", {"network": "stressfree_n20"},
+            {"spec": {"kind": "stressfree", "n": 20}, "relaxation": {"dl_c": 1e-10},
+             "search": {"max_seeds": 1, "cpu_budget_s": 60.0}}, lammps=lammps,
+            workdir="work/search", output={"json": "out/search.json"}),
+        "stress_free_method": lambda: _job(
+            "method", {"method": "long_anneal", "size": 20},
+            {"study": {"seeds": [1], "methods": {"long_anneal": {}}, "cpu_budget_s": 60.0},
+             "relaxation": {"dl_c": 1e-10}}, lammps=lammps, workdir="work/method",
+            output={"json": "out/method.json"}),
+        "relax_path": lambda: _job(
+            "relax_path", {**net, "path": "sd_dl1e-05"},
+            {"path": "sd_dl1e-05", "thresholds": [1e-6]},
+            {"networks": {}, "shapes": {"relaxation_paths": {
+                "paths": [{"minimizer": "sd", "dl_c": 1e-5}]}}},
+            lammps=lammps, workdir="work/path", input=mesh, output={"json": "out/path.json"}),
+        "nve": lambda: _job(
+            "nve", {"scene": "s", **net, "case": "gamma0.1"},
+            {"scene": {"disturbance": {"kind": "uniform", "gamma": 0.1}, "replicas": 1,
+                       "duration": 1.0, "dt": 0.01, "energy_tolerance": 1e-3,
+                       "observables": {"energies": 0.1}},
+             "spec": ICO, "error_coefficient": 0.08}, lammps=lammps, workdir="work/nve",
+            input=relaxed, output={"run": "out/run.json"}),
+        "work_precision": lambda: _job(
+            "work_precision", net,
+            {"spec": ICO, "sweep": {"gamma": [0.01], "dt": [0.01], "duration": 1.0,
+                                    "thermo_every": 0.1}},
+            lammps=lammps, workdir="work/wp", input=relaxed, output={"rows": "out/rows.json"}),
+        "stability": lambda: _job(
+            "stability", {}, {"options": {"energy_budget": 1e-4, "large_p": 2},
+                              "error_coefficient": 0.08},
+            lammps=lammps, workdir="work/stability", input={"base": b["npz"]},
+            output={"rows": "out/stability.json"}),
     }
     for kind, job in jobs.items():
         t0 = time.monotonic()

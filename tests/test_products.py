@@ -305,13 +305,15 @@ def test_make_writes_figure_and_json_without_private_keys(tmp_path, monkeypatch)
     (tmp_path / "rows.json").write_text(json.dumps({"rows": rows}))
     monkeypatch.chdir(tmp_path)
     from springflow.integrity import checked, write_manifest
+    from springflow.stages.job import Job, run
 
     with pytest.raises(ValueError, match="rows.json: no manifest lists it"):
         make(PRODUCTS["work_precision"], {"rows": ["rows.json"]}, {}, "wp.png", "wp.pdf",
              "wp.json")  # a stage output is never read unvouched
     write_manifest("rows.json", [], {"stage": "work_precision"})
-    out = make(PRODUCTS["work_precision"], {"rows": ["rows.json"]}, {}, "wp.png", "wp.pdf",
-               "wp.json")
+    out = run(Job("product", {"product": "work_precision"}, {"rows": ["rows.json"]},
+                  {"png": "wp.png", "pdf": "wp.pdf", "json": "wp.json",
+                   "caption": "wp.caption.md"}, {}))
     assert (tmp_path / "wp.png").stat().st_size > 0 and (tmp_path / "wp.pdf").stat().st_size
     assert json.loads((tmp_path / "wp.json").read_text()) == out
     assert out["runs"] == ["rows.json"]

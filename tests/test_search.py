@@ -97,10 +97,10 @@ def test_stress_free_scale_records_only_files_their_manifests_vouch_for(tmp_path
     job wrote it."""
     import numpy as np
 
-    from springflow import integrity, layout
+    from springflow import layout
     from springflow.config import merged_config
     from springflow.io import CorruptFile
-    from springflow.stages import method_files
+    from springflow.stages.job import make_job, run
     from springflow.stress_free_scale import METHODS, page_lines, record, targets
 
     cfg = merged_config(ROOT / "config.yaml")
@@ -109,9 +109,8 @@ def test_stress_free_scale_records_only_files_their_manifests_vouch_for(tmp_path
     assert targets(cfg) == [layout.METHOD.format(method=m, size=100) for m in METHODS]
     for m in METHODS:
         out = layout.METHOD.format(method=m, size=100)
-        method_files(m, 100, cfg["stress_free_study"], cfg["relaxation"], out,
-                     str(tmp_path / f"{m}.work"), cfg,
-                     identity=integrity.identity("method", cfg, method=m, size=100))
+        run(make_job("method", cfg, {"method": m, "size": 100},
+                     workdir=str(tmp_path / f"{m}.work"), output={"json": out}))
     doc = record(tmp_path, cfg)
     row = doc["methods"][0]
     assert (row["method"], row["tried"], row["stress_free_spherical"]) == ("continuation", 2, 1)

@@ -174,7 +174,7 @@ def _prepared(tmp_path, root, env, name) -> Path:
 
 def test_job_over_its_runtime_fails_with_the_cause(tmp_path, root, slurm_env):
     work = _prepared(tmp_path, root, slurm_env, "runtime")
-    proc = snakemake(work, root, slurm_env, RUN, "--set-resources", "nve:runtime=1")
+    proc = snakemake(work, root, slurm_env, RUN, "--set-resources", "nve_long:runtime=1")
     assert proc.returncode != 0
     _failed(work, proc.stdout + proc.stderr, "TIMEOUT", r"DUE TO TIME LIMIT")
 
@@ -182,7 +182,7 @@ def test_job_over_its_runtime_fails_with_the_cause(tmp_path, root, slurm_env):
 def test_job_over_its_memory_fails_with_the_cause(tmp_path, root, slurm_env):
     work = _prepared(tmp_path, root, slurm_env, "memory")
     # above the job's Python (about 150 MB), below what LAMMPS adds for 168,000 particles
-    proc = snakemake(work, root, slurm_env, RUN, "--set-resources", "nve:mem_mb=300")
+    proc = snakemake(work, root, slurm_env, RUN, "--set-resources", "nve_long:mem_mb=300")
     assert proc.returncode != 0
     _failed(work, proc.stdout + proc.stderr, "SLURM status is: '",
             r"Exceeded job memory limit|exceeded memory limit")

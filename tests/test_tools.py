@@ -120,7 +120,7 @@ def test_springflow_run_starts_snakemake_with_its_options(tmp_path):
     proc = subprocess.run([SPRINGFLOW, "run", "-n", "--cores", "1", "--quiet", "rules"],
                           capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "nve" in proc.stdout + proc.stderr
+    assert "nve_ratio" in proc.stdout + proc.stderr
 
 
 def test_a_case_the_config_does_not_have_is_no_rule_not_a_keyerror(tmp_path):

@@ -221,7 +221,7 @@ def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout + proc.stderr
     jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", out, re.M))
-    assert jobs.get("nve") == "2"  # gamma 0.2 on each of the two networks
+    assert jobs.get("nve_ratio") == "2"  # gamma 0.2 on each of the two networks
     assert jobs.get("energy_ratio") == "1"
     assert "minimize" not in jobs and "build_mesh" not in jobs
     # a network added to the scene adds its own jobs only (it is already relaxed)
@@ -230,7 +230,7 @@ def test_adding_a_gamma_adds_only_its_jobs(small_run, root):
     alt.write_text(yaml.safe_dump(cfg))
     out = snakemake(small_run, root, "-n", "--configfile", str(alt))
     jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", out.stdout + out.stderr, re.M))
-    assert jobs.get("nve") == "2" and "minimize" not in jobs, jobs
+    assert jobs.get("nve_ratio") == "2" and "minimize" not in jobs, jobs
 
 
 def _scheduled(proc) -> dict[str, int]:
@@ -258,7 +258,8 @@ def test_every_config_value_a_job_reads_is_a_rule_param(small_run, root):
                    len(sc["disturbance"].get("gamma") or sc["disturbance"].get("amplitude")
                        or sc["disturbance"]["mu"]) for sc in SMALL["scenes"].values())
     jobs = dry({"integrator": {"error_coefficient": 0.09}})
-    assert jobs.get("nve") == nve_jobs and jobs.get("stability_cases") == 1, jobs
+    assert sum(v for k, v in jobs.items() if k.startswith("nve_")) == nve_jobs, jobs
+    assert jobs.get("stability_cases") == 1, jobs
     for stage in ("build_mesh", "minimize", "modes", "plan", "relax_path",
                   "work_precision_network", "stress_free_method", "stress_free_search"):
         assert stage not in jobs, (stage, jobs)

@@ -74,8 +74,8 @@ def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: 
     """Read the records, measure, plot, and write ``png``, ``pdf``, ``out_json`` and the
     per-panel ``caption`` (each atomically, the JSON with the provenance block of
     ``config`` and the figure's review, :func:`springflow.plotting.review.review`).
-    Returns the JSON part of the result."""
-    from ..integrity import params_hash, write_manifest
+    Returns the JSON part of the result. The workflow's job (:func:`make_job`) adds the
+    manifest."""
     from ..io import write_text
     from ..plotting import save_figure
     from ..plotting.review import review
@@ -93,10 +93,19 @@ def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: 
     if config is not None:
         keep_config(config)
     write_json(out_json, data)
-    write_manifest(out_json, [png, pdf, caption], {"stage": "product",
-                                                   "product": product.NAME,
-                                                   "params": params_hash(options)})
     return data
+
+
+def make_job(job) -> dict:
+    """The workflow job of a product (:mod:`springflow.stages.job`): its inputs the job's
+    ({group: [paths]}, as the product declares them), its options the job's parameters."""
+    from . import PRODUCTS
+
+    product = PRODUCTS[job.wildcards["product"]]
+    inputs = {k: [v] if isinstance(v, str) else list(v) for k, v in job.input.items()}
+    out = job.output
+    return make(product, inputs, job.params, out["png"], out["pdf"], out["json"],
+                config=job.config, caption=out["caption"])
 
 
 def prestress_comparison(rows: list[dict], value: str, match: tuple[str, ...] = ("gamma",),

@@ -288,7 +288,12 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
         with atomic_path(path) as tmp:
             tmp.write_text(content)
     write_json(out_json, rep)
-    from ..integrity import write_manifest
-
-    write_manifest(out_json, [md, html, summary_png], {"stage": "report"})
     return rep
+
+
+def report_job(job) -> dict:
+    """The workflow job of the report (:mod:`springflow.stages.job`): every product's JSON
+    among its inputs."""
+    out = job.output
+    return write_report({Path(p).stem: p for p in job.inputs()}, out["md"], out["html"],
+                        out["json"], config=job.config, summary_png=out["summary"])

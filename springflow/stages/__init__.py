@@ -1,19 +1,32 @@
-"""The workflow's stages as file adapters: build, plan, relax, modes, NVE, numerics.
+"""The workflow's stages: the registry (:mod:`.registry`), the one job runner (:mod:`.job`)
+and the file adapters (build, plan, relax, modes, NVE, numerics), each a function of one
+:class:`springflow.stages.job.Job`.
 
-Each function reads its input files, calls the library rooms (:mod:`springflow.networks`,
-:mod:`springflow.relax`, :mod:`springflow.simulate`, :mod:`springflow.analysis`), and
-writes its outputs atomically. No product is made here (see :mod:`springflow.products`).
+Each adapter reads its job's declared inputs, calls the library rooms
+(:mod:`springflow.networks`, :mod:`springflow.relax`, :mod:`springflow.simulate`,
+:mod:`springflow.analysis`) and writes its declared outputs atomically; the runner writes
+the manifest. No product is made here (see :mod:`springflow.products`). The names below
+are imported on first use, so that a job imports its own stage's modules alone.
 """
 
 from __future__ import annotations
 
-from .files import build_mesh_files, load_built, plan_files, read_relaxed
-from .modes import RADIAL_OVERLAP_MAX_V, modes_files
-from .numerics import stability_files, stability_networks, work_precision_files
-from .nve import nve_spec, run_scene_files, scene_timestep
-from .relaxation import method_files, relax_files, relax_path_files, relax_strategy, search_files
+import importlib
 
-__all__ = ["RADIAL_OVERLAP_MAX_V", "build_mesh_files", "load_built", "method_files",
-           "modes_files", "nve_spec", "plan_files", "read_relaxed", "relax_files",
-           "relax_path_files", "relax_strategy", "run_scene_files", "scene_timestep",
-           "search_files", "stability_files", "stability_networks", "work_precision_files"]
+_WHERE = {
+    "build_mesh_files": "files", "load_built": "files", "plan_files": "files",
+    "read_relaxed": "files", "RADIAL_OVERLAP_MAX_V": "modes", "modes_files": "modes",
+    "stability_files": "numerics", "stability_networks": "numerics",
+    "work_precision_files": "numerics", "nve_spec": "nve", "run_scene_files": "nve",
+    "scene_timestep": "nve", "method_files": "relaxation", "relax_files": "relaxation",
+    "relax_path_files": "relaxation", "relax_strategy": "relaxation",
+    "search_files": "relaxation",
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str):
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)

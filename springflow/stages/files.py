@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 
 from .. import networks
-from ..integrity import checked, read_json, write_manifest
+from ..integrity import checked, read_json
 from ..io import sha256, write_json
 from ..lammps.datafile import read_data, write_data
 from ..mesh.io import load_mesh, save_mesh
@@ -28,34 +28,35 @@ def read_relaxed(data: str, relax_json: str, config: dict | None = None) -> tupl
     return read_data(checked(data)), rec
 
 
-def plan_files(npz: str, topology_json: str, out_json: str,
-               identity: dict | None = None) -> dict:
+def plan_files(job) -> dict:
     """omega_max of a network as built (sparse ARPACK), for the timestep of scenes that
     choose it from their energy budget; the NVE jobs read it."""
     from ..analysis.modes import largest_frequency
 
-    mesh = load_built(npz, topology_json)
+    mesh = load_built(job.input["mesh"], job.input["topology"], job.config)
     rec = {"V": mesh.V, "omega_max_built": largest_frequency(mesh.positions, mesh.bonds),
            "method": "scipy.sparse.linalg.eigsh of the spring Hessian of the built network"}
-    write_json(out_json, rec)
-    write_manifest(out_json, [], identity)
+    write_json(job.output["json"], rec)
+    print(f"{job.wildcards['network']}: omega_max as built = {rec['omega_max_built']:.6g}")
     return rec
 
 
-def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str,
-                     search_json: str | None = None, identity: dict | None = None) -> None:
-    """Build network ``spec``; write its LAMMPS data file, mesh and topology JSON.
+def build_mesh_files(job) -> None:
+    """Build the job's network; write its LAMMPS data file, mesh and topology JSON.
 
     A searched kind (``stressfree``) is built as the amorphous network of the seed its
-    search job found (``search_json``)."""
+    search job found (the job's ``search`` input)."""
     t0 = time.perf_counter()
+    name, spec = job.wildcards["network"], job.params["spec"]
+    data, npz, info = job.output["data"], job.output["mesh"], job.output["info"]
+    search_json = job.input.get("search") or None
     found = None
     if networks.searched(spec):
         from ..mesh.amorphous import amorphous
 
         if not search_json:
             raise ValueError(f"network {name}: a {spec['kind']} network needs its search file")
-        found = read_json(search_json)
+        found = read_json(search_json, job.config)
         mesh = amorphous(int(found["n"]), int(found["seed"]))
         mesh.meta["search"] = {"seed": found["seed"], "tried": len(found["tried"]),
                                "file": rel(search_json)}
@@ -67,4 +68,3 @@ def build_mesh_files(name: str, spec: dict, data: str, npz: str, info: str,
     write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
                       "meta": mesh.meta, "build_seconds": time.perf_counter() - t0,
                       "checksums": {Path(p).name: sha256(p) for p in (data, npz)}})
-    write_manifest(info, [data, npz], identity)

@@ -6,25 +6,22 @@ from __future__ import annotations
 from pathlib import Path
 
 from .. import costs, networks
-from ..integrity import write_manifest
 from ..io import write_json
 from .files import load_built, read_relaxed
 
 
-def work_precision_files(name: str, spec: dict, data: str, relax_json: str, sweep: dict,
-                         workdir: str, out_json: str,
-                         lammps: dict | None = None, identity: dict | None = None
-                         ) -> list[dict]:
+def work_precision_files(job) -> list[dict]:
     """The work-precision sweep of one relaxed network (every Gamma x dt), as rows."""
     from ..numerics import work_precision_rows
 
-    d = read_relaxed(data, relax_json)[0]
-    rows = work_precision_rows(name, spec, d.positions, d.bonds, sweep["gamma"], sweep["dt"],
-                               sweep["duration"], sweep["thermo_every"], workdir,
-                               executable=(lammps or {}).get("executable"),
+    sweep, lammps = job.params["sweep"], job.lammps
+    d = read_relaxed(job.input["data"], job.input["relax"], job.config)[0]
+    rows = work_precision_rows(job.wildcards["network"], job.params["spec"], d.positions,
+                               d.bonds, sweep["gamma"], sweep["dt"], sweep["duration"],
+                               sweep["thermo_every"], job.workdir,
+                               executable=lammps.get("executable"),
                                timeouts=costs.timeouts(lammps))
-    write_json(out_json, {"rows": rows})
-    write_manifest(out_json, [workdir], identity)
+    write_json(job.output["rows"], {"rows": rows})
     return rows
 
 
@@ -36,20 +33,19 @@ def stability_networks(large_p: int) -> dict[str, str]:
     return {role: networks.canonical_name(s) for role, s in specs.items()}
 
 
-def stability_files(options: dict, meshes: dict[str, str], workdir: str, out_json: str,
-                    error_coefficient: float, lammps: dict | None = None,
-                    identity: dict | None = None) -> list[dict]:
-    """The stiff and extreme cases of the stability experiment, as rows; ``meshes``
-    {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)."""
+def stability_files(job) -> list[dict]:
+    """The stiff and extreme cases of the stability experiment, as rows; the job's inputs
+    are {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)
+    and ``topologies``."""
     from ..numerics import stability_cases
 
-    built = {k: load_built(v, str(Path(v).with_name("topology.json")))
+    options, lammps = job.params["options"], job.lammps
+    meshes = {k: v for k, v in job.input.items() if k != "topologies"}
+    built = {k: load_built(v, str(Path(v).with_name("topology.json")), job.config)
              for k, v in meshes.items()}
-    rows = stability_cases(workdir, built,
-                           budget=options["energy_budget"],
-                           c=error_coefficient, large_p=options["large_p"],
-                           executable=(lammps or {}).get("executable"),
+    rows = stability_cases(job.workdir, built, budget=options["energy_budget"],
+                           c=job.params["error_coefficient"], large_p=options["large_p"],
+                           executable=lammps.get("executable"),
                            timeouts=costs.timeouts(lammps))
-    write_json(out_json, {"rows": rows})
-    write_manifest(out_json, [workdir], identity)
+    write_json(job.output["rows"], {"rows": rows})
     return rows

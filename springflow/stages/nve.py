@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..defaults import DEFAULTS, STRESS_FREE_STRAIN, section, with_scene_defaults
-from ..integrity import read_json, write_manifest
+from ..defaults import STRESS_FREE_STRAIN, section, with_scene_defaults
+from ..integrity import read_json
 from ..io import remove_tree, sha256, write_json
 from ..lammps.runner import portable_command
 from ..provenance import keep_config, provenance
@@ -63,18 +63,13 @@ def relaxed_virial(relaxed) -> float:
     return float(np.sum(k0 * (length - l0) * length))
 
 
-def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case: str,
-                    relaxed_data: str, relax_json: str, out_json: str, workdir: str,
-                    config: dict, plan_json: str | None = None,
-                    lammps: dict | None = None,
-                    error_coefficient: float = DEFAULTS["integrator"]["error_coefficient"],
-                    identity: dict | None = None) -> dict:
-    """Run one (scene, network, case) ensemble in LAMMPS and record it in ``out_json``.
+def run_scene_files(job) -> dict:
+    """Run one (scene, network, case) ensemble in LAMMPS and record it in the job's
+    ``run`` output.
 
-    ``scene`` holds the job's settings, its ``disturbance`` the single case's spec
-    (see :func:`springflow.scenes.job_params`); ``lammps`` the lammps section and
-    ``error_coefficient`` the error model's c (both rule params, so that changing them
-    reruns the job); ``config`` is only recorded (provenance).
+    The job's ``scene`` parameter holds its settings, its ``disturbance`` the single case's
+    spec (see :func:`springflow.scenes.job_params`); ``error_coefficient`` is the error
+    model's c; the config is only recorded (provenance) and checks the inputs' identities.
     """
     from ..analysis.energy import protocol
     from ..dynamics.ensemble import build_ensemble
@@ -83,6 +78,11 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     from ..simulate import run_nve
     from ..stability import check_dt, dt_limit, predicted_error
 
+    w, config, workdir = job.wildcards, job.config, job.workdir
+    scene_name, network, case = w["scene"], w["network"], w["case"]
+    scene, spec = job.params["scene"], job.params["spec"]
+    relaxed_data, relax_json = job.input["data"], job.input["relax"]
+    plan_json = job.input.get("plan")
     scene = with_scene_defaults(scene)
     disturbance = scene["disturbance"]
     relaxed, relax_rec = read_relaxed(relaxed_data, relax_json, config)
@@ -92,8 +92,8 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
     start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0])
     releasable = relax_rec.get("releasable_energy")
     proto = protocol(scene["remove_momentum"])
-    lammps = section("lammps", {"lammps": lammps or {}})
-    c = float(error_coefficient)
+    lammps = section("lammps", {"lammps": job.lammps})
+    c = float(job.params["error_coefficient"])
     dt, from_budget = scene_timestep(scene, plan_json, c, config)
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
                          int(scene["replicas"]),
@@ -167,8 +167,10 @@ def run_scene_files(scene_name: str, scene: dict, network: str, spec: dict, case
                        "atom_steps": integrated,
                        "relaxation": rel(relax_json)},
     }
-    write_json(out_json, rec)
-    write_manifest(out_json, [workdir], identity, known={
-        p: rec["checksums"][Path(p).name] for p in [*res.files.values(), res.data]})
+    write_json(job.output["run"], rec)
+    job.known.update({p: rec["checksums"][Path(p).name]
+                      for p in [*res.files.values(), res.data]})
     keep_config(config)
+    print(f"{scene_name}/{network}/{case}: {rec['steps_run']} steps, "
+          f"energy error {rec['max_rel_energy_error']:.2e}")
     return rec

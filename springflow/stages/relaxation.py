@@ -11,7 +11,6 @@ import numpy as np
 from .. import costs, networks
 from ..analysis.shape import bond_strain, residual_force_max, spring_energy
 from ..defaults import DEFAULTS, STRESS_FREE_STRAIN
-from ..integrity import write_manifest
 from ..io import remove_tree, sha256, write_json
 from ..lammps.datafile import write_data
 from ..provenance import keep_config, provenance
@@ -30,57 +29,55 @@ def relax_strategy(relaxation: dict) -> tuple:
     return RelaxStrategy(**opts), opts, relaxation
 
 
-def search_files(name: str, spec: dict, out_json: str, relaxation: dict, search: dict,
-                 workdir: str, config: dict, lammps: dict | None = None,
-                 identity: dict | None = None) -> dict:
+def search_files(job) -> dict:
     """The seed search of a ``stressfree`` network (:func:`springflow.search.find_stress_free`)
     with the configured relaxation; writes the seeds tried and the one found."""
     from dataclasses import replace
 
     from ..search import find_stress_free
 
+    name, spec, search = job.wildcards["network"], job.params["spec"], job.params["search"]
+    relaxation, workdir, lammps, config = (job.params["relaxation"], job.workdir, job.lammps,
+                                           job.config)
     strategy, opts, _ = relax_strategy(relaxation)
     strategy = replace(strategy, multistart_max_V=None)
     remove_tree(workdir)
     rec = find_stress_free(int(spec["n"]), int(search["max_seeds"]),
                            float(search["cpu_budget_s"]), strategy, workdir,
-                           executable=(lammps or {}).get("executable"),
+                           executable=lammps.get("executable"),
                            timeouts=costs.timeouts(lammps))
     rec = {"network": {"name": name, **spec}, **rec,
            "strategy": {**opts, "compressions": list(strategy.compressions)},
            "provenance": provenance(config)}
-    write_json(out_json, rec)
-    write_manifest(out_json, [], identity)
+    write_json(job.output["json"], rec)
     remove_tree(workdir)
     return rec
 
 
-def method_files(method: str, n: int, study: dict, relaxation: dict, out_json: str,
-                 workdir: str, config: dict, lammps: dict | None = None,
-                 identity: dict | None = None) -> list[dict]:
-    """One method of the stress-free study on networks of ``n`` particles
+def method_files(job) -> list[dict]:
+    """One method of the stress-free study on networks of ``size`` particles
     (:func:`springflow.search.method_rows`), within ``study['cpu_budget_s']``."""
     from ..search import method_rows
 
+    method, n = job.wildcards["method"], int(job.wildcards["size"])
+    study, relaxation, workdir, lammps = (job.params["study"], job.params["relaxation"],
+                                          job.workdir, job.lammps)
     remove_tree(workdir)
     rows = method_rows(method, n, list(study["seeds"]), study["methods"][method],
                        relax_strategy(relaxation)[0], float(study["cpu_budget_s"]), workdir,
-                       executable=(lammps or {}).get("executable"),
+                       executable=lammps.get("executable"),
                        timeouts=costs.timeouts(lammps))
-    write_json(out_json, {"method": method, "V": n, "rows": rows,
-                          "options": study["methods"][method],
-                          "cpu_budget_s": float(study["cpu_budget_s"]),
-                          "provenance": provenance(config)})
-    write_manifest(out_json, [], identity)
+    write_json(job.output["json"], {"method": method, "V": n, "rows": rows,
+                                    "options": study["methods"][method],
+                                    "cpu_budget_s": float(study["cpu_budget_s"]),
+                                    "provenance": provenance(job.config)})
     remove_tree(workdir)
     return rows
 
 
-def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_json: str,
-                     workdir: str, config: dict, thresholds: list[float],
-                     lammps: dict | None = None, identity: dict | None = None) -> dict:
+def relax_path_files(job) -> dict:
     """One relaxation path of a network (the paper's steepest descent beside cg): relaxed
-    from the built network with ``path``'s minimizer alone (no polish, no multi-start) to
+    from the built network with the path's minimizer alone (no polish, no multi-start) to
     its dl_c, and what it reached: max strain, out-of-plane deviation, soft Hessian modes."""
     import warnings
 
@@ -88,8 +85,12 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
     from ..analysis.shape import out_of_plane
     from ..mesh.topology import coordination
     from ..relax import RelaxationWarning, RelaxStrategy, relax
+    from .registry import relax_path
 
-    mesh = load_built(npz, topology_json, config)
+    name, config, workdir, lammps = (job.wildcards["network"], job.config, job.workdir,
+                                     job.lammps)
+    path, thresholds = relax_path(config, job.params["path"]), job.params["thresholds"]
+    mesh = load_built(job.input["mesh"], job.input["topology"], config)
     strategy = RelaxStrategy(dl_c=float(path["dl_c"]), minimizer=path["minimizer"],
                              polish=None, starts=0,
                              maxiter=int(path.get("maxiter", DEFAULTS["relaxation"]["maxiter"])))
@@ -101,7 +102,7 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
 
         m = minimize(mesh.positions, mesh.bonds, dl_c=strategy.dl_c, style=strategy.minimizer,
                      maxiter=strategy.maxiter, workdir=workdir, tag="path",
-                     executable=(lammps or {}).get("executable"), criterion=criterion,
+                     executable=lammps.get("executable"), criterion=criterion,
                      **costs.timeouts(lammps))
         reached, iterations, stop, version = m.max_force < strategy.dl_c, m.iterations, \
             m.stop, m.lammps_version
@@ -109,7 +110,7 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
     else:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RelaxationWarning)
-            res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
+            res = relax(mesh, strategy, workdir, executable=lammps.get("executable"),
                         probe=False, **costs.timeouts(lammps))
         x, max_dl, reached = res.positions, res.max_dl, res.reached
         iterations, stop, version = res.iterations, res.attempts[0]["stop"], res.lammps_version
@@ -130,15 +131,12 @@ def relax_path_files(name: str, npz: str, topology_json: str, path: dict, out_js
            "out_of_plane_mean": None if oop is None else oop.mean,
            "soft_modes": soft_mode_counts(w2, thresholds), "wall_seconds": wall,
            "provenance": provenance(config, version)}
-    write_json(out_json, rec)
-    write_manifest(out_json, [], identity)
+    write_json(job.output["json"], rec)
     remove_tree(workdir)
     return rec
 
 
-def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: str,
-                info_out: str, relaxation: dict, workdir: str, config: dict,
-                lammps: dict | None = None, identity: dict | None = None) -> dict:
+def relax_files(job) -> dict:
     """Relax a built network with LAMMPS; write the relaxed data file and a JSON record.
 
     Raises
@@ -149,11 +147,14 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
     """
     from ..relax import relax
 
-    mesh = load_built(npz, topology_json, config)
-    strategy, opts, relaxation = relax_strategy(relaxation)
+    name, spec, config, workdir, lammps = (job.wildcards["network"], job.params["spec"],
+                                           job.config, job.workdir, job.lammps)
+    data_out, info_out = job.output["data"], job.output["info"]
+    mesh = load_built(job.input["mesh"], job.input["topology"], config)
+    strategy, opts, relaxation = relax_strategy(job.params["relaxation"])
     remove_tree(workdir)
     t0 = time.perf_counter()
-    res = relax(mesh, strategy, workdir, executable=(lammps or {}).get("executable"),
+    res = relax(mesh, strategy, workdir, executable=lammps.get("executable"),
                 on_unreached="warn" if relaxation["accept_unconverged"] else "ignore",
                 **costs.timeouts(lammps))
     wall = time.perf_counter() - t0
@@ -190,5 +191,6 @@ def relax_files(name: str, spec: dict, npz: str, topology_json: str, data_out: s
     }
     keep_config(config)
     write_json(info_out, record)
-    write_manifest(info_out, [data_out, workdir], identity)
+    print(f"{name}: max|l-l0| = {record['max_strain']:.3e} l0 ({record['minimizer']}, "
+          f"{record['iterations']} iterations, stress_free={record['stress_free']})")
     return record

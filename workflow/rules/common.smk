@@ -11,7 +11,8 @@ from springflow.defaults import lammps_params, section
 from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
-from springflow.stages import stability_networks
+from springflow.stages import registry
+from springflow.stages.numerics import stability_networks
 
 guard(sfc.check_config, config)
 
@@ -21,7 +22,6 @@ LAMMPS = section("lammps", config)
 # progress cadence change how a job is watched, not what it computes, so changing them
 # reruns nothing (the job reads them from the config: springflow.defaults.job_lammps)
 LAMMPS_PARAMS = lammps_params(config)
-ERROR_COEFFICIENT = sfc.error_coefficient(config)
 
 # the jobs record which config files they ran with (springflow.provenance)
 os.environ["SPRINGFLOW_CONFIG_FILES"] = os.pathsep.join(str(f) for f in workflow.configfiles)
@@ -31,24 +31,20 @@ wildcard_constraints:
     network="|".join(k.pattern.pattern for k in networks.KINDS.values()),
 
 
-def job_identity(stage):
-    """A rule's ``identity`` param: what its job records in its manifest (stage, wildcards,
-    the hash of its parameters; springflow.integrity), computed as every reader expects."""
-    return lambda w: integrity.identity(stage, config, **dict(w.items()))
+def job_params(stage):
+    """A rule's ``job`` param: its stage's parameters (springflow.stages.registry), the
+    ones its job computes from and its identity hashes; changing them reruns the job."""
+    return lambda w: registry.stage_params(stage, config, **dict(w.items()))
+
+
+def manifest(path):
+    """The manifest a job writes beside its record (springflow.integrity): a declared
+    output like every file the job writes."""
+    return path + integrity.SUFFIX
 
 
 def network_spec(name):
     return networks.resolve(name, config)
-
-
-def relax_path_spec(label):
-    """The relaxation path with file label ``label`` (the product that declares
-    relaxation paths has a ``relax_path_spec``)."""
-    for product in PRODUCTS.values():
-        if hasattr(product, "relax_path_spec"):
-            if (spec := product.relax_path_spec(config, label)) is not None:
-                return spec
-    raise ValueError(f"no relaxation path is labelled {label!r}")
 
 
 def search_input(name):

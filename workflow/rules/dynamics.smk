@@ -1,5 +1,6 @@
 # Stage 3: disturbed NVE dynamics of relaxed networks, one LAMMPS job per
-# (scene, network, disturbance case), replicas integrated together in that job;
+# (scene, network, disturbance case), replicas integrated together in that job; one rule
+# per scene (nve_<scene>), whose outputs are every file its observables write;
 # normal modes of relaxed networks for the products that compare with them.
 
 
@@ -12,35 +13,40 @@ wildcard_constraints:
     scene="|".join(map(re.escape, config.get("scenes", {}) or ["__none__"])),
 
 
-rule nve:
-    # only the configured cases: a target of another (results/ratio/r20/gamma1e-320/...)
-    # is "no rule to produce it", not an error inside an input function
-    wildcard_constraints:
-        case="|".join(sorted({re.escape(c) for sc in (config.get("scenes") or {}).values()
-                              for c in scene_cases(sc)}) or ["__none__"]),
-    input:
-        unpack(nve_inputs),
-    output:
-        run=layout.RUN,
-    params:
-        scene=lambda w: job_params(config["scenes"][w.scene], w.case),
-        spec=lambda w: network_spec(w.network),
-        workdir=layout.workdir(layout.NVE_WORKDIR),
-        identity=job_identity("nve"),
-        lammps=LAMMPS_PARAMS,
-        error_coefficient=ERROR_COEFFICIENT,
-    resources:
-        tasks=LAMMPS["nprocs"],
-        mem_mb=lambda w: costs.nve_memory_mb(networks.size(network_spec(w.network)),
-                                             config["scenes"][w.scene]["replicas"]),
-        runtime=nve_minutes,
-        **NVE_MPI,
-    log:
-        "logs/nve/{scene}/{network}/{case}.log",
-    benchmark:
-        layout.BENCHMARKS["nve"]
-    script:
-        "../scripts/nve.py"
+for _scene, _sc in (config.get("scenes") or {}).items():
+
+    rule:
+        name:
+            f"nve_{_scene}"
+        # only the scene's configured cases: a target of another
+        # (results/ratio/r20/gamma1e-320/...) is "no rule to produce it", not an error
+        # inside an input function
+        wildcard_constraints:
+            scene=re.escape(_scene),
+            case="|".join(sorted(re.escape(c) for c in scene_cases(_sc)) or ["__none__"]),
+        input:
+            unpack(nve_inputs),
+        output:
+            run=layout.RUN,
+            manifest=manifest(layout.RUN),
+            **registry.nve_files(_sc["observables"]),
+        params:
+            stage="nve",
+            job=job_params("nve"),
+            workdir=layout.workdir(layout.NVE_WORKDIR),
+            lammps=LAMMPS_PARAMS,
+        resources:
+            tasks=LAMMPS["nprocs"],
+            mem_mb=lambda w: costs.nve_memory_mb(networks.size(network_spec(w.network)),
+                                                 config["scenes"][w.scene]["replicas"]),
+            runtime=nve_minutes,
+            **NVE_MPI,
+        log:
+            "logs/nve/{scene}/{network}/{case}.log",
+        benchmark:
+            layout.BENCHMARKS["nve"]
+        script:
+            "../scripts/job.py"
 
 
 rule modes:
@@ -51,13 +57,13 @@ rule modes:
         relax=f"{layout.RELAXED}/relax.json",
     output:
         json=layout.MODES,
+        manifest=manifest(layout.MODES),
     params:
-        thresholds=section("modes", config)["soft_thresholds"],
-        quartic_below=section("modes", config)["quartic_below"],
-        identity=job_identity("modes"),
+        stage="modes",
+        job=job_params("modes"),
     log:
         "logs/modes/{network}.log",
     benchmark:
         layout.BENCHMARKS["modes"]
     script:
-        "../scripts/modes.py"
+        "../scripts/job.py"

@@ -7,11 +7,10 @@
 checkpoint stress_free_search:
     output:
         json=layout.SEARCH,
+        manifest=manifest(layout.SEARCH),
     params:
-        spec=lambda w: network_spec(w.network),
-        relaxation=section("relaxation", config),
-        search=section("stress_free_search", config),
-        identity=job_identity("search"),
+        stage="search",
+        job=job_params("search"),
         workdir=layout.workdir(layout.SEARCH_WORKDIR),
         lammps=LAMMPS_PARAMS,
     log:
@@ -19,7 +18,7 @@ checkpoint stress_free_search:
     benchmark:
         layout.BENCHMARKS["stress_free_search"]
     script:
-        "../scripts/stress_free_search.py"
+        "../scripts/job.py"
 
 
 rule build_mesh:
@@ -29,15 +28,16 @@ rule build_mesh:
         data=f"{layout.MESH}/network.data",
         mesh=f"{layout.MESH}/mesh.npz",
         info=f"{layout.MESH}/topology.json",
+        manifest=manifest(f"{layout.MESH}/topology.json"),
     params:
-        spec=lambda w: network_spec(w.network),
-        identity=job_identity("build"),
+        stage="build",
+        job=job_params("build"),
     log:
         "logs/build_mesh/{network}.log",
     benchmark:
         layout.BENCHMARKS["build_mesh"]
     script:
-        "../scripts/build_mesh.py"
+        "../scripts/job.py"
 
 
 rule plan:
@@ -46,11 +46,13 @@ rule plan:
         topology=f"{layout.MESH}/topology.json",
     output:
         json=layout.PLAN,
+        manifest=manifest(layout.PLAN),
     params:
-        identity=job_identity("plan"),
+        stage="plan",
+        job=job_params("plan"),
     log:
         "logs/plan/{network}.log",
     benchmark:
         layout.BENCHMARKS["plan"]
     script:
-        "../scripts/plan.py"
+        "../scripts/job.py"

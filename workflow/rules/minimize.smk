@@ -8,28 +8,29 @@ rule minimize:
     output:
         data=f"{layout.RELAXED}/minimized.data",
         info=f"{layout.RELAXED}/relax.json",
+        manifest=manifest(f"{layout.RELAXED}/relax.json"),
+        lammps=directory(layout.RELAX_WORKDIR),
     params:
-        spec=lambda w: network_spec(w.network),
-        relaxation=section("relaxation", config),
+        stage="minimize",
+        job=job_params("minimize"),
         workdir=layout.workdir(layout.RELAX_WORKDIR),
-        identity=job_identity("minimize"),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/minimize/{network}.log",
     benchmark:
         layout.BENCHMARKS["minimize"]
     script:
-        "../scripts/minimize.py"
+        "../scripts/job.py"
 
 
 rule stress_free_method:
     output:
         json=layout.METHOD,
+        manifest=manifest(layout.METHOD),
     params:
-        study=section("stress_free_study", config),
-        relaxation=section("relaxation", config),
+        stage="method",
+        job=job_params("method"),
         workdir=layout.workdir(layout.METHOD_WORKDIR),
-        identity=job_identity("method"),
         lammps=LAMMPS_PARAMS,
     wildcard_constraints:
         method="[a-z_]+",
@@ -39,7 +40,7 @@ rule stress_free_method:
     benchmark:
         layout.BENCHMARKS["stress_free_method"]
     script:
-        "../scripts/stress_free_method.py"
+        "../scripts/job.py"
 
 
 rule relax_path:
@@ -48,15 +49,15 @@ rule relax_path:
         topology=f"{layout.MESH}/topology.json",
     output:
         json=layout.RELAX_PATH,
+        manifest=manifest(layout.RELAX_PATH),
     params:
-        path=lambda w: relax_path_spec(w.path),
-        thresholds=section("modes", config)["soft_thresholds"],
+        stage="relax_path",
+        job=job_params("relax_path"),
         workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
-        identity=job_identity("relax_path"),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/relax_path/{network}/{path}.log",
     benchmark:
         layout.BENCHMARKS["relax_path"]
     script:
-        "../scripts/relax_path.py"
+        "../scripts/job.py"
