@@ -31,4 +31,5 @@ rule all:
     input:
         all_products(),
         layout.REPORT.format(ext="json"),
+        every_file(),
     default_target: True

@@ -249,7 +249,7 @@ def _pattern(template: str) -> re.Pattern:
 def _records() -> list[tuple[str, re.Pattern]]:
     from .stages.registry import STAGES
 
-    return [(name, _pattern(stage.record)) for name, stage in STAGES.items()]
+    return [(name, _pattern(stage.record_pattern)) for name, stage in STAGES.items()]
 
 
 def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:

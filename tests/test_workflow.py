@@ -820,3 +820,80 @@ def test_every_case_draws_its_own_start(small_run):
     crumple = {(r["network"]["name"], r["case"]): r["seeds"] for r in by_scene["crumple"]}
     for r in by_scene["crumple_dt"]:
         assert r["seeds"] == crumple[(r["network"]["name"], r["case"])]
+
+
+def _kinds(results: Path) -> dict[tuple, Path]:
+    """One file of each kind a job writes, from the manifests of a finished tree: {(stage,
+    the file's name with its job's wildcards blanked): path}. A kept LAMMPS folder (a
+    directory output) is one kind: the folder."""
+    from springflow.stages.registry import STAGES
+
+    kinds: dict[tuple, Path] = {}
+    for m in sorted(results.rglob("*.sha256")):
+        data = json.loads(m.read_text())
+        ident = data["identity"]
+        values = [v for k, v in ident.items() if k not in ("stage", "params")]
+        kept = STAGES[ident["stage"]].kept
+        for rel in [*data["files"], m.name]:
+            parts = Path(rel).parts
+            if kept and parts[0] == "lammps" and len(parts) > 1:
+                rel = "lammps"
+            label = rel
+            for v in sorted(values, key=len, reverse=True):  # as a whole word only
+                label = re.sub(rf"(?<![A-Za-z0-9]){re.escape(v)}(?![A-Za-z0-9])", "{}", label)
+            kinds.setdefault((ident["stage"], label), m.parent / rel)
+    return kinds
+
+
+def _missing_output_jobs(out: str) -> list[str]:
+    """The output lines of the jobs a dry run schedules because an output is missing."""
+    blocks = re.split(r"\n(?=(?:local)?(?:rule|checkpoint) \S+:)", out)
+    return [re.search(r"output: ([^\n]*)", b).group(1) for b in blocks
+            if "reason: Missing output files" in b]
+
+
+def test_deleting_any_file_a_job_wrote_reschedules_that_job(small_run, root, tmp_path):
+    """Every file a job writes is a declared output, and rule all requests them all: for
+    every kind of file (each stage's record, manifest, data, every NVE observable's file,
+    each kept LAMMPS folder, every product and report file), deleting one makes
+    `snakemake -n` schedule exactly one job for a missing output, the job that wrote it
+    (the jobs made from it follow, their input updated). Two copies of the tree are dry-run
+    side by side."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    kinds = _kinds(small_run / "results")
+    stages = {stage for stage, _ in kinds}
+    assert {"build", "plan", "minimize", "modes", "search", "method", "relax_path",
+            "work_precision", "stability", "nve", "product", "report"} <= stages
+    names = {label for stage, label in kinds if stage == "nve"}
+    for f in ("run.json", "run.json.sha256", "lammps/energies.txt", "lammps/virial.txt",
+              "lammps/rg.txt", "lammps/frames.dump", "lammps/speeds.txt",
+              "lammps/velocities.dump", "lammps/ensemble.data", "lammps/nve.log"):
+        assert f in names, (f, names)
+    copies = []
+    for i in range(2):
+        work = tmp_path / f"copy{i}"
+        shutil.copytree(small_run, work, symlinks=True,
+                        ignore=shutil.ignore_patterns("locks", "incomplete", "log"))
+        copies.append(work)
+    todo = sorted(kinds.items())
+
+    def check(work: Path, items) -> list[str]:
+        problems = []
+        for kind, path in items:
+            rel = path.relative_to(small_run)
+            target, aside = work / rel, work.parent / f"{work.name}.aside"
+            target.rename(aside)
+            try:
+                proc = snakemake(work, root, "-n")
+            finally:
+                aside.rename(target)
+            jobs = _missing_output_jobs(proc.stdout + proc.stderr)
+            if proc.returncode != 0 or len(jobs) != 1 or str(rel) not in jobs[0].split(", "):
+                problems.append(f"{kind} {rel}: rc {proc.returncode}, jobs {jobs}")
+        return problems
+
+    with ThreadPoolExecutor(2) as pool:
+        found = pool.map(check, copies, [todo[0::2], todo[1::2]])
+        problems = [p for part in found for p in part]
+    assert not problems, "\n".join(problems)

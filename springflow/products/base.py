@@ -102,7 +102,7 @@ def make_job(job) -> dict:
     from . import PRODUCTS
 
     product = PRODUCTS[job.wildcards["product"]]
-    inputs = {k: [v] if isinstance(v, str) else list(v) for k, v in job.input.items()}
+    inputs = {k: [v] if isinstance(v, str) else list(v) for k, v in job.named().items()}
     out = job.output
     return make(product, inputs, job.params, out["png"], out["pdf"], out["json"],
                 config=job.config, caption=out["caption"])

@@ -294,6 +294,7 @@ def write_report(product_jsons: dict[str, str], md: str, html: str, out_json: st
 def report_job(job) -> dict:
     """The workflow job of the report (:mod:`springflow.stages.job`): every product's JSON
     among its inputs."""
-    out = job.output
-    return write_report({Path(p).stem: p for p in job.inputs()}, out["md"], out["html"],
+    out, products = job.output, job.input["products"]
+    products = [products] if isinstance(products, str) else products
+    return write_report({Path(p).stem: p for p in products}, out["md"], out["html"],
                         out["json"], config=job.config, summary_png=out["summary"])

@@ -13,7 +13,7 @@ import importlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .registry import STAGES, Stage
+from .registry import JOB_FILES, STAGES, Stage
 
 
 @dataclass
@@ -50,7 +50,7 @@ class Job:
     @property
     def record(self) -> str:
         """The job's record (its manifest is written beside it)."""
-        return self.output[self.spec.output]
+        return self.output[self.spec.record]
 
     @property
     def identity(self) -> dict:
@@ -65,6 +65,11 @@ class Job:
         manifest = str(manifest_of(self.record))
         rest = [str(p) for p in self.output.values() if str(p) not in (manifest, self.record)]
         return [self.record, *rest]
+
+    def named(self) -> dict:
+        """The declared inputs the adapter names: every group but the other files of the
+        jobs they come from (:data:`springflow.stages.registry.JOB_FILES`)."""
+        return {k: v for k, v in self.input.items() if k != JOB_FILES}
 
     def inputs(self) -> list[str]:
         """Every declared input path."""

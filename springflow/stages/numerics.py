@@ -40,7 +40,7 @@ def stability_files(job) -> list[dict]:
     from ..numerics import stability_cases
 
     options, lammps = job.params["options"], job.lammps
-    meshes = {k: v for k, v in job.input.items() if k != "topologies"}
+    meshes = {k: v for k, v in job.named().items() if k != "topologies"}
     built = {k: load_built(v, str(Path(v).with_name("topology.json")), job.config)
              for k, v in meshes.items()}
     rows = stability_cases(job.workdir, built, budget=options["energy_budget"],

@@ -14,8 +14,10 @@ imports it before its stage's own modules.
 
 from __future__ import annotations
 
+import functools
+import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .. import layout
 
@@ -27,18 +29,30 @@ class Stage:
     Attributes
     ----------
     name : the stage's name in identities (``stage`` of a manifest)
-    record : :mod:`springflow.layout` pattern of its record, its wildcards in braces
-    output : the name of the record among the rule's outputs
+    outputs : {output name: :mod:`springflow.layout` pattern} of every file its job writes
+        (wildcards in braces; the NVE stage adds its scene's observable files,
+        :func:`outputs_of`), the manifest aside
+    record : the name of the record among ``outputs`` (its manifest is written beside it)
     run : ``"module:function"`` of its adapter, imported only by the stage's own jobs
     params : ``(config, **wildcards) -> dict``, the parameters its identity hashes; None:
         a stage whose identity is its name alone (the report)
+    kept : {output name: pattern} of the LAMMPS working folders it keeps (declared as
+        directory outputs; their files are listed in its manifest)
+    inputs : ``(config, **wildcards) -> {name: path or [paths]}``, the files its job reads
+        (the rule's named inputs; None: it reads none)
     """
 
     name: str
+    outputs: dict
     record: str
-    output: str
     run: str
     params: Callable[..., dict] | None = None
+    kept: dict = field(default_factory=dict)
+    inputs: Callable[..., dict] | None = None
+
+    @property
+    def record_pattern(self) -> str:
+        return self.outputs[self.record]
 
 
 def _spec(config: dict, **w) -> dict:
@@ -112,28 +126,92 @@ def _product(config, **w):
     return PRODUCTS[w["product"]].options(config)
 
 
+def _built(config, **w) -> dict:
+    return {"mesh": f"{layout.MESH.format(network=w['network'])}/mesh.npz",
+            "topology": f"{layout.MESH.format(network=w['network'])}/topology.json"}
+
+
+def _relaxed(config, **w) -> dict:
+    return {"data": f"{layout.RELAXED.format(network=w['network'])}/minimized.data",
+            "relax": f"{layout.RELAXED.format(network=w['network'])}/relax.json"}
+
+
+def _search_input(config, **w) -> dict:
+    from .. import networks
+
+    if not networks.searched(_spec(config, **w)):
+        return {}
+    return {"search": layout.SEARCH.format(network=w["network"])}
+
+
+def _modes_inputs(config, **w) -> dict:
+    return {**_built(config, **w), **_relaxed(config, **w)}
+
+
+def _stability_inputs(config, **w) -> dict:
+    from ..defaults import section
+    from .numerics import stability_networks
+
+    roles = stability_networks(section("stability", config)["large_p"])
+    return {**{r: f"{layout.MESH.format(network=n)}/mesh.npz" for r, n in roles.items()},
+            "topologies": [f"{layout.MESH.format(network=n)}/topology.json"
+                           for n in roles.values()]}
+
+
+def _nve_inputs(config, **w) -> dict:
+    out = _relaxed(config, **w)
+    if "dt" not in config["scenes"][w["scene"]]:  # dt chosen by the job from the budget
+        out["plan"] = layout.PLAN.format(network=w["network"])
+    return out
+
+
+def _product_inputs(config, **w) -> dict:
+    from ..products import PRODUCTS
+
+    return PRODUCTS[w["product"]].inputs(config)
+
+
+def _report_inputs(config, **w) -> dict:
+    from ..products import enabled_products
+
+    return {"products": [layout.FIGURE.format(product=n, ext="json")
+                         for n in enabled_products(config)]}
+
+
 STAGES: dict[str, Stage] = {s.name: s for s in (
-    Stage("build", layout.MESH + "/topology.json", "info",
-          "springflow.stages.files:build_mesh_files", _build),
-    Stage("plan", layout.PLAN, "json", "springflow.stages.files:plan_files", _build),
-    Stage("minimize", layout.RELAXED + "/relax.json", "info",
-          "springflow.stages.relaxation:relax_files", _minimize),
-    Stage("modes", layout.MODES, "json", "springflow.stages.modes:modes_files", _modes),
-    Stage("search", layout.SEARCH, "json", "springflow.stages.relaxation:search_files",
-          _search),
-    Stage("method", layout.METHOD, "json", "springflow.stages.relaxation:method_files",
-          _method),
-    Stage("relax_path", layout.RELAX_PATH, "json",
-          "springflow.stages.relaxation:relax_path_files", _relax_path),
-    Stage("work_precision", layout.WORK_PRECISION_ROWS, "rows",
-          "springflow.stages.numerics:work_precision_files", _work_precision),
-    Stage("stability", layout.STABILITY_ROWS, "rows",
-          "springflow.stages.numerics:stability_files", _stability),
-    Stage("nve", layout.RUN, "run", "springflow.stages.nve:run_scene_files", _nve),
-    Stage("product", layout.FIGURE.format(product="{product}", ext="json"), "json",
-          "springflow.products.base:make_job", _product),
-    Stage("report", layout.REPORT.format(ext="json"), "json",
-          "springflow.report:report_job"),
+    Stage("build", {"data": f"{layout.MESH}/network.data", "mesh": f"{layout.MESH}/mesh.npz",
+                    "info": f"{layout.MESH}/topology.json"}, "info",
+          "springflow.stages.files:build_mesh_files", _build, inputs=_search_input),
+    Stage("plan", {"json": layout.PLAN}, "json", "springflow.stages.files:plan_files", _build,
+          inputs=_built),
+    Stage("minimize", {"data": f"{layout.RELAXED}/minimized.data",
+                       "info": f"{layout.RELAXED}/relax.json"}, "info",
+          "springflow.stages.relaxation:relax_files", _minimize,
+          kept={"lammps": layout.RELAX_WORKDIR}, inputs=_built),
+    Stage("modes", {"json": layout.MODES}, "json", "springflow.stages.modes:modes_files",
+          _modes, inputs=_modes_inputs),
+    Stage("search", {"json": layout.SEARCH}, "json",
+          "springflow.stages.relaxation:search_files", _search),
+    Stage("method", {"json": layout.METHOD}, "json",
+          "springflow.stages.relaxation:method_files", _method),
+    Stage("relax_path", {"json": layout.RELAX_PATH}, "json",
+          "springflow.stages.relaxation:relax_path_files", _relax_path, inputs=_built),
+    Stage("work_precision", {"rows": layout.WORK_PRECISION_ROWS}, "rows",
+          "springflow.stages.numerics:work_precision_files", _work_precision,
+          kept={"lammps": layout.WORK_PRECISION_WORKDIR}, inputs=_relaxed),
+    Stage("stability", {"rows": layout.STABILITY_ROWS}, "rows",
+          "springflow.stages.numerics:stability_files", _stability,
+          kept={"lammps": layout.STABILITY_WORKDIR}, inputs=_stability_inputs),
+    Stage("nve", {"run": layout.RUN}, "run", "springflow.stages.nve:run_scene_files", _nve,
+          inputs=_nve_inputs),
+    Stage("product", {e.split(".")[0]: layout.FIGURE.replace("{ext}", e)
+                      for e in layout.FIGURE_EXTS},
+          "json", "springflow.products.base:make_job", _product, inputs=_product_inputs),
+    Stage("report", {"md": layout.REPORT.format(ext="md"),
+                     "html": layout.REPORT.format(ext="html"),
+                     "json": layout.REPORT.format(ext="json"),
+                     "summary": layout.REPORT.format(ext="summary.png")}, "json",
+          "springflow.report:report_job", inputs=_report_inputs),
 )}
 """Every stage, by name."""
 
@@ -160,10 +238,99 @@ def relax_path(config: dict, label: str) -> dict:
     raise ValueError(f"no relaxation path is labelled {label!r}")
 
 
-def nve_files(observables) -> dict[str, str]:
-    """{output name: path pattern} of every file an NVE job of a scene with
-    ``observables`` writes beside its record (:mod:`springflow.lammps.observables`)."""
-    from ..lammps.observables import run_files
+JOB_FILES = "job_files"
+"""The input group of a rule that holds the other files of the jobs its inputs come from
+(:func:`job_files`): read or vouched for by the job's checked reads, never named by it."""
 
-    folder = layout.NVE_WORKDIR
-    return {name.replace(".", "_"): f"{folder}/{name}" for name in run_files(observables)}
+
+def outputs_of(stage: str, config: dict | None = None, scene: str | None = None) -> dict:
+    """{output name: pattern} of every file a job of ``stage`` writes: the stage's outputs,
+    its manifest, and (the NVE stage, given ``scene``) every file of the scene's
+    observables (:mod:`springflow.lammps.observables`). The kept folders aside."""
+    from ..integrity import SUFFIX
+
+    st = STAGES[stage]
+    out = {**st.outputs, "manifest": st.record_pattern + SUFFIX}
+    if stage == "nve" and scene is not None:
+        from ..lammps.observables import run_files
+
+        folder = layout.NVE_WORKDIR
+        out.update({n.replace(".", "_"): f"{folder}/{n}" for n in
+                    run_files(config["scenes"][scene]["observables"])})
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def _matchers() -> list[tuple[str, re.Pattern]]:
+    out = []
+    for name, st in STAGES.items():
+        for pattern in st.outputs.values():
+            parts = re.split(r"(\{\w+\})", pattern)
+            seen: set[str] = set()
+            rx = ""
+            for p in parts:
+                if p.startswith("{"):
+                    key = p[1:-1]
+                    rx += f"(?P={key})" if key in seen else f"(?P<{key}>[^/]+)"
+                    seen.add(key)
+                else:
+                    rx += re.escape(p)
+            out.append((name, re.compile(rx + "$")))
+    return out
+
+
+def job_of(path: str) -> tuple[str, dict] | None:
+    """(stage, wildcards) of the job that writes ``path`` (a path of the workflow's
+    layout), or None."""
+    for name, rx in _matchers():
+        if m := rx.match(str(path)):
+            return name, m.groupdict()
+    return None
+
+
+def job_files(paths, config: dict) -> list[str]:
+    """Every file and kept folder the jobs that wrote ``paths`` wrote beside them (their
+    manifests included), but ``paths`` themselves: a rule's :data:`JOB_FILES` input, so
+    that deleting any file a job wrote makes Snakemake rerun that job, and every job that
+    reads from it."""
+    paths = [str(p) for p in paths]
+    out: dict[str, None] = {}
+    for p in paths:
+        found = job_of(p)
+        if found is None:
+            continue
+        stage, w = found
+        patterns = {**outputs_of(stage, config, w.get("scene")), **STAGES[stage].kept}
+        for pattern in patterns.values():
+            out[pattern.format(**w)] = None
+    return [p for p in out if p not in set(paths)]
+
+
+def inputs_of(stage: str, config: dict, **w) -> dict:
+    """{name: path or [paths]} of what a job of ``stage`` with wildcards ``w`` reads."""
+    fn = STAGES[stage].inputs
+    return {} if fn is None else fn(config, **w)
+
+
+def every_file(config: dict, roots) -> list[str]:
+    """Every file and kept folder of every job ``roots`` (paths of the layout) are made
+    from, the roots' own jobs included: the workflow's whole tree under ``config``, so
+    that a target of them all makes Snakemake remake any one of them that is deleted
+    (Snakemake 7.7 and later remake a deleted intermediate only when it is requested)."""
+    seen: set[tuple] = set()
+    out: dict[str, None] = {}
+    todo = [str(p) for p in roots]
+    while todo:
+        found = job_of(todo.pop())
+        if found is None:
+            continue
+        stage, w = found
+        key = (stage, tuple(sorted(w.items())))
+        if key in seen:
+            continue
+        seen.add(key)
+        patterns = {**outputs_of(stage, config, w.get("scene")), **STAGES[stage].kept}
+        out.update({p.format(**w): None for p in patterns.values()})
+        for v in inputs_of(stage, config, **w).values():
+            todo += [v] if isinstance(v, str) else list(v)
+    return list(out)

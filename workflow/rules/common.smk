@@ -12,7 +12,6 @@ from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
 from springflow.stages import registry
-from springflow.stages.numerics import stability_networks
 
 guard(sfc.check_config, config)
 
@@ -37,10 +36,34 @@ def job_params(stage):
     return lambda w: registry.stage_params(stage, config, **dict(w.items()))
 
 
-def manifest(path):
-    """The manifest a job writes beside its record (springflow.integrity): a declared
-    output like every file the job writes."""
-    return path + integrity.SUFFIX
+def stage_outputs(stage, scene=None, **fill):
+    """A rule's outputs: every file a job of ``stage`` writes, its manifest and (an NVE
+    rule) its scene's observable files included, the folders it keeps as directory()
+    (springflow.stages.registry); ``fill``: wildcards the rule fixes (a product's name)."""
+    out = {**registry.outputs_of(stage, config, scene),
+           **{k: directory(v) for k, v in registry.STAGES[stage].kept.items()}}
+    for key, value in fill.items():
+        out = {k: v.replace("{" + key + "}", value) for k, v in out.items()}
+    return out
+
+
+def reads(inputs):
+    """A rule's input: ``inputs`` ({name: path or [paths]}, or a function of the wildcards
+    returning it) and, as the group job_files, every other file the jobs that wrote them
+    wrote (their manifests, a run's observable files, kept folders): deleting any file of
+    a job reruns that job and what reads it."""
+    def of(w):
+        named = inputs(w) if callable(inputs) else inputs
+        paths = [p for v in named.values() for p in ([v] if isinstance(v, str) else v)]
+        return {**named, registry.JOB_FILES: registry.job_files(paths, config)}
+
+    return of
+
+
+def stage_inputs(stage, **fixed):
+    """A rule's input function: what a job of ``stage`` reads (springflow.stages.registry),
+    with :func:`reads`' job_files; ``fixed``: wildcards the rule fixes (a product's name)."""
+    return reads(lambda w: registry.inputs_of(stage, config, **dict(w.items()), **fixed))
 
 
 def network_spec(name):
@@ -59,27 +82,16 @@ def all_products():
     return [f for name in enabled_products(config) for f in layout.figure_files(name)]
 
 
-# inputs and resources of the nve rule (dynamics.smk)
-def nve_inputs(w):
-    inputs = {"data": f"{layout.RELAXED.format(network=w.network)}/minimized.data",
-              "relax": f"{layout.RELAXED.format(network=w.network)}/relax.json"}
-    if "dt" not in config["scenes"][w.scene]:  # dt chosen by the job from the budget
-        inputs["plan"] = layout.PLAN.format(network=w.network)
-    return inputs
+def every_file():
+    """Every file of every job the products and the report are made from: the target
+    rule all requests them, so that deleting any one makes Snakemake remake it (and what
+    is made from it)."""
+    return registry.every_file(config, [*all_products(), layout.REPORT.format(ext="json")])
 
 
+# resources of the nve rules (dynamics.smk)
 def nve_minutes(w):
     sc = config["scenes"][w.scene]
     steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
     return costs.nve_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
 
-
-# inputs of the stability_cases rule (numerics.smk)
-def stability_meshes():
-    roles = stability_networks(section("stability", config)["large_p"])
-    return {role: f"{layout.MESH.format(network=n)}/mesh.npz" for role, n in roles.items()}
-
-
-def stability_topologies():
-    roles = stability_networks(section("stability", config)["large_p"])
-    return [f"{layout.MESH.format(network=n)}/topology.json" for n in roles.values()]

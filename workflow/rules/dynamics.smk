@@ -25,11 +25,9 @@ for _scene, _sc in (config.get("scenes") or {}).items():
             scene=re.escape(_scene),
             case="|".join(sorted(re.escape(c) for c in scene_cases(_sc)) or ["__none__"]),
         input:
-            unpack(nve_inputs),
+            unpack(stage_inputs("nve")),
         output:
-            run=layout.RUN,
-            manifest=manifest(layout.RUN),
-            **registry.nve_files(_sc["observables"]),
+            **stage_outputs("nve", _scene),
         params:
             stage="nve",
             job=job_params("nve"),
@@ -51,13 +49,9 @@ for _scene, _sc in (config.get("scenes") or {}).items():
 
 rule modes:
     input:
-        mesh=f"{layout.MESH}/mesh.npz",
-        topology=f"{layout.MESH}/topology.json",
-        data=f"{layout.RELAXED}/minimized.data",
-        relax=f"{layout.RELAXED}/relax.json",
+        unpack(stage_inputs("modes")),
     output:
-        json=layout.MODES,
-        manifest=manifest(layout.MODES),
+        **stage_outputs("modes"),
     params:
         stage="modes",
         job=job_params("modes"),

@@ -6,8 +6,7 @@
 
 checkpoint stress_free_search:
     output:
-        json=layout.SEARCH,
-        manifest=manifest(layout.SEARCH),
+        **stage_outputs("search"),
     params:
         stage="search",
         job=job_params("search"),
@@ -23,12 +22,10 @@ checkpoint stress_free_search:
 
 rule build_mesh:
     input:
-        search=lambda w: search_input(w.network),
+        # the search's output through its checkpoint (registry: the same file)
+        unpack(reads(lambda w: {"search": search_input(w.network)})),
     output:
-        data=f"{layout.MESH}/network.data",
-        mesh=f"{layout.MESH}/mesh.npz",
-        info=f"{layout.MESH}/topology.json",
-        manifest=manifest(f"{layout.MESH}/topology.json"),
+        **stage_outputs("build"),
     params:
         stage="build",
         job=job_params("build"),
@@ -42,11 +39,9 @@ rule build_mesh:
 
 rule plan:
     input:
-        mesh=f"{layout.MESH}/mesh.npz",
-        topology=f"{layout.MESH}/topology.json",
+        unpack(stage_inputs("plan")),
     output:
-        json=layout.PLAN,
-        manifest=manifest(layout.PLAN),
+        **stage_outputs("plan"),
     params:
         stage="plan",
         job=job_params("plan"),

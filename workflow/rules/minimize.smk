@@ -3,13 +3,9 @@
 
 rule minimize:
     input:
-        mesh=f"{layout.MESH}/mesh.npz",
-        topology=f"{layout.MESH}/topology.json",
+        unpack(stage_inputs("minimize")),
     output:
-        data=f"{layout.RELAXED}/minimized.data",
-        info=f"{layout.RELAXED}/relax.json",
-        manifest=manifest(f"{layout.RELAXED}/relax.json"),
-        lammps=directory(layout.RELAX_WORKDIR),
+        **stage_outputs("minimize"),
     params:
         stage="minimize",
         job=job_params("minimize"),
@@ -25,8 +21,7 @@ rule minimize:
 
 rule stress_free_method:
     output:
-        json=layout.METHOD,
-        manifest=manifest(layout.METHOD),
+        **stage_outputs("method"),
     params:
         stage="method",
         job=job_params("method"),
@@ -45,11 +40,9 @@ rule stress_free_method:
 
 rule relax_path:
     input:
-        mesh=f"{layout.MESH}/mesh.npz",
-        topology=f"{layout.MESH}/topology.json",
+        unpack(stage_inputs("relax_path")),
     output:
-        json=layout.RELAX_PATH,
-        manifest=manifest(layout.RELAX_PATH),
+        **stage_outputs("relax_path"),
     params:
         stage="relax_path",
         job=job_params("relax_path"),

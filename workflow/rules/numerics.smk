@@ -3,12 +3,9 @@
 
 rule work_precision_network:
     input:
-        data=f"{layout.RELAXED}/minimized.data",
-        relax=f"{layout.RELAXED}/relax.json",
+        unpack(stage_inputs("work_precision")),
     output:
-        rows=layout.WORK_PRECISION_ROWS,
-        manifest=manifest(layout.WORK_PRECISION_ROWS),
-        lammps=directory(layout.WORK_PRECISION_WORKDIR),
+        **stage_outputs("work_precision"),
     params:
         stage="work_precision",
         job=job_params("work_precision"),
@@ -24,12 +21,9 @@ rule work_precision_network:
 
 rule stability_cases:
     input:
-        **stability_meshes(),
-        topologies=stability_topologies(),
+        unpack(stage_inputs("stability")),
     output:
-        rows=layout.STABILITY_ROWS,
-        manifest=manifest(layout.STABILITY_ROWS),
-        lammps=directory(layout.STABILITY_WORKDIR),
+        **stage_outputs("stability"),
     params:
         stage="stability",
         job=job_params("stability"),

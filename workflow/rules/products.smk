@@ -11,16 +11,14 @@ for _name in enabled_products(config):
         name:
             _name
         input:
-            **_product.inputs(config),
+            unpack(stage_inputs("product", product=_name)),
         output:
-            png=report(layout.FIGURE.format(product=_name, ext="png"),
-                       caption=os.path.abspath(
-                           layout.FIGURE.format(product=_name, ext="caption.md")),
-                       category=_product.CATEGORY),
-            pdf=layout.FIGURE.format(product=_name, ext="pdf"),
-            json=layout.FIGURE.format(product=_name, ext="json"),
-            caption=layout.FIGURE.format(product=_name, ext="caption.md"),
-            manifest=manifest(layout.FIGURE.format(product=_name, ext="json")),
+            # the png flagged for Snakemake's --report, with its caption
+            **{**stage_outputs("product", product=_name),
+               "png": report(layout.FIGURE.format(product=_name, ext="png"),
+                             caption=os.path.abspath(
+                                 layout.FIGURE.format(product=_name, ext="caption.md")),
+                             category=_product.CATEGORY)},
         params:
             stage="product",
             labels={"product": _name},

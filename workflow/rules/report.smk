@@ -3,14 +3,13 @@
 
 rule reproduction_report:
     input:
-        products=[p for p in all_products() if p.endswith(".json")],
+        unpack(stage_inputs("report")),
     output:
-        md=layout.REPORT.format(ext="md"),
-        html=report(layout.REPORT.format(ext="html"), caption="../report/reproduction.rst",
-                    category="Reproduction report"),
-        json=layout.REPORT.format(ext="json"),
-        summary=layout.REPORT.format(ext="summary.png"),
-        manifest=manifest(layout.REPORT.format(ext="json")),
+        # the html flagged for Snakemake's --report
+        **{**stage_outputs("report"),
+           "html": report(layout.REPORT.format(ext="html"),
+                          caption="../report/reproduction.rst",
+                          category="Reproduction report")},
     params:
         stage="report",
         job={},
