@@ -10,8 +10,6 @@ import os
 import subprocess
 from pathlib import Path
 
-import yaml
-
 from . import __version__
 from .integrity import params_hash as config_hash
 from .layout import CONFIGS
@@ -57,6 +55,8 @@ def keep_config(config: dict) -> Path:
     path = Path(CONFIGS.format(config_hash=config_hash(config)))
     if not path.is_file():
         with atomic_path(path) as tmp:
+            import yaml
+
             tmp.write_text(yaml.safe_dump(config, sort_keys=True))
     return path
 

@@ -35,9 +35,17 @@ AM = {"kind": "amorphous", "n": 1000, "seed": 1}
 
 
 def test_registry_matches_modules():
-    assert list(PRODUCTS) == ["shapes", "stress_free_study", "energy_ratio", "spectra",
-                              "crumpling", "speeds", "speeds_gaussian", "work_precision",
-                              "stability"]
+    """Every product module of the package (a module with NAME and measure) is in the
+    registry under its NAME, and every registered product has its hooks."""
+    import importlib
+    import pkgutil
+
+    import springflow.products as package
+
+    modules = [importlib.import_module(f"{package.__name__}.{m.name}")
+               for m in pkgutil.iter_modules(package.__path__) if not m.ispkg]
+    found = {m.NAME: m for m in modules if hasattr(m, "NAME") and hasattr(m, "measure")}
+    assert found and found == PRODUCTS
     for name, mod in PRODUCTS.items():
         assert mod.NAME == name
         assert mod.CATEGORY and mod.CAPTION, name

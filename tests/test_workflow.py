@@ -43,8 +43,10 @@ def small_run(tmp_path_factory, root):
 
 def test_products_and_contract(small_run):
     fig = small_run / "results" / "figures"
-    for product in ("shapes", "stress_free_study", "energy_ratio", "spectra", "crumpling",
-                    "speeds", "speeds_gaussian", "work_precision", "stability"):
+    from springflow.products import PRODUCTS, enabled_products
+
+    assert enabled_products(SMALL) == list(PRODUCTS)  # the quick run makes every product
+    for product in PRODUCTS:
         for ext in ("png", "pdf", "json"):
             assert (fig / f"{product}.{ext}").stat().st_size > 0
     data = json.loads((fig / "shapes.json").read_text())

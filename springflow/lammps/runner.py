@@ -12,7 +12,6 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
@@ -54,6 +53,8 @@ def wheel_binary() -> tuple[str, str] | None:
     starts the binary itself. None when the wheel is not installed this way, or when
     LAMMPS plugins are registered (then the launcher, which sets their path, is used).
     """
+    from importlib import metadata  # once per process, only by a job that runs LAMMPS
+
     spec = importlib.util.find_spec("lammps")
     if spec is None or not spec.submodule_search_locations:
         return None
