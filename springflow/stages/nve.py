@@ -53,16 +53,6 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
         **{k: lammps[k] for k in ("timeout_factor", "timeout_floor_s", "progress_s")})
 
 
-def relaxed_virial(relaxed) -> float:
-    """W0 = sum_b k0_b dl_b l_b of a relaxed data file's positions (k0 l0^2): the trace of
-    its bond virial, zero at an exact minimum (springflow.analysis.virial)."""
-    x, b = np.asarray(relaxed.positions), np.asarray(relaxed.bonds)
-    types = np.asarray(relaxed.bond_types) - 1
-    length = np.linalg.norm(x[b[:, 1]] - x[b[:, 0]], axis=1)
-    k0, l0 = np.asarray(relaxed.k0)[types], np.asarray(relaxed.l0)[types]
-    return float(np.sum(k0 * (length - l0) * length))
-
-
 def run_scene_files(job) -> dict:
     """Run one (scene, network, case) ensemble in LAMMPS and record it in the job's
     ``run`` output.
@@ -71,36 +61,30 @@ def run_scene_files(job) -> dict:
     spec (see :func:`springflow.scenes.job_params`); ``error_coefficient`` is the error
     model's c; the config is only recorded (provenance) and checks the inputs' identities.
     """
-    from ..analysis.energy import protocol
-    from ..dynamics.ensemble import build_ensemble
-    from ..dynamics.start import measure_start, replica_start_energies
+    from ..dynamics.scene import atom_steps, relaxed_virial, scene_start
+    from ..dynamics.start import replica_start_energies
     from ..scenes import case_seed
     from ..simulate import run_nve
-    from ..stability import check_dt, dt_limit, predicted_error
+    from ..stability import dt_limit, predicted_error
 
     w, config, workdir = job.wildcards, job.config, job.workdir
     scene_name, network, case = w["scene"], w["network"], w["case"]
-    scene, spec = job.params["scene"], job.params["spec"]
-    relaxed_data, relax_json = job.input["data"], job.input["relax"]
-    plan_json = job.input.get("plan")
-    scene = with_scene_defaults(scene)
+    scene, spec = with_scene_defaults(job.params["scene"]), job.params["spec"]
+    relax_json = job.input["relax"]
     disturbance = scene["disturbance"]
-    relaxed, relax_rec = read_relaxed(relaxed_data, relax_json, config)
-    # the start as LAMMPS will read it, measured here (never copied from relax.json);
+    relaxed, relax_rec = read_relaxed(job.input["data"], relax_json, config)
     # the releasable energy needs a minimization, run once by the relax job on this very
     # file (read_relaxed checked its checksum)
-    start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0])
     releasable = relax_rec.get("releasable_energy")
-    proto = protocol(scene["remove_momentum"])
     lammps = section("lammps", {"lammps": job.lammps})
     c = float(job.params["error_coefficient"])
-    dt, from_budget = scene_timestep(scene, plan_json, c, config)
-    ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance,
-                         int(scene["replicas"]),
-                         case_seed(int(scene["seed"]), network, case),
-                         remove_momentum=proto)
+    dt, from_budget = scene_timestep(scene, job.input.get("plan"), c, config)
     label = f"scene {scene_name}, network {network}, {case}"
-    check_dt(dt, start.omega_max, float(scene["energy_tolerance"]), c, where=label)
+    # the start as LAMMPS will read it, measured here (never copied from relax.json)
+    begun = scene_start(relaxed, disturbance, scene["replicas"],
+                        case_seed(int(scene["seed"]), network, case), scene["remove_momentum"],
+                        dt, scene["energy_tolerance"], c, label)
+    start, ens, proto = begun.start, begun.ensemble, begun.protocol
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps)
     remove_tree(workdir)
     res = run_nve(ens, run)
@@ -108,11 +92,7 @@ def run_scene_files(job) -> dict:
     residual = "ok" if releasable is not None else \
         "not checked: the relax record has no releasable_energy"
     halt, steps = scene.get("halt_below"), run.steps
-    # atom-steps integrated: a retired replica's atoms stop at its retirement
-    sizes = np.bincount(np.asarray(ens.molecules) - 1)
-    integrated = int(sum(int(n) * (res.steps if s is None else min(s, res.steps))
-                         for n, s in zip(sizes, res.retired_at_step or [None] * len(sizes),
-                                         strict=True)))
+    integrated = atom_steps(ens.molecules, res.steps, res.retired_at_step)
     rec = {
         "scene": scene_name, "case": case,
         "network": {"name": network, **spec}, "V": start.V, "E": int(len(relaxed.bonds)),
