@@ -23,7 +23,7 @@ TOY = '''"""Product ``toy``: the residual strain of one relaxed network (a recip
 from __future__ import annotations
 
 from .. import layout, networks
-from .base import need_scenes
+from .base import Product, need_scenes
 from .page import table
 from .tables.toy import readings  # noqa: F401
 
@@ -71,6 +71,11 @@ def page(data):
     return ["## Toy (`toy`)", "", *table(["network", "max strain"],
                                           [[r["name"], r["max_strain"]]
                                            for r in data["rows"]])]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
 '''
 
 TOY_TABLE = '''"""The toy product's readings: the scaled residual strain of each network."""
@@ -125,8 +130,8 @@ def _walk_recipe(project: Path) -> None:
     text = init.read_text()
     text, n = re.subn(r"from \. import \(\n", "from . import (\n    toy,\n", text, count=1)
     assert n == 1
-    text, n = re.subn(r"work_precision, stability\)\}", "work_precision, stability, toy)}",
-                      text, count=1)
+    text, n = re.subn(r"stability\.PRODUCT\)\}", "stability.PRODUCT, toy.PRODUCT)}", text,
+                      count=1)
     assert n == 1, "the registry's tuple is not where the recipe says"
     init.write_text(text)
     schema = project / "workflow/schemas/config.schema.yaml"

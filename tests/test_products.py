@@ -35,22 +35,24 @@ AM = {"kind": "amorphous", "n": 1000, "seed": 1}
 
 
 def test_registry_matches_modules():
-    """Every product module of the package (a module with NAME and measure) is in the
-    registry under its NAME, and every registered product has its hooks."""
+    """Every Product a module of the package defines is in the registry under its name,
+    and each has its required hooks (speeds_gaussian is the speeds product on another
+    disturbance, not a module of its own)."""
     import importlib
     import pkgutil
 
     import springflow.products as package
+    from springflow.products import Product
 
     modules = [importlib.import_module(f"{package.__name__}.{m.name}")
                for m in pkgutil.iter_modules(package.__path__) if not m.ispkg]
-    found = {m.NAME: m for m in modules if hasattr(m, "NAME") and hasattr(m, "measure")}
+    found = {v.name: v for m in modules for v in vars(m).values() if isinstance(v, Product)}
     assert found and found == PRODUCTS
-    for name, mod in PRODUCTS.items():
-        assert mod.NAME == name
-        assert mod.CATEGORY and mod.CAPTION, name
+    assert PRODUCTS["speeds_gaussian"].plot is PRODUCTS["speeds"].plot
+    for name, product in PRODUCTS.items():
+        assert product.category and product.caption, name
         for fn in ("inputs", "options", "measure", "plot"):
-            assert callable(getattr(mod, fn)), (name, fn)
+            assert callable(getattr(product, fn)), (name, fn)
 
 
 def test_shapes_of_the_icosahedron():

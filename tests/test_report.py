@@ -118,11 +118,11 @@ def test_claims_read_their_paper_values_from_their_products():
     from springflow.products import PRODUCTS
 
     by_id = {c.id: c for c in CLAIMS}
-    crumpling = PRODUCTS["crumpling"].PAPER
+    crumpling = PRODUCTS["crumpling"].paper
     assert by_id["tau_c_013"].paper_value == crumpling["tau_c_7_0"]["0.13"]
     assert by_id["tau_c_016"].paper_value == crumpling["tau_c_7_0"]["0.16"]
     assert by_id["gamma_c_ratio"].paper_value == crumpling["gamma_c_regular_over_amorphous"]
-    assert by_id["max_strain_7_0"].paper_value == PRODUCTS["shapes"].PAPER["max_strain_7_0"]
+    assert by_id["max_strain_7_0"].paper_value == PRODUCTS["shapes"].paper["max_strain_7_0"]
     assert by_id["ek_ep_regular"].paper_value == 792 / 790  # V/(V - 2) of (7,3)
 
 

@@ -439,7 +439,7 @@ def test_snakemake_report_gives_each_product_its_own_caption(small_run, root):
     html = (small_run / "report.html").read_text()
     for name, mod in PRODUCTS.items():
         assert f"{name}.png" in html, name
-        assert mod.CAPTION.split("(")[0].strip()[:40] in html, name
+        assert mod.caption.split("(")[0].strip()[:40] in html, name
     # the per-panel captions the product jobs wrote, rendered
     first = (small_run / "results/figures/crumpling.caption.md").read_text().splitlines()[2]
     assert first.startswith("- **(a)**")
@@ -593,7 +593,7 @@ def test_every_figure_passes_the_review_and_has_its_captions(small_run, monkeypa
         assert letters and letters[0] == "(a)", name
         problems += [f"{name}: {f}" for f in review(fig, names)]
         text = (small_run / f"results/figures/{name}.caption.md").read_text()
-        assert text.startswith(mod.CAPTION), name
+        assert text.startswith(mod.caption), name
         for letter, cap in panel_captions(fig):
             assert cap, f"{name} {letter} has no caption"
             assert f"- **{letter}** {cap}" in text, (name, letter)

@@ -2,7 +2,7 @@
 
 The registry :data:`PRODUCTS` drives the workflow's product rules and its ``all`` target,
 the reproduction report's list of products and the Snakemake report's captions (each
-module's ``CAPTION`` and its panels' captions, :func:`springflow.plotting.caption`, which
+product's ``caption`` and its panels' captions, :func:`springflow.plotting.caption`, which
 the product's job writes to ``<product>.caption.md``). To add a product, see
 docs/architecture.md.
 """
@@ -15,15 +15,16 @@ from . import (
     shapes,
     spectra,
     speeds,
-    speeds_gaussian,
     stability,
     stress_free_study,
     work_precision,
 )
-from .base import enabled, make, public
+from .base import Product, enabled, make, public
 
-PRODUCTS = {m.NAME: m for m in (shapes, stress_free_study, energy_ratio, spectra, crumpling,
-                                speeds, speeds_gaussian, work_precision, stability)}
+PRODUCTS = {p.name: p for p in (
+    shapes.PRODUCT, stress_free_study.PRODUCT, energy_ratio.PRODUCT, spectra.PRODUCT,
+    crumpling.PRODUCT, speeds.PRODUCT, speeds.GAUSSIAN, work_precision.PRODUCT,
+    stability.PRODUCT)}
 """Every product by name, in the order the workflow lists them."""
 
 
@@ -32,4 +33,4 @@ def enabled_products(config: dict) -> list[str]:
     return [n for n, m in PRODUCTS.items() if enabled(m, config)]
 
 
-__all__ = ["PRODUCTS", "enabled", "enabled_products", "make", "public"]
+__all__ = ["PRODUCTS", "Product", "enabled", "enabled_products", "make", "public"]

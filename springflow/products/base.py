@@ -1,36 +1,75 @@
-"""What a product is, and the one runner that makes any of them.
+"""What a product is (:class:`Product`), and the one runner that makes any of them.
 
-A product is a module of :mod:`springflow.products` with
-
-- ``NAME``, ``CATEGORY`` (its section of the Snakemake report), ``CAPTION`` (its caption
-  there) and optionally ``CONFIG`` (the config section that enables it; default ``NAME``)
-  or ``enabled(config)``;
-- ``inputs(config) -> {group: [paths]}``: the stage outputs it reads (paths from
-  :mod:`springflow.layout`);
-- ``options(config) -> dict``: the plain parameters it needs (defaults filled in);
-- ``measure(records, options) -> dict``: records in (:mod:`springflow.records` objects,
-  grouped as in ``inputs``), numbers out, no files. Keys starting with ``_`` hold what
-  only the figure needs and are not written to the JSON;
-- ``plot(result) -> Figure``;
-- optionally ``readings(data, products) -> [row]``: its table of readings, from its JSON
-  alone (:mod:`springflow.products.tables`), the numbers the report's claims select;
-- its definitions and the paper's values as data (``PAPER``, ``DEFINITION``).
+A product lives in a module of :mod:`springflow.products` that owns all of it and ends
+with its :class:`Product`: its name, category and caption, what it reads (``inputs``),
+its options, ``measure`` (records in, numbers out, no files) and ``plot``, and the
+optional hooks the shared code calls, each declared (None: the product has none). Its
+definitions and the paper's values stay in its module as data.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
-from types import ModuleType
 
 from .. import records as rec
 from ..io import write_json
 
 
-def enabled(product: ModuleType, config: dict) -> bool:
+@dataclass(frozen=True)
+class Product:
+    """One product of the workflow (as MDAnalysis's ``AnalysisBase`` or freud's compute
+    classes declare what a subclass provides).
+
+    Attributes
+    ----------
+    name : its name (its files are ``results/figures/<name>.*``)
+    category : its section of the Snakemake report
+    caption : its caption there
+    inputs : ``(config) -> {group: [paths]}``, the stage outputs it reads
+        (:mod:`springflow.layout` paths)
+    options : ``(config) -> dict``, the plain parameters it needs (defaults filled in)
+    measure : ``(records, options) -> dict``: records in (:mod:`springflow.records`,
+        grouped as in ``inputs``), numbers out, no files; keys starting with ``_`` hold
+        what only the figure needs and are not written to the JSON
+    plot : ``(result) -> Figure``
+    readings : ``(data, products) -> [row]``, its table of readings from its JSON alone
+        (:mod:`springflow.products.tables`), the numbers the report's claims select
+    check : ``(config) -> None``, its cross-key config checks (raise naming the key)
+    page : ``(data) -> [markdown lines]``, its section of the results page
+    extra_networks : ``(config) -> [names]``, networks it builds beyond the scenes'
+    enabled : ``(config) -> bool``, whether the config asks for it (default: its
+        ``config`` section is set)
+    relax_path_spec : ``(config, label) -> dict | None``, the relaxation path of a label
+    config : the config section that enables it (default: ``name``)
+    replica_rows : the key of its JSON's rows that count replicas (the report's counts)
+    paper : the paper's values it is compared with, as data
+    """
+
+    name: str
+    category: str
+    caption: str
+    inputs: Callable[[dict], dict]
+    options: Callable[[dict], dict]
+    measure: Callable[[dict, dict], dict]
+    plot: Callable
+    readings: Callable | None = None
+    check: Callable[[dict], None] | None = None
+    page: Callable[[dict], list] | None = None
+    extra_networks: Callable[[dict], list] | None = None
+    enabled: Callable[[dict], bool] | None = None
+    relax_path_spec: Callable[[dict, str], dict | None] | None = None
+    config: str | None = None
+    replica_rows: str | None = None
+    paper: dict = field(default_factory=dict)
+
+
+def enabled(product: Product, config: dict) -> bool:
     """Whether the config asks for ``product``."""
-    if hasattr(product, "enabled"):
+    if product.enabled is not None:
         return bool(product.enabled(config))
-    return bool(config.get(getattr(product, "CONFIG", product.NAME)))
+    return bool(config.get(product.config or product.name))
 
 
 def public(result: dict) -> dict:
@@ -38,7 +77,7 @@ def public(result: dict) -> dict:
     return {k: v for k, v in result.items() if not k.startswith("_")}
 
 
-def figure(product: ModuleType, result: dict):
+def figure(product: Product, result: dict):
     """The product's figure, its panels lettered (a), (b), ... and empty panels removed,
     its legends moved off the data (:func:`springflow.plotting.legends.settle_legends`)."""
     from ..plotting import panel_letters
@@ -58,17 +97,17 @@ def internal_names(config: dict | None) -> set[str]:
     return set(nets) | {networks.canonical(n, config) for n in nets}
 
 
-def caption_text(product: ModuleType, fig) -> str:
-    """The product's caption file: its ``CAPTION``, then one line per panel. Plain text
+def caption_text(product: Product, fig) -> str:
+    """The product's caption file: its caption, then one line per panel. Plain text
     that reads as markdown and as reStructuredText (the Snakemake report renders it)."""
     from ..plotting import panel_captions
 
-    lines = [product.CAPTION, ""]
+    lines = [product.caption, ""]
     lines += [f"- **{letter}** {text}" for letter, text in panel_captions(fig)]
     return "\n".join(lines) + "\n"
 
 
-def make(product: ModuleType, inputs: dict[str, list[str]], options: dict, png: str,
+def make(product: Product, inputs: dict[str, list[str]], options: dict, png: str,
          pdf: str, out_json: str, config: dict | None = None,
          caption: str | None = None) -> dict:
     """Read the records, measure, plot, and write ``png``, ``pdf``, ``out_json`` and the
@@ -179,26 +218,26 @@ def need_scenes(config: dict, where: str, names, kinds, observable) -> None:
                              f"{' or '.join(repr(o) for o in wanted)} observable")
 
 
-def check(product: ModuleType, config: dict) -> None:
+def check(product: Product, config: dict) -> None:
     """The product's own config checks (its ``check(config)``), if it has any."""
-    if hasattr(product, "check"):
+    if product.check is not None:
         product.check(config)
 
 
-def networks_of(product: ModuleType, config: dict) -> list[str]:
+def networks_of(product: Product, config: dict) -> list[str]:
     """The networks the product builds beyond the scenes' (its ``extra_networks(config)``)."""
-    return list(product.extra_networks(config)) if hasattr(product, "extra_networks") else []
+    return [] if product.extra_networks is None else list(product.extra_networks(config))
 
 
-def replica_counts(product: ModuleType, data: dict) -> dict | None:
+def replica_counts(product: Product, data: dict) -> dict | None:
     """{min, max, runs} of the replicas behind a product's statistical rows (the rows under
-    its ``REPLICA_ROWS`` key), or None."""
-    key = getattr(product, "REPLICA_ROWS", None)
+    its ``replica_rows`` key), or None."""
+    key = product.replica_rows
     rows = (data or {}).get(key) or [] if key else []
     reps = [r["replicas"] for r in rows if "replicas" in r]
     return {"min": min(reps), "max": max(reps), "runs": len(reps)} if reps else None
 
 
-def page_section(product: ModuleType, data: dict) -> list[str]:
+def page_section(product: Product, data: dict) -> list[str]:
     """The product's section of the results page (its ``page(data)``: markdown lines)."""
-    return list(product.page(data)) if hasattr(product, "page") else []
+    return [] if product.page is None else list(product.page(data))

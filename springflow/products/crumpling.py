@@ -7,9 +7,9 @@ from .. import layout, networks
 from ..analysis import crumpling as cr
 from ..defaults import DEFAULTS, DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
-from .base import need_scenes, prestress_comparison
+from .base import Product, need_scenes, prestress_comparison
 from .page import label, prestress, table
-from .tables.crumpling import readings  # noqa: F401  (its table of readings)
+from .tables.crumpling import readings  # its table of readings
 
 NAME = "crumpling"
 CATEGORY = "Dynamics"
@@ -306,3 +306,9 @@ def page(data: dict) -> list[str]:
         ["family", "Gamma_c", "upper bound"],
         [[f, g["gamma_c"], g["upper_bound"]] for f, g in cr["gamma_c"].items()]),
         *[ln for v in (cr.get("prestress") or {}).values() for ln in prestress(v)]]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

@@ -24,7 +24,7 @@ from ..analysis.modes import equipartition_ratio, soft_modes_explaining
 from ..analysis.virial import virial_terms
 from ..defaults import section
 from ..records import net_spec, network_of
-from .base import need_scenes, prestress_comparison
+from .base import Product, need_scenes, prestress_comparison
 from .energy_ratio_hypotheses import (
     HYPOTHESES,
     _quartic_count,
@@ -35,7 +35,7 @@ from .energy_ratio_hypotheses import (
     summarize,
 )
 from .page import label, prestress, table
-from .tables.energy_ratio import readings  # noqa: F401  (its table of readings)
+from .tables.energy_ratio import readings  # its table of readings
 
 NAME = "energy_ratio"
 CATEGORY = "Dynamics"
@@ -375,3 +375,9 @@ def page(data: dict) -> list[str]:
                    [[label(s["network"]), s["gamma"], s["mean_sq_strain"],
                      s.get("mean_sq_strain_raw"), s["predicted"], s["ratio_to_predicted"]]
                     for s in er["strain_law"]])]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

@@ -18,8 +18,9 @@ from ..analysis.shape import (
 from ..defaults import STRESS_FREE_STRAIN
 from ..mesh.topology import coordination
 from ..records import net_spec
+from .base import Product
 from .page import label, table
-from .tables.shapes import readings  # noqa: F401  (its table of readings)
+from .tables.shapes import readings  # its table of readings
 
 NAME = "shapes"
 CATEGORY = "Geometry"
@@ -171,3 +172,10 @@ def page(data: dict) -> list[str]:
         [[label(r["network"]), r["V"], r["max_strain"], r["stress_free"],
           r["out_of_plane_max"], r["total_curvature_over_4pi"], r.get("zero_modes"),
           slow(r)] for r in data["networks"]])]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, extra_networks=extra_networks,
+                  relax_path_spec=relax_path_spec, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

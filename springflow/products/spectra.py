@@ -9,9 +9,9 @@ from .. import layout
 from ..analysis import spectra as sp
 from ..defaults import SPECTRA_DOMINANT, section
 from ..records import net_spec, network_of, provenance
-from .base import need_scenes, prestress_comparison
+from .base import Product, need_scenes, prestress_comparison
 from .page import label, prestress, table
-from .tables.spectra import readings  # noqa: F401  (its table of readings)
+from .tables.spectra import readings  # its table of readings
 
 NAME = "spectra"
 CATEGORY = "Dynamics"
@@ -207,3 +207,9 @@ def page(data: dict) -> list[str]:
           b.get("omega_continuum_shell")] for b in data["breathing"]]),
         *_closest_to_paper(data["breathing"]),
         *prestress(data.get("prestress"))]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

@@ -1,16 +1,19 @@
 """Product ``speeds`` (paper Fig. 5, Sec. III D): relaxation of the speed distribution
-after uniform starts. ``speeds_gaussian`` (:mod:`.speeds_gaussian`) reuses it for the
-Gaussian-speed starts of the Appendix."""
+after uniform starts; :data:`GAUSSIAN` (``speeds_gaussian``, paper Appendix, Fig. 6) is
+the same product on the Gaussian-speed starts."""
 
 from __future__ import annotations
+
+from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
 from .. import disturbances, layout
 from ..records import net_spec, provenance
-from .base import need_scenes, prestress_comparison
+from .base import Product, need_scenes, prestress_comparison
 from .page import label, prestress, table
-from .tables.speeds import readings  # noqa: F401  (its table of readings)
+from .tables.speeds import readings  # its table of readings
 
 NAME = "speeds"
 CATEGORY = "Dynamics"
@@ -109,3 +112,19 @@ def page(data: dict, name: str = NAME) -> list[str]:
           c["v_p"], c["v_p_equipartition"], c["relaxation_time"]]
          for c in data["cases"]]),
         *[ln for v in (data.get("prestress") or {}).values() for ln in prestress(v)]]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""
+
+GAUSSIAN = replace(
+    PRODUCT, name="speeds_gaussian",
+    caption="Relaxation of the speed distribution from isotropic Gaussian-speed starts "
+            "(paper Fig. 6).",
+    inputs=partial(inputs, name="speeds_gaussian"),
+    measure=partial(measure, name="speeds_gaussian", disturbance="gaussian"),
+    check=partial(check, name="speeds_gaussian", disturbance="gaussian"),
+    page=partial(page, name="speeds_gaussian"))
+"""Product ``speeds_gaussian``: :data:`PRODUCT` after isotropic Gaussian-speed starts."""

@@ -5,6 +5,7 @@ LAMMPS run of :func:`springflow.numerics.stability_cases`, and how each failure 
 from __future__ import annotations
 
 from .. import layout
+from .base import Product
 from .page import table
 
 NAME = "stability"
@@ -41,3 +42,8 @@ def page(data: dict) -> list[str]:
         [[r["case"], r["dt"], r["dt_limit"], r["outcome"], r["max_rel_energy_error"],
           str(r.get("detected_by", "")).split(":")[0], r.get("advice", "")]
          for r in data["rows"]])]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, page=page, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

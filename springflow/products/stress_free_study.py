@@ -9,8 +9,9 @@ from ..analysis.stats import binned_fractions, wilson_interval
 from ..defaults import FOLDED_RG_OVER_R, N7_BINS, STRESS_FREE_STRAIN
 from ..records import net_spec
 from ..search import METHODS
+from .base import Product
 from .page import table
-from .tables.stress_free_study import readings  # noqa: F401  (its table of readings)
+from .tables.stress_free_study import readings  # its table of readings
 
 NAME = "stress_free_study"
 CATEGORY = "Geometry"
@@ -203,3 +204,9 @@ def continuation_line(m: dict) -> str:
             f"angle sums up to {max(sums):.4f} x 2 pi." if ends and sums else
             f"{m['method']} at V = {m['V']}: {m['stress_free']} of {m['tried']} reached every "
             "spring at rest length.")
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  page=page, extra_networks=extra_networks, enabled=enabled, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

@@ -8,8 +8,9 @@ from .. import layout, networks
 from ..analysis.precision import fit_slope
 from ..defaults import section
 from ..records import net_spec
+from .base import Product
 from .page import fmt
-from .tables.work_precision import readings  # noqa: F401  (its table of readings)
+from .tables.work_precision import readings  # its table of readings
 
 NAME = "work_precision"
 CATEGORY = "Numerics"
@@ -88,3 +89,9 @@ def page(data: dict) -> list[str]:
             f"networks and Gamma; range {fmt((fit.get('slope_range') or [None])[0])}–"
             f"{fmt((fit.get('slope_range') or [None, None])[-1])}); error / dt^2: "
             f"{fmt(fit.get('error_over_dt2_median'))}.", ""]
+
+
+PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
+                  options=options, measure=measure, plot=plot, readings=readings,
+                  check=check, page=page, extra_networks=extra_networks, paper=PAPER)
+"""The product (:class:`springflow.products.base.Product`)."""

@@ -287,11 +287,11 @@ def same_gamma(a: float, b: float) -> bool:
 
 
 def paper(product: str, *keys: str) -> float:
-    """The paper's value as its product module states it (``PAPER[key][...]`` of
+    """The paper's value as its product states it (``paper[key][...]`` of
     :data:`springflow.products.PRODUCTS`), so each paper value is written once."""
     from ..products import PRODUCTS
 
-    value = PRODUCTS[product].PAPER
+    value = PRODUCTS[product].paper
     for k in keys:
         value = value[k]
     return float(value)

@@ -232,7 +232,7 @@ def relax_path(config: dict, label: str) -> dict:
     from ..products import PRODUCTS
 
     for product in PRODUCTS.values():
-        if hasattr(product, "relax_path_spec"):
+        if product.relax_path_spec is not None:
             if (spec := product.relax_path_spec(config, label)) is not None:
                 return spec
     raise ValueError(f"no relaxation path is labelled {label!r}")

@@ -18,7 +18,7 @@ for _name in enabled_products(config):
                "png": report(layout.FIGURE.format(product=_name, ext="png"),
                              caption=os.path.abspath(
                                  layout.FIGURE.format(product=_name, ext="caption.md")),
-                             category=_product.CATEGORY)},
+                             category=_product.category)},
         params:
             stage="product",
             labels={"product": _name},

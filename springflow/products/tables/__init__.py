@@ -95,7 +95,7 @@ def table(products: dict) -> list[dict]:
 
     out = []
     for name, product in PRODUCTS.items():
-        f = getattr(product, "readings", None)
+        f = product.readings
         if f is None or name not in products:
             continue
         for r in f(products[name], products):
