@@ -61,11 +61,9 @@ def run_scene_files(job) -> dict:
     spec (see :func:`springflow.scenes.job_params`); ``error_coefficient`` is the error
     model's c; the config is only recorded (provenance) and checks the inputs' identities.
     """
-    from ..dynamics.scene import atom_steps, relaxed_virial, scene_start
-    from ..dynamics.start import replica_start_energies
+    from ..dynamics.scene import atom_steps, scene_start
     from ..scenes import case_seed
     from ..simulate import run_nve
-    from ..stability import dt_limit, predicted_error
 
     w, config, workdir = job.wildcards, job.config, job.workdir
     scene_name, network, case = w["scene"], w["network"], w["case"]
@@ -88,10 +86,6 @@ def run_scene_files(job) -> dict:
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps)
     remove_tree(workdir)
     res = run_nve(ens, run)
-    ek0, k_rb = replica_start_energies(ens)
-    residual = "ok" if releasable is not None else \
-        "not checked: the relax record has no releasable_energy"
-    halt, steps = scene.get("halt_below"), run.steps
     integrated = atom_steps(ens.molecules, res.steps, res.retired_at_step)
     rec = {
         "scene": scene_name, "case": case,
@@ -99,45 +93,8 @@ def run_scene_files(job) -> dict:
         "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
         "scene_seed": int(scene["seed"]),  # the case's own seed is case_seed(it, network, case)
         "remove_momentum": proto,
-        "dt": dt, "steps": steps, "duration": steps * dt, "steps_run": res.steps,
-        "R": start.R, "halt_below_rg2_over_R2": halt, "halted": res.halted,
-        "retired_at_step": res.retired_at_step,
-        "retired_replicas": None if res.retired_at_step is None else
-        sum(s is not None for s in res.retired_at_step),
-        "omega_max": start.omega_max, "dt_limit": dt_limit(start.omega_max),
-        "predicted_energy_error": predicted_error(dt, start.omega_max, c),
-        "dt_from_budget": from_budget,
-        "observables_every_steps": run.observables,
-        # what the scene asked for, as the whole steps run (a budget dt rounds cadences)
-        "observables_every": {k: v * dt for k, v in run.observables.items()},
-        "cadences_rounded": {k: {"asked": float(scene["observables"][k]), "run": v * dt}
-                             for k, v in run.observables.items()
-                             if abs(v * dt - float(scene["observables"][k]))
-                             > 1e-9 * float(scene["observables"][k])},
-        "files": {k: rel(v) for k, v in res.files.items()},
-        "data": rel(res.data), "log": rel(res.log),
-        "max_rel_energy_error": res.max_rel_energy_error,
-        "energy_tolerance": float(scene["energy_tolerance"]),
-        "initial_kinetic_energy": ek0,
-        "rigid_body_kinetic_energy": [sum(k) for k in k_rb],
-        "rigid_body_kinetic_linear_angular": [list(k) for k in k_rb],
-        "disturbance_energy": res.disturbance_energy.tolist(),
-        "minimum_energy": start.energy,
-        # the mass of one replica (m), for its centre-of-mass kinetic energy in the virial
-        # identity (springflow.analysis.virial); one atom type, from the relaxed data file
-        "replica_mass": float(start.V * float(np.asarray(relaxed.masses)[0])),
-        # the virial of the relaxed positions (0 at an exact minimum: the residual forces)
-        "relaxed_virial": relaxed_virial(relaxed),
-        "residual_energy": start.energy,
-        "residual_force_max": start.residual_force,
-        "releasable_energy": releasable,
-        "residual_check": residual,
-        **res.basin, **res.speeds,
-        "max_strain": start.max_strain,
-        "stress_free": bool(start.max_strain <= STRESS_FREE_STRAIN),
-        "residual_over_disturbance": start.energy / max(np.mean(ek0), 1e-300),
-        "energy_error_definition": "max|E(t) - E0| / (E0 - E_min), E_min = replicas x "
-                                   "minimum_energy (the relaxed data file's spring energy)",
+        **_run_fields(scene, run, res, start, dt, from_budget, c),
+        **_start_fields(begun, relaxed, res, releasable),
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
         "provenance": {**provenance(config, res.lammps_version),
                        "lammps_command": portable_command(res.command),
@@ -154,3 +111,65 @@ def run_scene_files(job) -> dict:
     print(f"{scene_name}/{network}/{case}: {rec['steps_run']} steps, "
           f"energy error {rec['max_rel_energy_error']:.2e}")
     return rec
+
+
+def _run_fields(scene: dict, run, res, start, dt: float, from_budget: bool,
+                c: float) -> dict:
+    """The run record's fields on the integration: its timestep and how it was chosen,
+    steps, retirement, cadences, files and energy error."""
+    from ..stability import dt_limit, predicted_error
+
+    asked = {k: float(v) for k, v in scene["observables"].items()}
+    return {
+        "dt": dt, "steps": run.steps, "duration": run.steps * dt, "steps_run": res.steps,
+        "R": start.R, "halt_below_rg2_over_R2": scene.get("halt_below"),
+        "halted": res.halted, "retired_at_step": res.retired_at_step,
+        "retired_replicas": None if res.retired_at_step is None else
+        sum(s is not None for s in res.retired_at_step),
+        "omega_max": start.omega_max, "dt_limit": dt_limit(start.omega_max),
+        "predicted_energy_error": predicted_error(dt, start.omega_max, c),
+        "dt_from_budget": from_budget,
+        "observables_every_steps": run.observables,
+        # what the scene asked for, as the whole steps run (a budget dt rounds cadences)
+        "observables_every": {k: v * dt for k, v in run.observables.items()},
+        "cadences_rounded": {k: {"asked": asked[k], "run": v * dt}
+                             for k, v in run.observables.items()
+                             if abs(v * dt - asked[k]) > 1e-9 * asked[k]},
+        "files": {k: rel(v) for k, v in res.files.items()},
+        "data": rel(res.data), "log": rel(res.log),
+        "max_rel_energy_error": res.max_rel_energy_error,
+        "energy_tolerance": float(scene["energy_tolerance"]),
+        "energy_error_definition": "max|E(t) - E0| / (E0 - E_min), E_min = replicas x "
+                                   "minimum_energy (the relaxed data file's spring energy)",
+    }
+
+
+def _start_fields(begun, relaxed, res, releasable: float | None) -> dict:
+    """The run record's fields on its start: the replicas' energies, the relaxed
+    minimum's energy, forces, virial and strain, and the residual check."""
+    from ..dynamics.scene import relaxed_virial
+    from ..dynamics.start import replica_start_energies
+
+    start = begun.start
+    ek0, k_rb = replica_start_energies(begun.ensemble)
+    return {
+        "initial_kinetic_energy": ek0,
+        "rigid_body_kinetic_energy": [sum(k) for k in k_rb],
+        "rigid_body_kinetic_linear_angular": [list(k) for k in k_rb],
+        "disturbance_energy": res.disturbance_energy.tolist(),
+        "minimum_energy": start.energy,
+        # the mass of one replica (m), for its centre-of-mass kinetic energy in the virial
+        # identity (springflow.analysis.virial); one atom type, from the relaxed data file
+        "replica_mass": float(start.V * float(np.asarray(relaxed.masses)[0])),
+        # the virial of the relaxed positions (0 at an exact minimum: the residual forces)
+        "relaxed_virial": relaxed_virial(relaxed),
+        "residual_energy": start.energy,
+        "residual_force_max": start.residual_force,
+        "releasable_energy": releasable,
+        "residual_check": "ok" if releasable is not None else
+        "not checked: the relax record has no releasable_energy",
+        **res.basin, **res.speeds,
+        "max_strain": start.max_strain,
+        "stress_free": bool(start.max_strain <= STRESS_FREE_STRAIN),
+        "residual_over_disturbance": start.energy / max(np.mean(ek0), 1e-300),
+    }
