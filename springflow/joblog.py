@@ -28,13 +28,23 @@ def _terminate(signum, frame):
     raise SystemExit(f"job ended by signal {signum} (Snakemake ended or the job was killed)")
 
 
+_WORKDIR: list[str] = []
+"""The LAMMPS working folder of the job this process runs (:func:`remove_on_failure`)."""
+
+
+def remove_on_failure(workdir: str | None) -> None:
+    """A job that fails leaves nothing behind: Snakemake removes its declared outputs, and
+    this its LAMMPS working folder ``workdir``, after the last lines of its LAMMPS logs are
+    copied into the job's log (:func:`log_to`), so that a full disk is not left fuller."""
+    _WORKDIR[:] = [workdir] if workdir else []
+
+
 def log_to(path: str, workdir: str | None = None) -> None:
     """Redirect this process's stdout, stderr and the logging module to ``path``; end the
     job with Snakemake. A failure is also copied to the original stderr, so that it is
     seen when the log cannot be written (a full disk). ``workdir``: the job's LAMMPS working
-    folder; a job that fails leaves nothing behind (Snakemake removes its declared outputs,
-    this its working folder, after the last lines of its LAMMPS logs are copied into the
-    job's log), so that a full disk is not left fuller."""
+    folder, removed if the job fails (:func:`remove_on_failure`)."""
+    remove_on_failure(workdir)
     original = sys.stderr
     fh = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the job
     sys.stdout = sys.stderr = fh
@@ -55,8 +65,8 @@ def log_to(path: str, workdir: str | None = None) -> None:
                 stream.flush()
             except OSError:
                 pass
-        if workdir:
-            _remove_workdir(workdir, fh)
+        for folder in _WORKDIR:
+            _remove_workdir(folder, fh)
 
     sys.excepthook = hook
 

@@ -65,11 +65,6 @@ BENCHMARKS = {
 workflow_share.py read them)."""
 
 
-def workdir(pattern: str):
-    """A rule's ``workdir`` param: ``pattern`` filled from the job's wildcards."""
-    return lambda w: pattern.format(**dict(w.items()))
-
-
 def mesh_files(names: list[str], file: str) -> list[str]:
     """``results/meshes/<net>/<file>`` of each canonical name."""
     return [f"{MESH.format(network=n)}/{file}" for n in names]

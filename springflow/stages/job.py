@@ -81,13 +81,15 @@ class Job:
 
 def make_job(stage: str, config: dict, wildcards: dict | None = None, **files) -> Job:
     """A :class:`Job` of ``stage`` under ``config`` outside Snakemake (tests, API users):
-    parameters from the registry, ``input``/``output``/``workdir`` as given."""
+    parameters from the registry, ``input``/``output``/``workdir`` as given (default
+    ``workdir``: the stage's, filled from the wildcards)."""
     from ..defaults import section
     from .registry import stage_params
 
     w = {k: str(v) for k, v in (wildcards or {}).items()}
+    folder = files.get("workdir") or (STAGES[stage].workdir or "").format(**w) or None
     return Job(stage, w, dict(files.get("input") or {}), dict(files.get("output") or {}),
-               stage_params(stage, config, **w), config, files.get("workdir"),
+               stage_params(stage, config, **w), config, folder,
                section("lammps", config))
 
 
@@ -97,8 +99,9 @@ def from_snakemake(sm) -> Job:
 
     params = sm.params
     wildcards = {**dict(sm.wildcards.items()), **(params.get("labels") or {})}
+    folder = STAGES[params.stage].workdir
     return Job(params.stage, wildcards, _plain(sm.input), _plain(sm.output),
-               dict(params.job), sm.config, params.get("workdir"),
+               dict(params.job), sm.config, folder and folder.format(**wildcards),
                job_lammps(params.get("lammps") or {}, sm.config))
 
 

@@ -40,6 +40,7 @@ class Stage:
         directory outputs; their files are listed in its manifest)
     inputs : ``(config, **wildcards) -> {name: path or [paths]}``, the files its job reads
         (the rule's named inputs; None: it reads none)
+    workdir : pattern of its job's LAMMPS working folder (None: it runs no LAMMPS)
     """
 
     name: str
@@ -49,6 +50,7 @@ class Stage:
     params: Callable[..., dict] | None = None
     kept: dict = field(default_factory=dict)
     inputs: Callable[..., dict] | None = None
+    workdir: str | None = None
 
     @property
     def record_pattern(self) -> str:
@@ -187,23 +189,26 @@ STAGES: dict[str, Stage] = {s.name: s for s in (
     Stage("minimize", {"data": f"{layout.RELAXED}/minimized.data",
                        "info": f"{layout.RELAXED}/relax.json"}, "info",
           "springflow.stages.relaxation:relax_files", _minimize,
-          kept={"lammps": layout.RELAX_WORKDIR}, inputs=_built),
+          kept={"lammps": layout.RELAX_WORKDIR}, inputs=_built, workdir=layout.RELAX_WORKDIR),
     Stage("modes", {"json": layout.MODES}, "json", "springflow.stages.modes:modes_files",
           _modes, inputs=_modes_inputs),
     Stage("search", {"json": layout.SEARCH}, "json",
-          "springflow.stages.relaxation:search_files", _search),
+          "springflow.stages.relaxation:search_files", _search, workdir=layout.SEARCH_WORKDIR),
     Stage("method", {"json": layout.METHOD}, "json",
-          "springflow.stages.relaxation:method_files", _method),
+          "springflow.stages.relaxation:method_files", _method, workdir=layout.METHOD_WORKDIR),
     Stage("relax_path", {"json": layout.RELAX_PATH}, "json",
-          "springflow.stages.relaxation:relax_path_files", _relax_path, inputs=_built),
+          "springflow.stages.relaxation:relax_path_files", _relax_path, inputs=_built,
+          workdir=layout.RELAX_PATH_WORKDIR),
     Stage("work_precision", {"rows": layout.WORK_PRECISION_ROWS}, "rows",
           "springflow.stages.numerics:work_precision_files", _work_precision,
-          kept={"lammps": layout.WORK_PRECISION_WORKDIR}, inputs=_relaxed),
+          kept={"lammps": layout.WORK_PRECISION_WORKDIR}, inputs=_relaxed,
+          workdir=layout.WORK_PRECISION_WORKDIR),
     Stage("stability", {"rows": layout.STABILITY_ROWS}, "rows",
           "springflow.stages.numerics:stability_files", _stability,
-          kept={"lammps": layout.STABILITY_WORKDIR}, inputs=_stability_inputs),
+          kept={"lammps": layout.STABILITY_WORKDIR}, inputs=_stability_inputs,
+          workdir=layout.STABILITY_WORKDIR),
     Stage("nve", {"run": layout.RUN}, "run", "springflow.stages.nve:run_scene_files", _nve,
-          inputs=_nve_inputs),
+          inputs=_nve_inputs, workdir=layout.NVE_WORKDIR),
     Stage("product", {e.split(".")[0]: layout.FIGURE.replace("{ext}", e)
                       for e in layout.FIGURE_EXTS},
           "json", "springflow.products.base:make_job", _product, inputs=_product_inputs),

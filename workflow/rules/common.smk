@@ -43,7 +43,7 @@ def stage_outputs(stage, scene=None, **fill):
     out = {**registry.outputs_of(stage, config, scene),
            **{k: directory(v) for k, v in registry.STAGES[stage].kept.items()}}
     for key, value in fill.items():
-        out = {k: v.replace("{" + key + "}", value) for k, v in out.items()}
+        out = {k: v.replace(f"{{{key}}}", value) for k, v in out.items()}
     return out
 
 

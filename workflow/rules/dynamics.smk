@@ -31,7 +31,6 @@ for _scene, _sc in (config.get("scenes") or {}).items():
         params:
             stage="nve",
             job=job_params("nve"),
-            workdir=layout.workdir(layout.NVE_WORKDIR),
             lammps=LAMMPS_PARAMS,
         resources:
             tasks=LAMMPS["nprocs"],

@@ -10,7 +10,6 @@ checkpoint stress_free_search:
     params:
         stage="search",
         job=job_params("search"),
-        workdir=layout.workdir(layout.SEARCH_WORKDIR),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/stress_free_search/{network}.log",

@@ -9,7 +9,6 @@ rule minimize:
     params:
         stage="minimize",
         job=job_params("minimize"),
-        workdir=layout.workdir(layout.RELAX_WORKDIR),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/minimize/{network}.log",
@@ -25,7 +24,6 @@ rule stress_free_method:
     params:
         stage="method",
         job=job_params("method"),
-        workdir=layout.workdir(layout.METHOD_WORKDIR),
         lammps=LAMMPS_PARAMS,
     wildcard_constraints:
         method="[a-z_]+",
@@ -46,7 +44,6 @@ rule relax_path:
     params:
         stage="relax_path",
         job=job_params("relax_path"),
-        workdir=layout.workdir(layout.RELAX_PATH_WORKDIR),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/relax_path/{network}/{path}.log",

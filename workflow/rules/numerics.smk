@@ -9,7 +9,6 @@ rule work_precision_network:
     params:
         stage="work_precision",
         job=job_params("work_precision"),
-        workdir=layout.workdir(layout.WORK_PRECISION_WORKDIR),
         lammps=LAMMPS_PARAMS,
     log:
         "logs/work_precision/{network}.log",
@@ -27,7 +26,6 @@ rule stability_cases:
     params:
         stage="stability",
         job=job_params("stability"),
-        workdir=layout.STABILITY_WORKDIR,
         lammps=LAMMPS_PARAMS,
     log:
         "logs/stability_cases.log",
