@@ -26,10 +26,8 @@ import re
 from pathlib import Path
 
 from .io import CorruptFile, atomic_path, sha256
+from .layout import MANIFEST_SUFFIX as SUFFIX  # JSON inside, not *.json: no glob
 
-SUFFIX = ".sha256"
-"""A manifest is its record's name with this suffix (JSON inside; not ``*.json``, so that
-globs for records and products do not take manifests for them)."""
 FORMAT = 1
 
 
@@ -247,7 +245,7 @@ def _pattern(template: str) -> re.Pattern:
 
 @functools.lru_cache(maxsize=1)
 def _records() -> list[tuple[str, re.Pattern]]:
-    from .stages.registry import STAGES
+    from .pipeline import STAGES
 
     return [(name, _pattern(stage.record_pattern)) for name, stage in STAGES.items()]
 
@@ -263,8 +261,8 @@ def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:
 
 def stage_params(stage: str, config: dict, **w) -> dict:
     """The parameters a job of ``stage`` with wildcards ``w`` computes its outputs from
-    (:func:`springflow.stages.registry.stage_params`)."""
-    from .stages.registry import stage_params
+    (:func:`springflow.pipeline.stage_params`)."""
+    from .pipeline import stage_params
 
     return stage_params(stage, config, **w)
 
@@ -272,10 +270,10 @@ def stage_params(stage: str, config: dict, **w) -> dict:
 def identity_of(stage: str, params: dict | None, **w) -> dict:
     """The identity a job records in its manifest: stage, wildcards and the hash of its
     parameters (a stage without parameters, the report, is its name alone)."""
-    from .stages.registry import STAGES
+    from .pipeline import STAGES
 
     out = {"stage": stage, **{k: str(v) for k, v in w.items()}}
-    if STAGES[stage].params is not None:
+    if STAGES[stage].hashed:
         out["params"] = params_hash(params)
     return out
 

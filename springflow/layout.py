@@ -10,6 +10,9 @@ from __future__ import annotations
 from . import networks
 from .scenes import scene_cases
 
+MANIFEST_SUFFIX = ".sha256"
+"""A job's manifest is its record's name with this suffix (:mod:`springflow.integrity`)."""
+
 MESH = "results/meshes/{network}"
 RELAXED = "results/relaxed/{network}"
 SEARCH = "results/search/{network}/search.json"

@@ -175,7 +175,7 @@ def _walk_stage(p: Path) -> None:
          lambda m: '    "bond_lengths": "results/benchmarks/bond_lengths/{network}.tsv",\n'
          + m.group(1))
     (p / "springflow/stages/bond_lengths.py").write_text(STAGE)
-    _sub(p / "springflow/stages/registry.py", r'^(    Stage\("report",)',
+    _sub(p / "springflow/pipeline.py", r'^(    Stage\("report",)',
          lambda m: STAGE_ENTRY + m.group(1))
     (p / "workflow/rules/bond_lengths.smk").write_text(STAGE_RULE)
     _sub(p / "Snakefile", r'^(include: "workflow/rules/report.smk"\n)',

@@ -828,7 +828,7 @@ def _kinds(results: Path) -> dict[tuple, Path]:
     """One file of each kind a job writes, from the manifests of a finished tree: {(stage,
     the file's name with its job's wildcards blanked): path}. A kept LAMMPS folder (a
     directory output) is one kind: the folder."""
-    from springflow.stages.registry import STAGES
+    from springflow.pipeline import STAGES
 
     kinds: dict[tuple, Path] = {}
     for m in sorted(results.rglob("*.sha256")):

@@ -4,7 +4,7 @@ that switches it on and the files it writes.
 An observable is switched on by its variable (its cadence in steps; 0 is off) and its
 ``lammps_inputs/obs.<name>`` include; what it writes lands in the run's LAMMPS folder,
 read back by :class:`springflow.records.Run`. The workflow declares these files as the
-NVE job's outputs (:func:`springflow.stages.registry.nve_files`).
+NVE job's outputs (:func:`springflow.pipeline.nve_files`).
 """
 
 from __future__ import annotations

@@ -28,6 +28,16 @@ PRODUCTS = {p.name: p for p in (
 """Every product by name, in the order the workflow lists them."""
 
 
+def relax_path(config: dict, label: str) -> dict:
+    """The relaxation path with file label ``label`` (declared by the product that has a
+    ``relax_path_spec``)."""
+    for product in PRODUCTS.values():
+        if product.relax_path_spec is not None:
+            if (spec := product.relax_path_spec(config, label)) is not None:
+                return spec
+    raise ValueError(f"no relaxation path is labelled {label!r}")
+
+
 def enabled_products(config: dict) -> list[str]:
     """Names of the products the config asks for."""
     return [n for n, m in PRODUCTS.items() if enabled(m, config)]

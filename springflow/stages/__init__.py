@@ -1,6 +1,6 @@
-"""The workflow's stages: the registry (:mod:`.registry`), the one job runner (:mod:`.job`)
-and the file adapters (build, plan, relax, modes, NVE, numerics), each a function of one
-:class:`springflow.stages.job.Job`.
+"""The workflow's stages: the one job runner (:mod:`.job`) of the stage registry
+(:mod:`springflow.pipeline`) and the file adapters (build, plan, relax, modes, NVE,
+numerics), each a function of one :class:`springflow.stages.job.Job`.
 
 Each adapter reads its job's declared inputs, calls the library rooms
 (:mod:`springflow.networks`, :mod:`springflow.relax`, :mod:`springflow.simulate`,
@@ -16,7 +16,7 @@ import importlib
 _WHERE = {
     "build_mesh_files": "files", "load_built": "files", "plan_files": "files",
     "read_relaxed": "files", "RADIAL_OVERLAP_MAX_V": "modes", "modes_files": "modes",
-    "stability_files": "numerics", "stability_networks": "numerics",
+    "stability_files": "numerics",
     "work_precision_files": "numerics", "nve_spec": "nve", "run_scene_files": "nve",
     "scene_timestep": "nve", "method_files": "relaxation", "relax_files": "relaxation",
     "relax_path_files": "relaxation", "relax_strategy": "relaxation",

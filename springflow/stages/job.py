@@ -1,4 +1,4 @@
-"""The one runner of the workflow's jobs: any stage of :mod:`springflow.stages.registry`.
+"""The one runner of the workflow's jobs: any stage of :mod:`springflow.pipeline`.
 
 A rule names its stage and gives the job its parameters (``params: job=...``, computed
 by the registry); ``workflow/scripts/job.py`` turns Snakemake's job into a :class:`Job`
@@ -13,7 +13,7 @@ import importlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .registry import JOB_FILES, STAGES, Stage
+from ..pipeline import JOB_FILES, STAGES, Stage
 
 
 @dataclass
@@ -22,11 +22,11 @@ class Job:
 
     Attributes
     ----------
-    stage : the stage's name (:data:`springflow.stages.registry.STAGES`)
+    stage : the stage's name (:data:`springflow.pipeline.STAGES`)
     wildcards : {name: value} of the job (network, scene, case, ...)
     input, output : {name: path} (an input may be a list of paths) of the rule's declared
         inputs and outputs; the outputs are every file the job writes
-    params : the stage's parameters (:func:`springflow.stages.registry.stage_params`)
+    params : the stage's parameters (:func:`springflow.pipeline.stage_params`)
     config : the merged config the job runs under (provenance; the checked reads)
     workdir : the job's LAMMPS working folder (None: the stage runs no LAMMPS)
     lammps : how LAMMPS is started and watched (the config's ``lammps`` section)
@@ -68,7 +68,7 @@ class Job:
 
     def named(self) -> dict:
         """The declared inputs the adapter names: every group but the other files of the
-        jobs they come from (:data:`springflow.stages.registry.JOB_FILES`)."""
+        jobs they come from (:data:`springflow.pipeline.JOB_FILES`)."""
         return {k: v for k, v in self.input.items() if k != JOB_FILES}
 
     def inputs(self) -> list[str]:
@@ -84,7 +84,7 @@ def make_job(stage: str, config: dict, wildcards: dict | None = None, **files) -
     parameters from the registry, ``input``/``output``/``workdir`` as given (default
     ``workdir``: the stage's, filled from the wildcards)."""
     from ..defaults import section
-    from .registry import stage_params
+    from ..pipeline import stage_params
 
     w = {k: str(v) for k, v in (wildcards or {}).items()}
     folder = files.get("workdir") or (STAGES[stage].workdir or "").format(**w) or None

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import costs, networks
+from .. import costs
 from ..io import write_json
 from .files import load_built, read_relaxed
 
@@ -25,17 +25,10 @@ def work_precision_files(job) -> list[dict]:
     return rows
 
 
-def stability_networks(large_p: int) -> dict[str, str]:
-    """{role: canonical name} of the networks the stability experiment runs."""
-    from ..numerics import STABILITY_NETWORKS
-
-    specs = {**STABILITY_NETWORKS, "large": {"kind": "regular", "p": large_p, "q": 0}}
-    return {role: networks.canonical_name(s) for role, s in specs.items()}
-
-
 def stability_files(job) -> list[dict]:
     """The stiff and extreme cases of the stability experiment, as rows; the job's inputs
-    are {role: mesh.npz} of :func:`stability_networks` (each beside its topology.json)
+    are {role: mesh.npz} of :func:`springflow.pipeline.stability_networks` (each
+    beside its topology.json)
     and ``topologies``."""
     from ..numerics import stability_cases
 

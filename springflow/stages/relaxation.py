@@ -84,8 +84,8 @@ def relax_path_files(job) -> dict:
     from ..analysis.modes import hessian, normal_modes, soft_mode_counts
     from ..analysis.shape import out_of_plane
     from ..mesh.topology import coordination
+    from ..products import relax_path
     from ..relax import RelaxationWarning, RelaxStrategy, relax
-    from .registry import relax_path
 
     name, config, workdir, lammps = (job.wildcards["network"], job.config, job.workdir,
                                      job.lammps)

@@ -11,7 +11,7 @@ from springflow.defaults import lammps_params, section
 from springflow.products import PRODUCTS, enabled_products
 from springflow import costs
 from springflow.scenes import job_params, scene_cases
-from springflow.stages import registry
+from springflow import pipeline
 
 guard(sfc.check_config, config)
 
@@ -31,17 +31,17 @@ wildcard_constraints:
 
 
 def job_params(stage):
-    """A rule's ``job`` param: its stage's parameters (springflow.stages.registry), the
+    """A rule's ``job`` param: its stage's parameters (springflow.pipeline), the
     ones its job computes from and its identity hashes; changing them reruns the job."""
-    return lambda w: registry.stage_params(stage, config, **dict(w.items()))
+    return lambda w: pipeline.stage_params(stage, config, **dict(w.items()))
 
 
 def stage_outputs(stage, scene=None, **fill):
     """A rule's outputs: every file a job of ``stage`` writes, its manifest and (an NVE
     rule) its scene's observable files included, the folders it keeps as directory()
-    (springflow.stages.registry); ``fill``: wildcards the rule fixes (a product's name)."""
-    out = {**registry.outputs_of(stage, config, scene),
-           **{k: directory(v) for k, v in registry.STAGES[stage].kept.items()}}
+    (springflow.pipeline); ``fill``: wildcards the rule fixes (a product's name)."""
+    out = {**pipeline.outputs_of(stage, config, scene),
+           **{k: directory(v) for k, v in pipeline.STAGES[stage].kept.items()}}
     for key, value in fill.items():
         out = {k: v.replace(f"{{{key}}}", value) for k, v in out.items()}
     return out
@@ -55,15 +55,15 @@ def reads(inputs):
     def of(w):
         named = inputs(w) if callable(inputs) else inputs
         paths = [p for v in named.values() for p in ([v] if isinstance(v, str) else v)]
-        return {**named, registry.JOB_FILES: registry.job_files(paths, config)}
+        return {**named, pipeline.JOB_FILES: pipeline.job_files(paths, config)}
 
     return of
 
 
 def stage_inputs(stage, **fixed):
-    """A rule's input function: what a job of ``stage`` reads (springflow.stages.registry),
+    """A rule's input function: what a job of ``stage`` reads (springflow.pipeline),
     with :func:`reads`' job_files; ``fixed``: wildcards the rule fixes (a product's name)."""
-    return reads(lambda w: registry.inputs_of(stage, config, **dict(w.items()), **fixed))
+    return reads(lambda w: pipeline.inputs_of(stage, config, **dict(w.items()), **fixed))
 
 
 def network_spec(name):
@@ -85,8 +85,12 @@ def all_products():
 def every_file():
     """Every file of every job the products and the report are made from: the target
     rule all requests them, so that deleting any one makes Snakemake remake it (and what
-    is made from it)."""
-    return registry.every_file(config, [*all_products(), layout.REPORT.format(ext="json")])
+    is made from it). Walked from the products' own inputs (a product's inputs are its
+    own, not the stage registry's)."""
+    read = [p for name in enabled_products(config)
+            for v in PRODUCTS[name].inputs(config).values() for p in v]
+    return pipeline.every_file(config, [*read, *all_products(),
+                                        layout.REPORT.format(ext="json")])
 
 
 # resources of the nve rules (dynamics.smk)

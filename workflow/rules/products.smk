@@ -1,5 +1,5 @@
 # Products: one rule per product the config enables, each run as a job of the stage
-# "product" (springflow.stages.registry) from the registry springflow.products.PRODUCTS
+# "product" (springflow.pipeline) from the registry springflow.products.PRODUCTS
 # (inputs, options, caption and category per product). The job writes the figure's
 # per-panel caption (<product>.caption.md) beside it; the Snakemake report renders that
 # file as the figure's caption (read when the report is made).
@@ -11,7 +11,7 @@ for _name in enabled_products(config):
         name:
             _name
         input:
-            unpack(stage_inputs("product", product=_name)),
+            unpack(reads(_product.inputs(config))),
         output:
             # the png flagged for Snakemake's --report, with its caption
             **{**stage_outputs("product", product=_name),
@@ -22,7 +22,7 @@ for _name in enabled_products(config):
         params:
             stage="product",
             labels={"product": _name},
-            job=registry.stage_params("product", config, product=_name),
+            job=_product.options(config),  # a product's parameters: its options
         log:
             f"logs/{_name}.log",
         benchmark:

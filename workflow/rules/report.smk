@@ -3,7 +3,7 @@
 
 rule reproduction_report:
     input:
-        unpack(stage_inputs("report")),
+        unpack(reads({"products": [p for p in all_products() if p.endswith(".json")]})),
     output:
         # the html flagged for Snakemake's --report
         **{**stage_outputs("report"),

@@ -8,8 +8,9 @@ products and the report) that the one job runner (:mod:`springflow.stages.job`) 
 the job. The rules (``workflow/rules/*.smk``) name the stage; the files each job writes
 are the rule's declared outputs.
 
-Kept free of heavy imports: the rules read it at parse time and every job's process
-imports it before its stage's own modules.
+Kept free of heavy imports, and below :mod:`springflow.integrity` (which reads its record
+patterns): the rules read it at parse time and every job's process imports it before its
+stage's own modules.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from .. import layout
+from . import layout
 
 
 @dataclass(frozen=True)
@@ -34,8 +35,10 @@ class Stage:
         :func:`outputs_of`), the manifest aside
     record : the name of the record among ``outputs`` (its manifest is written beside it)
     run : ``"module:function"`` of its adapter, imported only by the stage's own jobs
-    params : ``(config, **wildcards) -> dict``, the parameters its identity hashes; None:
-        a stage whose identity is its name alone (the report)
+    params : ``(config, **wildcards) -> dict``, the parameters its identity hashes
+    has_params : whether its identity has a parameter hash (False: its name and
+        wildcards alone, the report); a product's parameters are its options, computed by
+        the product itself (:mod:`springflow.products`), never here
     kept : {output name: pattern} of the LAMMPS working folders it keeps (declared as
         directory outputs; their files are listed in its manifest)
     inputs : ``(config, **wildcards) -> {name: path or [paths]}``, the files its job reads
@@ -51,6 +54,12 @@ class Stage:
     kept: dict = field(default_factory=dict)
     inputs: Callable[..., dict] | None = None
     workdir: str | None = None
+    has_params: bool | None = None
+
+    @property
+    def hashed(self) -> bool:
+        """Whether the stage's identity carries the hash of its parameters."""
+        return self.params is not None if self.has_params is None else self.has_params
 
     @property
     def record_pattern(self) -> str:
@@ -58,7 +67,7 @@ class Stage:
 
 
 def _spec(config: dict, **w) -> dict:
-    from .. import networks
+    from . import networks
 
     return networks.resolve(w["network"], config)
 
@@ -68,38 +77,38 @@ def _build(config, **w):
 
 
 def _minimize(config, **w):
-    from ..defaults import section
+    from .defaults import section
 
     return {"spec": _spec(config, **w), "relaxation": section("relaxation", config)}
 
 
 def _modes(config, **w):
-    from ..defaults import section
+    from .defaults import section
 
     return {"modes": section("modes", config)}
 
 
 def _search(config, **w):
-    from ..defaults import section
+    from .defaults import section
 
     return {**_minimize(config, **w), "search": section("stress_free_search", config)}
 
 
 def _method(config, **w):
-    from ..defaults import section
+    from .defaults import section
 
     return {"study": section("stress_free_study", config),
             "relaxation": section("relaxation", config)}
 
 
 def _relax_path(config, **w):  # the path label names its minimizer and dl_c
-    from ..defaults import section
+    from .defaults import section
 
     return {"path": w["path"], "thresholds": section("modes", config)["soft_thresholds"]}
 
 
 def _work_precision(config, **w):  # one network's sweep: not the list of networks
-    from ..defaults import section
+    from .defaults import section
 
     sweep = {k: v for k, v in section("work_precision", config).items()
              if k in ("gamma", "dt", "duration", "thermo_every")}
@@ -107,25 +116,20 @@ def _work_precision(config, **w):  # one network's sweep: not the list of networ
 
 
 def _stability(config, **w):
-    from ..defaults import section
+    from .defaults import section
 
     return {"options": section("stability", config),
             "error_coefficient": section("integrator", config)["error_coefficient"]}
 
 
 def _nve(config, **w):
-    from ..defaults import section
-    from ..scenes import job_params
+    from .defaults import section
+    from .scenes import job_params
 
     return {"scene": job_params(config["scenes"][w["scene"]], w["case"]),
             "spec": _spec(config, **w),
             "error_coefficient": section("integrator", config)["error_coefficient"]}
 
-
-def _product(config, **w):
-    from ..products import PRODUCTS
-
-    return PRODUCTS[w["product"]].options(config)
 
 
 def _built(config, **w) -> dict:
@@ -139,7 +143,7 @@ def _relaxed(config, **w) -> dict:
 
 
 def _search_input(config, **w) -> dict:
-    from .. import networks
+    from . import networks
 
     if not networks.searched(_spec(config, **w)):
         return {}
@@ -151,8 +155,7 @@ def _modes_inputs(config, **w) -> dict:
 
 
 def _stability_inputs(config, **w) -> dict:
-    from ..defaults import section
-    from .numerics import stability_networks
+    from .defaults import section
 
     roles = stability_networks(section("stability", config)["large_p"])
     return {**{r: f"{layout.MESH.format(network=n)}/mesh.npz" for r, n in roles.items()},
@@ -165,19 +168,6 @@ def _nve_inputs(config, **w) -> dict:
     if "dt" not in config["scenes"][w["scene"]]:  # dt chosen by the job from the budget
         out["plan"] = layout.PLAN.format(network=w["network"])
     return out
-
-
-def _product_inputs(config, **w) -> dict:
-    from ..products import PRODUCTS
-
-    return PRODUCTS[w["product"]].inputs(config)
-
-
-def _report_inputs(config, **w) -> dict:
-    from ..products import enabled_products
-
-    return {"products": [layout.FIGURE.format(product=n, ext="json")
-                         for n in enabled_products(config)]}
 
 
 STAGES: dict[str, Stage] = {s.name: s for s in (
@@ -209,14 +199,16 @@ STAGES: dict[str, Stage] = {s.name: s for s in (
           workdir=layout.STABILITY_WORKDIR),
     Stage("nve", {"run": layout.RUN}, "run", "springflow.stages.nve:run_scene_files", _nve,
           inputs=_nve_inputs, workdir=layout.NVE_WORKDIR),
+    # a product's parameters (its options) and inputs are its own (springflow.products):
+    # the product rules take them from the products' registry
     Stage("product", {e.split(".")[0]: layout.FIGURE.replace("{ext}", e)
                       for e in layout.FIGURE_EXTS},
-          "json", "springflow.products.base:make_job", _product, inputs=_product_inputs),
+          "json", "springflow.products.base:make_job", has_params=True),
     Stage("report", {"md": layout.REPORT.format(ext="md"),
                      "html": layout.REPORT.format(ext="html"),
                      "json": layout.REPORT.format(ext="json"),
                      "summary": layout.REPORT.format(ext="summary.png")}, "json",
-          "springflow.report:report_job", inputs=_report_inputs),
+          "springflow.report:report_job"),
 )}
 """Every stage, by name."""
 
@@ -228,19 +220,19 @@ def stage_params(stage: str, config: dict, **w) -> dict:
         fn = STAGES[stage].params
     except KeyError:
         raise ValueError(f"unknown stage {stage!r}") from None
-    return {} if fn is None else fn(config, **w)
+    if fn is None:
+        raise ValueError(f"stage {stage!r}: its parameters are not the registry's "
+                         "(a product's are its options: springflow.products)")
+    return fn(config, **w)
 
 
-def relax_path(config: dict, label: str) -> dict:
-    """The relaxation path with file label ``label`` (declared by the product that has a
-    ``relax_path_spec``)."""
-    from ..products import PRODUCTS
+def stability_networks(large_p: int) -> dict[str, str]:
+    """{role: canonical name} of the networks the stability stage runs."""
+    from . import networks
+    from .numerics import STABILITY_NETWORKS
 
-    for product in PRODUCTS.values():
-        if product.relax_path_spec is not None:
-            if (spec := product.relax_path_spec(config, label)) is not None:
-                return spec
-    raise ValueError(f"no relaxation path is labelled {label!r}")
+    specs = {**STABILITY_NETWORKS, "large": {"kind": "regular", "p": large_p, "q": 0}}
+    return {role: networks.canonical_name(s) for role, s in specs.items()}
 
 
 JOB_FILES = "job_files"
@@ -252,12 +244,10 @@ def outputs_of(stage: str, config: dict | None = None, scene: str | None = None)
     """{output name: pattern} of every file a job of ``stage`` writes: the stage's outputs,
     its manifest, and (the NVE stage, given ``scene``) every file of the scene's
     observables (:mod:`springflow.lammps.observables`). The kept folders aside."""
-    from ..integrity import SUFFIX
-
     st = STAGES[stage]
-    out = {**st.outputs, "manifest": st.record_pattern + SUFFIX}
+    out = {**st.outputs, "manifest": st.record_pattern + layout.MANIFEST_SUFFIX}
     if stage == "nve" and scene is not None:
-        from ..lammps.observables import run_files
+        from .lammps.observables import run_files
 
         folder = layout.NVE_WORKDIR
         out.update({n.replace(".", "_"): f"{folder}/{n}" for n in
