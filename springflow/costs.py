@@ -34,6 +34,13 @@ def nve_minutes(V: int, replicas: int, steps: int,
     return int(max(2, 1 + 2 * V * replicas * steps / atom_steps_per_second / 60))
 
 
+def nve_priority(V: int, replicas: int, steps: int) -> int:
+    """A scene's Snakemake priority from the atom-steps of its largest job: 10 per decade
+    (0 for 1e6 atom-steps or fewer), so that the scenes of the longest jobs start first and
+    a long job does not start last on the critical path."""
+    return int(max(0.0, 10.0 * math.log10(max(V * replicas * steps, 1) / 1e6)))
+
+
 def build_memory_mb(V: int) -> int:
     """Peak memory of building (and relaxing) a network of V particles, MB."""
     return 300 + V * BUILD_BYTES_PER_PARTICLE // 1_000_000

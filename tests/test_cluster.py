@@ -41,3 +41,12 @@ def test_size_and_runtime_estimates(monkeypatch):
     monkeypatch.setenv("SLURM_JOB_ID", "1")
     monkeypatch.setenv("SPRINGFLOW_MPI_LAUNCHER", "srun --mpi=pmi2")
     assert mpi_launcher(4) == ["srun", "--mpi=pmi2", "-n", "4"]
+
+
+def test_the_scenes_of_the_longest_jobs_get_the_highest_priority():
+    """10 per decade of the largest job's atom-steps, 0 at or below a million."""
+    from springflow.costs import nve_priority
+
+    assert nve_priority(10, 1, 1000) == 0 and nve_priority(1000, 10, 100) == 0
+    assert nve_priority(1000, 10, 1000) == 10 and nve_priority(1000, 100, 1000) == 20
+    assert nve_priority(792, 60, 100000) > nve_priority(792, 4, 100000)

@@ -94,6 +94,14 @@ def every_file():
 
 
 # resources of the nve rules (dynamics.smk)
+def scene_priority(scene):
+    """The priority of a scene's NVE rule: its largest job's atom-steps (springflow.costs)."""
+    sc = config["scenes"][scene]
+    return max(costs.nve_priority(networks.size(network_spec(n)), sc["replicas"],
+                                  int(round(sc["duration"] / sfc.estimated_dt(config, scene, n))))
+               for n in sc["networks"])
+
+
 def nve_minutes(w):
     sc = config["scenes"][w.scene]
     steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))

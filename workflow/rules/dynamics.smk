@@ -38,6 +38,8 @@ for _scene, _sc in (config.get("scenes") or {}).items():
                                                  config["scenes"][w.scene]["replicas"]),
             runtime=nve_minutes,
             **NVE_MPI,
+        # the scenes of the longest jobs first
+        priority: scene_priority(_scene)
         log:
             "logs/nve/{scene}/{network}/{case}.log",
         benchmark:
