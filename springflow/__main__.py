@@ -19,7 +19,7 @@ COMMANDS = {
     "verify": ("springflow.verify", "check every file of a results tree against its manifest"),
     "compare": ("springflow.compare", "compare the products of two result trees bitwise"),
     "runs": ("springflow.runtable", "the table of every NVE run of a results tree"),
-    "export": ("springflow.trajectory", "a run's trajectory as extended XYZ"),
+    "export": ("springflow.export", "a run's trajectory as extended XYZ"),
     "page": ("springflow.results_page", "the results page of a results tree"),
     "ship": ("springflow.reference", "ship a finished paper run as the reference"),
     "seedcheck": ("springflow.seedcheck", "which verdicts flip between two seeds' runs"),

@@ -164,20 +164,20 @@ def test_a_plan_edited_is_refused_by_the_budget_scene_job(done, root, tmp_path):
 def test_trajectory_export_verifies_the_dump(done, tmp_path):
     work = _copy(done, tmp_path)
     dump = work / f"results/ratio/{NET}/gamma0.1/lammps/frames.dump"
-    ok = subprocess.run([sys.executable, "-m", "springflow.trajectory", str(work / RUN),
+    ok = subprocess.run([sys.executable, "-m", "springflow.export", str(work / RUN),
                          "frames", str(tmp_path / "ok.xyz")], capture_output=True, text=True,
                         cwd=tmp_path)
     assert ok.returncode == 0, ok.stderr
     text = dump.read_text()
     last = text.rindex("ITEM: TIMESTEP")
     dump.write_text(text[:last])  # the last frame cut at a frame boundary
-    cut = subprocess.run([sys.executable, "-m", "springflow.trajectory", str(work / RUN),
+    cut = subprocess.run([sys.executable, "-m", "springflow.export", str(work / RUN),
                           "frames", str(tmp_path / "cut.xyz")], capture_output=True,
                          text=True, cwd=tmp_path)
     assert cut.returncode == 2
     assert "frames.dump was changed after it was written" in cut.stderr
     assert not (tmp_path / "cut.xyz").exists()
-    none = subprocess.run([sys.executable, "-m", "springflow.trajectory",
+    none = subprocess.run([sys.executable, "-m", "springflow.export",
                            str(work / BUDGET_RUN), "frames", str(tmp_path / "x.xyz")],
                           capture_output=True, text=True, cwd=tmp_path)
     assert none.returncode == 2 and "recorded no frames dump" in none.stderr

@@ -65,7 +65,7 @@ def test_runtable_into_a_closed_pipe_ends_quietly(tmp_path):
     (("springflow.reference", "ship", "nope", "--time", "t.txt", "--prediction", "p.json"),
      "nope: no such working folder"),
     (("springflow.seedcheck", "nope_a", "nope_b"), "nope_a: not a workflow directory"),
-    (("springflow.trajectory", "results/x/y/z/run.json", "frames", "out.xyz"),
+    (("springflow.export", "results/x/y/z/run.json", "frames", "out.xyz"),
      "run.json: no such file"),
     (("springflow.compare", "a", "b", "--config", "nope.yaml"), "nope.yaml: no such file"),
     (("springflow.compare", "a", "b"), "a: no such folder"),
