@@ -102,8 +102,6 @@ CASES = {
     "modes.json field": (f"results/modes/{NET}/modes.json",
                          lambda p: _edit_json(p, lambda d: d.update(omega_max=9.0)),
                          "energy_ratio", "modes.json"),
-    "run manifest deleted": (RUN + ".sha256",
-                             lambda p: p.unlink(), "energy_ratio", "run.json"),
 }
 
 
@@ -133,6 +131,25 @@ def test_a_corrupt_intermediate_is_refused_downstream_and_found_by_verify(done, 
     clean = subprocess.run([sys.executable, "-m", "springflow.verify", "results"],
                            capture_output=True, text=True, cwd=done)
     assert clean.returncode == 0, clean.stdout[-2000:]
+
+
+def test_a_deleted_run_manifest_reruns_its_job(done, root, tmp_path):
+    """A run's manifest is a declared output of its NVE job and a declared input of the
+    products that read the run: deleting it makes the default target schedule that job,
+    and a product remade after it reruns that job first (at 4416eec the product failed,
+    "no manifest lists it"); the tree verifies."""
+    work = _copy(done, tmp_path)
+    (work / (RUN + ".sha256")).unlink()
+    dry = snakemake(work, root, "-n")
+    assert dry.returncode == 0 and "Missing output files: " + RUN + ".sha256" in dry.stdout, \
+        dry.stdout[-2000:]
+    (work / "results/figures/energy_ratio.json").unlink()
+    proc = snakemake(work, root, "results/figures/energy_ratio.json")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (work / (RUN + ".sha256")).is_file()
+    verify = subprocess.run([sys.executable, "-m", "springflow.verify", str(work / "results")],
+                            capture_output=True, text=True)
+    assert verify.returncode == 0, verify.stdout[-2000:]
 
 
 def test_a_case_copied_over_another_is_refused(done, root, tmp_path):
