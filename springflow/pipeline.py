@@ -283,6 +283,12 @@ def job_of(path: str) -> tuple[str, dict] | None:
     return None
 
 
+def files_of_job(stage: str, w: dict, config: dict) -> list[str]:
+    """Every file and kept folder the job of ``stage`` with wildcards ``w`` writes."""
+    patterns = {**outputs_of(stage, config, w.get("scene")), **STAGES[stage].kept}
+    return [p.format(**w) for p in patterns.values()]
+
+
 def job_files(paths, config: dict) -> list[str]:
     """Every file and kept folder the jobs that wrote ``paths`` wrote beside them (their
     manifests included), but ``paths`` themselves: a rule's :data:`JOB_FILES` input, so
@@ -294,10 +300,7 @@ def job_files(paths, config: dict) -> list[str]:
         found = job_of(p)
         if found is None:
             continue
-        stage, w = found
-        patterns = {**outputs_of(stage, config, w.get("scene")), **STAGES[stage].kept}
-        for pattern in patterns.values():
-            out[pattern.format(**w)] = None
+        out.update(dict.fromkeys(files_of_job(*found, config)))
     return [p for p in out if p not in set(paths)]
 
 
@@ -324,8 +327,7 @@ def every_file(config: dict, roots) -> list[str]:
         if key in seen:
             continue
         seen.add(key)
-        patterns = {**outputs_of(stage, config, w.get("scene")), **STAGES[stage].kept}
-        out.update({p.format(**w): None for p in patterns.values()})
+        out.update(dict.fromkeys(files_of_job(stage, w, config)))
         for v in inputs_of(stage, config, **w).values():
             todo += [v] if isinstance(v, str) else list(v)
     return list(out)
