@@ -100,6 +100,7 @@ scenes:
     energy_tolerance: 0.01
     halt_below: 0.2
     observables: {rg: 0.5, frames: 10.0}
+    sequential: {batch: 2, precision: 0.05}   # the design's batches, merged: [2, 1] here
   crumple_dt:
     networks: [r20]
     disturbance:

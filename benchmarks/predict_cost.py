@@ -2,6 +2,7 @@
 
     python benchmarks/predict_cost.py config.paper.yaml [atom_steps_per_second]
         [--calibrate=RESULTS | --workflow=RUN] [--collapse=CRUMPLING_JSON] [--json=PATH]
+        [--overlay=FILE ...]
 
 The config is the given file merged onto the ``config.yaml`` of its folder, as ``snakemake
 --directory FOLDER --configfile FILE`` merges it (:func:`springflow.config.merged_config`:
@@ -55,7 +56,11 @@ def atom_steps(cfg: dict, collapse: list[dict] | None = None) -> list[dict]:
             V = networks.size(spec)
             for case, dist in scene_cases(sc).items():
                 frac = 1.0
-                if collapse is not None and sc.get("halt_below") and "gamma" in dist:
+                if collapse is not None and sc.get("sequential") and "gamma" in dist:
+                    frac = expected_sequential_fraction(
+                        collapse, net, networks.family(spec), dist["gamma"], sc,
+                        float(sc.get("retire_every", DEFAULTS["scene"]["retire_every"])))
+                elif collapse is not None and sc.get("halt_below") and "gamma" in dist:
                     frac = expected_halt_fraction(
                         collapse, networks.family(spec), dist["gamma"], sc["replicas"],
                         sc["duration"], f"{sc['halt_below']:g}",
@@ -100,6 +105,42 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
     cdf = (t[ok][None, :] <= grid[:, None]).sum(axis=1) / len(t)  # censored: never
     survive = 1.0 - cdf ** replicas  # P(the last replica has not crossed by t)
     return float(np.trapezoid(survive, grid) / window)
+
+
+def expected_sequential_fraction(collapse: list[dict], name: str, family: str, gamma: float,
+                                 scene: dict, retire_every: float) -> float:
+    """Expected fraction of its fixed design's atom-steps a sequential crumpling job runs
+    (:mod:`springflow.analysis.sequential`): the calibration's collapse times of this
+    network at this Gamma when it has them (a sequential case runs the fixed design's first
+    replicas, so this is its exact replay), else of its family at the nearest Gamma at or
+    below, pooled; each replica run to min(tau + retire_every / 2, window). 1 where
+    nothing is known."""
+    import numpy as np
+
+    from springflow.analysis.crumpling import deepest_reading
+    from springflow.analysis.sequential import replicas_needed
+
+    same = [c for c in collapse if c["name"] == name and abs(c["gamma"] - gamma) < 1e-12]
+    rows = same or [c for c in collapse if c["family"] == family
+                    and c["gamma"] <= gamma + 1e-12]
+    if not rows:
+        return 1.0
+    g = max(c["gamma"] for c in rows)
+    times, ok = [], []
+    for c in rows:
+        if abs(c["gamma"] - g) < 1e-12:
+            rd = c["tau_c_by_reading"][deepest_reading(c["tau_c_by_reading"])]
+            times += list(rd["times"])
+            ok += [not x for x in rd["censored"]]
+    R, window = int(scene["replicas"]), float(scene["duration"])
+    if len(times) < R:
+        return 1.0
+    t, ok = np.asarray(times[:R], float), np.asarray(ok[:R], bool)
+    ok &= t <= window  # censored at this scene's window
+    n, _ = replicas_needed(t, ok, R, int(scene["sequential"]["batch"]),
+                           float(scene["sequential"]["precision"]))
+    run = np.where(ok[:n], np.minimum(t[:n] + retire_every / 2, window), window)
+    return float(run.sum() / (R * window))
 
 
 def nve_fixed_cost(results: Path) -> tuple[float, int]:
@@ -368,6 +409,9 @@ def parse(argv):
     ap.add_argument("--workflow", type=Path, default=None, help="a finished run's directory")
     ap.add_argument("--collapse", type=Path, default=None, help="a crumpling.json")
     ap.add_argument("--json", default=None, help="write the prediction here")
+    ap.add_argument("--overlay", type=Path, action="append", default=[],
+                    help="a further config file merged on top, as a second --configfile "
+                         "(repeatable)")
     return ap.parse_args(argv)
 
 
@@ -379,7 +423,7 @@ def main(argv=None) -> int:
     if wf and not cal:
         cal = [str(wf[0] / "results")]
     out_json = [a.json] if a.json else []
-    files = config_files(a.config)
+    files = config_files(a.config) + list(a.overlay)
     cfg = merged_config(*files)
     if a.rate is not None:
         rate = a.rate

@@ -330,3 +330,21 @@ def test_breakdown_attributes_nve_jobs_to_the_products_that_read_them(root):
     assert b["energy_ratio"]["nve_jobs"] == 1 and b["energy_ratio"]["atom_steps"] == 10
     assert b["upstream (shared)"]["cpu_s"] == pytest.approx(3.0)
     assert b["energy_ratio"]["cpu_share"] == pytest.approx(0.5)
+
+
+def test_the_sequential_overlay_is_valid_and_changes_only_the_crumpling_scenes(root):
+    """config.sequential.yaml (the next reference's design) merged on the paper config is
+    valid, and sets the design on every crumpling scene and nothing else."""
+    from springflow.products.crumpling import options
+
+    paper = merged_config(root / "config.yaml", root / "config.paper.yaml")
+    cfg = merged_config(root / "config.yaml", root / "config.paper.yaml",
+                        root / "config.sequential.yaml")
+    changed = {s for s in cfg["scenes"] if cfg["scenes"][s] != paper["scenes"][s]}
+    assert {k for k in cfg if cfg[k] != paper[k]} == {"scenes"}
+    validate(cfg, str(root / "workflow" / "schemas" / "config.schema.yaml"))
+    check_config(cfg)
+    crumpling = [*cfg["crumpling"]["scenes"], options(cfg)["dt_check"]["scene"]]
+    assert changed == set(crumpling)
+    assert all(cfg["scenes"][s]["sequential"] == {"batch": 15, "precision": 0.05}
+               for s in crumpling)

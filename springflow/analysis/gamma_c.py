@@ -28,6 +28,36 @@ def critical_gamma(gammas: np.ndarray, fraction_collapsed: np.ndarray) -> float:
     return float(g[i - 1] + (0.5 - f[i - 1]) * (g[i] - g[i - 1]) / (f[i] - f[i - 1]))
 
 
+def first_replicas(row: dict, n: int) -> dict:
+    """A collapse record cut to its first ``n`` replicas: ``replicas``, ``tau_c``,
+    ``censored`` and every reading's ``times`` and ``censored`` (what the pooled readings
+    use); the row itself when it has ``n``."""
+    if row["replicas"] == n:
+        return row
+    out = {**row, "replicas": n, "tau_c": row["tau_c"][:n], "censored": row["censored"][:n],
+           "cut_from": row["replicas"]}
+    if "tau_c_by_reading" in row:
+        out["tau_c_by_reading"] = {k: {**rd, "times": rd["times"][:n],
+                                       "censored": rd["censored"][:n], "replicas": n}
+                                   for k, rd in row["tau_c_by_reading"].items()}
+    return out
+
+
+def equal_prefix(rows: list[dict]) -> list[dict]:
+    """Collapse records of several networks with, at each Gamma, the same replicas from
+    each: the first n of every row, n the fewest any row of that Gamma ran.
+
+    A sequential design (:mod:`springflow.analysis.sequential`) runs more replicas where a
+    network's case is undecided; pooling unequal counts would weight a Gamma's networks
+    by how undecided each was. Cutting to a common prefix keeps every network's weight
+    equal (its first replicas are the fixed design's), and changes nothing when every row
+    of a Gamma ran the same replicas (the fixed design)."""
+    least: dict[float, int] = {}
+    for r in rows:
+        least[r["gamma"]] = min(least.get(r["gamma"], r["replicas"]), r["replicas"])
+    return [first_replicas(r, least[r["gamma"]]) for r in rows]
+
+
 def fraction_collapsed_within(rows: list[dict], window_fraction: float
                               ) -> tuple[list[float], list[float]]:
     """(Gammas, fraction of replicas collapsed by ``window_fraction`` x each run's window)

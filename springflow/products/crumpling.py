@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from .. import layout, networks
 from ..analysis import crumpling as cr
+from ..analysis.gamma_c import equal_prefix
 from ..defaults import DEFAULTS, DT_CHECK_MARGIN, section
 from ..records import net_spec, network_of, provenance
 from .base import Product, need_scenes, prestress_comparison
@@ -76,10 +77,25 @@ def options(config: dict) -> dict:
 
 
 DT_NOTE = ("dt_equivalence: the runs of the dt_check scene (same network, Gammas, window and "
-           "seeds, a larger dt) against the crumpling scenes' runs at their dt; tau_c at the "
+           "seeds, another dt) against the crumpling scenes' runs at their dt; tau_c at the "
            "primary threshold; ratio of restricted mean collapse times (test / reference) "
            "with a 90% bootstrap interval; equivalent when the interval lies within "
            "1 +- margin (two one-sided tests at 5%).")
+
+
+def common_replicas(arm: dict) -> dict:
+    """A dt-check arm whose two sides ran the same first replicas of one design (a
+    sequential design stops each side after its own batches) cut to the replicas both
+    ran, so that they stay paired; unchanged otherwise."""
+    a, b = arm["reference"], arm["test"]
+    sa, sb = list(a.get("seeds") or []), list(b.get("seeds") or [])
+    n = min(len(sa), len(sb))
+    if not n or len(sa) == len(sb) or sa[:n] != sb[:n]:
+        return arm
+    cut = {side: {**arm[side], "times": arm[side]["times"][:n],
+                  "collapsed": arm[side]["collapsed"][:n], "seeds": arm[side]["seeds"][:n]}
+           for side in ("reference", "test")}
+    return {**arm, **cut, "cut_to_common_replicas": n}
 
 
 def dt_equivalence(runs, dt_runs, threshold: float, margin: float) -> dict:
@@ -104,7 +120,7 @@ def dt_equivalence(runs, dt_runs, threshold: float, margin: float) -> dict:
             times, collapsed = cr.collapse_times(t, y, threshold)
             arm[side] = {"times": times, "collapsed": collapsed, "seeds": r.get("seeds"),
                          "dt": r["dt"], "run": r.path}
-        arms.append(arm)
+        arms.append(common_replicas(arm))
     if not arms:
         return {"per_gamma": [], "pooled": None, "margin": margin,
                 "note": "no run of the dt check shares a network and Gamma with the "
@@ -183,7 +199,9 @@ def measure(records: dict, options: dict) -> dict:
     keys = list(collapse[0]["tau_c_by_reading"]) if collapse else []
     groups = [("name", n, [c for c in collapse if c["name"] == n])
               for n in dict.fromkeys(c["name"] for c in collapse)]
-    groups += [("family", f, [c for c in collapse if c["family"] == f])
+    # a family pools its networks with the same replicas of each at a Gamma (a sequential
+    # design ran more where a network's case was undecided)
+    groups += [("family", f, equal_prefix([c for c in collapse if c["family"] == f]))
                for f in sorted({c["family"] for c in collapse})]
     for key_name, value, rows in groups:
         windows = sorted({c["window"] for c in rows})
@@ -199,7 +217,7 @@ def measure(records: dict, options: dict) -> dict:
               if run["network"]["name"] == options["series_network"]]
     gamma_c = {}
     for fam in sorted({c["family"] for c in collapse}):
-        rows = [c for c in collapse if c["family"] == fam]
+        rows = equal_prefix([c for c in collapse if c["family"] == fam])
         gamma_c[fam] = {**cr.gamma_c_by_window(rows),
                         "networks": sorted({c["name"] for c in rows}),
                         "definition": definition(threshold)}

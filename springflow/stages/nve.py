@@ -85,7 +85,21 @@ def run_scene_files(job) -> dict:
     start, ens, proto = begun.start, begun.ensemble, begun.protocol
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps)
     remove_tree(workdir)
-    res = run_nve(ens, run)
+    design = None
+    if scene.get("sequential"):  # batches of the fixed design's replicas until decided
+        from dataclasses import replace
+
+        from ..dynamics.batches import run_batches
+
+        ens, res, batches = run_batches(
+            relaxed, disturbance, scene["replicas"], case_seed(int(scene["seed"]), network,
+                                                              case), proto, run,
+            scene["sequential"], start.R, float(scene["halt_below"]))
+        begun = replace(begun, ensemble=ens)
+        design = {"kind": "sequential", **scene["sequential"],
+                  "max_replicas": int(scene["replicas"]), "batches": batches}
+    else:
+        res = run_nve(ens, run)
     integrated = atom_steps(ens.molecules, res.steps, res.retired_at_step)
     rec = {
         "scene": scene_name, "case": case,
@@ -93,6 +107,7 @@ def run_scene_files(job) -> dict:
         "disturbance": disturbance, "replicas": ens.replicas, "seeds": ens.seeds,
         "scene_seed": int(scene["seed"]),  # the case's own seed is case_seed(it, network, case)
         "remove_momentum": proto,
+        "design": design or {"kind": "fixed", "max_replicas": int(scene["replicas"])},
         **_run_fields(scene, run, res, start, dt, from_budget, c),
         **_start_fields(begun, relaxed, res, releasable),
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
@@ -104,6 +119,9 @@ def run_scene_files(job) -> dict:
                        "atom_steps": integrated,
                        "relaxation": rel(relax_json)},
     }
+    if design:
+        rec["energy_error_definition"] += ("; a sequential design's: the largest of its "
+                                           "batches' errors, each over its own replicas")
     write_json(job.output["run"], rec)
     job.known.update({p: rec["checksums"][Path(p).name]
                       for p in [*res.files.values(), res.data]})

@@ -348,6 +348,23 @@ properties:
             replica already below halt_below stops costing (its bonds deleted, its atoms out
             of the integrator; lammps_inputs/in.retire); its series end there. 0: no
             retirement (every replica runs until the last has collapsed)
+        sequential:
+          type: object
+          additionalProperties: false
+          required: [batch, precision]
+          description: >-
+            replicas in batches of the fixed design's (the same seeds, a prefix of its
+            replicas), another batch only while the case is undecided: the exact 95%
+            interval of its collapsed fraction straddles one half, or more than half
+            collapsed and the mean collapse time to halt_below is known to worse than
+            precision (springflow.analysis.sequential); replicas is then the most it runs.
+            Needs halt_below and the rg observable (frames allowed, no other)
+          properties:
+            batch: {type: integer, minimum: 1, description: "replicas per batch"}
+            precision:
+              type: number
+              exclusiveMinimum: 0
+              description: largest relative standard error of the mean collapse time
         thermo_every:
           type: number
           exclusiveMinimum: 0
