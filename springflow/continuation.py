@@ -88,10 +88,13 @@ def smallest_singular_values(J, k: int = 3, vectors: bool = False):
     from scipy.sparse.linalg import eigsh
 
     A = (J @ J.T).tocsc()
+    # ARPACK's start vector, fixed: without it ARPACK draws a random one and the last
+    # digits of a run's values vary from run to run
+    v0 = np.random.default_rng(0).standard_normal(A.shape[0])
     if not vectors:
-        w = eigsh(A, k=k, sigma=-1e-9, which="LM", return_eigenvectors=False)
+        w = eigsh(A, k=k, sigma=-1e-9, which="LM", return_eigenvectors=False, v0=v0)
         return np.sqrt(np.clip(np.sort(w), 0.0, None))
-    w, v = eigsh(A, k=k, sigma=-1e-9, which="LM")
+    w, v = eigsh(A, k=k, sigma=-1e-9, which="LM", v0=v0)
     order = np.argsort(w)
     return np.sqrt(np.clip(w[order], 0.0, None)), v[:, order] / np.linalg.norm(v[:, order],
                                                                               axis=0)
