@@ -99,15 +99,7 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         if partial_shown:
             ax.plot([], [], "o", color="k", mfc="white",
                     label="some outlived the window: a lower bound")
-        div = ((family_ratio or {}).get("family_gamma_c") or {}).get(fam)
-        if div is not None:
-            ax.axvline(div, color="k", ls="--", lw=0.9,
-                       label=rf"$\Gamma_c$ = {div:.3g} (where $\tau_c$ diverges)")
-        gc = (gamma_c or {}).get(fam) or {}
-        if gc.get("gamma_c") is not None:
-            ax.axvline(gc["gamma_c"], color="0.45", ls=":", lw=0.9,
-                       label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
-                             + (", upper bound)" if gc.get("upper_bound") else ")"))
+        _gamma_c_marks(ax, fam, family_ratio, gamma_c)
         ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
                ylabel=r"mean $\tau_c$ ($\tau_0$), 95% interval", title=f"{fam} networks")
         ax.legend(fontsize=6)
@@ -120,11 +112,34 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                     + " (the networks share the Γ grid). Lines join only "
                     "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c where τ_c(Γ) "
                     "diverges (the paper's red lines: 1/τ_c extrapolated to zero per network, "
-                    "the mean over the family's size-matched networks); dotted: the Γ at "
-                    "which half of the family's replicas collapse within the window.")
+                    "the mean over the family's size-matched networks), the grey band its "
+                    "95% bootstrap interval; black triangle at the top: the Γ at which half "
+                    "of the family's replicas collapse within the window (the two can "
+                    "coincide).")
     if width == 4:
         plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
     return fig
+
+
+def _gamma_c_marks(ax, fam: str, family_ratio, gamma_c) -> None:
+    """The family's two Gamma_c readings in two kinds of mark, so that they stay apart
+    where their values coincide: where tau_c diverges, a dashed line over its 95%
+    bootstrap band; half collapsed, a triangle at the top of the panel."""
+    fr = family_ratio or {}
+    div = (fr.get("family_gamma_c") or {}).get(fam)
+    if div is not None:
+        band = (fr.get("family_interval") or {}).get(fam)
+        if band:
+            ax.axvspan(*band, color="0.85", lw=0, zorder=0, gid="reference")
+        ax.axvline(div, color="k", ls="--", lw=0.9, gid="reference",
+                   label=rf"$\Gamma_c$ = {div:.3g} (where $\tau_c$ diverges)"
+                         + (", 95% band" if band else ""))
+    gc = (gamma_c or {}).get(fam) or {}
+    if gc.get("gamma_c") is not None:
+        ax.plot([gc["gamma_c"]], [0.95], "v", ms=6, color="k", gid="reference",
+                transform=ax.get_xaxis_transform(),
+                label=rf"$\Gamma_c$ = {gc['gamma_c']:.3g} (half collapsed"
+                      + (", upper bound)" if gc.get("upper_bound") else ")"))
 
 
 def _durations(rows: list[dict]):

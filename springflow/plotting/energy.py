@@ -180,8 +180,10 @@ def _references_panel(ax, cases):
     """The late ratio of the harmonic cases (Gamma <= 1e-3) beside each network's three
     references, 1, V/(V-2) and (V+2)/(V-2), on an axis where they are told apart."""
     names = list(dict.fromkeys(c["name"] for c in cases))
-    refs = (("1", lambda V: 1.0, "r", "-"), ("V/(V-2) (paper)", lambda V: V / (V - 2), "k", "--"),
-            ("(V+2)/(V-2) (no momentum removal)", lambda V: (V + 2) / (V - 2), "C1", "-."))
+    # one code per meaning: the references by line style (all black), the protocols by
+    # marker (all one colour)
+    refs = (("1", lambda V: 1.0, "k", "-"), ("V/(V-2) (paper)", lambda V: V / (V - 2), "k", "--"),
+            ("(V+2)/(V-2) (no momentum removal)", lambda V: (V + 2) / (V - 2), "k", ":"))
     for k, name in enumerate(names):
         c0 = next(c for c in cases if c["name"] == name)
         for lab, f, col, ls in refs:
@@ -193,8 +195,8 @@ def _references_panel(ax, cases):
             mk = next(m for p, m, _ in PROTOCOLS if p == c["remove_momentum"])
             ax.errorbar(k - 0.2 + 0.4 * j / max(1, len(low) - 1), c["late_ratio"],
                         yerr=c["late_ratio_err"], fmt=mk, ms=3, capsize=2, color="C0")
-    ax.plot([], [], "o", color="C0", label="late mean, Γ ≤ 1e-3")
-    _protocol_key(ax, {c["remove_momentum"] for c in cases})
+    _protocol_key(ax, {c["remove_momentum"] for c in cases}, lines=False,
+                  what="late mean, Γ ≤ 1e-3, ", colour="C0")
     ax.set_xticks(range(len(names)))
     ax.set_xticklabels([network_title(next(c for c in cases if c["name"] == n)["network"],
                                       next(c for c in cases if c["name"] == n)["V"])
@@ -204,22 +206,25 @@ def _references_panel(ax, cases):
            xlim=(-0.6, len(names) - 0.4))
     ax.legend(fontsize=6)
     caption(ax, "The harmonic cases (Γ ≤ 1e-3) on a scale that separates the three "
-                "equipartition references of each network: 1 (red), V/(V−2) (the paper's, "
-                "dashed) and (V+2)/(V−2) (dash-dot: the start's rigid-body kinetic energy kept, "
-                "never shared with the springs). "
-                "Markers: the momentum-removal protocol, as in the 'late ratio against Γ' panel.")
+                "equipartition references of each network, told apart by line style: 1 "
+                "(solid), V/(V−2) (the paper's, dashed) and (V+2)/(V−2) (dotted: the start's "
+                "rigid-body kinetic energy kept, never shared with the springs). "
+                "Markers (one colour): the momentum-removal protocol, as in the 'late ratio "
+                "against Γ' panel.")
 
 
 PROTOCOLS = (("none", "o", "-"), ("linear", "s", "--"), ("linear+angular", "^", ":"))
 """Momentum removal protocol: marker and line style."""
 
 
-def _protocol_key(ax, protocols) -> None:
-    """Legend entries for the markers of the momentum-removal protocols drawn."""
+def _protocol_key(ax, protocols, lines: bool = True, what: str = "",
+                  colour: str = "0.35") -> None:
+    """Legend entries for the markers (and, with ``lines``, the line styles) of the
+    momentum-removal protocols drawn."""
     for proto, mk, ls in PROTOCOLS:
         if proto in protocols:
-            ax.plot([], [], mk, ls=ls, color="0.35", ms=3.5, lw=0.7,
-                    label=f"momentum removed: {proto}")
+            ax.plot([], [], mk, ls=ls if lines else "none", color=colour, ms=3.5, lw=0.7,
+                    label=f"{what}momentum removed: {proto}")
 
 
 def _gamma_panel(ax, rows):
