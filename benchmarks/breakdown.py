@@ -2,7 +2,16 @@
 from the run's own ``benchmark:`` files, with the NVE atom-steps of each scene from its
 run.json.
 
-    python benchmarks/breakdown.py RESULTS [--json OUT]
+    python benchmarks/breakdown.py RESULTS [--json OUT] [--time TIME_V ... --rate R]
+    python benchmarks/breakdown.py --measure-rate
+
+With the run's ``/usr/bin/time -v`` reports (``--time``, one per invocation) and the bare
+LAMMPS rate ``R`` (atom-steps per CPU-s) measured in the same sitting, also its
+**efficiency**: the CPU the run's NVE atom-steps need at the bare rate over the two cores'
+wall, sum(atom-steps) / R / (cores x wall) (``--cores``, default 2). ``--measure-rate``
+measures R: an ensemble of 6 relaxed (7,0) networks (2952 atoms) integrated for 20,000
+steps with no observable (``run_nve``), the atom-steps over LAMMPS's loop time, the median
+of three runs.
 
 Every rule writes a Snakemake benchmark file under RESULTS/benchmarks/ (springflow.layout
 .BENCHMARKS); the first folder below it names the rule (``products/<product>.tsv``: the
@@ -114,7 +123,48 @@ def by_product(results: Path, rows: list[dict], config: dict, total: float) -> d
                                                          + kv[1]["nve_cpu_s"]))}
 
 
+def bare_rate(repeats: int = 3) -> float:
+    """Atom-steps per CPU-s of a bare LAMMPS NVE loop on this machine now (see above)."""
+    import tempfile
+
+    import numpy as np
+
+    from springflow.dynamics import build_ensemble
+    from springflow.mesh import regular
+    from springflow.relax import relax
+    from springflow.simulate import run_nve
+
+    with tempfile.TemporaryDirectory() as tmp:
+        m = regular(7, 0)
+        x = relax(m, workdir=Path(tmp) / "relax").positions
+        ens = build_ensemble(x, m.bonds, {"kind": "uniform", "gamma": 0.1}, 6, seed=1)
+        rates = []
+        for k in range(repeats):
+            res = run_nve(ens, dt=0.01, steps=20000, workdir=Path(tmp) / f"run{k}")
+            rates.append(len(ens.positions) * res.steps / res.loop_seconds)
+    return float(np.median(rates))
+
+
+def efficiency(b: dict, times: list[Path], rate: float, cores: int = 2) -> dict:
+    """The run's efficiency: its NVE atom-steps at the bare ``rate`` over ``cores`` x its
+    wall (the sum of the invocations' ``time -v`` reports)."""
+    from springflow.reference import time_v
+
+    wall = sum(time_v(t)["wall_seconds"] for t in times)
+    steps = sum(v["atom_steps"] for v in b["by_scene"].values())
+    need = steps / rate
+    return {"atom_steps": steps, "bare_rate": rate, "bare_cpu_s": need, "wall_s": wall,
+            "cores": cores, "efficiency": need / (cores * wall)}
+
+
+def _values(argv: list[str], flag: str) -> list[str]:
+    return [argv[i + 1] for i, a in enumerate(argv[:-1]) if a == flag]
+
+
 def main(argv: list[str]) -> int:
+    if "--measure-rate" in argv:
+        print(f"bare LAMMPS rate: {bare_rate():.3g} atom-steps per CPU-s")
+        return 0
     if len(argv) < 2 or not (Path(argv[1]) / "benchmarks").is_dir():
         print("breakdown.py: give the results/ folder of a finished run (it holds "
               "benchmarks/)", file=sys.stderr)
@@ -133,6 +183,14 @@ def main(argv: list[str]) -> int:
         for k, v in b["by_product"].items():
             print(f"{k:32s} {v['own_cpu_s']:9.1f} {v['nve_jobs']:8d} {v['nve_cpu_s']:9.1f} "
                   f"{100 * v['cpu_share']:5.1f}% {v['atom_steps']:11.3g}")
+    if _values(argv, "--time") and _values(argv, "--rate"):
+        e = efficiency(b, [Path(t) for t in _values(argv, "--time")],
+                       float(_values(argv, "--rate")[0]),
+                       int((_values(argv, "--cores") or [2])[0]))
+        b["efficiency"] = e
+        print(f"\nefficiency: {e['atom_steps']:.3g} NVE atom-steps at the bare "
+              f"{e['bare_rate']:.3g} per CPU-s need {e['bare_cpu_s']:.0f} CPU-s; over "
+              f"{e['cores']} x {e['wall_s']:.0f} s of wall: {100 * e['efficiency']:.0f}%")
     if "--json" in argv:
         Path(argv[argv.index("--json") + 1]).write_text(json.dumps(b, indent=1) + "\n")
     return 0
