@@ -88,16 +88,9 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
     rows = [c for c in collapse if c["family"] == family and c["gamma"] <= gamma + 1e-12]
     if not rows:
         return 1.0
-    g = max(c["gamma"] for c in rows)
-    times, ok = [], []
-    for c in rows:
-        if abs(c["gamma"] - g) < 1e-12:
-            by = c["tau_c_by_reading"]
-            # the halt threshold's reading, else the deepest measured (crossed a bit earlier)
-            rd = by.get(threshold) or by[min((k for k in by if k[0].isdigit()), key=float)]
-            times += list(rd["times"])
-            ok += [not x for x in rd["censored"]]
-    t, ok = np.asarray(times, float), np.asarray(ok, bool)
+    # the halt threshold's reading, else the deepest measured (crossed a bit earlier)
+    t, ok = _times_at_top(rows, lambda by: by.get(threshold) or by[min(
+        (k for k in by if k[0].isdigit()), key=float)])
     if retire_every > 0:
         return float((np.minimum(t[ok] + retire_every / 2, window).sum()
                       + window * (~ok).sum()) / (len(t) * window))
@@ -105,6 +98,17 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
     cdf = (t[ok][None, :] <= grid[:, None]).sum(axis=1) / len(t)  # censored: never
     survive = 1.0 - cdf ** replicas  # P(the last replica has not crossed by t)
     return float(np.trapezoid(survive, grid) / window)
+
+
+def _times_at_top(rows: list[dict], reading):
+    """(times, collapsed) of the collapse rows at the largest Gamma among ``rows``, pooled,
+    from the reading ``reading(tau_c_by_reading)`` picks."""
+    import numpy as np
+
+    g = max(c["gamma"] for c in rows)
+    rds = [reading(c["tau_c_by_reading"]) for c in rows if abs(c["gamma"] - g) < 1e-12]
+    return (np.array([t for rd in rds for t in rd["times"]], float),
+            np.array([not x for rd in rds for x in rd["censored"]], bool))
 
 
 def expected_sequential_fraction(collapse: list[dict], name: str, family: str, gamma: float,
@@ -125,17 +129,11 @@ def expected_sequential_fraction(collapse: list[dict], name: str, family: str, g
                     and c["gamma"] <= gamma + 1e-12]
     if not rows:
         return 1.0
-    g = max(c["gamma"] for c in rows)
-    times, ok = [], []
-    for c in rows:
-        if abs(c["gamma"] - g) < 1e-12:
-            rd = c["tau_c_by_reading"][deepest_reading(c["tau_c_by_reading"])]
-            times += list(rd["times"])
-            ok += [not x for x in rd["censored"]]
+    t, ok = _times_at_top(rows, lambda by: by[deepest_reading(by)])
     R, window = int(scene["replicas"]), float(scene["duration"])
-    if len(times) < R:
+    if len(t) < R:
         return 1.0
-    t, ok = np.asarray(times[:R], float), np.asarray(ok[:R], bool)
+    t, ok = t[:R], ok[:R]
     ok &= t <= window  # censored at this scene's window
     n, _ = replicas_needed(t, ok, R, int(scene["sequential"]["batch"]),
                            float(scene["sequential"]["precision"]))
