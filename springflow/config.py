@@ -255,7 +255,7 @@ def check_config(config: dict) -> None:
         if "dt" in sc:
             check_scene_times(sname, sc, float(sc["dt"]))
         check_thermo(f"scenes.{sname}", sc.get("thermo_every"), sc["duration"])
-        from .dynamics.batches import check_sequential
+        from .batches import check_sequential
 
         check_sequential(sc, f"scenes.{sname}")
     from .products import PRODUCTS

@@ -15,8 +15,8 @@ import pytest
 
 from springflow.analysis.crumpling import collapse_times
 from springflow.analysis.sequential import batch_sizes, decide, replicas_needed
+from springflow.batches import check_sequential, run_batches
 from springflow.dynamics import build_ensemble
-from springflow.dynamics.batches import check_sequential, run_batches
 from springflow.lammps.outputs import read_ave_time_vector
 from springflow.mesh import regular
 from springflow.relax import relax

@@ -89,7 +89,7 @@ def run_scene_files(job) -> dict:
     if scene.get("sequential"):  # batches of the fixed design's replicas until decided
         from dataclasses import replace
 
-        from ..dynamics.batches import run_batches
+        from ..batches import run_batches
 
         ens, res, batches = run_batches(
             relaxed, disturbance, scene["replicas"], case_seed(int(scene["seed"]), network,

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import remove_tree
-from .ensemble import Ensemble, build_ensemble
+from .dynamics.ensemble import Ensemble, build_ensemble
+from .io import remove_tree
 
 SEQUENTIAL_OBSERVABLES = ("rg", "frames")
 """The observables a sequential scene may ask for (the ones the merge knows)."""
@@ -40,9 +40,9 @@ def check_sequential(scene: dict, where: str) -> None:
 def collapse_of(res, dt: float, R: float, threshold: float):
     """(times, collapsed) of a batch's replicas: the first time R_g^2/R^2 < ``threshold``
     in its R_g file (a retired replica's rows after its retirement masked)."""
-    from ..analysis.crumpling import collapse_times
-    from ..lammps.outputs import read_ave_time_vector
-    from .retirement import mask_retired
+    from .analysis.crumpling import collapse_times
+    from .dynamics.retirement import mask_retired
+    from .lammps.outputs import read_ave_time_vector
 
     steps, v = read_ave_time_vector(res.files["rg"])
     y = (mask_retired(steps, v, res.retired_at_step)[:, :, 0] / R) ** 2
@@ -57,8 +57,8 @@ def run_batches(relaxed, disturbance: dict, replicas: int, seed: int, protocol: 
     -------
     (ensemble of the replicas run, merged NVEResult, per-batch records)
     """
-    from ..analysis.sequential import batch_sizes, decide
-    from ..simulate import run_nve
+    from .analysis.sequential import batch_sizes, decide
+    from .simulate import run_nve
 
     workdir = Path(run.workdir)
     times, collapsed, results, batches, first = [], [], [], [], 0
@@ -94,9 +94,9 @@ def merge_results(ens: Ensemble, results: list, run):
     """The :class:`springflow.simulate.NVEResult` of the batches' runs as one: files
     merged into ``run.workdir``, per-replica fields in replica order, times summed, the
     energy error the largest of the batches' (each relative to its own batch's energy)."""
-    from ..lammps.datafile import write_data
-    from ..lammps.merge import merge_ave_time, merge_dump, merge_logs
-    from ..simulate import NVEResult
+    from .lammps.datafile import write_data
+    from .lammps.merge import merge_ave_time, merge_dump, merge_logs
+    from .simulate import NVEResult
 
     workdir = Path(run.workdir)
     sizes = [len(r.disturbance_energy) for r in results]
