@@ -172,6 +172,24 @@ TARGET_SECONDS = 3600.0
 """The paper run's wall-time target on 2 cores (the performance issue's hour)."""
 
 
+JOB_STATS = re.compile(r"^Job stats:\n.*?\n-+\s+-+\n(.*?)\ntotal\s+(\d+)", re.M | re.S)
+
+
+def jobs_run(workdir: Path) -> list[dict]:
+    """The jobs each Snakemake invocation in ``workdir`` ran, by rule, from the "Job
+    stats" table of its log (``.snakemake/log/``, oldest first): what that invocation
+    reran; every other job of the DAG it reused from an earlier one."""
+    out = []
+    for log in sorted((Path(workdir) / ".snakemake" / "log").glob("*.snakemake.log")):
+        m = JOB_STATS.search(log.read_text(errors="replace"))
+        if not m:
+            continue
+        rules = dict((r.split()[0], int(r.split()[1])) for r in m.group(1).splitlines()
+                     if len(r.split()) == 2)
+        out.append({"log": log.name, "jobs": int(m.group(2)), "by_rule": rules})
+    return out
+
+
 def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Path,
          note: str | None = None) -> dict:
     """Copy a finished paper run's report, product JSONs and PNGs and merged config from
@@ -240,7 +258,9 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "predicted_seconds": pred["total_seconds_2cores"], "prediction": pred,
            "date": prov.get("date"), "lammps_version": prov.get("lammps_version"),
            "product_commits": commits, "run_commits": run_commits,
-           "replicas": rep.get("replicas"), "counts": rep.get("counts"), "note": note}
+           "replicas": rep.get("replicas"), "counts": rep.get("counts"), "note": note,
+           # what each invocation reran (the rest of its DAG it reused)
+           "jobs_run": jobs_run(workdir)}
     old = dest / "reproduction.json"
     if old.is_file():  # what changed from the reference this one replaces, and why
         prev = json.loads(old.read_text())

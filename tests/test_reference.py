@@ -298,3 +298,21 @@ def test_verdict_changes_name_why_each_changed():
     assert rows["gamma_c_ratio"]["why"].startswith("size-matched")
     assert rows["m"]["why"] == "kind physics -> convergence"
     assert rows["new"]["previous"] is None and rows["new"]["why"].startswith("a claim added")
+
+
+def test_the_jobs_each_invocation_ran_are_read_from_its_snakemake_log(tmp_path):
+    """ship's ``jobs_run``: the "Job stats" table of each Snakemake log, oldest first."""
+    from springflow.reference import jobs_run
+
+    logs = tmp_path / ".snakemake" / "log"
+    logs.mkdir(parents=True)
+    (logs / "2026-12-21T010000.000000.snakemake.log").write_text(
+        "Building DAG of jobs...\nJob stats:\njob            count\n-----------  -------\n"
+        "build_mesh         3\nnve_crumpling      2\ntotal              5\n\nSelect jobs\n")
+    (logs / "2026-12-21T020000.000000.snakemake.log").write_text(
+        "Job stats:\njob       count\n------  -------\nshapes        1\ntotal         1\n")
+    (logs / "2026-12-21T030000.000000.snakemake.log").write_text("Nothing to be done.\n")
+    got = jobs_run(tmp_path)
+    assert [g["jobs"] for g in got] == [5, 1]
+    assert got[0]["by_rule"] == {"build_mesh": 3, "nve_crumpling": 2}
+    assert got[1]["log"].startswith("2026-12-21T02")
