@@ -50,8 +50,9 @@ def equal_prefix(rows: list[dict]) -> list[dict]:
     A sequential design (:mod:`springflow.analysis.sequential`) runs more replicas where a
     network's case is undecided; pooling unequal counts would weight a Gamma's networks
     by how undecided each was. Cutting to a common prefix keeps every network's weight
-    equal (its first replicas are the fixed design's), and changes nothing when every row
-    of a Gamma ran the same replicas (the fixed design)."""
+    equal (its first replicas are the fixed design's; so it does between scenes of
+    different replica counts), and changes nothing when every row of a Gamma ran the same
+    replicas."""
     least: dict[float, int] = {}
     for r in rows:
         least[r["gamma"]] = min(least.get(r["gamma"], r["replicas"]), r["replicas"])
