@@ -2,7 +2,8 @@
 # onto config.yaml (`snakemake --cores 2 --configfile config.paper.yaml`): nested mappings
 # merge, lists and values replace. The paper's 60 crumpling replicas, its Gamma grids and
 # windows; longer scans of the energies and definitions issues. Predicted cost:
-# `python benchmarks/predict_cost.py config.paper.yaml` (merges the same way).
+# `python benchmarks/predict_cost.py config.paper.yaml` (merges the same way). The crumpling
+# scenes run the sequential design (docs/methods.md).
 stress_free_study:
   sizes: [50, 100, 200, 400, 800]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
@@ -30,10 +31,16 @@ scenes:
                                # Retirement makes the longer window cost only the replicas
                                # still uncollapsed
     observables: {frames: 250.0}   # 60 replicas: fewer frames (snapshots, bond strain)
-  crumpling_dt:               # the dt check on the paper's statistics: crumpling's grid at dt 0.04
+    dt: 0.04                   # validated by the previous reference's 60-replica dt check
+                               # (tau_c at 0.04 over 0.02: 1.007 [0.942, 1.077]); crumpling_dt
+                               # keeps checking it against 0.02
+    sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
+  crumpling_dt:               # the dt check on the paper's statistics: crumpling's grid at dt 0.02
     disturbance: {gamma: [0.1, 0.11, 0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
     replicas: 60
     duration: 4000.0           # crumpling's window: the pairs compare like with like
+    dt: 0.02
+    sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
   crumpling_amorphous:        # amorphous networks at the (7,q) sizes, two seeds each (the
                               # Gamma_c ratio compares networks "of identical number of
                               # particles"), and the V = 200 pair of the prestress comparison
@@ -48,6 +55,7 @@ scenes:
     duration: 2000.0
     dt: 0.04                   # from the energy budget; crumpling_dt checks it
     observables: {frames: 250.0}
+    sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
   crumpling_amorphous_large:  # the same for V >= 792: the lowest collapsing Gamma of 60
                               # replicas was 0.1 (V = 792 and 1002), so the grid starts at 0.08
     networks: [amorphous_n792_s1, amorphous_n792_s2, amorphous_n1092_s1, amorphous_n1092_s2]
@@ -60,12 +68,14 @@ scenes:
     energy_tolerance: 1.0e-3
     halt_below: 0.25
     observables: {rg: 1.0, frames: 250.0}
+    sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
   crumpling_family:
     disturbance: {gamma: [0.12, 0.13, 0.14, 0.15, 0.16, 0.18, 0.2]}
     replicas: 60
     duration: 2000.0
     dt: 0.04                   # from the energy budget; crumpling_dt checks it
     observables: {frames: 250.0}
+    sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
   speeds:
     disturbance: {gamma: [0.001, 0.005, 0.01, 0.05, 0.1, 0.15, 0.2]}
     replicas: 16

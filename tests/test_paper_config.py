@@ -36,7 +36,7 @@ def test_merged_paper_config_is_valid_and_merges_like_snakemake(root):
     assert cfg["scenes"]["energy_ratio_nomom"] == base["scenes"]["energy_ratio_nomom"]
     # a key the paper config sets replaces, its siblings stay
     assert cfg["scenes"]["crumpling"]["replicas"] == 60
-    assert cfg["scenes"]["crumpling"]["dt"] == base["scenes"]["crumpling"]["dt"]
+    assert cfg["scenes"]["crumpling"]["halt_below"] == base["scenes"]["crumpling"]["halt_below"]
     # lists are replaced, not joined
     assert cfg["scenes"]["crumpling"]["disturbance"]["gamma"][0] == 0.1
     assert len(cfg["stress_free_study"]["seeds"]) == 20
@@ -332,19 +332,14 @@ def test_breakdown_attributes_nve_jobs_to_the_products_that_read_them(root):
     assert b["energy_ratio"]["cpu_share"] == pytest.approx(0.5)
 
 
-def test_the_sequential_overlay_is_valid_and_changes_only_the_crumpling_scenes(root):
-    """config.sequential.yaml (the next reference's design) merged on the paper config is
-    valid, and sets the design on every crumpling scene and nothing else."""
+
+def test_the_crumpling_scenes_run_the_sequential_design(root):
+    """Every crumpling scene of the paper config, the dt check's included, runs its 60
+    replicas in the sequential design (docs/methods.md), and nothing else does."""
     from springflow.products.crumpling import options
 
-    paper = merged_config(root / "config.yaml", root / "config.paper.yaml")
-    cfg = merged_config(root / "config.yaml", root / "config.paper.yaml",
-                        root / "config.sequential.yaml")
-    changed = {s for s in cfg["scenes"] if cfg["scenes"][s] != paper["scenes"][s]}
-    assert {k for k in cfg if cfg[k] != paper[k]} == {"scenes"}
-    validate(cfg, str(root / "workflow" / "schemas" / "config.schema.yaml"))
-    check_config(cfg)
-    crumpling = [*cfg["crumpling"]["scenes"], options(cfg)["dt_check"]["scene"]]
-    assert changed == set(crumpling)
+    cfg = merged_config(root / "config.yaml", root / "config.paper.yaml")
+    crumpling = {*cfg["crumpling"]["scenes"], options(cfg)["dt_check"]["scene"]}
+    assert {s for s, sc in cfg["scenes"].items() if sc.get("sequential")} == crumpling
     assert all(cfg["scenes"][s]["sequential"] == {"batch": 15, "precision": 0.05}
-               for s in crumpling)
+               and cfg["scenes"][s]["replicas"] == 60 for s in crumpling)
