@@ -194,3 +194,30 @@ def test_overlapping_tick_labels_are_found():
     ax.set_xticks(np.arange(10))
     ax.set_xticklabels([f"label number {k}" for k in range(10)])
     assert any("tick" in f and "overlaps" in f for f in overlapping_texts(fig))
+
+
+@pytest.mark.parametrize("n", [3, 7, 11, 15])
+def test_crumpling_traces_draw_at_most_seven_gammas_told_apart_by_colour(n):
+    """Panel (a) of the crumpling figure draws every disturbance when there are at most
+    seven and otherwise seven spread over the range, ends included; the colours it gives
+    them pass the review's colour distance, which all eleven of the paper config's in one
+    scale do not (the fault the reference's figure had)."""
+    from springflow.plotting.crumpling import MAX_TRACE_GAMMAS, shown_gammas, trace_colours
+
+    ran = [round(0.1 + 0.01 * k, 2) for k in range(n)]
+    shown = shown_gammas(ran)
+    assert shown == ran if n <= MAX_TRACE_GAMMAS else (
+        len(shown) == MAX_TRACE_GAMMAS and shown[0] == ran[0] and shown[-1] == ran[-1])
+    assert shown == sorted(set(shown)) and set(shown) <= set(ran)
+
+    def faults(gammas):
+        fig, ax = plt.subplots()
+        for g, col in trace_colours(gammas).items():
+            ax.plot([0, 1], [g, g], color=col, label=f"Γ = {g:g}")
+        out = close_colours(fig)
+        plt.close(fig)
+        return out
+
+    assert faults(shown) == []
+    if n > MAX_TRACE_GAMMAS:
+        assert faults(ran) != []

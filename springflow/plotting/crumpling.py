@@ -8,6 +8,10 @@ import numpy as np
 from .. import networks
 from . import DODGE_NOTE, STYLE, caption, dodge, network_title, strain_tag
 
+MAX_TRACE_GAMMAS = 7
+"""Most disturbances panel (a) draws in one colour scale: seven steps of plasma are told
+apart (the figure review's colour distance), eleven are not."""
+
 
 def _adjacent_segments(g: np.ndarray, grid: list[float]) -> list[slice]:
     """Runs of consecutive points of ``g`` (sorted) that are neighbours on ``grid`` (the
@@ -18,17 +22,37 @@ def _adjacent_segments(g: np.ndarray, grid: list[float]) -> list[slice]:
     return [slice(a, b) for a, b in zip(cuts[:-1], cuts[1:], strict=True)]
 
 
+def shown_gammas(gammas: list[float], at_most: int = MAX_TRACE_GAMMAS) -> list[float]:
+    """The disturbances panel (a) draws: all when at most ``at_most``, else ``at_most`` of
+    them evenly spaced by rank, the smallest and largest included (colours of one scale for
+    more are closer than the figure review's perceptual distance)."""
+    if len(gammas) <= at_most:
+        return list(gammas)
+    idx = np.unique(np.round(np.linspace(0, len(gammas) - 1, at_most)).astype(int))
+    return [gammas[i] for i in idx]
+
+
+def trace_colours(gammas: list[float]) -> dict[float, tuple]:
+    """Panel (a)'s colour of each disturbance: evenly spaced by rank on plasma's first
+    90% (its last tenth is too pale on white)."""
+    cmap = plt.get_cmap("plasma")
+    return {g: cmap(k / max(1, len(gammas) - 1) * 0.9) for k, g in enumerate(gammas)}
+
+
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None,
                    dt_eq=None, gamma_c=None, family_ratio=None):
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
     gs = fig.add_gridspec(2, 12)
     ax = fig.add_subplot(gs[0, :6])
-    cmap = plt.get_cmap("plasma")
-    gammas = sorted({r["disturbance"]["gamma"] for r, *_ in series})
+    ran = sorted({r["disturbance"]["gamma"] for r, *_ in series})
+    gammas = shown_gammas(ran)
+    colour = trace_colours(gammas)
     for run, t, y in sorted(series, key=lambda s: s[0]["disturbance"]["gamma"]):
         g = run["disturbance"]["gamma"]
-        col = cmap(gammas.index(g) / max(1, len(gammas) - 1) * 0.9)
+        if g not in colour:
+            continue
+        col = colour[g]
         ax.plot(t, y[:, 0], color=col, lw=0.9, label=rf"$\Gamma$ = {g:g}")
         for k in range(1, y.shape[1]):
             ax.plot(t, y[:, k], color=col, lw=0.3, alpha=0.5)
@@ -40,10 +64,14 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
     ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$R_g^2/R^2$",
            title=f"{name}: replica 0 bold, others thin (dotted: snapshot times)")
     ax.legend(fontsize=6, ncol=2)
-    caption(ax, f"R_g²/R² of {name} against time t (τ0) for every disturbance Γ (colour): "
+    which = "every disturbance Γ" if gammas == ran else "the disturbances Γ shown"
+    caption(ax, f"R_g²/R² of {name} against time t (τ0) for {which} (colour): "
                 "replica 0 bold, the others thin; R is the radius of gyration of the relaxed, "
                 f"undisturbed network. Dashed: the collapse threshold {threshold:g}; dotted "
-                "verticals: the times of the snapshots beside.")
+                "verticals: the times of the snapshots beside."
+                + ("" if gammas == ran else
+                   f" Shown: {len(gammas)} of the {len(ran)} Γ run, evenly spaced (more "
+                   "colours of one scale would not be told apart); (d) and (e) have all."))
     from matplotlib import colors
 
     from .shapes import draw_surface

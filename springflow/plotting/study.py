@@ -8,6 +8,10 @@ import numpy as np
 from ..defaults import FOLDED_RG_OVER_R, STRESS_FREE_STRAIN
 from . import STYLE, caption
 
+LABEL_ROW0, LABEL_ROW = 1.04, 0.055
+"""Where (d)'s count labels sit (fraction units): one row per method from LABEL_ROW0 up,
+so that methods at one V never overlap, whatever their intervals."""
+
 
 def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict],
                            methods: list[dict] = ()):
@@ -73,21 +77,22 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
         cpu = sum(m["cpu_seconds"] for m in sel)
         ax.errorbar(x, f, yerr=err, fmt="os^Dv"[k % 5], ms=4, capsize=2, ls="none",
                     color=f"C{k}", label=f"{name} ({cpu:.0f} CPU-s)")
-        for xi, m in zip(x, sel, strict=True):
-            ax.annotate(f"{m['stress_free']}/{m['tried']}", (xi, m["high"]),
-                        textcoords="offset points", xytext=(0, 3 + 7 * (k % 2)), ha="center",
-                        va="bottom", fontsize=5, color=f"C{k}")
+        for xi, m in zip(x, sel, strict=True):  # one row of labels per method
+            ax.text(xi, LABEL_ROW0 + LABEL_ROW * k, f"{m['stress_free']}/{m['tried']}",
+                    ha="center", va="bottom", fontsize=5, color=f"C{k}")
             if m.get("folded"):  # open marker: the stress-free ones that are not folded
                 ax.plot([xi], [m["stress_free_spherical"] / m["tried"]], "os^Dv"[k % 5],
                         mfc="none", color=f"C{k}", ms=6)
     ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels([str(v) for v in sizes])
-    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, 1.35),
+    top = max(1.35, LABEL_ROW0 + LABEL_ROW * len(names) + 0.02)
+    ax.set(xlabel="number of particles V", ylabel="fraction stress-free", ylim=(-0.05, top),
            title="by method (95% Wilson)")
     ax.plot([], [], "o", mfc="none", color="0.4", label="open: unfolded stress-free only")
     ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     caption(ax, "Each stress-free method's success rate against V (95% Wilson intervals; "
-                "labels: stress-free/tried; CPU seconds in the legend). Open markers: the "
+                "labels: stress-free/tried, one row per method above the bars; CPU seconds in the "
+                "legend). Open markers: the "
                 f"rate counting only unfolded stress-free states (R_g/R ≥ {FOLDED_RG_OVER_R:g}, "
                 "R_g of the relaxed state over that of the built network on its sphere; a "
                 "folded state "
