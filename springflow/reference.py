@@ -27,12 +27,7 @@ from .cli import UserError, tool  # noqa: I001 - the one error convention
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_DIR = "reference/paper-fidelity"
-RESHIP_PENDING: str | None = (
-    "the paper run predates this round's products: energy_ratio's virial identity "
-    "(virial_identity), shapes' ultrasoft-mode counts, crumpling's mean duration per "
-    "collapse row (tau_c_mean), and every case's own start "
-    "(scenes.case_seed) need the re-run of the paper config (issue #41's last step); its "
-    "report is rebuilt from its products at this round's rules meanwhile")
+RESHIP_PENDING: str | None = None
 """Why the shipped reference may differ from what the code and config give now: while set,
 the reference tests report what differs as an expected failure; the re-ship sets it to
 None, which makes them strict again."""

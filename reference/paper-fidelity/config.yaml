@@ -122,7 +122,7 @@ scenes:
       - 0.18
       - 0.2
       kind: uniform
-    dt: 0.02
+    dt: 0.04
     duration: 4000.0
     energy_tolerance: 0.001
     halt_below: 0.25
@@ -136,6 +136,9 @@ scenes:
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 5
+    sequential:
+      batch: 15
+      precision: 0.05
     velocity_log_per_decade: 0
   crumpling_amorphous:
     disturbance:
@@ -172,6 +175,9 @@ scenes:
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 5
+    sequential:
+      batch: 15
+      precision: 0.05
     velocity_log_per_decade: 0
   crumpling_amorphous_large:
     disturbance:
@@ -205,6 +211,9 @@ scenes:
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 5
+    sequential:
+      batch: 15
+      precision: 0.05
     velocity_log_per_decade: 0
   crumpling_dt:
     disturbance:
@@ -220,7 +229,7 @@ scenes:
       - 0.18
       - 0.2
       kind: uniform
-    dt: 0.04
+    dt: 0.02
     duration: 4000.0
     energy_tolerance: 0.001
     halt_below: 0.25
@@ -233,6 +242,9 @@ scenes:
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 5
+    sequential:
+      batch: 15
+      precision: 0.05
     velocity_log_per_decade: 0
   crumpling_family:
     disturbance:
@@ -265,6 +277,9 @@ scenes:
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 5
+    sequential:
+      batch: 15
+      precision: 0.05
     velocity_log_per_decade: 0
   energy_paper_dt:
     disturbance:
