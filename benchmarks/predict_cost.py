@@ -14,8 +14,9 @@ cost; others, the median per-particle cost of their kind and multi-start regime)
 ``--workflow=RUN`` prices the whole workflow (:func:`predict_workflow`) from a finished run
 in the directory RUN (its results/, Snakemake log and ``time.txt``), which also serves as
 the calibration. ``--collapse=CRUMPLING_JSON`` takes the collapse times that price
-halting and retiring crumpling jobs from that file (for example the shipped reference's 60-replica
-``reference/paper-fidelity/products/crumpling.json``) instead of the calibration run's.
+halting and retiring crumpling jobs from that file (a crumpling.json, or the fixed 60-replica
+record ``benchmarks/data/fixed60-crumpling-collapse.json.gz``, which prices any design)
+instead of the calibration run's.
 ``--json=PATH`` writes the prediction (seconds on 2 cores,
 ``total_seconds_2cores``: the whole workflow with ``--workflow``) for
 :mod:`springflow.reference`'s provenance.
@@ -35,6 +36,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # workflow_share
+
+from collapse_data import load_collapse  # noqa: E402
 
 from springflow import networks  # noqa: E402
 from springflow.cli import UserError, tool  # noqa: E402
@@ -434,7 +437,7 @@ def main(argv=None) -> int:
     elif cal and (Path(cal[0]) / "figures" / "crumpling.json").is_file():
         col_src = Path(cal[0]) / "figures" / "crumpling.json"
     if col_src is not None:
-        collapse = json.loads(col_src.read_text())["collapse"]
+        collapse = load_collapse(col_src)
     rows = atom_steps(cfg, collapse)
     total = sum(r["atom_steps"] for r in rows)
     upper = sum(r["upper_bound_atom_steps"] for r in rows)

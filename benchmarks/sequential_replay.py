@@ -1,16 +1,17 @@
 """The sequential crumpling design replayed on a fixed design's collapse times.
 
-    python benchmarks/sequential_replay.py CRUMPLING_JSON [--batch 15] [--precision 0.05]
+    python benchmarks/sequential_replay.py [CRUMPLING_JSON] [--batch 15] [--precision 0.05]
         [--retire-every 10] [--json PATH]
 
 A sequential case runs the first replicas of the fixed design (the same seeds), so its
 readings are those of a prefix of the fixed design's replicas: this cuts every collapse row
-of a ``crumpling.json`` made with the fixed design (the shipped 60-replica reference's, for
-example) to the replicas :func:`springflow.analysis.sequential.replicas_needed` says the
-design would have run, and recomputes what the crumpling claims read from both: the
-regular/amorphous Gamma_c ratio where tau_c diverges (with its bootstrap interval and each
-family's), the logistic Gamma_c per family, and tau_c of (7,0) at Gamma 0.13 and 0.16 (mean
-duration and its standard error). The atom-time of each design is V x sum over replicas of
+of a ``crumpling.json`` made with the fixed design (by default the fixed 60-replica record
+``benchmarks/data/fixed60-crumpling-collapse.json.gz``, collapse_data.FIXED60) to the
+replicas :func:`springflow.analysis.sequential.replicas_needed` says the design would have
+run, and recomputes what the crumpling claims read from both: the regular/amorphous Gamma_c
+ratio where tau_c diverges (with its bootstrap interval and each family's), the logistic
+Gamma_c per family, and tau_c of (7,0) at Gamma 0.13 and 0.16 (mean duration and its
+standard error). The atom-time of each design is V x sum over replicas of
 min(tau_c + retire_every / 2, window) (retired replicas stop at the first check after their
 collapse), the censored ones the whole window.
 """
@@ -26,6 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import numpy as np  # noqa: E402
+from collapse_data import FIXED60, load_collapse  # noqa: E402
 
 from springflow.analysis import crumpling as cr  # noqa: E402
 from springflow.analysis.gamma_c import equal_prefix, family_ratio, first_replicas, gamma_c_readings  # noqa: E402
@@ -86,13 +88,13 @@ def _iv(x: dict) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("crumpling", type=Path)
+    ap.add_argument("crumpling", type=Path, nargs="?", default=FIXED60)
     ap.add_argument("--batch", type=int, default=15)
     ap.add_argument("--precision", type=float, default=0.05)
     ap.add_argument("--retire-every", type=float, default=10.0)
     ap.add_argument("--json", type=Path)
     a = ap.parse_args(argv)
-    collapse = json.loads(a.crumpling.read_text())["collapse"]
+    collapse = load_collapse(a.crumpling)
     out = replay(collapse, a.batch, a.precision, a.retire_every)
     f, s = out["fixed"], out["sequential"]
     print(f"batch {a.batch}, precision {a.precision:g}: atom-time "

@@ -1,6 +1,6 @@
 """The sequential crumpling design: its decision rule, its batches as prefixes of the fixed
-design (real LAMMPS runs), the merged files, and its readings against the fixed design's
-on the shipped 60-replica reference."""
+design (real LAMMPS runs), the merged files, its readings against the fixed design's
+on the fixed 60-replica record, and the shipped reference's replica counts as the design's."""
 
 from __future__ import annotations
 
@@ -24,6 +24,8 @@ from springflow.simulate import NVERun, run_nve
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "reference" / "paper-fidelity" / "products" / "crumpling.json"
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from collapse_data import FIXED60, load_collapse  # noqa: E402
 
 
 def test_decide_on_the_side_of_one_half_and_the_precision_of_the_mean():
@@ -157,19 +159,43 @@ def _verdicts(readings: dict) -> dict:
     return out
 
 
-@pytest.mark.skipif(not REFERENCE.is_file(), reason="no shipped reference")
 def test_the_design_keeps_the_verdicts_and_intervals_of_the_fixed_60_replicas():
-    """Replayed on the shipped reference's 60-replica collapse times (a sequential case's
-    replicas are the fixed design's first ones: the test above), the paper config's design
-    (batches of 15, precision 5%) gives every crumpling claim's verdict unchanged with an
-    interval at most 1.2 times the fixed design's, for at most 60% of its atom-time."""
-    sys.path.insert(0, str(ROOT / "benchmarks"))
+    """Replayed on the fixed 60-replica record's collapse times (the last reference made
+    with the fixed design; a sequential case's replicas are the fixed design's first ones:
+    the test above), the paper config's design (batches of 15, precision 5%) gives every
+    crumpling claim's verdict unchanged with an interval at most 1.2 times the fixed
+    design's, for at most 60% of its atom-time."""
     from sequential_replay import replay
 
-    collapse = json.loads(REFERENCE.read_text())["collapse"]
+    collapse = load_collapse(FIXED60)
+    assert {len(c["tau_c_by_reading"]["0.25"]["times"]) for c in collapse} == {60}
     out = replay(collapse, 15, 0.05, 10.0)
     fixed, seq = _verdicts(out["fixed"]), _verdicts(out["sequential"])
     for key, (v, width) in fixed.items():
         assert seq[key][0] == v, (key, v, seq[key])
         assert seq[key][1] <= 1.2 * width, (key, width, seq[key][1])
     assert out["atom_time_ratio"] < 0.6
+
+
+@pytest.mark.skipif(not REFERENCE.is_file(), reason="no shipped reference")
+def test_the_shipped_reference_ran_the_replicas_the_design_decides(root):
+    """Every (network, Gamma) of the shipped reference's crumpling scenes stopped where
+    the design's rule, applied to its own collapse times (read from the product), first
+    says decided, or ran every replica of its scene: no case stopped early or ran on."""
+    from springflow.reference import paper_config
+
+    cfg = paper_config(root)
+    rows = json.loads(REFERENCE.read_text())["collapse"]
+    assert rows
+    for row in rows:
+        sc = cfg["scenes"][row["run"].split("/")[1]]
+        seq, R = sc["sequential"], int(sc["replicas"])
+        rd = row["tau_c_by_reading"][f"{sc['halt_below']:g}"]
+        t, ok = np.asarray(rd["times"], float), ~np.asarray(rd["censored"], bool)
+        n = len(t)
+        assert n == row["replicas"]
+        ends = np.cumsum(batch_sizes(R, int(seq["batch"])))
+        assert n in ends, (row["run"], n)
+        for m in ends[ends <= n]:
+            d = decide(t[:m], ok[:m], float(seq["precision"]))
+            assert d.decided == (m == n) or (m == n == R), (row["run"], m, n, d)
