@@ -72,7 +72,7 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
         f"{run['cpu_seconds']:.0f} CPU-s on {run['machine'].get('cores')} cores "
         f"({run['machine'].get('cpu')}), predicted {run['predicted_seconds']:.0f} s by "
         "`benchmarks/predict_cost.py` before it finished (provenance.json; "
-        "benchmarks/RESULTS.md sections i and j).", ""]
+        "benchmarks/RESULTS.md section p).", ""]
     return ["## This run against the " + ref_label, "",
             f"The reference: `config.paper.yaml` (runs at commit "
             f"{(run or prov).get('commit')}, report at {prov.get('commit')}, config "
