@@ -15,6 +15,7 @@ from springflow.plotting.review import (  # noqa: E402
     REFERENCE,
     close_colours,
     empty_panels,
+    gamma_with_unit,
     internal_names,
     legends_over_data,
     markers_outside,
@@ -187,6 +188,25 @@ def test_series_told_apart_by_close_colours_alone_are_found():
     ax.plot([0, 1], [0, 1], "o-", color="C0", label="a")
     ax.plot([0, 1], [1, 0], "o-", color="C1", label="b")
     assert close_colours(fig) == []
+
+
+@pytest.mark.parametrize("label", [r"disturbance $\Gamma$ ($v_0$)", "Γ (l0/τ0)",
+                                   r"$\Gamma$ (v0 = l0/tau0)", "late ratio against Gamma (v0)"])
+def test_a_gamma_given_a_unit_is_found_in_a_label_or_a_caption(label):
+    """The paper's Gamma is dimensionless (v = Gamma v0 xi): an axis label or a panel
+    caption that gives it a unit is a fault; the same words without the unit are not, nor
+    are other quantities in v0."""
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    ax.set(xlabel=label, ylabel="v_p (v0)")
+    assert len(gamma_with_unit(fig)) == 1 and "dimensionless" in gamma_with_unit(fig)[0]
+    assert any("dimensionless Gamma" in f for f in review(fig))
+    ax.set_xlabel("disturbance Γ (dimensionless)")
+    assert gamma_with_unit(fig) == []
+    caption(ax, f"The late ratio against {label}.")
+    ax.set_title("(a)", loc="left")
+    assert [f for f in gamma_with_unit(fig) if f.startswith("caption (a)")]
+    plt.close(fig)
 
 
 def test_overlapping_tick_labels_are_found():

@@ -346,10 +346,29 @@ def internal_names(fig, names, texts=None) -> list[str]:
             for where, text, _ in (texts or drawn_texts(fig)) if (m := pattern.search(text))]
 
 
+GAMMA_WITH_UNIT = re.compile(
+    r"(Γ|\\Gamma|Gamma)\$?[^,;.()]{0,24}\(\s*\$?(v_?\{?0\}?|l_?\{?0\}?\s*/\s*(τ|\\tau|tau)_?\{?0\}?)"
+    r"(\s*=[^)]*)?\$?\s*\)")
+"""Gamma followed within a few characters by a unit in parentheses ("Γ (v0)", "$\\Gamma$
+(l0/tau0)", "Gamma (v0 = l0/tau0)"): the paper's Gamma is dimensionless (v = Gamma v0 xi),
+so a label or caption that gives it a unit is wrong."""
+
+
+def gamma_with_unit(fig, texts=None) -> list[str]:
+    """Drawn texts and panel captions that give the dimensionless Gamma a unit."""
+    from . import panel_captions
+
+    items = [(where, text) for where, text, _ in (texts or drawn_texts(fig))]
+    items += [(f"caption {letter}", text) for letter, text in panel_captions(fig)]
+    return [f"{where} {text!r} gives the dimensionless Gamma a unit"
+            for where, text in items if GAMMA_WITH_UNIT.search(text)]
+
+
 def review(fig, network_names=()) -> list[str]:
     """Every fault of the kinds above that ``fig`` has (an empty list: none)."""
     texts = drawn_texts(fig)  # one draw for every check
     return (overlapping_texts(fig, texts=texts) + legends_over_data(fig, drawn=True)
             + empty_panels(fig) + panels_without_data(fig) + markers_outside(fig, drawn=True)
             + overlapping_intervals(fig) + close_colours(fig)
-            + internal_names(fig, network_names, texts=texts))
+            + internal_names(fig, network_names, texts=texts)
+            + gamma_with_unit(fig, texts=texts))
