@@ -522,8 +522,10 @@ def test_results_page_sets_the_reference_beside_the_run(small_run, tmp_path, roo
             continue
         assert f"| {c['verdict']} |" in row and f"| {theirs['verdict']} |" in row
         assert (c["id"] in line) == (c["verdict"] == "disagrees" and c["id"] in survive)
-    mx = ref["replicas"]["crumpling"]["max"]
-    assert any(ln.startswith("| tau_c_016 |") and f"| {mx} |" in ln for ln in section)
+    n = ref["replicas"]["crumpling"]  # a sequential reference: its fewest and most
+    cell = f"{n['min']}" if n["min"] == n["max"] else f"{n['min']}-{n['max']}"
+    assert any(ln.startswith("| tau_c_016 |") and ln.rstrip().endswith(f"| {cell} |")
+               for ln in section), cell
 
 
 def test_shipped_reference_has_the_key_sets_of_the_current_code(small_run, root):
