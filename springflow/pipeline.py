@@ -126,9 +126,21 @@ def _nve(config, **w):
     from .defaults import section
     from .scenes import job_params
 
-    return {"scene": job_params(config["scenes"][w["scene"]], w["case"]),
-            "spec": _spec(config, **w),
-            "error_coefficient": section("integrator", config)["error_coefficient"]}
+    out = {"scene": job_params(config["scenes"][w["scene"]], w["case"]),
+           "spec": _spec(config, **w),
+           "error_coefficient": section("integrator", config)["error_coefficient"]}
+    if not writes_virial(config, w["scene"]):  # named only when off: the identities of
+        out["virial"] = False                  # the runs that write them stay as they were
+    return out
+
+
+def writes_virial(config: dict, scene: str) -> bool:
+    """Whether the runs of ``scene`` write the virial observables (with the energies):
+    only where an enabled product reads them (:func:`springflow.products.virial_scenes`)."""
+    from .products import virial_scenes
+
+    return "energies" in config["scenes"][scene]["observables"] and \
+        scene in virial_scenes(config)
 
 
 
@@ -251,7 +263,8 @@ def outputs_of(stage: str, config: dict | None = None, scene: str | None = None)
 
         folder = layout.NVE_WORKDIR
         out.update({n.replace(".", "_"): f"{folder}/{n}" for n in
-                    run_files(config["scenes"][scene]["observables"])})
+                    run_files(config["scenes"][scene]["observables"],
+                              virial=writes_virial(config, scene))})
     return out
 
 

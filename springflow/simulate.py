@@ -175,8 +175,8 @@ class NVERun:
     speed_width: float | None = None
     minimum_energy: float = 0.0
     virial: bool = True
-    """With ``energies``, also the virial observables (``virial.txt``; off only to
-    measure their cost: benchmarks/virial_cost.py)."""
+    """With ``energies``, also the virial observables (``virial.txt``; a scene writes them
+    only where a product reads them, :func:`springflow.pipeline.writes_virial`)."""
     releasable_energy: float | None = None
     residual_fraction: float = DEFAULTS["scene"]["residual_fraction"]
     residual_force: float | None = None

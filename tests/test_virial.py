@@ -141,3 +141,31 @@ def test_centre_of_mass_frame_removes_the_drift():
     com = np.array([[[2.0, 0.0, 0.0]]])
     kp, g = centre_of_mass_frame(ek, np.array([[4.0]]), com, vcm, 2.0)
     assert kp[0, 0] == pytest.approx(0.0) and g[0, 0] == pytest.approx(0.0)
+
+
+def test_a_scene_writes_the_virial_observables_only_where_a_product_reads_them(root):
+    """The energy_ratio series and window scenes write virial.txt (declared as the job's
+    output, the job told so); a spectra scene, or any scene once energy_ratio is off, not."""
+    import copy
+
+    from snakemake.utils import validate
+
+    from springflow import pipeline
+    from springflow.config import merged_config
+
+    cfg = merged_config(root / "config.yaml")
+    validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
+    from springflow.scenes import scene_cases
+
+    for scene, writes in (("energy_ratio", True), ("energy_ratio_long", True),
+                          ("spectra", False), ("spectra_table", False), ("strain_law", False)):
+        assert pipeline.writes_virial(cfg, scene) is writes, scene
+        assert ("virial_txt" in pipeline.outputs_of("nve", cfg, scene)) is writes, scene
+        w = {"network": "regular_p7_q0", "case": next(iter(scene_cases(cfg["scenes"][scene])))}
+        params = pipeline.stage_params("nve", cfg, scene=scene, **w)
+        # named only when off: the runs that write them keep their identities
+        assert ("virial" in params) is not writes and params.get("virial", True) is writes
+    off = copy.deepcopy(cfg)
+    off.pop("energy_ratio")
+    assert not pipeline.writes_virial(off, "energy_ratio")
+    assert "virial_txt" not in pipeline.outputs_of("nve", off, "energy_ratio")

@@ -136,6 +136,15 @@ def test_energy_ratio_contract(small_run):
                                                + v["residual"], abs=1e-12)
     assert run["residual_check"] == "ok" and len(run["min_ep_above_minimum"]) == 2
     assert run["releasable_energy"] is not None and not run["left_basin"]
+    # the virial observables where the identity reads them, and nowhere else (a spectra
+    # run writes its energies alone)
+    assert "virial" in run["files"] and (small_run / run["files"]["virial"]).is_file()
+    spec = sorted((small_run / "results" / "spec").glob("*/*/run.json"))
+    assert spec
+    for path in spec:
+        files = json.loads(path.read_text())["files"]
+        assert "energies" in files and "virial" not in files, (path, files)
+        assert not (path.parent / "lammps" / "virial.txt").exists()
 
 
 def test_dynamics_products_contract(small_run):

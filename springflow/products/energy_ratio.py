@@ -69,6 +69,13 @@ def series_scenes(config: dict) -> list[str]:
     return list(dict.fromkeys([er["series_scene"], *(er.get("series_scenes") or [])]))
 
 
+def virial_scenes(config: dict) -> list[str]:
+    """The scenes whose virial observables the identity reads: the series and the window
+    scene (:func:`ratio_case`); the strain scenes need the energies alone."""
+    er = section("energy_ratio", config)
+    return [*series_scenes(config), *([er["window_scene"]] if er.get("window_scene") else [])]
+
+
 def options(config: dict) -> dict:
     er = section("energy_ratio", config)
     return {"late_time": float(er["late_time"]), "blocks": int(er["blocks"]),
@@ -379,5 +386,6 @@ def page(data: dict) -> list[str]:
 
 PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
                   options=options, measure=measure, plot=plot, readings=readings,
-                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER,
+                  virial_scenes=virial_scenes)
 """The product (:class:`springflow.products.base.Product`)."""

@@ -26,9 +26,10 @@ def scene_timestep(scene: dict, plan_json: str | None, error_coefficient: float,
 
 
 def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable,
-             lammps: dict):
+             lammps: dict, virial: bool = True):
     """The :class:`springflow.simulate.NVERun` of one scene job on the measured ``start``
-    (:class:`springflow.dynamics.start.Start`)."""
+    (:class:`springflow.dynamics.start.Start`); ``virial``: with the energies, also the
+    virial observables (:func:`springflow.pipeline.writes_virial`)."""
     from ..scenes import cadence_steps
     from ..simulate import NVERun
 
@@ -44,7 +45,7 @@ def nve_spec(scene: dict, dt: float, workdir: str, label: str, start, releasable
         retire_rg=float(np.sqrt(halt) * start.R) if halt and retire else 0.0,
         segment_steps=cadence_steps(retire, dt) if halt and retire else None,
         progress_every=cadence_steps(thermo, dt) if thermo else None,
-        energy_tolerance=float(scene["energy_tolerance"]), label=label,
+        energy_tolerance=float(scene["energy_tolerance"]), label=label, virial=virial,
         executable=lammps.get("executable"), nprocs=int(lammps.get("nprocs", 1)),
         minimum_energy=start.energy,
         # refuses an unfinished relaxation (StartRefused) before writing anything
@@ -83,7 +84,8 @@ def run_scene_files(job) -> dict:
                         case_seed(int(scene["seed"]), network, case), scene["remove_momentum"],
                         dt, scene["energy_tolerance"], c, label)
     start, ens, proto = begun.start, begun.ensemble, begun.protocol
-    run = nve_spec(scene, dt, workdir, label, start, releasable, lammps)
+    run = nve_spec(scene, dt, workdir, label, start, releasable, lammps,
+                   virial=bool(job.params.get("virial", True)))
     remove_tree(workdir)
     design = None
     if scene.get("sequential"):  # batches of the fixed design's replicas until decided
