@@ -135,6 +135,7 @@ def check_limits(config: dict) -> None:
     """Refuse a network or a job whose estimated size, memory, LAMMPS time or output exceeds
     ``limits:`` (:mod:`springflow.costs`), with the estimate and the key that raises it."""
     from . import costs
+    from .pipeline import writes_virial
     from .products import PRODUCTS
     from .products.base import networks_of
 
@@ -158,7 +159,8 @@ def check_limits(config: dict) -> None:
             mem = costs.nve_memory_mb(V, R)
             hours = V * R * steps / costs.CONSERVATIVE_RATE / 3600
             out = costs.nve_output_bytes(V, R, sc["duration"], dt, sc.get("observables"),
-                                         sc.get("velocity_log_per_decade", 0))
+                                         sc.get("velocity_log_per_decade", 0),
+                                         virial=writes_virial(config, sname))
             where = f"scenes.{sname} on {name}"
             for est, key, unit, text in (
                     (mem, "max_job_memory_mb", "MB", "memory"),

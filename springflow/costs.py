@@ -18,6 +18,10 @@ BYTES_PER_ATOM_FRAME = 60
 BYTES_PER_REPLICA_ROW = 50
 """Bytes of one replica's row in a ``fix ave/time`` vector output."""
 
+BYTES_PER_VIRIAL_ROW = 192
+"""Bytes of one replica's row of ``virial.txt`` (its index and eight numbers at %.16e,
+``lammps_inputs/obs.virial``)."""
+
 BUILD_BYTES_PER_PARTICLE = 2000
 """Peak memory of building a network, per particle (measured: 5.4 GB for V = 4e6 is 1350)."""
 
@@ -47,8 +51,10 @@ def build_memory_mb(V: int) -> int:
 
 
 def nve_output_bytes(V: int, replicas: int, duration: float, dt: float,
-                     observables: dict, velocity_log_per_decade: int = 0) -> int:
-    """Bytes an NVE job writes: each observable's frames times its row size."""
+                     observables: dict, velocity_log_per_decade: int = 0,
+                     virial: bool = False) -> int:
+    """Bytes an NVE job writes: each observable's frames times its row size (``virial``:
+    the energies come with the virial observables, :func:`springflow.pipeline.writes_virial`)."""
     steps = max(1, int(round(duration / dt)))
     total = 0
     for name, every in (observables or {}).items():
@@ -57,6 +63,8 @@ def nve_output_bytes(V: int, replicas: int, duration: float, dt: float,
             frames = velocity_log_per_decade * (math.log10(steps) + 1) + 1
         if name in ("energies", "rg"):
             total += frames * replicas * BYTES_PER_REPLICA_ROW
+            if name == "energies" and virial:
+                total += frames * replicas * BYTES_PER_VIRIAL_ROW
         elif name == "speeds":  # one row of 67 numbers a frame, whatever V
             total += frames * 67 * 12
         else:

@@ -115,7 +115,11 @@ BAD = [
     ("networks.ico", {"kind": "regular", "p": 2000, "q": 0}, "over limits.max_particles"),
     ("networks.amorphous_small", {"kind": "amorphous", "n": 10_000_000, "seed": 1},
      "over limits.max_particles"),
-    ("scenes.ratio.duration", 2.0e7, "estimated output 20 GB per job is over limits.max_output_gb"),
+    # energies 20 GB and, energy_ratio reading the scene, their virial observables 76.8 GB
+    ("scenes.ratio.duration", 2.0e7, "estimated output 96.8 GB per job is over "
+     "limits.max_output_gb"),
+    ("scenes.spec_table.duration", 2.0e7, "estimated output 25 GB per job is over "
+     "limits.max_output_gb"),
     ("scenes.ratio", {**SMALL["scenes"]["ratio"], "replicas": 10000, "duration": 2.0e5},
      "LAMMPS time .* is over limits.max_job_hours"),
     ("scenes.ratio", {**SMALL["scenes"]["ratio"], "networks": ["regular_p5_q0"],
