@@ -129,8 +129,10 @@ def _nve(config, **w):
     out = {"scene": job_params(config["scenes"][w["scene"]], w["case"]),
            "spec": _spec(config, **w),
            "error_coefficient": section("integrator", config)["error_coefficient"]}
-    if not writes_virial(config, w["scene"]):  # named only when off: the identities of
-        out["virial"] = False                  # the runs that write them stay as they were
+    # named only where it is off with energies: the identities of every other run stay
+    if "energies" in config["scenes"][w["scene"]]["observables"] and \
+            not writes_virial(config, w["scene"]):
+        out["virial"] = False
     return out
 
 

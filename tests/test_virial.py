@@ -165,6 +165,11 @@ def test_a_scene_writes_the_virial_observables_only_where_a_product_reads_them(r
         params = pipeline.stage_params("nve", cfg, scene=scene, **w)
         # named only when off: the runs that write them keep their identities
         assert ("virial" in params) is not writes and params.get("virial", True) is writes
+    for scene in ("crumpling", "speeds", "energy_paper_dt"):  # no energies: nothing named
+        case = next(iter(scene_cases(cfg["scenes"][scene])))
+        params = pipeline.stage_params("nve", cfg, scene=scene, network="regular_p7_q0",
+                                       case=case)
+        assert "virial" not in params and not pipeline.writes_virial(cfg, scene), scene
     off = copy.deepcopy(cfg)
     off.pop("energy_ratio")
     assert not pipeline.writes_virial(off, "energy_ratio")
