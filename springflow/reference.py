@@ -263,6 +263,11 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
                            .get("commit") if (dest / "provenance.json").is_file() else None,
                            "counts": prev.get("counts")}
         out["changes_from_previous"] = verdict_changes(prev, rep)
+    if (dest / "provenance.json").is_file():  # the references before it, newest first
+        before = json.loads((dest / "provenance.json").read_text())
+        out["history"] = [{k: before.get(k) for k in ("commit", "date", "counts",
+                                                      "changes_from_previous")},
+                          *(before.get("history") or [])]
     write_json(tmp / "provenance.json", out)
     from .report.rebuild import write as rebuild_report
     from .report.rebuild import write_sums

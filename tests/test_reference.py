@@ -260,6 +260,14 @@ def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, 
     assert out["wall_seconds"] == 2 * 3723.0 and out["target_met"] is False
     prov = json.loads((dest / "provenance.json").read_text())
     assert prov["prediction"]["calibration"] == "results"   # no machine path shipped
+    assert "history" not in prov
+    # shipped again over it: the reference it replaces is kept in its history
+    again = ship(tmp_path / "run", dest, [last], pred)
+    assert "previous" in again and again["changes_from_previous"] == []
+    assert [h["date"] for h in again["history"]] == [prov["date"]]
+    assert again["history"][0]["changes_from_previous"] == prov.get("changes_from_previous")
+    third = ship(tmp_path / "run", dest, [last], pred)
+    assert len(third["history"]) == 2
 
 
 def test_results_page_repeats_the_last_performance_targets_table(root):
