@@ -71,8 +71,9 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
         f"It ran {run['wall_seconds']:.0f} s wall ({run['wall_seconds'] / 3600:.2f} h), "
         f"{run['cpu_seconds']:.0f} CPU-s on {run['machine'].get('cores')} cores "
         f"({run['machine'].get('cpu')}), predicted {run['predicted_seconds']:.0f} s by "
-        "`benchmarks/predict_cost.py` before it finished (provenance.json; "
-        "benchmarks/RESULTS.md section p).", ""]
+        f"`benchmarks/predict_cost.py` before it finished; "
+        f"{len(run.get('invocations') or [None])} invocation(s), each one's rerun jobs in "
+        "provenance.json's `jobs_run` (benchmarks/RESULTS.md).", ""]
     return ["## This run against the " + ref_label, "",
             f"The reference: `config.paper.yaml` (runs at commit "
             f"{(run or prov).get('commit')}, report at {prov.get('commit')}, config "
@@ -93,17 +94,31 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
 
 def reference_changes(prov: dict | None) -> list[str]:
     """The verdicts of the shipped reference that changed from the one it replaced, and
-    why (its provenance's ``changes_from_previous``)."""
-    rows = (prov or {}).get("changes_from_previous")
-    if not rows:
-        return []
-    prev = (prov.get("previous") or {})
-    return ["### Verdicts changed from the previous reference", "",
-            f"The reference before this one (runs at {prev.get('commit')}): "
-            f"{prev.get('counts')}; now: {prov.get('counts')}.", "",
-            *table(["claim", "previous", "measured then", "now", "measured", "why"],
-                   [[r["id"], r["previous"] or "–", r["previous_measured"], r["now"],
-                     r["measured"], r["why"]] for r in rows])]
+    why (its provenance's ``changes_from_previous``), then those of each earlier
+    reference it keeps in its ``history``."""
+    prov = prov or {}
+    prev = prov.get("previous") or {}
+    rows = prov.get("changes_from_previous")
+    out = []
+    if rows:
+        out += ["### Verdicts changed from the previous reference", "",
+                f"The reference before this one (runs at {prev.get('commit')}): "
+                f"{prev.get('counts')}; now: {prov.get('counts')}.", "", *_changes(rows)]
+    elif prev:
+        out += [f"No verdict changed from the reference before this one (runs at "
+                f"{prev.get('commit')}; counts {prov.get('counts')}).", ""]
+    for h in prov.get("history") or []:
+        if h.get("changes_from_previous"):
+            out += [f"### Verdicts changed at the reference of {h.get('date')} (runs at "
+                    f"{h.get('commit')}) from the one before it", "",
+                    f"Its counts: {h.get('counts')}.", "", *_changes(h["changes_from_previous"])]
+    return out
+
+
+def _changes(rows: list[dict]) -> list[str]:
+    return table(["claim", "previous", "measured then", "now", "measured", "why"],
+                 [[r["id"], r["previous"] or "–", r["previous_measured"], r["now"],
+                   r["measured"], r["why"]] for r in rows])
 
 
 def reference_rebuilds(prov: dict | None) -> list[str]:
@@ -114,10 +129,7 @@ def reference_rebuilds(prov: dict | None) -> list[str]:
         out += [f"### Verdicts changed by rebuilding the reference's report at "
                 f"{(rb.get('commit') or 'unknown')[:12]} (no run: the shipped products)", "",
                 f"Why: {rb['why']}. Counts before: {rb.get('counts_before')}; after: "
-                f"{rb.get('counts')}.", "",
-                *table(["claim", "previous", "measured then", "now", "measured", "why"],
-                       [[r["id"], r["previous"] or "–", r["previous_measured"], r["now"],
-                         r["measured"], r["why"]] for r in rb.get("changes") or []])]
+                f"{rb.get('counts')}.", "", *_changes(rb.get("changes") or [])]
     return out
 
 

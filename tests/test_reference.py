@@ -324,3 +324,23 @@ def test_the_jobs_each_invocation_ran_are_read_from_its_snakemake_log(tmp_path):
     assert [g["jobs"] for g in got] == [5, 1]
     assert got[0]["by_rule"] == {"build_mesh": 3, "nve_crumpling": 2}
     assert got[1]["log"].startswith("2026-12-21T02")
+
+
+def test_results_page_shows_the_verdict_changes_of_every_shipped_reference():
+    """A re-ship that changed no verdict says so, and the changes of the references it
+    replaced (its history) still show, claim by claim."""
+    from springflow.results_page import reference_changes
+
+    row = {"id": "gamma_c_ratio", "previous": "inconclusive", "previous_measured": 1.146,
+           "now": "agrees", "measured": 1.153, "why": "the same reading on new replicas"}
+    prov = {"previous": {"commit": "b43", "counts": {"agrees": 16}}, "counts": {"agrees": 16},
+            "changes_from_previous": [],
+            "history": [{"commit": "b43", "date": "2026-12-21", "counts": {"agrees": 16},
+                         "changes_from_previous": [row]}]}
+    text = "\n".join(reference_changes(prov))
+    assert "No verdict changed from the reference before this one (runs at b43" in text
+    assert "### Verdicts changed at the reference of 2026-12-21 (runs at b43)" in text
+    assert "| gamma_c_ratio | inconclusive | 1.146 | agrees | 1.153 |" in text
+    now = reference_changes({**prov, "changes_from_previous": [row], "history": []})
+    assert now[0] == "### Verdicts changed from the previous reference"
+    assert reference_changes(None) == []
