@@ -79,9 +79,10 @@ def run_scene_files(job) -> dict:
     c = float(job.params["error_coefficient"])
     dt, from_budget = scene_timestep(scene, job.input.get("plan"), c, config)
     label = f"scene {scene_name}, network {network}, {case}"
+    seed = case_seed(int(scene["seed"]), network, case)  # the case's own draw
     # the start as LAMMPS will read it, measured here (never copied from relax.json)
     begun = scene_start(relaxed, disturbance, scene["replicas"],
-                        case_seed(int(scene["seed"]), network, case), scene["remove_momentum"],
+                        seed, scene["remove_momentum"],
                         dt, scene["energy_tolerance"], c, label)
     start, ens, proto = begun.start, begun.ensemble, begun.protocol
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps,
@@ -94,8 +95,7 @@ def run_scene_files(job) -> dict:
         from ..batches import run_batches
 
         ens, res, batches = run_batches(
-            relaxed, disturbance, scene["replicas"], case_seed(int(scene["seed"]), network,
-                                                              case), proto, run,
+            relaxed, disturbance, scene["replicas"], seed, proto, run,
             scene["sequential"], start.R, float(scene["halt_below"]))
         begun = replace(begun, ensemble=ens)
         design = {"kind": "sequential", **scene["sequential"],
