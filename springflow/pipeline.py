@@ -138,8 +138,9 @@ def _nve(config, **w):
 
 def writes_virial(config: dict, scene: str) -> bool:
     """Whether the runs of ``scene`` write the virial observables (with the energies):
-    only where an enabled product reads them (:func:`springflow.products.virial_scenes`)."""
-    from .products import virial_scenes
+    only where an enabled product reads them
+    (:func:`springflow.lammps.observables.virial_scenes`)."""
+    from .lammps.observables import virial_scenes
 
     return "energies" in config["scenes"][scene]["observables"] and \
         scene in virial_scenes(config)

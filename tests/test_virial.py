@@ -174,3 +174,20 @@ def test_a_scene_writes_the_virial_observables_only_where_a_product_reads_them(r
     off.pop("energy_ratio")
     assert not pipeline.writes_virial(off, "energy_ratio")
     assert "virial_txt" not in pipeline.outputs_of("nve", off, "energy_ratio")
+
+
+@pytest.mark.parametrize("overlay", [None, ".test/config.yaml", "config.paper.yaml"])
+def test_the_virial_readers_are_the_scenes_energy_ratio_reads_the_identity_of(root, overlay):
+    """VIRIAL_READERS names exactly energy_ratio's series and window scenes (the runs
+    its ratio_case reads the virial of), on the shipped configs."""
+    from snakemake.utils import validate
+
+    from springflow.config import merged_config
+    from springflow.defaults import section
+    from springflow.lammps.observables import virial_scenes
+    from springflow.products.energy_ratio import series_scenes
+
+    cfg = merged_config(root / "config.yaml", *([root / overlay] if overlay else []))
+    validate(cfg, str(root / "workflow/schemas/config.schema.yaml"))
+    window = section("energy_ratio", cfg)["window_scene"]
+    assert virial_scenes(cfg) == {*series_scenes(cfg), *([window] if window else [])}

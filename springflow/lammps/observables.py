@@ -36,8 +36,30 @@ OBSERVABLES: dict[str, Observable] = {o.name: o for o in (
 )}
 """Every observable a scene can ask for, by name."""
 
+VIRIAL_READERS = {"energy_ratio": ("series_scene", "series_scenes", "window_scene")}
+"""Who reads the virial observables: per product (its config section), the keys naming
+the scenes whose ``virial.txt`` it reads (energy_ratio's identity, its series and window
+cases); no other scene writes them (:func:`virial_scenes`). They cost 1.57 times the loop
+of an energies run (benchmarks/RESULTS.md section l)."""
+
 ALWAYS = ("ensemble.data", "nve.log")
 """What every NVE run writes: the ensemble's data file and the LAMMPS log."""
+
+
+def virial_scenes(config: dict) -> set[str]:
+    """The scenes whose runs write the virial observables: those a product that the config
+    enables (its section set) reads them from (:data:`VIRIAL_READERS`)."""
+    from ..defaults import section
+
+    out: set[str] = set()
+    for product, keys in VIRIAL_READERS.items():
+        if not config.get(product):
+            continue
+        sec = section(product, config)
+        for key in keys:
+            value = sec.get(key)
+            out.update([value] if isinstance(value, str) else (value or []))
+    return out
 
 
 def run_files(observables, virial: bool = True) -> list[str]:

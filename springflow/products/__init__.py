@@ -38,19 +38,9 @@ def relax_path(config: dict, label: str) -> dict:
     raise ValueError(f"no relaxation path is labelled {label!r}")
 
 
-def virial_scenes(config: dict) -> set[str]:
-    """The scenes whose runs write the virial observables: those an enabled product reads
-    them from (its ``virial_scenes``). The observables cost 1.57 times the loop of an
-    energies run (benchmarks/RESULTS.md section l), and a scene computes only what its
-    products use."""
-    return {s for p in PRODUCTS.values() if p.virial_scenes is not None and enabled(p, config)
-            for s in p.virial_scenes(config)}
-
-
 def enabled_products(config: dict) -> list[str]:
     """Names of the products the config asks for."""
     return [n for n, m in PRODUCTS.items() if enabled(m, config)]
 
 
-__all__ = ["PRODUCTS", "Product", "enabled", "enabled_products", "make", "public",
-           "virial_scenes"]
+__all__ = ["PRODUCTS", "Product", "enabled", "enabled_products", "make", "public"]

@@ -42,9 +42,6 @@ class Product:
     enabled : ``(config) -> bool``, whether the config asks for it (default: its
         ``config`` section is set)
     relax_path_spec : ``(config, label) -> dict | None``, the relaxation path of a label
-    virial_scenes : ``(config) -> [scenes]``, the scenes whose runs' virial observables it
-        reads (``virial.txt``, :mod:`springflow.lammps.observables`); a scene no enabled
-        product names does not write them
     config : the config section that enables it (default: ``name``)
     replica_rows : the key of its JSON's rows that count replicas (the report's counts)
     paper : the paper's values it is compared with, as data
@@ -63,7 +60,6 @@ class Product:
     extra_networks: Callable[[dict], list] | None = None
     enabled: Callable[[dict], bool] | None = None
     relax_path_spec: Callable[[dict, str], dict | None] | None = None
-    virial_scenes: Callable[[dict], list] | None = None
     config: str | None = None
     replica_rows: str | None = None
     paper: dict = field(default_factory=dict)

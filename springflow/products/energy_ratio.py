@@ -69,13 +69,6 @@ def series_scenes(config: dict) -> list[str]:
     return list(dict.fromkeys([er["series_scene"], *(er.get("series_scenes") or [])]))
 
 
-def virial_scenes(config: dict) -> list[str]:
-    """The scenes whose virial observables the identity reads: the series and the window
-    scene (:func:`ratio_case`); the strain scenes need the energies alone."""
-    er = section("energy_ratio", config)
-    return [*series_scenes(config), *([er["window_scene"]] if er.get("window_scene") else [])]
-
-
 def options(config: dict) -> dict:
     er = section("energy_ratio", config)
     return {"late_time": float(er["late_time"]), "blocks": int(er["blocks"]),
@@ -84,8 +77,10 @@ def options(config: dict) -> dict:
 
 def virial_case(run, late_time: float, t_end: float | None, modes: dict) -> dict | None:
     """The virial identity of one run over its late window (None for a run recorded
-    without the virial observables): <K'>/<E_P - E_min> = 1 + A + B, each term per replica
-    and pooled, the residual, and the window against the network's slowest mode."""
+    without the virial observables; the series and window scenes write them,
+    :data:`springflow.lammps.observables.VIRIAL_READERS`): <K'>/<E_P - E_min> = 1 + A + B,
+    each term per replica and pooled, the residual, and the window against the network's
+    slowest mode."""
     if "virial" not in (run.get("files") or {}) and "virial" not in run._series:
         return None
     t, ek, ep = run.energies()
@@ -386,6 +381,5 @@ def page(data: dict) -> list[str]:
 
 PRODUCT = Product(name=NAME, category=CATEGORY, caption=CAPTION, inputs=inputs,
                   options=options, measure=measure, plot=plot, readings=readings,
-                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER,
-                  virial_scenes=virial_scenes)
+                  check=check, page=page, replica_rows=REPLICA_ROWS, paper=PAPER)
 """The product (:class:`springflow.products.base.Product`)."""
