@@ -196,7 +196,6 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
     in ``invocations`` with its exit status). Only the last must have exited with 0: an
     earlier one may have been interrupted, and Snakemake's next invocation resumes it."""
     from .io import write_json
-    from .report.changes import verdict_changes
 
     workdir, dest = Path(workdir), Path(dest)
     res = workdir / "results"
@@ -256,18 +255,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "replicas": rep.get("replicas"), "counts": rep.get("counts"), "note": note,
            # what each invocation reran (the rest of its DAG it reused)
            "jobs_run": jobs_run(workdir)}
-    old = dest / "reproduction.json"
-    if old.is_file():  # what changed from the reference this one replaces, and why
-        prev = json.loads(old.read_text())
-        out["previous"] = {"commit": json.loads((dest / "provenance.json").read_text())
-                           .get("commit") if (dest / "provenance.json").is_file() else None,
-                           "counts": prev.get("counts")}
-        out["changes_from_previous"] = verdict_changes(prev, rep)
-    if (dest / "provenance.json").is_file():  # the references before it, newest first
-        before = json.loads((dest / "provenance.json").read_text())
-        out["history"] = [{k: before.get(k) for k in ("commit", "date", "counts",
-                                                      "changes_from_previous")},
-                          *(before.get("history") or [])]
+    out.update(lineage(dest, rep))
     write_json(tmp / "provenance.json", out)
     from .report.rebuild import write as rebuild_report
     from .report.rebuild import write_sums
@@ -277,6 +265,28 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
     if dest.exists():
         shutil.rmtree(dest)
     tmp.rename(dest)
+    return out
+
+
+def lineage(dest: Path, rep: dict) -> dict:
+    """What a reference shipped to ``dest`` records of the one it replaces there: the
+    ``previous`` reference's commit and counts, the verdicts that changed from it and why
+    (``changes_from_previous``), and the ``history`` of the references before, newest first
+    ({} where nothing was shipped yet)."""
+    from .report.changes import verdict_changes
+
+    out = {}
+    prov_file, rep_file = dest / "provenance.json", dest / "reproduction.json"
+    before = json.loads(prov_file.read_text()) if prov_file.is_file() else None
+    if rep_file.is_file():
+        prev = json.loads(rep_file.read_text())
+        out["previous"] = {"commit": (before or {}).get("commit"),
+                           "counts": prev.get("counts")}
+        out["changes_from_previous"] = verdict_changes(prev, rep)
+    if before is not None:
+        out["history"] = [{k: before.get(k) for k in ("commit", "date", "counts",
+                                                      "changes_from_previous")},
+                          *(before.get("history") or [])]
     return out
 
 
