@@ -46,3 +46,22 @@ def test_the_virial_of_the_built_icosahedron_has_the_sign_of_its_strain(tmp_path
                                                mesh.bonds))) == pytest.approx(0, abs=1e-12)
     big = read_data(write_data(tmp_path / "b.data", 1.1 * mesh.positions, mesh.bonds))
     assert relaxed_virial(big) == pytest.approx(30 * 1.1 * 0.1, rel=1e-9)
+
+
+def test_a_recorded_omega_max_is_taken_only_for_the_bytes_it_was_measured_on():
+    from springflow.dynamics.start import recorded_omega_max
+
+    rec = {"omega_max": 3.5, "omega_max_of": {"sha256": "ab"}}
+    assert recorded_omega_max(rec, "ab") == 3.5
+    assert recorded_omega_max(rec, "cd") is None  # another file's
+    assert recorded_omega_max({"releasable_energy": 0.0}, "ab") is None  # an older record
+
+
+def test_scene_start_takes_a_given_omega_max_and_still_checks_dt_against_it(relaxed):
+    w = largest_frequency(relaxed.positions, relaxed.bonds)
+    s = scene_start(relaxed, {"kind": "uniform", "gamma": 0.1}, 1, 1, True, 0.01, 1e-3,
+                    0.08, "here", omega_max=w)
+    assert s.start.omega_max == w
+    with pytest.raises(DtRefused, match="here"):  # a larger recorded omega refuses the dt
+        scene_start(relaxed, {"kind": "uniform", "gamma": 0.1}, 1, 1, True, 0.01, 1e-3,
+                    0.08, "here", omega_max=2.5 / 0.01)

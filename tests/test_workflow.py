@@ -910,3 +910,27 @@ def test_deleting_any_file_a_job_wrote_reschedules_that_job(small_run, root, tmp
         found = pool.map(check, copies, [todo[0::2], todo[1::2]])
         problems = [p for part in found for p in part]
     assert not problems, "\n".join(problems)
+
+
+def test_omega_max_is_measured_once_per_network_on_the_file_the_runs_read(small_run):
+    """An NVE job takes omega_max from the relax job only for the bytes it measured: every
+    relax record's value is ARPACK's on its data file parsed afresh, and every run's is
+    its relax record's, to the bit, named as such (#41: scipy left the NVE jobs)."""
+    from springflow.analysis.modes import largest_frequency
+    from springflow.io import sha256
+    from springflow.lammps.datafile import read_data
+
+    results = small_run / "results"
+    relaxed = {}
+    for rj in sorted(results.glob("relaxed/*/relax.json")):
+        rec, data = json.loads(rj.read_text()), rj.parent / "minimized.data"
+        d = read_data(data)
+        assert rec["omega_max_of"]["sha256"] == sha256(data)
+        assert rec["omega_max"] == largest_frequency(d.positions, d.bonds, d.k0[0], d.l0[0])
+        relaxed[rj.parent.name] = rec["omega_max"]
+    runs = [json.loads(p.read_text()) for p in sorted(results.glob("*/*/*/run.json"))]
+    assert runs and relaxed
+    for r in runs:
+        net = canon(r["network"]["name"])
+        assert r["omega_max"] == relaxed[net], (r["scene"], net, r["case"])
+        assert r["omega_max_from"].startswith(f"results/relaxed/{net}/relax.json")

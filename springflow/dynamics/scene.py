@@ -1,6 +1,7 @@
 """One scene job's ensemble, set up from what the job read, and what its run integrated.
 
-The start is measured from the relaxed data file (never copied from a record), the
+The start is measured from the relaxed data file (never copied from a record; omega_max,
+which needs ARPACK, is the relax job's measurement of the very bytes read, by checksum), the
 replicas get their disturbance, and the timestep is checked against the measured
 omega_max before anything is written (:func:`scene_start`); :func:`relaxed_virial` is the
 residual-force term of the virial identity; :func:`atom_steps` counts what the run
@@ -29,15 +30,18 @@ class SceneStart:
 
 def scene_start(relaxed, disturbance: dict, replicas: int, seed: int, remove_momentum,
                 dt: float, energy_tolerance: float, error_coefficient: float,
-                label: str) -> SceneStart:
+                label: str, omega_max: float | None = None) -> SceneStart:
     """Measure the start of ``relaxed`` (a :class:`springflow.lammps.datafile.DataFile`),
     build its ``replicas`` disturbed copies with ``seed`` and check ``dt`` (tau0) against
     the measured omega_max for ``energy_tolerance`` with the error model's coefficient
-    (:func:`springflow.stability.check_dt`, which raises naming ``label``)."""
+    (:func:`springflow.stability.check_dt`, which raises naming ``label``); ``omega_max``:
+    the relax job's measurement of this data file, None to measure it here
+    (:func:`springflow.dynamics.start.measure_start`)."""
     from ..analysis.energy import protocol
     from ..stability import check_dt
 
-    start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0])
+    start = measure_start(relaxed.positions, relaxed.bonds, relaxed.k0[0], relaxed.l0[0],
+                          omega_max)
     proto = protocol(remove_momentum)
     ens = build_ensemble(relaxed.positions, relaxed.bonds, disturbance, int(replicas),
                          seed, remove_momentum=proto)

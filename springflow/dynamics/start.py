@@ -35,16 +35,32 @@ class Start:
 
 
 def measure_start(positions: np.ndarray, bonds: np.ndarray, k0: float = 1.0,
-                  l0: float = 1.0) -> Start:
-    """The :class:`Start` of a relaxed network (positions l0, bonds (E, 2))."""
-    from ..analysis.modes import largest_frequency
+                  l0: float = 1.0, omega_max: float | None = None) -> Start:
+    """The :class:`Start` of a relaxed network (positions l0, bonds (E, 2)).
+
+    ``omega_max`` (1/tau0): the relax job's measurement of this very file
+    (:func:`recorded_omega_max`); None measures it here (ARPACK: scipy's import, about
+    0.4 CPU-s, and the solve)."""
     from ..analysis.shape import radius_of_gyration, residual_force_max, spring_energy
 
     x = np.asarray(positions, float)
+    if omega_max is None:
+        from ..analysis.modes import largest_frequency
+
+        omega_max = largest_frequency(x, bonds, k0, l0)
     return Start(max_strain=float(np.abs(bond_strain(x, bonds)).max()),
                  energy=spring_energy(x, bonds), residual_force=residual_force_max(x, bonds),
-                 omega_max=largest_frequency(x, bonds, k0, l0), R=radius_of_gyration(x),
-                 V=int(x.shape[0]))
+                 omega_max=float(omega_max), R=radius_of_gyration(x), V=int(x.shape[0]))
+
+
+def recorded_omega_max(relax_record: dict, data_sha256: str) -> float | None:
+    """The omega_max (1/tau0) a relax record measured on the data file whose SHA-256 is
+    ``data_sha256``, or None when the record measured none or measured another file's
+    (an older record, or a data file that is not the one it wrote)."""
+    of = relax_record.get("omega_max_of") or {}
+    if relax_record.get("omega_max") is None or of.get("sha256") != data_sha256:
+        return None
+    return float(relax_record["omega_max"])
 
 
 def replica_start_energies(ens: Ensemble) -> tuple[list[float], list[tuple]]:

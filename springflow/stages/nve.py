@@ -63,6 +63,7 @@ def run_scene_files(job) -> dict:
     model's c; the config is only recorded (provenance) and checks the inputs' identities.
     """
     from ..dynamics.scene import atom_steps, scene_start
+    from ..dynamics.start import recorded_omega_max
     from ..scenes import case_seed
     from ..simulate import run_nve
 
@@ -80,10 +81,13 @@ def run_scene_files(job) -> dict:
     dt, from_budget = scene_timestep(scene, job.input.get("plan"), c, config)
     label = f"scene {scene_name}, network {network}, {case}"
     seed = case_seed(int(scene["seed"]), network, case)  # the case's own draw
-    # the start as LAMMPS will read it, measured here (never copied from relax.json)
+    # the start as LAMMPS will read it, measured here (never copied from relax.json), but
+    # omega_max: the relax job measured it on these very bytes (their checksum is the one
+    # it recorded), which spares every NVE job scipy's import and an ARPACK solve
+    omega = recorded_omega_max(relax_rec, sha256(job.input["data"]))
     begun = scene_start(relaxed, disturbance, scene["replicas"],
                         seed, scene["remove_momentum"],
-                        dt, scene["energy_tolerance"], c, label)
+                        dt, scene["energy_tolerance"], c, label, omega)
     start, ens, proto = begun.start, begun.ensemble, begun.protocol
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps,
                    virial=bool(job.params.get("virial", True)))
@@ -111,6 +115,8 @@ def run_scene_files(job) -> dict:
         "remove_momentum": proto,
         "design": design or {"kind": "fixed", "max_replicas": int(scene["replicas"])},
         **_run_fields(scene, run, res, start, dt, from_budget, c),
+        "omega_max_from": "measured here (ARPACK)" if omega is None else
+        f"{rel(relax_json)} (ARPACK on this data file as read back; its sha256 matched)",
         **_start_fields(begun, relaxed, res, releasable),
         "checksums": {Path(p).name: sha256(p) for p in [*res.files.values(), res.data]},
         "provenance": {**provenance(config, res.lammps_version),

@@ -16,6 +16,20 @@ from ..lammps.datafile import write_data
 from ..provenance import keep_config, provenance
 from .files import load_built
 
+OMEGA_METHOD = ("scipy.sparse.linalg.eigsh of the spring Hessian of the relaxed data file "
+                "as read back (springflow.analysis.modes.largest_frequency)")
+
+
+def relaxed_omega_max(data: str) -> float:
+    """omega_max (1/tau0) of a relaxed data file as an NVE job reads it (the positions,
+    bonds, k0 and l0 of :func:`springflow.lammps.datafile.read_data`): the same call on
+    the same values as :func:`springflow.dynamics.start.measure_start`, so the same bits."""
+    from ..analysis.modes import largest_frequency
+    from ..lammps.datafile import read_data
+
+    d = read_data(data)
+    return largest_frequency(d.positions, d.bonds, d.k0[0], d.l0[0])
+
 
 def relax_strategy(relaxation: dict) -> tuple:
     """(RelaxStrategy, its options as plain values, the relaxation section with defaults)
@@ -166,6 +180,7 @@ def relax_files(job) -> dict:
             "to report strained minima")
     write_data(data_out, res.positions, mesh.bonds, title=f"springflow relaxed {name}")
     strain = bond_strain(res.positions, mesh.bonds)
+    data_sha = sha256(data_out)
     record = {
         "network": {"name": name, **spec},
         "V": mesh.V, "E": mesh.E, "F": mesh.F,
@@ -178,13 +193,18 @@ def relax_files(job) -> dict:
         "residual_force_max": res.residual_force_max,
         "force_free": res.force_free,
         "releasable_energy": res.releasable_energy,
+        # measured here once for every NVE job of the network (which would pay scipy's
+        # import for it: springflow.dynamics.start.start_omega_max)
+        "omega_max": relaxed_omega_max(data_out),
+        "omega_max_of": {"file": Path(data_out).name, "sha256": data_sha,
+                         "method": OMEGA_METHOD},
         "probe": res.probe,
         "minimizer": res.minimizer,
         "iterations": res.iterations,
         "best_attempt": res.best_attempt,
         "attempts": res.attempts,
         "strategy": {**opts, "compressions": list(strategy.compressions)},
-        "checksums": {Path(data_out).name: sha256(data_out)},
+        "checksums": {Path(data_out).name: data_sha},
         "provenance": {**provenance(config, res.lammps_version),
                        "lammps_input": "lammps_inputs/in.minimize", "wall_seconds": wall,
                        "workdir": str(workdir)},
