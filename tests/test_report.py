@@ -400,3 +400,37 @@ def test_the_shipped_report_has_its_summary_figure(root):
     rep = json.loads((ref / "reproduction.json").read_text())
     assert (ref / rep["summary_figure"]).is_file() and rep["summary_figure_review"] == []
     assert f"]({rep['summary_figure']})" in (ref / "reproduction.md").read_text()
+
+
+def test_the_size_slope_is_the_same_on_every_host():
+    """tau_c_size's weighted least squares adds in a fixed order (numpy's sums of a few
+    values: one after the other), so it is the same to the bit as plain Python floats,
+    whatever BLAS kernel the CPU selects (its ddot moved the shipped report's slopes at
+    1e-13 between two hosts)."""
+    import math
+
+    from springflow.products.tables.crumpling import _slope
+
+    pts = [(math.log(200), math.log(812.3), 0.071), (math.log(400), math.log(901.7), 0.052),
+           (math.log(492), math.log(1003.9), 0.049)]
+    w = [1 / s ** 2 for _, _, s in pts]
+    x, y = [p[0] for p in pts], [p[1] for p in pts]
+
+    def total(v):
+        out = 0.0
+        for a in v:
+            out += a
+        return out
+
+    S = total(w)
+    Sx = total(a * b for a, b in zip(w, x, strict=True))
+    Sy = total(a * b for a, b in zip(w, y, strict=True))
+    Sxx = total(a * (b * b) for a, b in zip(w, x, strict=True))
+    Sxy = total(a * (b * c) for a, b, c in zip(w, x, y, strict=True))
+    det = S * Sxx - Sx * Sx
+    slope = (S * Sxy - Sx * Sy) / det
+    resid = [b - (Sy - slope * Sx) / S - slope * a for a, b in zip(x, y, strict=True)]
+    chi2 = total(a * (r * r) for a, r in zip(w, resid, strict=True)) / 1
+    got = _slope(pts)
+    assert got["slope"] == slope and got["reduced_chi2"] == chi2
+    assert got["slope_err"] == math.sqrt(S / det * max(1.0, chi2))

@@ -262,13 +262,15 @@ def size_slopes(data: dict) -> list[dict]:
 def _slope(pts) -> dict:
     x, y, sy = (np.array(c) for c in zip(*pts, strict=True))
     w = 1 / sy ** 2
-    S, Sx, Sy, Sxx, Sxy = w.sum(), w @ x, w @ y, w @ (x * x), w @ (x * y)
+    # numpy's own sums, not BLAS's dot: ddot's kernel is chosen per CPU (OpenBLAS
+    # DYNAMIC_ARCH), and its order of addition moved these slopes at 1e-13 between hosts
+    S, Sx, Sy, Sxx, Sxy = (np.sum(v) for v in (w, w * x, w * y, w * (x * x), w * (x * y)))
     det = S * Sxx - Sx * Sx
     slope = (S * Sxy - Sx * Sy) / det
     resid = y - (Sy - slope * Sx) / S - slope * x
     # networks scatter about the line more than their means' errors say: the error grows
     # by sqrt(reduced chi^2) when it is above 1
-    chi2 = float(w @ (resid * resid)) / max(len(pts) - 2, 1)
+    chi2 = float(np.sum(w * (resid * resid))) / max(len(pts) - 2, 1)
     return {"V": sorted(int(round(math.exp(v))) for v in x), "slope": float(slope),
             "reduced_chi2": chi2, "slope_err": float(math.sqrt(S / det * max(1.0, chi2)))}
 
