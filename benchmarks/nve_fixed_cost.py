@@ -5,10 +5,10 @@
 For every finished NVE job under RESULTS: its ``benchmark:`` wall time (the whole job),
 the wall time of its LAMMPS runs (``provenance.wall_seconds`` of run.json) and the loop
 time of its LAMMPS logs ('Loop time of T'); ``predict_cost.nve_fixed_cost`` prices the
-fixed cost from the same :func:`jobs`. Prints the mean per job of job wall minus loops,
-of LAMMPS outside its loops and of the Python job around LAMMPS, for the crumpling scenes
-(segmented by retirement) and the others apart, with the atom-steps per loop-second per
-core.
+fixed cost from the same :func:`jobs`. Prints the mean (and median) per job of job wall
+minus loops, the mean of LAMMPS outside its loops and of the Python job around LAMMPS, for
+the crumpling scenes (segmented by retirement) and the others apart, with the atom-steps
+per loop-second per core.
 """
 
 from __future__ import annotations
@@ -45,14 +45,15 @@ def main(argv: list[str]) -> None:
     groups = {"all": rows,
               "crumpling scenes": [r for r in rows if r["scene"].startswith("crumpling")],
               "other scenes": [r for r in rows if not r["scene"].startswith("crumpling")]}
-    print("| jobs | n | outside loops s/job | LAMMPS outside loops | Python job | "
+    print("| jobs | n | outside loops s/job | median | LAMMPS outside loops | Python job | "
           "atom-steps/s per core |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for name, sel in groups.items():
         if not sel:
             continue
         a = {k: np.array([r[k] for r in sel]) for k in sel[0] if k != "scene"}
         print(f"| {name} | {len(sel)} | {np.mean(a['wall'] - a['loops']):.2f} | "
+              f"{np.median(a['wall'] - a['loops']):.2f} | "
               f"{np.mean(a['lammps'] - a['loops']):.2f} | {np.mean(a['wall'] - a['lammps']):.2f} "
               f"| {a['atom_steps'].sum() / a['loops'].sum():.3g} |")
 
