@@ -194,7 +194,7 @@ def relax_files(job) -> dict:
         "force_free": res.force_free,
         "releasable_energy": res.releasable_energy,
         # measured here once for every NVE job of the network (which would pay scipy's
-        # import for it: springflow.dynamics.start.start_omega_max)
+        # import for it: springflow.dynamics.start.recorded_omega_max)
         "omega_max": relaxed_omega_max(data_out),
         "omega_max_of": {"file": Path(data_out).name, "sha256": data_sha,
                          "method": OMEGA_METHOD},
