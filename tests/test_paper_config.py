@@ -343,3 +343,42 @@ def test_the_crumpling_scenes_run_the_sequential_design(root):
     assert {s for s, sc in cfg["scenes"].items() if sc.get("sequential")} == crumpling
     assert all(cfg["scenes"][s]["sequential"] == {"batch": 15, "precision": 0.05}
                and cfg["scenes"][s]["replicas"] == 60 for s in crumpling)
+
+
+def test_grouping_pairs_each_jobs_benchmark_with_its_own_lammps_logs(root, tmp_path,
+                                                                    monkeypatch):
+    """benchmarks/grouping.py: a job's work is the loop time of the LAMMPS logs in its own
+    working directory (by layout's patterns, logs in subfolders included), not another
+    job's; a stage that keeps no working directory reports no loops rather than zero."""
+    import importlib.util
+
+    monkeypatch.syspath_prepend(str(root / "benchmarks"))
+    spec = importlib.util.spec_from_file_location("grouping",
+                                                  root / "benchmarks" / "grouping.py")
+    gr = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(gr)
+    head = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+    res = tmp_path / "results"
+    bench = {"nve/ratio/net/gamma0.1.tsv": 2.0, "nve/ratio/net/gamma0.2.tsv": 3.0,
+             "minimize/net.tsv": 4.0, "relax_path/net/sd_dl1e-07.tsv": 5.0}
+    for rel, s in bench.items():
+        p = res / "benchmarks" / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(head + f"{s}\t0:00:0{int(s)}\t1\t1\t1\t1\t0\t0\t50\t1\n")
+    logs = {"ratio/net/gamma0.1/lammps/nve.log": "Loop time of 0.5 on 1 procs for 10 steps\n"
+            "x\nLoop time of 0.25 on 1 procs for 10 steps\n",
+            "ratio/net/gamma0.2/lammps/seg/nve.log": "Loop time of 1.5 on 1 procs for 9 steps\n",
+            "relaxed/net/lammps/attempt0.log": "Loop time of 3 on 1 procs for 5 steps\n"}
+    for rel, text in logs.items():
+        p = res / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(text)
+    got = {r["name"]: (r["rule"], r["wall"], r["loops"]) for r in gr.jobs(res)}
+    assert got == {"nve/ratio/net/gamma0.1.tsv": ("nve", 2.0, 0.75),
+                   "nve/ratio/net/gamma0.2.tsv": ("nve", 3.0, 1.5),
+                   "minimize/net.tsv": ("minimize", 4.0, 3.0),
+                   "relax_path/net/sd_dl1e-07.tsv": ("relax_path", 5.0, None)}
+    lines = gr.table(gr.jobs(res), start=1.0)
+    nve = next(x for x in lines if x.startswith("| nve |"))
+    assert "| 2 | 5.0 | 2.2 | 2.8 |" in nve and nve.endswith("| 1.0 s (20.0%) |")
+    assert "logs not kept" in next(x for x in lines if x.startswith("| relax_path |"))

@@ -1,0 +1,115 @@
+"""Which LAMMPS jobs cost more as separate processes than their work: the case for grouping.
+
+    python benchmarks/grouping.py RESULTS [--start S]
+
+For every job of a rule that runs LAMMPS (its ``benchmark:`` file under
+RESULTS/benchmarks/ paired with its LAMMPS working directory by the patterns of
+:mod:`springflow.layout`): the job's wall time, the loop time of its LAMMPS logs ('Loop
+time of T', the work) and the rest (job wall minus loops: the process's start, LAMMPS's
+set-up, the job's reading and analysis and writing). Grouping jobs of one rule into one
+process saves at most the per-process start, ``S`` CPU-s a job (default 0.64: an NVE
+job's start measured by ``benchmarks/start_cost.py`` with omega_max given, 0.44, and
+Snakemake's script preamble, 0.2, issue #41); what a job reads, analyses and writes it
+does whether grouped or not. Prints per rule: jobs, summed job wall, loops and the rest,
+the jobs whose rest exceeds their loops and whose start exceeds their loops, and the
+bound on what grouping the whole rule would save as a share of the rule's job wall.
+"""
+
+from __future__ import annotations
+
+import re
+import statistics
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from workflow_share import LOOP  # noqa: E402
+
+from springflow import layout  # noqa: E402
+
+WORKDIR = {"minimize": layout.RELAX_WORKDIR, "stress_free_search": layout.SEARCH_WORKDIR,
+           "stress_free_method": layout.METHOD_WORKDIR,
+           "relax_path": layout.RELAX_PATH_WORKDIR, "nve": layout.NVE_WORKDIR,
+           "work_precision": layout.WORK_PRECISION_WORKDIR,
+           "stability": layout.STABILITY_WORKDIR}
+"""The LAMMPS working directory of each rule that runs LAMMPS, by its ``benchmark:`` rule."""
+
+
+def _pattern(template: str) -> re.Pattern:
+    """A regex of a layout path whose ``{wildcards}`` are named groups (no '/')."""
+    parts = re.split(r"\{(\w+)\}", template)
+    rx = "".join(re.escape(p) if i % 2 == 0 else f"(?P<{p}>[^/]+)"
+                 for i, p in enumerate(parts))
+    return re.compile(rx + "$")
+
+
+def jobs(results: Path) -> list[dict]:
+    """One row per finished LAMMPS job: rule, wall s, loop s (LAMMPS logs; None where the
+    stage does not keep its working directory: search, method, relax_path), name."""
+    root = results.parent
+    out = []
+    for rule, workdir in WORKDIR.items():
+        rx = _pattern(layout.BENCHMARKS[rule])
+        for tsv in sorted(results.glob("benchmarks/**/*.tsv")):
+            m = rx.match(tsv.relative_to(root).as_posix())
+            rows = tsv.read_text().splitlines() if m else []
+            if len(rows) < 2:
+                continue
+            lammps = root / workdir.format(**m.groupdict())
+            loops = (sum(float(t.group(1)) for lg in sorted(lammps.rglob("*.log"))
+                         for t in LOOP.finditer(lg.read_text(errors="replace")))
+                     if lammps.is_dir() else None)
+            out.append({"rule": rule, "name": tsv.relative_to(results / "benchmarks")
+                        .as_posix(), "wall": float(rows[-1].split("\t")[0]),
+                        "loops": loops})
+    return out
+
+
+def table(rows: list[dict], start: float) -> list[str]:
+    lines = ["| rule | jobs | job wall s | loops s | rest s | median rest s | "
+             "rest > loops | start > loops | grouping saves at most |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for rule in WORKDIR:
+        rs = [r for r in rows if r["rule"] == rule]
+        if not rs:
+            continue
+        wall = sum(r["wall"] for r in rs)
+        saves = f"{start * (len(rs) - 1):.1f} s ({100 * start * (len(rs) - 1) / wall:.1f}%)"
+        if any(r["loops"] is None for r in rs):  # logs not kept: the job wall is the bound
+            lines.append(f"| {rule} | {len(rs)} | {wall:.1f} | logs not kept | – | – | – | "
+                         f"{sum(start > r['wall'] for r in rs)} (of job wall) | {saves} |")
+            continue
+        rest = [r["wall"] - r["loops"] for r in rs]
+        lines.append(
+            f"| {rule} | {len(rs)} | {wall:.1f} | {sum(r['loops'] for r in rs):.1f} | "
+            f"{sum(rest):.1f} | {statistics.median(rest):.2f} | "
+            f"{sum(x > r['loops'] for x, r in zip(rest, rs, strict=True))} | "
+            f"{sum(start > r['loops'] for r in rs)} | {saves} |")
+    return lines
+
+
+def main(argv: list[str]) -> int:
+    start = 0.64
+    if "--start" in argv:
+        i = argv.index("--start")
+        start = float(argv[i + 1])
+        argv = argv[:i] + argv[i + 2:]
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    rows = jobs(Path(argv[1]))
+    if not rows:
+        print(f"no finished LAMMPS job under {argv[1]}", file=sys.stderr)
+        return 1
+    print("\n".join(table(rows, start)))
+    small = sorted((r for r in rows if r["loops"] is not None
+                    and r["wall"] - r["loops"] > r["loops"]),
+                   key=lambda r: r["loops"])
+    for r in small[:10]:
+        print(f"  {r['name']}: wall {r['wall']:.2f} s, loops {r['loops']:.3f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
