@@ -17,6 +17,7 @@ bound on what grouping the whole rule would save as a share of the rule's job wa
 
 from __future__ import annotations
 
+import argparse
 import re
 import statistics
 import sys
@@ -90,17 +91,15 @@ def table(rows: list[dict], start: float) -> list[str]:
 
 
 def main(argv: list[str]) -> int:
-    start = 0.64
-    if "--start" in argv:
-        i = argv.index("--start")
-        start = float(argv[i + 1])
-        argv = argv[:i] + argv[i + 2:]
-    if len(argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    rows = jobs(Path(argv[1]))
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", type=Path, help="a run's results/ folder")
+    ap.add_argument("--start", type=float, default=0.64,
+                    help="CPU-s a job's process costs before its work (default 0.64)")
+    args = ap.parse_args(argv[1:])
+    start = args.start
+    rows = jobs(args.results)
     if not rows:
-        print(f"no finished LAMMPS job under {argv[1]}", file=sys.stderr)
+        print(f"no finished LAMMPS job under {args.results}", file=sys.stderr)
         return 1
     print("\n".join(table(rows, start)))
     small = sorted((r for r in rows if r["loops"] is not None
