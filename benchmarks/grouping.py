@@ -18,7 +18,6 @@ bound on what grouping the whole rule would save as a share of the rule's job wa
 from __future__ import annotations
 
 import argparse
-import re
 import statistics
 import sys
 from pathlib import Path
@@ -28,42 +27,35 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from workflow_share import LOOP  # noqa: E402
 
 from springflow import layout  # noqa: E402
+from springflow.integrity import path_pattern  # noqa: E402
+from springflow.pipeline import STAGES  # noqa: E402
 
-WORKDIR = {"minimize": layout.RELAX_WORKDIR, "stress_free_search": layout.SEARCH_WORKDIR,
-           "stress_free_method": layout.METHOD_WORKDIR,
-           "relax_path": layout.RELAX_PATH_WORKDIR, "nve": layout.NVE_WORKDIR,
-           "work_precision": layout.WORK_PRECISION_WORKDIR,
-           "stability": layout.STABILITY_WORKDIR}
-"""The LAMMPS working directory of each rule that runs LAMMPS, by its ``benchmark:`` rule."""
-
-
-def _pattern(template: str) -> re.Pattern:
-    """A regex of a layout path whose ``{wildcards}`` are named groups (no '/')."""
-    parts = re.split(r"\{(\w+)\}", template)
-    rx = "".join(re.escape(p) if i % 2 == 0 else f"(?P<{p}>[^/]+)"
-                 for i, p in enumerate(parts))
-    return re.compile(rx + "$")
+STAGE_RULE = {"search": "stress_free_search", "method": "stress_free_method"}
+"""The rules (their ``benchmark:`` keys in layout.BENCHMARKS) not named as their stage."""
+WORKDIR = {STAGE_RULE.get(name, name): st.workdir for name, st in STAGES.items()
+           if st.workdir}
+"""The LAMMPS working directory of each rule that runs LAMMPS (the stage registry's)."""
 
 
 def jobs(results: Path) -> list[dict]:
     """One row per finished LAMMPS job: rule, wall s, loop s (LAMMPS logs; None where the
     stage does not keep its working directory: search, method, relax_path), name."""
     root = results.parent
+    rules = [(rule, path_pattern(layout.BENCHMARKS[rule]), wd) for rule, wd in WORKDIR.items()]
     out = []
-    for rule, workdir in WORKDIR.items():
-        rx = _pattern(layout.BENCHMARKS[rule])
-        for tsv in sorted(results.glob("benchmarks/**/*.tsv")):
-            m = rx.match(tsv.relative_to(root).as_posix())
-            rows = tsv.read_text().splitlines() if m else []
-            if len(rows) < 2:
-                continue
-            lammps = root / workdir.format(**m.groupdict())
-            loops = (sum(float(t.group(1)) for lg in sorted(lammps.rglob("*.log"))
-                         for t in LOOP.finditer(lg.read_text(errors="replace")))
-                     if lammps.is_dir() else None)
-            out.append({"rule": rule, "name": tsv.relative_to(results / "benchmarks")
-                        .as_posix(), "wall": float(rows[-1].split("\t")[0]),
-                        "loops": loops})
+    for tsv in sorted(results.glob("benchmarks/**/*.tsv")):
+        path = tsv.relative_to(root).as_posix()
+        rule, m, workdir = next(((r, m, wd) for r, rx, wd in rules if (m := rx.match(path))),
+                                (None, None, None))
+        rows = tsv.read_text().splitlines() if m else []
+        if len(rows) < 2:
+            continue
+        lammps = root / workdir.format(**m.groupdict())
+        loops = (sum(float(t.group(1)) for lg in sorted(lammps.rglob("*.log"))
+                     for t in LOOP.finditer(lg.read_text(errors="replace")))
+                 if lammps.is_dir() else None)
+        out.append({"rule": rule, "name": tsv.relative_to(results / "benchmarks").as_posix(),
+                    "wall": float(rows[-1].split("\t")[0]), "loops": loops})
     return out
 
 

@@ -14,6 +14,7 @@ difference, and whether the two omega_max agree to the bit.
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import resource
@@ -47,16 +48,14 @@ def child_cpu(data: Path, omega: str) -> tuple[float, str]:
 
 
 def main(argv: list[str]) -> int:
-    pairs = 7
-    if "--pairs" in argv:
-        i = argv.index("--pairs")
-        pairs = int(argv[i + 1])
-        argv = argv[:i] + argv[i + 2:]
-    if len(argv) < 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    relaxed = Path(argv[1]) / "relaxed"
-    names = argv[2:] or sorted(p.parent.name for p in relaxed.glob("*/relax.json"))
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", type=Path, help="a run's results/ folder")
+    ap.add_argument("networks", nargs="*", help="relaxed networks (default: every one)")
+    ap.add_argument("--pairs", type=int, default=7, help="alternating pairs (default 7)")
+    args = ap.parse_args(argv[1:])
+    pairs = args.pairs
+    relaxed = args.results / "relaxed"
+    names = args.networks or sorted(p.parent.name for p in relaxed.glob("*/relax.json"))
     print("| network | V | measured CPU-s | given CPU-s | saved | omega_max bitwise |")
     print("| --- | --- | --- | --- | --- | --- |")
     for name in names:

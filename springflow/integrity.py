@@ -236,7 +236,9 @@ def read_json(path: str | os.PathLike, config: dict | None = None):
 
 # --- which job wrote a path, and with which parameters -----------------------------------
 
-def _pattern(template: str) -> re.Pattern:
+def path_pattern(template: str) -> re.Pattern:
+    """A regex of a :mod:`springflow.layout` path whose ``{wildcards}`` are named groups
+    (none spans a '/'), matching the path anywhere below a folder."""
     parts = re.split(r"(\{\w+\})", template)
     rx = "".join(f"(?P<{p[1:-1]}>[^/]+)" if p.startswith("{") else re.escape(p)
                  for p in parts)
@@ -247,7 +249,7 @@ def _pattern(template: str) -> re.Pattern:
 def _records() -> list[tuple[str, re.Pattern]]:
     from .pipeline import STAGES
 
-    return [(name, _pattern(stage.record_pattern)) for name, stage in STAGES.items()]
+    return [(name, path_pattern(stage.record_pattern)) for name, stage in STAGES.items()]
 
 
 def stage_of(record: str | os.PathLike) -> tuple[str, dict] | None:
