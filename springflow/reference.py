@@ -271,8 +271,8 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
 def lineage(dest: Path, rep: dict) -> dict:
     """What a reference shipped to ``dest`` records of the one it replaces there: the
     ``previous`` reference's commit and counts, the verdicts that changed from it and why
-    (``changes_from_previous``), and the ``history`` of the references before, newest first
-    ({} where nothing was shipped yet)."""
+    (``changes_from_previous``), and the ``history`` of the references before, newest first,
+    each with the ``rebuilds`` of its report it had ({} where nothing was shipped yet)."""
     from .report.changes import verdict_changes
 
     out = {}
@@ -284,9 +284,11 @@ def lineage(dest: Path, rep: dict) -> dict:
                            "counts": prev.get("counts")}
         out["changes_from_previous"] = verdict_changes(prev, rep)
     if before is not None:
-        out["history"] = [{k: before.get(k) for k in ("commit", "date", "counts",
-                                                      "changes_from_previous")},
-                          *(before.get("history") or [])]
+        kept = {k: before.get(k) for k in ("commit", "date", "counts",
+                                           "changes_from_previous")}
+        if before.get("rebuilds"):
+            kept["rebuilds"] = before["rebuilds"]
+        out["history"] = [kept, *(before.get("history") or [])]
     return out
 
 

@@ -123,10 +123,20 @@ def _changes(rows: list[dict]) -> list[str]:
 
 def reference_rebuilds(prov: dict | None) -> list[str]:
     """The verdicts of the shipped reference that changed when its report was rebuilt from
-    its products by newer code (its provenance's ``rebuilds``), and why."""
+    its products by newer code (its provenance's ``rebuilds``), and why; then those of each
+    earlier reference it keeps in its ``history``."""
+    prov = prov or {}
+    out = _rebuilds(prov.get("rebuilds"), "the reference's report")
+    for h in prov.get("history") or []:
+        out += _rebuilds(h.get("rebuilds"), f"the report of the reference of {h.get('date')} "
+                                            f"(runs at {h.get('commit')})")
+    return out
+
+
+def _rebuilds(rebuilds: list[dict] | None, whose: str) -> list[str]:
     out = []
-    for rb in (prov or {}).get("rebuilds") or []:
-        out += [f"### Verdicts changed by rebuilding the reference's report at "
+    for rb in rebuilds or []:
+        out += [f"### Verdicts changed by rebuilding {whose} at "
                 f"{(rb.get('commit') or 'unknown')[:12]} (no run: the shipped products)", "",
                 f"Why: {rb['why']}. Counts before: {rb.get('counts_before')}; after: "
                 f"{rb.get('counts')}.", "", *_changes(rb.get("changes") or [])]

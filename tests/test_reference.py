@@ -261,11 +261,15 @@ def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, 
     prov = json.loads((dest / "provenance.json").read_text())
     assert prov["prediction"]["calibration"] == "results"   # no machine path shipped
     assert "history" not in prov
-    # shipped again over it: the reference it replaces is kept in its history
+    # its report rebuilt from its products (no run): the rebuild is the reference's record
+    rebuilt = [{"commit": "abc", "why": "a reading's sums", "counts": {}, "changes": []}]
+    (dest / "provenance.json").write_text(json.dumps({**prov, "rebuilds": rebuilt}))
+    # shipped again over it: the reference it replaces is kept in its history, rebuilds too
     again = ship(tmp_path / "run", dest, [last], pred)
     assert "previous" in again and again["changes_from_previous"] == []
     assert [h["date"] for h in again["history"]] == [prov["date"]]
     assert again["history"][0]["changes_from_previous"] == prov.get("changes_from_previous")
+    assert again["history"][0]["rebuilds"] == rebuilt and "rebuilds" not in again
     third = ship(tmp_path / "run", dest, [last], pred)
     assert len(third["history"]) == 2
 
@@ -344,3 +348,19 @@ def test_results_page_shows_the_verdict_changes_of_every_shipped_reference():
     now = reference_changes({**prov, "changes_from_previous": [row], "history": []})
     assert now[0] == "### Verdicts changed from the previous reference"
     assert reference_changes(None) == []
+
+
+def test_results_page_shows_the_rebuilds_of_the_references_a_reship_replaced():
+    """A report rebuilt from its products (no run) stays on the results page after the
+    reference is re-shipped: the rebuild moves into the history with its reference."""
+    from springflow.results_page import reference_rebuilds
+
+    rb = {"commit": "436e359ba600e76", "why": "the slope's sums", "counts_before": {"a": 1},
+          "counts": {"a": 1}, "changes": []}
+    now = "\n".join(reference_rebuilds({"rebuilds": [rb]}))
+    assert "### Verdicts changed by rebuilding the reference's report at 436e359ba600" in now
+    later = "\n".join(reference_rebuilds(
+        {"history": [{"commit": "f2f", "date": "2026-12-21", "rebuilds": [rb]}]}))
+    assert ("rebuilding the report of the reference of 2026-12-21 (runs at f2f) at "
+            "436e359ba600") in later and "Why: the slope's sums." in later
+    assert reference_rebuilds({"history": [{"commit": "f2f"}]}) == []
