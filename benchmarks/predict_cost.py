@@ -13,16 +13,19 @@ The config is the given file merged onto the ``config.yaml`` of its folder, as `
 cost; others, the median per-particle cost of their kind and multi-start regime).
 ``--workflow=RUN`` prices the whole workflow (:func:`predict_workflow`) from a finished run
 in the directory RUN (its results/, Snakemake log and ``time.txt``), which also serves as
-the calibration. ``--collapse=CRUMPLING_JSON`` takes the collapse times that price
-halting and retiring crumpling jobs from that file (a crumpling.json, or the fixed 60-replica
-record ``benchmarks/data/fixed60-crumpling-collapse.json.gz``, which prices any design)
-instead of the calibration run's.
+the calibration. Halting and retiring crumpling jobs are priced at their expected length
+from collapse times (:func:`collapse_sources`): the calibration run's crumpling.json where it
+knows the case, else the fixed 60-replica record
+``benchmarks/data/fixed60-crumpling-collapse.json.gz`` (every network and Gamma of the
+paper's crumpling scenes); ``--collapse=CRUMPLING_JSON`` takes them from that file alone.
+The first lines say which source priced how many jobs, and which none could price (those
+run their whole window in the prediction).
 ``--json=PATH`` writes the prediction (seconds on 2 cores,
 ``total_seconds_2cores``: the whole workflow with ``--workflow``) for
 :mod:`springflow.reference`'s provenance.
 
-Counts every NVE job's atom-steps (particles x replicas x steps; a crumpling job that
-halts early costs less, so this is an upper bound) and divides by the rate measured by
+Counts every NVE job's atom-steps (particles x replicas x steps, a halting job's at its
+expected length) and divides by the rate measured by
 benchmarks/bench.py (default: the V = 1002 LAMMPS throughput in benchmarks/results.json).
 """
 
@@ -37,7 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # workflow_share
 
-from collapse_data import load_collapse  # noqa: E402
+from collapse_data import FIXED60, load_collapse  # noqa: E402
 
 from springflow import networks  # noqa: E402
 from springflow.cli import UserError, tool  # noqa: E402
@@ -46,10 +49,15 @@ from springflow.defaults import DEFAULTS  # noqa: E402
 from springflow.scenes import scene_cases  # noqa: E402
 
 
-def atom_steps(cfg: dict, collapse: list[dict] | None = None) -> list[dict]:
-    """Every NVE job's atom-steps (particles x replicas x steps). With ``collapse`` (the
-    ``collapse`` rows of an earlier run's crumpling.json), a job that halts (``halt_below``)
-    is priced at its expected length (:func:`expected_halt_fraction`), else in full."""
+def atom_steps(cfg: dict, collapse=None) -> list[dict]:
+    """Every NVE job's atom-steps (particles x replicas x steps). ``collapse`` prices a job
+    that halts (``halt_below``, :func:`expected_halt_fraction`) or runs the sequential design
+    (:func:`expected_sequential_fraction`) at its expected length: the ``collapse`` rows of
+    an earlier run's crumpling.json, or a list of ``(label, rows)`` sources tried in order,
+    the first that knows the case pricing it. A case no source knows, or any job without
+    ``collapse``, is priced in full. Each row names its source (``priced_from``: a label,
+    or None for in full)."""
+    sources = _sources(collapse)
     rows = []
     for name, sc in (cfg.get("scenes") or {}).items():
         dt = sc.get("dt", 0.01)
@@ -58,25 +66,51 @@ def atom_steps(cfg: dict, collapse: list[dict] | None = None) -> list[dict]:
             spec = networks.resolve(net, cfg)
             V = networks.size(spec)
             for case, dist in scene_cases(sc).items():
-                frac = 1.0
-                if collapse is not None and sc.get("sequential") and "gamma" in dist:
-                    frac = expected_sequential_fraction(
-                        collapse, net, networks.family(spec), dist["gamma"], sc,
-                        float(sc.get("retire_every", DEFAULTS["scene"]["retire_every"])))
-                elif collapse is not None and sc.get("halt_below") and "gamma" in dist:
-                    frac = expected_halt_fraction(
-                        collapse, networks.family(spec), dist["gamma"], sc["replicas"],
-                        sc["duration"], f"{sc['halt_below']:g}",
-                        float(sc.get("retire_every", DEFAULTS["scene"]["retire_every"])))
+                halting = bool("gamma" in dist and (sc.get("sequential")
+                                                    or sc.get("halt_below")))
+                frac, src = (_price_case(sources, sc, net, networks.family(spec),
+                                         dist["gamma"]) if halting else (None, None))
                 rows.append({"scene": name, "network": net, "case": case,
-                             "atom_steps": V * sc["replicas"] * steps * frac,
+                             "atom_steps": V * sc["replicas"] * steps * (frac or 1.0),
                              "upper_bound_atom_steps": V * sc["replicas"] * steps,
-                             "fraction": frac})
+                             "fraction": 1.0 if frac is None else frac, "priced_from": src,
+                             "halting": halting})
     return rows
 
 
+def _sources(collapse) -> list[tuple[str, list[dict]]]:
+    """``collapse`` as a list of (label, rows): None is none, a bare list of rows is one."""
+    if collapse is None:
+        return []
+    if collapse and isinstance(collapse[0], dict):
+        return [("collapse", collapse)]
+    return list(collapse)
+
+
+def _price_case(sources, sc: dict, net: str, family: str,
+                gamma: float) -> tuple[float | None, str | None]:
+    """(fraction, label) from the first source that knows this case, else (None, None)."""
+    for label, col in sources:
+        frac = _case_fraction(col, sc, net, family, gamma)
+        if frac is not None:
+            return frac, label
+    return None, None
+
+
+def _case_fraction(collapse: list[dict], sc: dict, net: str, family: str,
+                   gamma: float) -> float | None:
+    """The expected fraction of one halting or sequential case, None where ``collapse``
+    knows nothing of it."""
+    retire = float(sc.get("retire_every", DEFAULTS["scene"]["retire_every"]))
+    if sc.get("sequential"):
+        return expected_sequential_fraction(collapse, net, family, gamma, sc, retire)
+    return expected_halt_fraction(collapse, family, gamma, sc["replicas"], sc["duration"],
+                                  f"{sc['halt_below']:g}", retire)
+
+
 def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, replicas: int,
-                           window: float, threshold: str, retire_every: float = 0.0) -> float:
+                           window: float, threshold: str,
+                           retire_every: float = 0.0) -> float | None:
     """Expected fraction of its window's atom-steps a halting crumpling job runs.
 
     With retirement (``retire_every`` > 0, lammps_inputs/in.retire) each replica runs until
@@ -85,12 +119,12 @@ def expected_halt_fraction(collapse: list[dict], family: str, gamma: float, repl
     threshold, E[min(max_i tau_i, window)] / window,
     with tau_i drawn from the calibration run's collapse times of the same family at the
     nearest Gamma at or below ``gamma`` (pooled over its networks; slower, so conservative),
-    replicas censored there counted as never crossing. 1 where nothing is known."""
+    replicas censored there counted as never crossing. None where nothing is known."""
     import numpy as np
 
     rows = [c for c in collapse if c["family"] == family and c["gamma"] <= gamma + 1e-12]
     if not rows:
-        return 1.0
+        return None
     # the halt threshold's reading, else the deepest measured (crossed a bit earlier)
     t, ok = _times_at_top(rows, lambda by: by.get(threshold) or by[min(
         (k for k in by if k[0].isdigit()), key=float)])
@@ -115,13 +149,14 @@ def _times_at_top(rows: list[dict], reading):
 
 
 def expected_sequential_fraction(collapse: list[dict], name: str, family: str, gamma: float,
-                                 scene: dict, retire_every: float) -> float:
+                                 scene: dict, retire_every: float) -> float | None:
     """Expected fraction of its fixed design's atom-steps a sequential crumpling job runs
     (:mod:`springflow.analysis.sequential`): the calibration's collapse times of this
     network at this Gamma when it has them (a sequential case runs the fixed design's first
     replicas, so this is its exact replay), else of its family at the nearest Gamma at or
-    below, pooled; each replica run to min(tau + retire_every / 2, window). 1 where
-    nothing is known."""
+    below, pooled; each replica run to min(tau + retire_every / 2, window). None where
+    nothing is known (no rows, or fewer replicas than the design's ``replicas``: a
+    sequential run's decided cases stop short of them)."""
     import numpy as np
 
     from springflow.analysis.crumpling import deepest_reading
@@ -131,11 +166,11 @@ def expected_sequential_fraction(collapse: list[dict], name: str, family: str, g
     rows = same or [c for c in collapse if c["family"] == family
                     and c["gamma"] <= gamma + 1e-12]
     if not rows:
-        return 1.0
+        return None
     t, ok = _times_at_top(rows, lambda by: by[deepest_reading(by)])
     R, window = int(scene["replicas"]), float(scene["duration"])
     if len(t) < R:
-        return 1.0
+        return None
     t, ok = t[:R], ok[:R]
     ok &= t <= window  # censored at this scene's window
     n, _ = replicas_needed(t, ok, R, int(scene["sequential"]["batch"]),
@@ -398,6 +433,50 @@ def _rate(text: str) -> float:
     return r
 
 
+def collapse_sources(explicit: Path | None, cal: Path | None) -> list[tuple[str, list]]:
+    """The collapse rows halting crumpling jobs are priced from, in the order tried: an
+    explicit ``--collapse`` file alone; else the calibration run's crumpling.json (its own
+    cases) and then the fixed 60-replica record ``FIXED60``, which knows every network and
+    Gamma of the paper's crumpling scenes at 60 replicas."""
+    if explicit is not None:
+        return [(str(explicit), load_collapse(explicit))]
+    out = []
+    if cal is not None and (cal / "figures" / "crumpling.json").is_file():
+        path = cal / "figures" / "crumpling.json"
+        out.append((str(path), load_collapse(path)))
+    out.append((str(FIXED60.relative_to(ROOT)), load_collapse(FIXED60)))
+    return out
+
+
+def _priced_counts(rows: list[dict]) -> dict[str, int]:
+    """Halting jobs per source that priced them ("in full" for none)."""
+    out: dict[str, int] = {}
+    for r in rows:
+        if r["halting"]:
+            key = r["priced_from"] or "in full"
+            out[key] = out.get(key, 0) + 1
+    return out
+
+
+def pricing_lines(rows: list[dict], rate: float) -> list[str]:
+    """What priced the halting crumpling jobs: per source, its jobs and atom-steps; the
+    jobs no source knows, priced at their whole window."""
+    halting = [r for r in rows if r["halting"]]
+    if not halting:
+        return []
+    upper = sum(r["upper_bound_atom_steps"] for r in rows)
+    out = [f"{len(halting)} halting crumpling jobs (all dynamics at most "
+           f"{upper:.3g} atom-steps, {upper / rate / 7200:.2f} h on 2 cores):"]
+    for src, n in _priced_counts(rows).items():
+        mine = [r for r in halting if (r["priced_from"] or "in full") == src]
+        steps = sum(r["atom_steps"] for r in mine)
+        how = "priced in full, nothing known of them" if src == "in full" else \
+            f"priced from {src}"
+        out.append(f"  {n} {how}: {steps:.3g} of "
+                   f"{sum(r['upper_bound_atom_steps'] for r in mine):.3g} atom-steps")
+    return out
+
+
 def parse(argv):
     import argparse
 
@@ -408,7 +487,9 @@ def parse(argv):
                     help="LAMMPS atom-steps per second per core")
     ap.add_argument("--calibrate", default=None, help="results/ of an earlier run")
     ap.add_argument("--workflow", type=Path, default=None, help="a finished run's directory")
-    ap.add_argument("--collapse", type=Path, default=None, help="a crumpling.json")
+    ap.add_argument("--collapse", type=Path, default=None,
+                    help="a crumpling.json (alone; default: the calibration run's, then "
+                         "the fixed 60-replica record)")
     ap.add_argument("--json", default=None, help="write the prediction here")
     ap.add_argument("--overlay", type=Path, action="append", default=[],
                     help="a further config file merged on top, as a second --configfile "
@@ -431,20 +512,12 @@ def main(argv=None) -> int:
     else:
         res = json.loads((ROOT / "benchmarks/results.json").read_text())
         rate = min(res["throughput"], key=lambda r: abs(r["V"] - 1002))["lammps_atom_steps_per_s"]
-    collapse, col_src = None, None
-    if a.collapse:
-        col_src = a.collapse
-    elif cal and (Path(cal[0]) / "figures" / "crumpling.json").is_file():
-        col_src = Path(cal[0]) / "figures" / "crumpling.json"
-    if col_src is not None:
-        collapse = load_collapse(col_src)
+    collapse = collapse_sources(a.collapse, Path(cal[0]) if cal else None)
     rows = atom_steps(cfg, collapse)
     total = sum(r["atom_steps"] for r in rows)
     upper = sum(r["upper_bound_atom_steps"] for r in rows)
-    if collapse is not None:
-        print(f"halting crumpling jobs priced from {col_src}: "
-              f"{total:.3g} of {upper:.3g} atom-steps (upper bound {upper / rate / 7200:.2f} h "
-              "on 2 cores)")
+    for line in pricing_lines(rows, rate):
+        print(line)
     print(f"{len(rows)} NVE jobs, {total:.3g} atom-steps; at {rate:.3g} atom-steps/s per "
           f"core: {total / rate / 3600:.2f} core-hours ({total / rate / 7200:.2f} h on 2 cores)")
     big = max(rows, key=lambda r: r["atom_steps"])
@@ -454,7 +527,8 @@ def main(argv=None) -> int:
             "atom_steps": total, "atom_steps_per_second": rate,
             "nve_core_seconds": total / rate, "nve_seconds_2cores": total / rate / 2,
             "nve_upper_bound_seconds_2cores": upper / rate / 2,
-            "halting_priced": collapse is not None}
+            "halting_priced": any(r["priced_from"] for r in rows),
+            "halting_priced_from": _priced_counts(rows)}
     if cal:
         fixed, measured = nve_fixed_cost(Path(cal[0]))
         pred.update(nve_fixed_seconds_per_job=fixed, nve_fixed_jobs_measured=measured,

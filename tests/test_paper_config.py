@@ -97,9 +97,55 @@ def test_predict_cost_prices_halting_crumpling_jobs(root):
     assert f(rows, "regular", 0.17, 60, 1000.0, "0.25") == pytest.approx(0.3, abs=1e-3)
     # one replica of two: the max of 1 draw, mean of 100 and 300
     assert f(rows, "regular", 0.17, 1, 1000.0, "0.25") == pytest.approx(0.2, abs=2e-3)
-    # nothing known below this Gamma, or for this family: the full window
-    assert f(rows, "regular", 0.05, 60, 1000.0, "0.25") == 1.0
-    assert f(rows, "amorphous", 0.2, 60, 1000.0, "0.25") == 1.0
+    # nothing known below this Gamma, or for this family
+    assert f(rows, "regular", 0.05, 60, 1000.0, "0.25") is None
+    assert f(rows, "amorphous", 0.2, 60, 1000.0, "0.25") is None
+
+
+def test_predict_cost_prices_each_halting_job_from_the_first_source_that_knows_it(root):
+    """A calibration run that knows only some halting cases prices those; the next source
+    prices the rest, and a case no source knows runs its whole window, each row naming
+    what priced it (a default run's crumpling.json knows none of the paper's cases, and
+    every halting job had been priced in full without a word)."""
+    import importlib.util
+
+    from springflow.config import merged_config
+
+    spec = importlib.util.spec_from_file_location("predict_cost",
+                                                  root / "benchmarks" / "predict_cost.py")
+    pc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pc)
+    cfg = merged_config(root / ".test" / "config.yaml")
+    cfg["scenes"] = {k: cfg["scenes"][k] for k in ("crumple_dt", "ratio")}
+    sc = cfg["scenes"]["crumple_dt"]  # r20, halting, retiring, Gamma 0.3 and 0.6
+
+    def row(gamma, t, family="regular"):
+        return {"family": family, "name": "r20", "gamma": gamma, "tau_c_by_reading": {
+            f"{sc['halt_below']:g}": {"times": [t] * 3, "censored": [False] * 3}}}
+
+    rows = pc.atom_steps(cfg, [("cal", [row(0.6, 6.0)]), ("fixed", [row(0.3, 30.0)])])
+    halting = {r["case"]: r for r in rows if r["halting"]}
+    assert all(not r["halting"] and r["priced_from"] is None and r["fraction"] == 1.0
+               for r in rows if r["scene"] == "ratio")
+    assert halting["gamma0.6"]["priced_from"] == "cal"
+    # Gamma 0.3: the calibration has nothing at or below it, the second source has
+    assert halting["gamma0.3"]["priced_from"] == "fixed"
+    assert 0 < halting["gamma0.3"]["fraction"] < 1 and halting["gamma0.3"][
+        "atom_steps"] < halting["gamma0.3"]["upper_bound_atom_steps"]
+    assert halting["gamma0.6"]["fraction"] < halting["gamma0.3"]["fraction"]
+    lines = pc.pricing_lines(rows, 1e7)
+    assert "2 halting crumpling jobs" in lines[0]
+    assert any(line.strip().startswith("1 priced from cal") for line in lines)
+    # nothing known of the amorphous family: in full, and said so
+    none = pc.atom_steps(cfg, [("cal", [row(0.3, 30.0, family="amorphous")])])
+    assert all(r["priced_from"] is None and r["fraction"] == 1.0 for r in none)
+    assert "2 priced in full, nothing known of them" in "\n".join(pc.pricing_lines(none, 1e7))
+    # the default chain ends with the fixed 60-replica record, an explicit file stands alone
+    chain = pc.collapse_sources(None, root / "nothere")
+    assert [lbl for lbl, _ in chain] == ["benchmarks/data/fixed60-crumpling-collapse.json.gz"]
+    assert [lbl for lbl, _ in pc.collapse_sources(root / "benchmarks" / "data" /
+                                                  "fixed60-crumpling-collapse.json.gz",
+                                                  None)] == [str(pc.FIXED60)]
 
 
 def _fake_run(run, cfg, nve_jobs, rules, wall):
