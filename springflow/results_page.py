@@ -109,8 +109,7 @@ def reference_changes(prov: dict | None) -> list[str]:
                 f"{prev.get('commit')}; counts {prov.get('counts')}).", ""]
     for h in prov.get("history") or []:
         if h.get("changes_from_previous"):
-            out += [f"### Verdicts changed at the reference of {h.get('date')} (runs at "
-                    f"{h.get('commit')}) from the one before it", "",
+            out += [f"### Verdicts changed at {_earlier(h)} from the one before it", "",
                     f"Its counts: {h.get('counts')}.", "", *_changes(h["changes_from_previous"])]
     return out
 
@@ -128,9 +127,13 @@ def reference_rebuilds(prov: dict | None) -> list[str]:
     prov = prov or {}
     out = _rebuilds(prov.get("rebuilds"), "the reference's report")
     for h in prov.get("history") or []:
-        out += _rebuilds(h.get("rebuilds"), f"the report of the reference of {h.get('date')} "
-                                            f"(runs at {h.get('commit')})")
+        out += _rebuilds(h.get("rebuilds"), f"the report of {_earlier(h)}")
     return out
+
+
+def _earlier(h: dict) -> str:
+    """An earlier reference kept in ``history``, named as both headings name it."""
+    return f"the reference of {h.get('date')} (runs at {h.get('commit')})"
 
 
 def _rebuilds(rebuilds: list[dict] | None, whose: str) -> list[str]:
