@@ -71,9 +71,9 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
         f"It ran {run['wall_seconds']:.0f} s wall ({run['wall_seconds'] / 3600:.2f} h), "
         f"{run['cpu_seconds']:.0f} CPU-s on {run['machine'].get('cores')} cores "
         f"({run['machine'].get('cpu')}), predicted {run['predicted_seconds']:.0f} s by "
-        f"`benchmarks/predict_cost.py` before it finished; "
-        f"{len(run.get('invocations') or [None])} invocation(s), each one's rerun jobs in "
-        "provenance.json's `jobs_run` (benchmarks/RESULTS.md).", ""]
+        f"`benchmarks/predict_cost.py` before it finished; {_invocations(run)}, each one's "
+        "rerun jobs in provenance.json's `jobs_run` (benchmarks/RESULTS.md).", "",
+        *([f"Its note: {run['note']}", ""] if run.get("note") else [])]
     return ["## This run against the " + ref_label, "",
             f"The reference: `config.paper.yaml` (runs at commit "
             f"{(run or prov).get('commit')}, report at {prov.get('commit')}, config "
@@ -90,6 +90,16 @@ def side_by_side(rep: dict, ref: dict, ref_label: str = "paper-fidelity referenc
             f"Disagreements here that the reference does not share: "
             f"{', '.join(resolved) or 'none'}.", "",
             f"Disagreements only at the paper's statistics: {', '.join(new) or 'none'}.", ""]
+
+
+def _invocations(run: dict) -> str:
+    """'1 invocation', or each invocation's wall seconds and jobs run."""
+    inv, jobs = run.get("invocations") or [], run.get("jobs_run") or []
+    if len(inv) <= 1:
+        return "1 invocation"
+    each = [f"{i['wall_seconds']:.0f} s" + (f" for {j['jobs']} jobs" if j else "")
+            for i, j in zip(inv, [*jobs, *[None] * len(inv)][:len(inv)], strict=True)]
+    return f"{len(inv)} invocations ({', '.join(each)})"
 
 
 def reference_changes(prov: dict | None) -> list[str]:

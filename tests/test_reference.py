@@ -364,3 +364,25 @@ def test_results_page_shows_the_rebuilds_of_the_references_a_reship_replaced():
     assert ("rebuilding the report of the reference of 2026-12-21 (runs at f2f) at "
             "436e359ba600") in later and "Why: the slope's sums." in later
     assert reference_rebuilds({"history": [{"commit": "f2f"}]}) == []
+
+
+def test_results_page_names_each_invocation_of_a_reference_run_and_its_note():
+    """A reference made in two invocations (a run, then a product and the report rerun
+    after the config changed) is not one run of their summed wall: the page gives each
+    invocation's wall and jobs, and the note its shipper wrote."""
+    from springflow.results_page import side_by_side
+
+    claim = {"id": "c", "paper_value": 1.0, "measured_value": 1.0, "verdict": "agrees",
+             "product": "p"}
+    rep = {"claims": [claim], "counts": {"agrees": 1, "disagrees": 0}}
+    run = {"wall_seconds": 4868.0, "cpu_seconds": 9222.0, "predicted_seconds": 4987.0,
+           "machine": {"cores": 2, "cpu": "x"}, "note": "the second reran the product",
+           "invocations": [{"wall_seconds": 4683.0}, {"wall_seconds": 185.0}],
+           "jobs_run": [{"jobs": 645}, {"jobs": 3}]}
+    text = "\n".join(side_by_side(rep, rep, run=run))
+    assert "2 invocations (4683 s for 645 jobs, 185 s for 3 jobs)" in text
+    assert "Its note: the second reran the product" in text
+    one = {**run, "invocations": run["invocations"][:1], "jobs_run": run["jobs_run"][:1]}
+    one.pop("note")
+    text = "\n".join(side_by_side(rep, rep, run=one))
+    assert "; 1 invocation, each" in text and "Its note" not in text

@@ -218,9 +218,6 @@ scenes:
   crumpling_dt:
     disturbance:
       gamma:
-      - 0.1
-      - 0.11
-      - 0.12
       - 0.13
       - 0.14
       - 0.15
