@@ -128,14 +128,17 @@ def write_data(
         lines.append(f"{lo[k] - pad:.16e} {hi[k] + pad:.16e} {ax}lo {ax}hi")
     lines += ["", "Masses", "", f"1 {mass:.16e}", "", "Bond Coeffs # harmonic", ""]
     lines += [f"{t + 1} {k0[t] / 2.0:.16e} {l0[t]:.16e}" for t in range(n_types)]
+    # rows formatted from Python floats and ints (tolist): the same text as from numpy
+    # scalars, a third faster
     lines += ["", "Atoms # bond", ""]
-    lines += [f"{i + 1} {mol[i]} 1 {x[i, 0]:.16e} {x[i, 1]:.16e} {x[i, 2]:.16e}"
-              for i in range(len(x))]
+    rows = zip(mol.tolist(), x.tolist(), strict=True)
+    lines += [f"{i} {m} 1 {p:.16e} {q:.16e} {r:.16e}" for i, (m, (p, q, r)) in enumerate(rows, 1)]
     if v is not None:
         lines += ["", "Velocities", ""]
-        lines += [f"{i + 1} {v[i, 0]:.16e} {v[i, 1]:.16e} {v[i, 2]:.16e}" for i in range(len(x))]
+        lines += [f"{i} {p:.16e} {q:.16e} {r:.16e}" for i, (p, q, r) in enumerate(v.tolist(), 1)]
     lines += ["", "Bonds", ""]
-    lines += [f"{e + 1} {bt[e]} {b[e, 0] + 1} {b[e, 1] + 1}" for e in range(len(b))]
+    rows = zip(bt.tolist(), (b + 1).tolist(), strict=True)
+    lines += [f"{e} {t} {i} {j}" for e, (t, (i, j)) in enumerate(rows, 1)]
     with atomic_path(path) as tmp:
         tmp.write_text("\n".join(lines) + "\n")
     return Path(path)
