@@ -36,12 +36,13 @@ scenes:
                                # keeps checking it against 0.02
     sequential: {batch: 15, precision: 0.05}   # docs/methods.md: the sequential design
   crumpling_dt:               # the dt check on the paper's statistics at dt 0.02: crumpling's
-                              # grid from 0.13 up. Its pooled ratio counts a Gamma only where
-                              # half the replicas of both arms collapse; in the previous
-                              # reference 0.1, 0.11 and 0.12 did not (0 and 0, 0.07 and 0,
-                              # 0.48 and 0.52 collapsed; Gamma_c of (7,0) 0.124), and they
-                              # cost 7.7e9 of the scene's 1.26e10 atom-steps
-    disturbance: {gamma: [0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
+                              # grid from 0.12 up. Its pooled ratio counts a Gamma only where
+                              # half the replicas of both arms collapse; at 0.1 and 0.11 the
+                              # previous reference's arms had 0 and 0, 0.07 and 0 (the design
+                              # stopped each at 15, decided below half), 3.0e9 atom-steps that
+                              # could not enter it. 0.12 stays: it sits at (7,0)'s
+                              # half-collapsed Gamma_c (0.120) and may count
+    disturbance: {gamma: [0.12, 0.13, 0.14, 0.15, 0.16, 0.17, 0.18, 0.2]}
     replicas: 60
     duration: 4000.0           # crumpling's window: the pairs compare like with like
     dt: 0.02
