@@ -218,6 +218,7 @@ scenes:
   crumpling_dt:
     disturbance:
       gamma:
+      - 0.12
       - 0.13
       - 0.14
       - 0.15
