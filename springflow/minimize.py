@@ -68,10 +68,13 @@ def minimize(
     timeout_factor: float = _L["timeout_factor"],
     timeout_floor_s: float = _L["timeout_floor_s"],
     criterion: str = "spring_deformation",
+    force_free_below: float | None = None,
 ) -> MinimizeResult:
     """Minimize the spring energy with LAMMPS until max|l - l0| < ``dl_c`` or ``maxiter``
     (``criterion="net_force"``: until the largest net force on a particle, |F_i|/k0, is
-    below ``dl_c``).
+    below ``dl_c``). With ``force_free_below`` (k0 l0) it also stops once the largest net
+    force on a particle is below that: a network that cannot reach ``dl_c`` (one that
+    cannot be stress-free) stops when force-free instead of at ``maxiter``.
 
     Springs have k0 = 1 and l0 = 1 (the units). Files ``<tag>.data``, ``<tag>.out.data``
     and ``<tag>.log`` are written in ``workdir``. The result reports what was reached;
@@ -87,6 +90,10 @@ def minimize(
         raise ValueError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
     if not isinstance(maxiter, int) or maxiter < 1:
         raise ValueError(f"maxiter must be a positive integer, got {maxiter!r}")
+    if force_free_below is not None and not (np.isfinite(force_free_below)
+                                             and force_free_below > 0):
+        raise ValueError(f"force_free_below must be a positive number or None, got "
+                         f"{force_free_below!r}")
     workdir = check_inside(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     data_in = write_data(workdir / f"{tag}.data", positions, bonds)
@@ -97,6 +104,7 @@ def minimize(
         "comm_cutoff": ghost_cutoff(positions, bonds),
         "anneal_steps": int(anneal_steps), "anneal_T": f"{anneal_T:.6e}", "seed": int(seed),
         "criterion": criterion,
+        **({"f_halt": f"{force_free_below:.6e}"} if force_free_below else {}),
     }, workdir / f"{tag}.log", cwd=workdir, executable=executable,
         timeout=costs.lammps_timeout(costs.minimize_atom_steps(len(positions), maxiter,
                                                                anneal_steps),
@@ -104,12 +112,14 @@ def minimize(
     last = thermo_blocks(run.log_text)[-1]
     data = read_data(data_out)
     measured = "v_f_max" if criterion == "net_force" else "v_dl_max"
-    halted = halt_fired(run.log_text)
+    halted = halt_fired(run.log_text, "converged")
     reached = halted or (float(last[measured][-1]) < dl_c)
     what = "max|F_i|/k0" if criterion == "net_force" else "max|l - l0|"
     stop = f"fix halt: {what} < dl_c" if halted else (
+        "fix halt: max|F_i|/k0 < force_free_below (force-free)"
+        if halt_fired(run.log_text, "forcefree") and not reached else (
         f"{stopping_criteria(run.log_text)[-1]} ({what} < dl_c at the last iteration)"
-        if reached else stopping_criteria(run.log_text)[-1])
+        if reached else stopping_criteria(run.log_text)[-1]))
     return MinimizeResult(
         positions=data.positions,
         max_dl=float(last["v_dl_max"][-1]),

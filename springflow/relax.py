@@ -55,6 +55,9 @@ class RelaxStrategy:
         this (l0); a slowly converging but stress-free network is not restarted
     multistart_max_V : int or None, no extra attempts for networks with more particles
         (the stress-free study found none rescued above V = 200)
+    force_free_below : float or None, k0 l0: each minimization (attempts, polish, probe)
+        also stops once the largest net force max|F_i|/k0 is below this, so a network that
+        cannot reach ``dl_c`` stops force-free instead of at ``maxiter`` (None: off)
     """
 
     dl_c: float = _D["dl_c"]
@@ -69,6 +72,7 @@ class RelaxStrategy:
     seed: int = _D["seed"]
     restart_above: float = _D["restart_above"]
     multistart_max_V: int | None = _D["multistart_max_V"]
+    force_free_below: float | None = None
 
     def __post_init__(self):
         if not (np.isfinite(self.dl_c) and self.dl_c > 0):
@@ -81,6 +85,9 @@ class RelaxStrategy:
             raise ValueError("starts, anneal_steps and jitter must be >= 0, maxiter >= 1")
         if not self.compressions or any(not (0 < c <= 1.5) for c in self.compressions):
             raise ValueError(f"compressions must be factors in (0, 1.5], got {self.compressions}")
+        f = self.force_free_below
+        if f is not None and not (np.isfinite(f) and f > 0):
+            raise ValueError(f"force_free_below must be > 0 or None, got {f!r}")
 
 
 FORCE_FREE_RELEASE = 1e-9
@@ -143,12 +150,14 @@ def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Pa
              anneal_steps: int, seed: int, run_opts: dict) -> tuple[MinimizeResult, dict]:
     res = minimize(start, bonds, dl_c=s.dl_c, style=s.minimizer, maxiter=s.maxiter,
                    workdir=workdir, tag=tag, anneal_steps=anneal_steps,
-                   anneal_T=s.anneal_T, seed=seed, **run_opts)
+                   anneal_T=s.anneal_T, seed=seed, force_free_below=s.force_free_below,
+                   **run_opts)
     iters, styles, wall = res.iterations, [res.style], res.wall_seconds
     if res.max_dl >= s.dl_c and s.polish and res.max_dl < 1e-6:
         # stalled close to a stress-free state: polish; a strained minimum is left alone
         pol = minimize(res.positions, bonds, dl_c=s.dl_c, style=s.polish, maxiter=s.maxiter,
-                       workdir=workdir, tag=f"{tag}.polish", **run_opts)
+                       workdir=workdir, tag=f"{tag}.polish",
+                       force_free_below=s.force_free_below, **run_opts)
         iters += pol.iterations
         wall += pol.wall_seconds
         styles.append(pol.style)
@@ -232,7 +241,8 @@ def relax(
     releasable, probe_info = None, None
     if probe:
         pr = minimize(res.positions, mesh.bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
-                      maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
+                      maxiter=s.maxiter, workdir=workdir, tag="probe",
+                      force_free_below=s.force_free_below, **run_opts)
         releasable = (spring_energy(res.positions, mesh.bonds)
                       - spring_energy(pr.positions, mesh.bonds))
         probe_info = ({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,

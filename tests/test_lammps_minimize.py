@@ -45,6 +45,33 @@ def test_net_force_stop_checked_on_the_written_positions(tmp_path):
         minimize(x, m.bonds, dl_c=1e-6, workdir=tmp_path / "bad", criterion="force")
 
 
+def test_a_network_that_cannot_be_stress_free_stops_when_force_free(tmp_path):
+    """force_free_below stops a minimization that cannot reach dl_c (an amorphous network:
+    its springs cannot all be at rest length) once the largest net force, measured from the
+    written file's springs, is below it: far sooner than maxiter, at the energy and spring
+    deformation of the full run to rounding level, and the stop says which halt fired."""
+    m = amorphous(400, seed=1)
+    full = minimize(m.positions, m.bonds, dl_c=1e-10, maxiter=20000, workdir=tmp_path / "a")
+    # cannot be stress-free: CG goes on until its line search fails (8400 iterations here)
+    assert full.max_dl > 1e-4 and not full.stop.startswith("fix halt")
+    res = minimize(m.positions, m.bonds, dl_c=1e-10, maxiter=20000, workdir=tmp_path / "b",
+                   force_free_below=1e-12)
+    assert res.stop == "fix halt: max|F_i|/k0 < force_free_below (force-free)"
+    assert res.iterations < full.iterations / 3
+    assert residual_force_max(res.positions, m.bonds) < 1e-12
+    assert spring_energy(res.positions, m.bonds) == pytest.approx(full.energy, rel=1e-12)
+    assert np.abs(bond_strain(res.positions, m.bonds)).max() == pytest.approx(full.max_dl,
+                                                                            rel=1e-9)
+    # a network that reaches dl_c first stops on dl_c, as without the option
+    r = regular(2, 1)
+    ok = minimize(r.positions, r.bonds, dl_c=1e-8, workdir=tmp_path / "c",
+                  force_free_below=1e-14)
+    assert ok.stop == "fix halt: max|l - l0| < dl_c"
+    with pytest.raises(ValueError, match="force_free_below must be a positive number"):
+        minimize(r.positions, r.bonds, dl_c=1e-8, workdir=tmp_path / "d",
+                 force_free_below=-1.0)
+
+
 def test_steepest_descent_available(tmp_path):
     m = regular(1, 1)
     res = minimize(m.positions, m.bonds, dl_c=1e-5, style="sd", workdir=tmp_path)
@@ -159,3 +186,37 @@ def test_wheel_binary_started_directly_matches_its_launcher(tmp_path, clean_env)
     if "direct_np2" in runs:  # MPI ranks: same physics to round-off
         np.testing.assert_allclose(runs["direct_np2"].etotal, runs["direct"].etotal,
                                    rtol=1e-12)
+
+
+def test_relax_with_force_free_below_keeps_the_answer_for_less(tmp_path):
+    """A relaxation with force_free_below reaches the shape of the one without it (an
+    amorphous network, which cannot be stress-free: both force-free, the same spring
+    energy and largest deformation to rounding level) in fewer iterations; the probe
+    releases nothing either way."""
+    m = amorphous(400, seed=1)
+    s = RelaxStrategy(dl_c=1e-10, minimizer="cg", polish="fire", maxiter=20000)
+    full = relax(m, s, tmp_path / "a", on_unreached="ignore")
+    fast = relax(m, RelaxStrategy(**{**s.__dict__, "force_free_below": 1e-13}),
+                 tmp_path / "b", on_unreached="ignore")
+    assert not full.reached and not fast.reached
+    assert full.force_free and fast.force_free
+    assert fast.iterations < full.iterations / 2
+    assert fast.probe["iterations"] < full.probe["iterations"]
+    assert spring_energy(fast.positions, m.bonds) == pytest.approx(
+        spring_energy(full.positions, m.bonds), rel=1e-12)
+    assert np.abs(bond_strain(fast.positions, m.bonds)).max() == pytest.approx(
+        np.abs(bond_strain(full.positions, m.bonds)).max(), rel=1e-9)
+    assert residual_force_max(fast.positions, m.bonds) < 1e-13
+    with pytest.raises(ValueError, match="force_free_below must be > 0 or None"):
+        RelaxStrategy(force_free_below=0.0)
+
+
+def test_a_config_without_force_free_below_keeps_its_strategy_options():
+    """The option has no default: a relaxation section without it gives the same options
+    (so the same job identities) as before the option existed."""
+    from springflow.stages.relaxation import relax_strategy
+
+    strategy, opts, _ = relax_strategy({})
+    assert "force_free_below" not in opts and strategy.force_free_below is None
+    strategy, opts, _ = relax_strategy({"force_free_below": 1e-13})
+    assert opts["force_free_below"] == 1e-13 and strategy.force_free_below == 1e-13

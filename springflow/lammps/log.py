@@ -61,9 +61,12 @@ HALT = re.compile(r"^Fix halt condition (?:for fix-id \S+ )?met", re.M | re.I)
 collapsed met on step 8200 with value ..."; older versions: "Fix halt condition met")."""
 
 
-def halt_fired(log_text: str) -> bool:
-    """Whether a ``fix halt`` stopped the run."""
-    return HALT.search(log_text) is not None
+def halt_fired(log_text: str, fix_id: str | None = None) -> bool:
+    """Whether a ``fix halt`` (with ``fix_id``, that one) stopped the run."""
+    if fix_id is None:
+        return HALT.search(log_text) is not None
+    return re.search(rf"^Fix halt condition for fix-id {re.escape(fix_id)} met", log_text,
+                     re.M | re.I) is not None
 
 
 def loop_time(log_text: str, every: bool = False) -> float:

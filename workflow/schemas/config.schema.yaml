@@ -148,6 +148,14 @@ properties:
         minimum: 4
         default: null
         description: no extra starts for networks with more particles (absent = no cap)
+      force_free_below:
+        type: number
+        exclusiveMinimum: 0
+        description: >-
+          k0 l0; each minimization also stops once the largest net force max|F_i|/k0 is
+          below this, so a network that cannot reach dl_c stops force-free instead of at
+          maxiter (absent: off; no default, so that a config without it keeps its jobs'
+          identities)
       accept_unconverged:
         type: boolean
         default: false
