@@ -57,7 +57,10 @@ class RelaxStrategy:
         (the stress-free study found none rescued above V = 200)
     force_free_below : float or None, k0 l0: each minimization (attempts, polish, probe)
         also stops once the largest net force max|F_i|/k0 is below this, so a network that
-        cannot reach ``dl_c`` stops force-free instead of at ``maxiter`` (None: off)
+        cannot reach ``dl_c`` stops force-free instead of at ``maxiter`` (None: off). A
+        soft network can stop while its shape still moves (small largest force, large
+        displacement along a soft mode): benchmarks/RESULTS.md section u measures where
+        it keeps the answer
     """
 
     dl_c: float = _D["dl_c"]

@@ -192,7 +192,8 @@ def test_relax_with_force_free_below_keeps_the_answer_for_less(tmp_path):
     """A relaxation with force_free_below reaches the shape of the one without it (an
     amorphous network, which cannot be stress-free: both force-free, the same spring
     energy and largest deformation to rounding level) in fewer iterations; the probe
-    releases nothing either way."""
+    releases nothing either way. (Not every network: a soft one can stop while its shape
+    still moves, benchmarks/RESULTS.md section u.)"""
     m = amorphous(400, seed=1)
     s = RelaxStrategy(dl_c=1e-10, minimizer="cg", polish="fire", maxiter=20000)
     full = relax(m, s, tmp_path / "a", on_unreached="ignore")
