@@ -71,7 +71,8 @@ def atom_steps(cfg: dict, collapse=None) -> list[dict]:
                 frac, src = (_price_case(sources, sc, net, networks.family(spec),
                                          dist["gamma"]) if halting else (None, None))
                 rows.append({"scene": name, "network": net, "case": case,
-                             "atom_steps": V * sc["replicas"] * steps * (frac or 1.0),
+                             "atom_steps": V * sc["replicas"] * steps * (
+                                 1.0 if frac is None else frac),
                              "upper_bound_atom_steps": V * sc["replicas"] * steps,
                              "fraction": 1.0 if frac is None else frac, "priced_from": src,
                              "halting": halting})

@@ -213,6 +213,11 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
     if parts[-1]["exit_status"] != 0:  # earlier invocations may have been interrupted
         raise ValueError(f"{files[-1]}: the run's last invocation exited with "
                          f"{parts[-1]['exit_status']}")
+    ran = jobs_run(workdir)
+    if ran and len(ran) != len(parts):  # each time file is shown beside its log's jobs
+        raise ValueError(f"{len(parts)} --time file(s) for the {len(ran)} invocation(s) "
+                         f"that ran jobs in {workdir}/.snakemake/log: give one per "
+                         "invocation, in the order they ran")
     timing = {"wall_seconds": sum(t["wall_seconds"] for t in parts),
               "cpu_seconds": sum(t["cpu_seconds"] for t in parts),
               "max_rss_kb": max(t["max_rss_kb"] for t in parts)}
@@ -254,7 +259,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "product_commits": commits, "run_commits": run_commits,
            "replicas": rep.get("replicas"), "counts": rep.get("counts"), "note": note,
            # what each invocation reran (the rest of its DAG it reused)
-           "jobs_run": jobs_run(workdir)}
+           "jobs_run": ran}
     out.update(lineage(dest, rep))
     write_json(tmp / "provenance.json", out)
     from .report.rebuild import write as rebuild_report

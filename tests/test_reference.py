@@ -330,6 +330,40 @@ def test_the_jobs_each_invocation_ran_are_read_from_its_snakemake_log(tmp_path):
     assert got[1]["log"].startswith("2026-12-21T02")
 
 
+def test_ship_refuses_time_files_that_do_not_match_the_invocations(tmp_path, root):
+    """The results page shows each --time file beside the jobs of one Snakemake log: ship
+    refuses a count of time files that is not the count of invocations that ran jobs, and
+    writes nothing."""
+    want = expected(root)["config_hash"]
+    run = tmp_path / "run"
+    res = run / "results"
+    (res / "report").mkdir(parents=True)
+    (res / "configs").mkdir()
+    (res / "configs" / f"{want}.yaml").write_text("scenes: {}\n")
+    (res / "report" / "reproduction.json").write_text(
+        json.dumps({"claims": [], "counts": {}, "provenance": {"config_hash": want}}))
+    for name in ("reproduction.md", "reproduction.html"):
+        (res / "report" / name).write_text(name)
+    logs = run / ".snakemake" / "log"
+    logs.mkdir(parents=True)
+    for hour, n in (("01", 5), ("02", 3)):
+        (logs / f"2026-12-21T{hour}0000.000000.snakemake.log").write_text(
+            f"Job stats:\njob       count\n------  -------\nshapes        {n}\n"
+            f"total         {n}\n")
+    (logs / "2026-12-21T030000.000000.snakemake.log").write_text("Nothing to be done.\n")
+    pred = tmp_path / "pred.json"
+    pred.write_text(json.dumps({"total_seconds_2cores": 4000.0}))
+    t1, t2 = tmp_path / "t1.txt", tmp_path / "t2.txt"
+    t1.write_text(TIME_V)
+    t2.write_text(TIME_V)
+    dest = tmp_path / "ref"
+    with pytest.raises(ValueError, match=r"1 --time file\(s\) for the 2 invocation\(s\)"):
+        ship(run, dest, [t2], pred)
+    assert not dest.exists()
+    out = ship(run, dest, [t1, t2], pred)
+    assert [j["jobs"] for j in out["jobs_run"]] == [5, 3] and len(out["invocations"]) == 2
+
+
 def test_results_page_shows_the_verdict_changes_of_every_shipped_reference():
     """A re-ship that changed no verdict says so, and the changes of the references it
     replaced (its history) still show, claim by claim."""
