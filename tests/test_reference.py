@@ -5,6 +5,7 @@ catching each kind of staleness."""
 import json
 import re
 import shutil
+from pathlib import Path
 
 import pytest
 
@@ -233,11 +234,11 @@ def test_ship_refuses_a_run_of_another_config_and_writes_nothing(tmp_path):
     assert not dest.exists() and not list(tmp_path.glob(".out*"))
 
 
-def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, root):
-    """A run completed by a later invocation ships with every invocation's times summed and
-    each exit status kept; a run whose last invocation failed does not ship."""
+def _finished_run(run: Path, root: Path) -> Path:
+    """A paper run's directory as ship reads it: its report (no claims) under the paper
+    config's hash, and that config."""
     want = expected(root)["config_hash"]
-    res = tmp_path / "run" / "results"
+    res = run / "results"
     (res / "report").mkdir(parents=True)
     (res / "configs").mkdir()
     (res / "configs" / f"{want}.yaml").write_text("scenes: {}\n")
@@ -245,6 +246,13 @@ def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, 
         json.dumps({"claims": [], "counts": {}, "provenance": {"config_hash": want}}))
     for name in ("reproduction.md", "reproduction.html"):
         (res / "report" / name).write_text(name)
+    return run
+
+
+def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, root):
+    """A run completed by a later invocation ships with every invocation's times summed and
+    each exit status kept; a run whose last invocation failed does not ship."""
+    _finished_run(tmp_path / "run", root)
     pred = tmp_path / "pred.json"
     pred.write_text(json.dumps({"total_seconds_2cores": 4000.0,
                                 "calibration": "/somewhere/fresh/results"}))
@@ -334,16 +342,7 @@ def test_ship_refuses_time_files_that_do_not_match_the_invocations(tmp_path, roo
     """The results page shows each --time file beside the jobs of one Snakemake log: ship
     refuses a count of time files that is not the count of invocations that ran jobs, and
     writes nothing."""
-    want = expected(root)["config_hash"]
-    run = tmp_path / "run"
-    res = run / "results"
-    (res / "report").mkdir(parents=True)
-    (res / "configs").mkdir()
-    (res / "configs" / f"{want}.yaml").write_text("scenes: {}\n")
-    (res / "report" / "reproduction.json").write_text(
-        json.dumps({"claims": [], "counts": {}, "provenance": {"config_hash": want}}))
-    for name in ("reproduction.md", "reproduction.html"):
-        (res / "report" / name).write_text(name)
+    run = _finished_run(tmp_path / "run", root)
     logs = run / ".snakemake" / "log"
     logs.mkdir(parents=True)
     for hour, n in (("01", 5), ("02", 3)):
