@@ -49,15 +49,14 @@ from springflow.defaults import DEFAULTS  # noqa: E402
 from springflow.scenes import scene_cases  # noqa: E402
 
 
-def atom_steps(cfg: dict, collapse=None) -> list[dict]:
-    """Every NVE job's atom-steps (particles x replicas x steps). ``collapse`` prices a job
+def atom_steps(cfg: dict, sources: list[tuple[str, list[dict]]] | None = None) -> list[dict]:
+    """Every NVE job's atom-steps (particles x replicas x steps). ``sources`` price a job
     that halts (``halt_below``, :func:`expected_halt_fraction`) or runs the sequential design
-    (:func:`expected_sequential_fraction`) at its expected length: the ``collapse`` rows of
-    an earlier run's crumpling.json, or a list of ``(label, rows)`` sources tried in order,
-    the first that knows the case pricing it. A case no source knows, or any job without
-    ``collapse``, is priced in full. Each row names its source (``priced_from``: a label,
-    or None for in full)."""
-    sources = _sources(collapse)
+    (:func:`expected_sequential_fraction`) at its expected length: ``(label, collapse rows)``
+    pairs (:func:`collapse_sources`) tried in order, the first that knows the case pricing
+    it. A case no source knows, or any job without ``sources``, is priced in full. Each row
+    names its source (``priced_from``: a label, or None for in full)."""
+    sources = sources or []
     rows = []
     for name, sc in (cfg.get("scenes") or {}).items():
         dt = sc.get("dt", 0.01)
@@ -77,15 +76,6 @@ def atom_steps(cfg: dict, collapse=None) -> list[dict]:
                              "fraction": 1.0 if frac is None else frac, "priced_from": src,
                              "halting": halting})
     return rows
-
-
-def _sources(collapse) -> list[tuple[str, list[dict]]]:
-    """``collapse`` as a list of (label, rows): None is none, a bare list of rows is one."""
-    if collapse is None:
-        return []
-    if collapse and isinstance(collapse[0], dict):
-        return [("collapse", collapse)]
-    return list(collapse)
 
 
 def _price_case(sources, sc: dict, net: str, family: str,

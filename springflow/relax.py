@@ -153,14 +153,12 @@ def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Pa
              anneal_steps: int, seed: int, run_opts: dict) -> tuple[MinimizeResult, dict]:
     res = minimize(start, bonds, dl_c=s.dl_c, style=s.minimizer, maxiter=s.maxiter,
                    workdir=workdir, tag=tag, anneal_steps=anneal_steps,
-                   anneal_T=s.anneal_T, seed=seed, force_free_below=s.force_free_below,
-                   **run_opts)
+                   anneal_T=s.anneal_T, seed=seed, **run_opts)
     iters, styles, wall = res.iterations, [res.style], res.wall_seconds
     if res.max_dl >= s.dl_c and s.polish and res.max_dl < 1e-6:
         # stalled close to a stress-free state: polish; a strained minimum is left alone
         pol = minimize(res.positions, bonds, dl_c=s.dl_c, style=s.polish, maxiter=s.maxiter,
-                       workdir=workdir, tag=f"{tag}.polish",
-                       force_free_below=s.force_free_below, **run_opts)
+                       workdir=workdir, tag=f"{tag}.polish", **run_opts)
         iters += pol.iterations
         wall += pol.wall_seconds
         styles.append(pol.style)
@@ -211,6 +209,9 @@ def relax(
     workdir = Path(workdir)
     rng = np.random.default_rng(s.seed)
     best, record, version = None, [], ""
+    # every minimization of this relaxation: attempts, their polish and the probe
+    run_opts = {"executable": executable, "timeout_factor": timeout_factor,
+                "timeout_floor_s": timeout_floor_s, "force_free_below": s.force_free_below}
     x0 = mesh.positions - mesh.positions.mean(axis=0)
     starts = s.starts if s.multistart_max_V is None or mesh.V <= s.multistart_max_V else 0
     for k in range(1 + starts):
@@ -222,9 +223,7 @@ def relax(
             steps = s.anneal_steps
         try:
             res, info = _attempt(start, mesh.bonds, s, workdir, f"attempt{k}", steps,
-                                 int(rng.integers(1, 900_000_000)),
-                                 {"executable": executable, "timeout_factor": timeout_factor,
-                                  "timeout_floor_s": timeout_floor_s})
+                                 int(rng.integers(1, 900_000_000)), run_opts)
         except LammpsError as exc:
             if k == 0 or isinstance(exc, LammpsTimeout):
                 raise
@@ -238,14 +237,11 @@ def relax(
         if best[0].max_dl < max(s.dl_c, s.restart_above):
             break
     res, info, k = best
-    run_opts = {"executable": executable, "timeout_factor": timeout_factor,
-                "timeout_floor_s": timeout_floor_s}
     fmax = residual_force_max(res.positions, mesh.bonds)
     releasable, probe_info = None, None
     if probe:
         pr = minimize(res.positions, mesh.bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
-                      maxiter=s.maxiter, workdir=workdir, tag="probe",
-                      force_free_below=s.force_free_below, **run_opts)
+                      maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
         releasable = (spring_energy(res.positions, mesh.bonds)
                       - spring_energy(pr.positions, mesh.bonds))
         probe_info = ({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,

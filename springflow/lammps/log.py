@@ -56,17 +56,14 @@ def stopping_criteria(log_text: str) -> list[str]:
     return re.findall(r"Stopping criterion = (.+)", log_text)
 
 
-HALT = re.compile(r"^Fix halt condition (?:for fix-id \S+ )?met", re.M | re.I)
+HALT = re.compile(r"^Fix halt condition (?:for fix-id (\S+) )?met", re.M | re.I)
 """What LAMMPS prints when a ``fix halt`` stops a run ("Fix halt condition for fix-id
 collapsed met on step 8200 with value ..."; older versions: "Fix halt condition met")."""
 
 
 def halt_fired(log_text: str, fix_id: str | None = None) -> bool:
     """Whether a ``fix halt`` (with ``fix_id``, that one) stopped the run."""
-    if fix_id is None:
-        return HALT.search(log_text) is not None
-    return re.search(rf"^Fix halt condition for fix-id {re.escape(fix_id)} met", log_text,
-                     re.M | re.I) is not None
+    return any(fix_id is None or m.group(1) == fix_id for m in HALT.finditer(log_text))
 
 
 def loop_time(log_text: str, every: bool = False) -> float:
