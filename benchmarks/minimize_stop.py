@@ -5,8 +5,9 @@
 
 For each network NAME built in the finished run RUN (``RUN/results/meshes/NAME/mesh.npz``),
 relaxes it twice with the relaxation the configs give (as the workflow's minimize job does,
-:func:`springflow.stages.relaxation.relax_strategy`): as configured, and with
-``force_free_below`` set. The two alternate in order from network to network, so that a
+:func:`springflow.stages.relaxation.relax_strategy`): as configured but without any
+force-free stop (the "as configured" column), and with ``force_free_below`` set on every
+network. The two alternate in order from network to network, so that a
 drift of the machine's speed falls on both. Reports each one's wall seconds and iterations
 (attempts, polish and probe), whether it reached dl_c, whether it is force-free and which
 attempt it kept, and between the two the largest displacement of a particle, the relative
@@ -30,6 +31,7 @@ import numpy as np  # noqa: E402
 
 from springflow.analysis.shape import bond_strain, spring_energy  # noqa: E402
 from springflow.config import merged_config  # noqa: E402
+from springflow.defaults import FORCE_FREE_SCOPE  # noqa: E402
 from springflow.mesh.io import load_mesh  # noqa: E402
 from springflow.relax import relax  # noqa: E402
 from springflow.stages.relaxation import relax_strategy  # noqa: E402
@@ -73,7 +75,9 @@ def main(argv=None) -> int:
     ap.add_argument("--json", type=Path, default=None)
     a = ap.parse_args(argv)
     cfg = merged_config(*(a.config or [ROOT / "config.yaml", ROOT / "config.paper.yaml"]))
-    strategy, _, _ = relax_strategy(cfg.get("relaxation") or {})
+    # the configured strategy without any force-free stop (nor its scope): the baseline
+    strategy, _, _ = relax_strategy({k: v for k, v in (cfg.get("relaxation") or {}).items()
+                                     if k not in ("force_free_below", *FORCE_FREE_SCOPE)})
     rows = {}
     print("| network | V | wall as configured, s | with the stop, s | ratio | iterations | "
           "kept attempt | max displacement, l0 | energy rel. diff. | max strain diff. |")

@@ -223,6 +223,16 @@ def check_lammps(config: dict) -> str:
                          "the lammps wheel's)") from None
 
 
+def check_force_free(relaxation: dict) -> None:
+    """The force-free stop's scope keys name a stop that is set."""
+    from .defaults import FORCE_FREE_SCOPE
+
+    for key in FORCE_FREE_SCOPE:
+        if key in relaxation and "force_free_below" not in relaxation:
+            raise ValueError(f"relaxation.{key} = {relaxation[key]!r} limits a stop that is "
+                             "off: set relaxation.force_free_below, or remove the key")
+
+
 def check_config(config: dict) -> None:
     """Cross-key checks the JSON schema cannot express; raises ValueError naming the key.
 
@@ -235,6 +245,7 @@ def check_config(config: dict) -> None:
     check_path(Path.cwd())
     check_names(config)
     check_sweep(config)
+    check_force_free(config.get("relaxation") or {})
     for name, spec in (config.get("networks") or {}).items():
         try:
             networks.normalize(dict(spec), where=f"networks.{name}")

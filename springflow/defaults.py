@@ -70,6 +70,24 @@ def section(name: str, config: dict | None = None) -> dict:
     return out
 
 
+FORCE_FREE_SCOPE = ("force_free_kinds", "force_free_min_V")
+"""``relaxation`` keys that say which networks ``force_free_below`` applies to; resolved
+per network by :func:`relaxation_for`, never read by a relaxation."""
+
+
+def relaxation_for(relaxation: dict, kind: str, V: int) -> dict:
+    """The ``relaxation`` section one network of ``kind`` with ``V`` particles is relaxed
+    with: ``force_free_below`` kept only where ``force_free_kinds`` (absent: every kind)
+    and ``force_free_min_V`` (absent: every size) admit the network, and the two scope keys
+    resolved away. A network outside the scope gets the section it had before the stop
+    existed, and so keeps its job's identity."""
+    out = {k: v for k, v in relaxation.items() if k not in FORCE_FREE_SCOPE}
+    kinds, min_V = relaxation.get("force_free_kinds"), relaxation.get("force_free_min_V")
+    if (kinds is not None and kind not in kinds) or (min_V is not None and V < min_V):
+        out.pop("force_free_below", None)
+    return out
+
+
 def with_scene_defaults(scene: dict) -> dict:
     """A scene's settings with the scene defaults filled in."""
     return {**copy.deepcopy(DEFAULTS["scene"]), **scene}

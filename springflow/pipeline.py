@@ -77,9 +77,12 @@ def _build(config, **w):
 
 
 def _minimize(config, **w):
-    from .defaults import section
+    from . import networks
+    from .defaults import relaxation_for, section
 
-    return {"spec": _spec(config, **w), "relaxation": section("relaxation", config)}
+    spec = _spec(config, **w)
+    return {"spec": spec, "relaxation": relaxation_for(
+        section("relaxation", config), spec["kind"], networks.size(spec))}
 
 
 def _modes(config, **w):
@@ -95,10 +98,11 @@ def _search(config, **w):
 
 
 def _method(config, **w):
-    from .defaults import section
+    from .defaults import relaxation_for, section
 
-    return {"study": section("stress_free_study", config),
-            "relaxation": section("relaxation", config)}
+    return {"study": section("stress_free_study", config),  # it relaxes amorphous networks
+            "relaxation": relaxation_for(section("relaxation", config), "amorphous",
+                                         int(w["size"]))}
 
 
 def _relax_path(config, **w):  # the path label names its minimizer and dl_c

@@ -49,6 +49,10 @@ BAD = [
     ("relaxation.maxiter", 0, "0 is less than the minimum of 1"),
     ("relaxation.starts", -1, "-1 is less than the minimum of 0"),
     ("relaxation.force_free_below", 0.0, "0.0 is less than or equal to the minimum of 0"),
+    ("relaxation.force_free_kinds", ["cubic"], "'cubic' is not one of"),
+    ("relaxation.force_free_min_V", 2, "2 is less than the minimum of 4"),
+    ("relaxation.force_free_min_V", 501, "relaxation.force_free_min_V = 501 limits a stop "
+                                         "that is off"),
     ("relaxation.compressions", [], "should be non-empty"),
     ("relaxation.colour", "red", "relaxation.colour: unknown key"),
     ("relaxation.dl_cc", 1e-10, "relaxation.dl_cc: unknown key; did you mean 'dl_c'"),

@@ -221,3 +221,27 @@ def test_a_config_without_force_free_below_keeps_its_strategy_options():
     assert "force_free_below" not in opts and strategy.force_free_below is None
     strategy, opts, _ = relax_strategy({"force_free_below": 1e-13})
     assert opts["force_free_below"] == 1e-13 and strategy.force_free_below == 1e-13
+
+
+def test_the_force_free_stop_applies_only_to_the_networks_its_scope_admits():
+    """force_free_kinds and force_free_min_V resolve per network: a network inside the
+    scope is relaxed with the stop; one outside it (another kind, or fewer particles) gets
+    the parameters, so the job identity, it had without the stop. The scope keys reach no
+    relaxation unresolved."""
+    from springflow import pipeline
+    from springflow.stages.relaxation import relax_strategy
+
+    plain = {"relaxation": {"dl_c": 1e-10}}
+    scoped = {"relaxation": {"dl_c": 1e-10, "force_free_below": 1e-13,
+                             "force_free_kinds": ["amorphous"], "force_free_min_V": 501}}
+    for name, inside in (("amorphous_n800_s1", True), ("amorphous_n500_s1", False),
+                         ("regular_p10_q0", False)):
+        got = pipeline.stage_params("minimize", scoped, network=name)
+        assert ("force_free_below" in got["relaxation"]) is inside, name
+        assert not set(got["relaxation"]) & {"force_free_kinds", "force_free_min_V"}
+        if not inside:
+            assert got == pipeline.stage_params("minimize", plain, network=name)
+    method = pipeline.stage_params("method", scoped, method="long_anneal", size="200")
+    assert "force_free_below" not in method["relaxation"]
+    with pytest.raises(ValueError, match="force_free_kinds"):
+        relax_strategy(scoped["relaxation"])

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import costs, networks
 from ..analysis.shape import bond_strain, residual_force_max, spring_energy
-from ..defaults import DEFAULTS, STRESS_FREE_STRAIN
+from ..defaults import DEFAULTS, FORCE_FREE_SCOPE, STRESS_FREE_STRAIN
 from ..io import remove_tree, sha256, write_json
 from ..lammps.datafile import write_data
 from ..provenance import keep_config, provenance
@@ -37,6 +37,10 @@ def relax_strategy(relaxation: dict) -> tuple:
     strategy field)."""
     from ..relax import RelaxStrategy
 
+    scoped = sorted(set(FORCE_FREE_SCOPE) & set(relaxation))
+    if scoped:
+        raise ValueError(f"relaxation {scoped}: resolve the section for one network first "
+                         "(springflow.defaults.relaxation_for)")
     relaxation = {**DEFAULTS["relaxation"], **relaxation}
     opts = {k: v for k, v in relaxation.items() if k != "accept_unconverged"}
     opts["compressions"] = tuple(opts["compressions"])

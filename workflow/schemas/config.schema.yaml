@@ -156,6 +156,20 @@ properties:
           below this, so a network that cannot reach dl_c stops force-free instead of at
           maxiter (absent: off; no default, so that a config without it keeps its jobs'
           identities)
+      force_free_kinds:
+        description: >-
+          the network kinds force_free_below applies to (absent: every kind); a network
+          outside them is relaxed, and identified, as without the stop
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [regular, flatfaced, blended, amorphous, stressfree]}
+      force_free_min_V:
+        type: integer
+        minimum: 4
+        description: >-
+          force_free_below applies only to networks of at least this many particles
+          (absent: every size)
       accept_unconverged:
         type: boolean
         default: false
