@@ -19,6 +19,7 @@ import functools
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from . import layout
 
@@ -44,6 +45,9 @@ class Stage:
     inputs : ``(config, **wildcards) -> {name: path or [paths]}``, the files its job reads
         (the rule's named inputs; None: it reads none)
     workdir : pattern of its job's LAMMPS working folder (None: it runs no LAMMPS)
+    scripts : names (glob patterns) of the LAMMPS input scripts in ``lammps_inputs/`` its
+        job runs or includes; their content is among its parameters
+        (:func:`stage_params`), so that editing one reruns the jobs that read it
     """
 
     name: str
@@ -55,6 +59,7 @@ class Stage:
     inputs: Callable[..., dict] | None = None
     workdir: str | None = None
     has_params: bool | None = None
+    scripts: tuple[str, ...] = ()
 
     @property
     def hashed(self) -> bool:
@@ -189,6 +194,35 @@ def _nve_inputs(config, **w) -> dict:
     return out
 
 
+MINIMIZE_SCRIPTS = ("in.minimize", "in.setup", "in.anneal")
+"""The input scripts of a LAMMPS minimization (:mod:`springflow.minimize`)."""
+NVE_SCRIPTS = ("in.nve", "in.setup", "in.retire", "obs.*")
+"""The input scripts of an NVE run (:mod:`springflow.simulate`), every observable's."""
+
+
+def scripts_dir() -> Path:
+    """``lammps_inputs/`` of the package (:data:`springflow.lammps.process.INPUTS_DIR`,
+    which the runner starts its scripts from)."""
+    from .lammps.process import INPUTS_DIR
+
+    return INPUTS_DIR
+
+
+@functools.cache
+def scripts_digest(patterns: tuple[str, ...]) -> dict:
+    """{script name: sha256 of its bytes} of the input scripts ``patterns`` name (every
+    pattern must match one at least): the content a LAMMPS job's identity carries."""
+    import hashlib
+
+    out = {}
+    for pattern in patterns:
+        found = sorted(scripts_dir().glob(pattern))
+        if not found:
+            raise ValueError(f"no LAMMPS input script {pattern!r} in {scripts_dir().name}/")
+        out.update({f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in found})
+    return dict(sorted(out.items()))
+
+
 STAGES: dict[str, Stage] = {s.name: s for s in (
     Stage("build", {"data": f"{layout.MESH}/network.data", "mesh": f"{layout.MESH}/mesh.npz",
                     "info": f"{layout.MESH}/topology.json"}, "info",
@@ -198,26 +232,29 @@ STAGES: dict[str, Stage] = {s.name: s for s in (
     Stage("minimize", {"data": f"{layout.RELAXED}/minimized.data",
                        "info": f"{layout.RELAXED}/relax.json"}, "info",
           "springflow.stages.relaxation:relax_files", _minimize,
-          kept={"lammps": layout.RELAX_WORKDIR}, inputs=_built, workdir=layout.RELAX_WORKDIR),
+          kept={"lammps": layout.RELAX_WORKDIR}, inputs=_built, workdir=layout.RELAX_WORKDIR,
+          scripts=MINIMIZE_SCRIPTS),
     Stage("modes", {"json": layout.MODES}, "json", "springflow.stages.modes:modes_files",
           _modes, inputs=_modes_inputs),
     Stage("search", {"json": layout.SEARCH}, "json",
-          "springflow.stages.relaxation:search_files", _search, workdir=layout.SEARCH_WORKDIR),
+          "springflow.stages.relaxation:search_files", _search, workdir=layout.SEARCH_WORKDIR,
+          scripts=MINIMIZE_SCRIPTS),
     Stage("method", {"json": layout.METHOD}, "json",
-          "springflow.stages.relaxation:method_files", _method, workdir=layout.METHOD_WORKDIR),
+          "springflow.stages.relaxation:method_files", _method, workdir=layout.METHOD_WORKDIR,
+          scripts=MINIMIZE_SCRIPTS),
     Stage("relax_path", {"json": layout.RELAX_PATH}, "json",
           "springflow.stages.relaxation:relax_path_files", _relax_path, inputs=_built,
-          workdir=layout.RELAX_PATH_WORKDIR),
+          workdir=layout.RELAX_PATH_WORKDIR, scripts=MINIMIZE_SCRIPTS),
     Stage("work_precision", {"rows": layout.WORK_PRECISION_ROWS}, "rows",
           "springflow.stages.numerics:work_precision_files", _work_precision,
           kept={"lammps": layout.WORK_PRECISION_WORKDIR}, inputs=_relaxed,
-          workdir=layout.WORK_PRECISION_WORKDIR),
+          workdir=layout.WORK_PRECISION_WORKDIR, scripts=NVE_SCRIPTS),
     Stage("stability", {"rows": layout.STABILITY_ROWS}, "rows",
           "springflow.stages.numerics:stability_files", _stability,
           kept={"lammps": layout.STABILITY_WORKDIR}, inputs=_stability_inputs,
-          workdir=layout.STABILITY_WORKDIR),
+          workdir=layout.STABILITY_WORKDIR, scripts=MINIMIZE_SCRIPTS + NVE_SCRIPTS),
     Stage("nve", {"run": layout.RUN}, "run", "springflow.stages.nve:run_scene_files", _nve,
-          inputs=_nve_inputs, workdir=layout.NVE_WORKDIR),
+          inputs=_nve_inputs, workdir=layout.NVE_WORKDIR, scripts=NVE_SCRIPTS),
     # a product's parameters (its options) and inputs are its own (springflow.products):
     # the product rules take them from the products' registry
     Stage("product", {e.split(".")[0]: layout.FIGURE.replace("{ext}", e)
@@ -242,7 +279,10 @@ def stage_params(stage: str, config: dict, **w) -> dict:
     if fn is None:
         raise ValueError(f"stage {stage!r}: its parameters are not the registry's "
                          "(a product's are its options: springflow.products)")
-    return fn(config, **w)
+    out = fn(config, **w)
+    if STAGES[stage].scripts:
+        out["lammps_inputs"] = scripts_digest(STAGES[stage].scripts)
+    return out
 
 
 def stability_networks(large_p: int) -> dict[str, str]:

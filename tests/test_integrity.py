@@ -259,3 +259,43 @@ def test_a_job_ends_a_user_error_in_one_line(tmp_path, error):
     lines = log.read_text().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and "results/" in lines[0]
     assert "Traceback" not in proc.stderr and proc.stderr.strip() == lines[0]
+
+
+def test_a_lammps_jobs_identity_carries_the_content_of_its_input_scripts(tmp_path,
+                                                                          monkeypatch):
+    """Editing an input script changes the identity of exactly the stages that run or
+    include it: in.minimize the minimizations' (not an NVE run's), obs.rg an NVE run's
+    (not a minimization's); a stage that runs no LAMMPS carries no script."""
+    import shutil
+
+    from springflow import pipeline
+    from springflow.config import merged_config
+
+    cfg = merged_config(Path(__file__).parents[1] / "config.yaml")
+    w_nve = {"scene": "speeds", "case": "gamma0.01", "network": "regular_p10_q0"}
+    jobs = {"minimize": {"network": "regular_p7_q0"}, "nve": w_nve,
+            "modes": {"network": "regular_p7_q0"}}
+
+    def identities():
+        pipeline.scripts_digest.cache_clear()
+        return {s: integrity.identity(s, cfg, **w) for s, w in jobs.items()}
+
+    try:
+        before = identities()
+        assert "lammps_inputs" not in pipeline.stage_params("modes", cfg, network="regular_p7_q0")
+        copy = tmp_path / "lammps_inputs"
+        shutil.copytree(pipeline.scripts_dir(), copy)
+        monkeypatch.setattr(pipeline, "scripts_dir", lambda: copy)
+        assert identities() == before  # the same bytes elsewhere: the same identities
+        (copy / "in.minimize").write_text((copy / "in.minimize").read_text() + "\n# edited\n")
+        edited = identities()
+        assert edited["minimize"] != before["minimize"]
+        assert edited["nve"] == before["nve"] and edited["modes"] == before["modes"]
+        (copy / "obs.rg").write_text((copy / "obs.rg").read_text() + "\n# edited\n")
+        again = identities()
+        assert again["nve"] != before["nve"] and again["minimize"] == edited["minimize"]
+        (copy / "in.anneal").unlink()
+        with pytest.raises(ValueError, match="no LAMMPS input script 'in.anneal'"):
+            identities()
+    finally:  # no digest of the edited copy outlives the test
+        pipeline.scripts_digest.cache_clear()
