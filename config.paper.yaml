@@ -12,7 +12,10 @@ stress_free_study:
   cpu_budget_s: 120.0   # per (method, V)
 scenes:
   energy_ratio:
-    replicas: 16
+    replicas: 8                # 16 in the previous reference, whose claims reading this scene
+                               # were decided at least 2.5 half-widths from their bands (the
+                               # nearest, strain_law: 0.025 against 0.010, 4.9 sigma; 3.5 at
+                               # half the replicas) or inconclusive (docs/methods.md)
     duration: 1000.0
   energy_paper_dt:
     duration: 1000.0          # the paper's 1e7 steps at dt = 1e-4
