@@ -201,34 +201,55 @@ def calibration(results: Path) -> dict[str, float]:
     return out
 
 
-def predict_relaxations(cfg: dict, measured: dict[str, float]) -> tuple[float, list[str]]:
+def calibration_stops(results: Path) -> dict[str, bool]:
+    """{network: whether its relaxation ran with the force-free stop} of an earlier run,
+    from each relaxed network's record (its ``strategy``)."""
+    out = {}
+    for f in sorted((results / "relaxed").glob("*/relax.json")):
+        strategy = json.loads(f.read_text()).get("strategy") or {}
+        out[f.parent.name] = strategy.get("force_free_below") is not None
+    return out
+
+
+def predict_relaxations(cfg: dict, measured: dict[str, float],
+                        stops: dict[str, bool] | None = None) -> tuple[float, list[str]]:
     """Predicted wall seconds of the config's relaxations: a network measured before costs
     what it cost; another costs what the measured networks of its family and multi-start
-    regime cost per particle (median), times its V. Returns (seconds, networks guessed)."""
+    regime cost per particle (median), times its V. Given ``stops`` (the calibration's
+    :func:`calibration_stops`), the regime also says whether the force-free stop applies
+    (:func:`springflow.defaults.relaxation_for`), and a network measured under the other
+    setting counts as not measured. Returns (seconds, networks guessed)."""
     import numpy as np
 
-    cap = (cfg.get("relaxation") or {}).get("multistart_max_V")
+    from springflow.defaults import relaxation_for, section
+
+    relaxation = section("relaxation", cfg)
+    cap = relaxation.get("multistart_max_V")
 
     def regime(name):
         spec = networks.resolve(name, cfg)
         V = networks.size(spec)
         multi = networks.family(spec) == "amorphous" and (cap is None or V <= cap)
-        return networks.family(spec), multi, V
+        stop = None if stops is None else \
+            "force_free_below" in relaxation_for(relaxation, spec["kind"], V)
+        return (networks.family(spec), multi, stop), V
 
     per_V = {}
     for name, wall in measured.items():
         try:
-            fam, multi, V = regime(name)
+            (fam, multi, _), V = regime(name)
         except Exception:  # noqa: BLE001 - a stale name of another config
             continue
-        per_V.setdefault((fam, multi), []).append(wall / V)
+        key = (fam, multi, None if stops is None else stops.get(name, False))
+        per_V.setdefault(key, []).append(wall / V)
     total, guessed = 0.0, []
     for name in relaxation_networks(cfg):
-        if name in measured:
+        key, V = regime(name)
+        if name in measured and (stops is None or stops.get(name, False) == key[2]):
             total += measured[name]
             continue
-        fam, multi, V = regime(name)
-        rates = per_V.get((fam, multi)) or [w for ws in per_V.values() for w in ws]
+        rates = per_V.get(key) or [w for k, ws in per_V.items() if k[:2] == key[:2]
+                                   for w in ws] or [w for ws in per_V.values() for w in ws]
         total += float(np.median(rates)) * V
         guessed.append(name)
     return total, guessed
@@ -322,7 +343,7 @@ def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
     nve = sum(r["atom_steps"] for r in rows) / rate
     nve_fixed = sum(max(a + b * atoms_of[(r["scene"], r["network"])], 0.0) for r in rows)
     stages = {"nve": nve + nve_fixed}
-    relax, _ = predict_relaxations(cfg, calibration(results))
+    relax, _ = predict_relaxations(cfg, calibration(results), calibration_stops(results))
     stages["minimize"] = relax
     st, cst = cfg.get("stress_free_study") or {}, cal_cfg.get("stress_free_study") or {}
     n_m = len(st.get("methods") or {}) * len(st.get("method_sizes") or [])
@@ -526,7 +547,8 @@ def main(argv=None) -> int:
                     nve_seconds_2cores=pred["nve_seconds_2cores"] + fixed * len(rows) / 2)
         print(f"NVE fixed cost: {fixed:.2f} s per job outside the loop (mean of {measured} "
               f"jobs of {cal[0]}): {fixed * len(rows) / 7200:.2f} h on 2 cores")
-        secs, guessed = predict_relaxations(cfg, calibration(Path(cal[0])))
+        secs, guessed = predict_relaxations(cfg, calibration(Path(cal[0])),
+                                            calibration_stops(Path(cal[0])))
         st = cfg.get("stress_free_study") or {}
         methods = len(st.get("methods") or {}) * len(st.get("method_sizes") or []) * float(
             st.get("cpu_budget_s", 60.0))

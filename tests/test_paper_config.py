@@ -71,6 +71,22 @@ def test_predict_cost_merges_the_configs_and_prices_relaxations(root, tmp_path):
     secs, guessed = pc.predict_relaxations(cfg, measured)
     # n100_s1 measured (2 s); n400_s1 at the amorphous multi-start median of 0.02 s a particle
     assert guessed == ["amorphous_n400_s1"] and secs == pytest.approx(2.0 + 0.02 * 400)
+    # with the force-free stop in scope for V >= 150: n100_s1 keeps its measured cost; the
+    # calibration's n200_s1 ran with the stop (its record says so), so n400_s1 is priced
+    # from it alone (0.02 s a particle); had n200_s1 run without it, the stop's regime
+    # would have no measurement and the family's would price it
+    import json
+    stopped = tmp_path / "relaxed" / "amorphous_n200_s1"
+    stopped.mkdir(parents=True)
+    (stopped / "relax.json").write_text(json.dumps({"strategy": {"force_free_below": 1e-13}}))
+    assert pc.calibration_stops(tmp_path) == {"amorphous_n200_s1": True}
+    cfg["relaxation"].update(force_free_below=1e-13, force_free_kinds=["amorphous"],
+                             force_free_min_V=150)
+    measured["amorphous_n200_s1"] = 1.0  # 0.005 s a particle with the stop
+    secs, guessed = pc.predict_relaxations(cfg, measured, pc.calibration_stops(tmp_path))
+    assert guessed == ["amorphous_n400_s1"] and secs == pytest.approx(2.0 + 0.005 * 400)
+    secs, _ = pc.predict_relaxations(cfg, measured, {})  # n200_s1 measured without it
+    assert secs == pytest.approx(2.0 + 0.0125 * 400)  # the family's median (0.02, 0.005)
 
 
 def test_predict_cost_prices_halting_crumpling_jobs(root):
