@@ -77,6 +77,10 @@ relaxation:
   - 0.9
   - 0.85
   dl_c: 1.0e-10
+  force_free_below: 1.0e-13
+  force_free_kinds:
+  - amorphous
+  force_free_min_V: 501
   jitter: 0.05
   maxiter: 100000
   minimizer: cg
@@ -318,7 +322,7 @@ scenes:
       energies: 0.1
       rg: 1.0
     remove_momentum: false
-    replicas: 16
+    replicas: 8
     residual_fraction: 0.001
     retire_every: 10.0
     seed: 1
