@@ -92,12 +92,15 @@ def test_stressfree_kind_is_named_sized_and_built_only_from_its_search():
 
 def test_schema_network_kinds_are_the_registry(root):
     """The schema's if/then block of each kind states exactly the registry's parameters,
-    their minimums and nothing else; its kind enum is the registry's kinds."""
+    their minimums and nothing else; its kind enums (a network's, the force-free stop's
+    scope) are the registry's kinds."""
     import yaml
 
     schema = yaml.safe_load((root / "workflow/schemas/config.schema.yaml").read_text())
     spec = schema["properties"]["networks"]["additionalProperties"]
     assert spec["properties"]["kind"]["enum"] == list(networks.KINDS)
+    scope = schema["properties"]["relaxation"]["properties"]["force_free_kinds"]
+    assert scope["items"]["enum"] == list(networks.KINDS)  # the force-free stop's scope
     blocks = {b["if"]["properties"]["kind"]["const"]: b["then"] for b in spec["allOf"]}
     assert set(blocks) == set(networks.KINDS)
     for kind, nk in networks.KINDS.items():
