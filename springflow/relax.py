@@ -169,6 +169,22 @@ def _attempt(start: np.ndarray, bonds: np.ndarray, s: RelaxStrategy, workdir: Pa
                  "anneal_steps": anneal_steps, "wall_seconds": wall}
 
 
+def _unreached_message(out: RelaxResult, dl_c: float, V: int) -> str:
+    """What :func:`relax` says of a relaxation that missed ``dl_c``: a force-free strained
+    minimum (a valid start) or an unfinished relaxation."""
+    fmax, releasable = out.residual_force_max, out.releasable_energy
+    what = (f"a force-free strained minimum (a further minimization released "
+            f"{releasable if releasable is not None else 0.0:.2e} k0 l0^2, largest residual "
+            f"force {fmax:.2e} k0 l0): a valid start whose stored energy {out.energy:.3e} "
+            "k0 l0^2 is reported"
+            if out.force_free else
+            f"an unfinished relaxation (largest residual force {fmax:.2e} k0 l0, "
+            f"releasable energy {releasable if releasable is not None else float('nan'):.2e}"
+            " k0 l0^2): raise maxiter or starts")
+    return (f"relax: max|l - l0| = {out.max_dl:.3e} l0 did not reach dl_c = {dl_c:.1e} "
+            f"(V = {V}, {len(out.attempts)} LAMMPS runs); this is {what}")
+
+
 def relax(
     mesh: Mesh,
     strategy: RelaxStrategy | None = None,
@@ -258,16 +274,7 @@ def relax(
             fmax < s.dl_c if releasable is None
             else releasable <= max(FORCE_FREE_RELEASE * res.energy, FORCE_FREE_FLOOR)))
     if not out.reached and on_unreached != "ignore":
-        what = (f"a force-free strained minimum (a further minimization released "
-                f"{releasable if releasable is not None else 0.0:.2e} k0 l0^2, largest residual "
-                f"force {fmax:.2e} k0 l0): a valid start whose stored energy {out.energy:.3e} "
-                "k0 l0^2 is reported"
-                if out.force_free else
-                f"an unfinished relaxation (largest residual force {fmax:.2e} k0 l0, "
-                f"releasable energy {releasable if releasable is not None else float('nan'):.2e}"
-                " k0 l0^2): raise maxiter or starts")
-        msg = (f"relax: max|l - l0| = {out.max_dl:.3e} l0 did not reach dl_c = {s.dl_c:.1e} "
-               f"(V = {mesh.V}, {len(record)} LAMMPS runs); this is {what}")
+        msg = _unreached_message(out, s.dl_c, mesh.V)
         if on_unreached == "raise":
             raise RelaxationError(msg)
         warnings.warn(msg, RelaxationWarning, stacklevel=2)
