@@ -46,8 +46,9 @@ def readings(rows: list[dict]) -> dict:
     """What the crumpling claims read from ``rows``."""
     deep = cr.deepest_reading(rows[0]["tau_c_by_reading"])
     fr = family_ratio(rows, deep)
-    out = {"gamma_c_ratio": {k: fr.get(k) for k in ("ratio", "low", "high")},
+    out = {"gamma_c_ratio": {k: fr.get(k) for k in ("ratio", "low", "high", "mc_interval")},
            "family_interval": fr.get("family_interval"),
+           "family_mc_interval": fr.get("family_mc_interval"),
            "family_gamma_c": fr.get("family_gamma_c"), "half_collapsed": {}, "tau_c": {}}
     for fam in ("regular", "amorphous"):
         sel = equal_prefix([r for r in rows if r["family"] == fam])

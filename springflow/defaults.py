@@ -36,7 +36,8 @@ DEFAULTS: dict[str, dict] = {
     "spectra": {"fraction": 0.01, "windows": [1000, 2000, 5000],
                 "fractions": [0.01, 0.05, 0.1]},
     "crumpling": {"snapshot_gamma": None, "thresholds": [0.75, 0.5, 0.25], "plateau": 0.9,
-                  "min_replicas_interval": 20, "bootstrap": 500, "dt_check": None},
+                  "min_replicas_interval": 20, "bootstrap": 500, "ratio_bootstrap": 20000,
+                  "dt_check": None},
     "work_precision": {"thermo_every": 0.02, "paper_dt_scene": None},
     "stability": {"energy_budget": 1.0e-4, "large_p": 32},
 }

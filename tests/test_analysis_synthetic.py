@@ -370,3 +370,75 @@ def test_the_weight_edge_of_a_two_line_spectrum():
     assert weight_edge(spec, 1.0) == pytest.approx(4.0)
     with pytest.raises(ValueError, match="fraction"):
         weight_edge(spec, 0.0)
+
+
+def test_a_familys_interval_depends_on_its_own_families_runs_alone():
+    """Each family resamples from its own streams: changing an amorphous network's collapse
+    times leaves the regular family's interval (and its Monte Carlo extent) bitwise as it
+    was, and moves the amorphous family's and the ratio's; the vectorised resampled fits
+    are the scalar fit of each resample."""
+    from springflow.analysis.gamma_c import _divergence_fit, _divergence_fits, family_ratio
+
+    gam = [0.14, 0.16, 0.18, 0.20]
+    reg = (_diverging_rows("reg_a", "regular", 492, 0.12, gam, seed=1)
+           + _diverging_rows("reg_b", "regular", 792, 0.12, gam, seed=2))
+    am = (_diverging_rows("am_a", "amorphous", 492, 0.10, gam, seed=3)
+          + _diverging_rows("am_b", "amorphous", 792, 0.10, gam, seed=4))
+    other = _diverging_rows("am_b", "amorphous", 792, 0.10, gam, seed=9)
+    a = family_ratio(reg + am, "0.5", bootstrap=400)
+    b = family_ratio(reg + am[:4] + other, "0.5", bootstrap=400)
+    for key in ("family_interval", "family_mc_interval"):
+        assert a[key]["regular"] == b[key]["regular"]
+        assert a[key]["amorphous"] != b[key]["amorphous"]
+    assert a["low"] != b["low"]
+    assert a["pairs"][0]["low"] == b["pairs"][0]["low"]  # V = 492: neither pair member moved
+    rng = np.random.default_rng(3)
+    tau = rng.uniform(50.0, 3000.0, (500, 4))
+    tau[rng.random(tau.shape) < 0.3] = np.nan
+    np.testing.assert_allclose(_divergence_fits(np.array(gam), tau),
+                               [_divergence_fit(np.array(gam), t) for t in tau],
+                               rtol=1e-10, equal_nan=True)
+
+
+def test_percentile_bounds_cover_the_percentile_they_bound():
+    """The distribution-free 95% bounds on the 2.5th percentile of 500 normal draws hold the
+    true one (-1.96) in about 95% of 400 samples, and the interval at its Monte Carlo
+    extent contains the plain percentile interval."""
+    from scipy.stats import norm
+
+    from springflow.analysis.stats import bootstrap_interval, mc_interval, percentile_bounds
+
+    rng = np.random.default_rng(11)
+    q = norm.ppf(0.025)
+    hits = 0
+    for _ in range(400):
+        x = rng.standard_normal(500)
+        lo, hi = percentile_bounds(x, 2.5)
+        hits += lo <= q <= hi
+        plain, ext = bootstrap_interval(x), mc_interval(x)
+        assert ext[0] <= plain[0] and plain[1] <= ext[1]
+    assert 0.91 <= hits / 400 <= 0.99
+
+
+def test_the_resamplings_own_noise_cannot_make_a_verdict_agree():
+    """A statistic whose resamples are N(0, 1) draws: its 95% interval is [-1.96, 1.96],
+    which straddles the band [-1.93, inf), so the answer is inconclusive. Judged on the
+    plain percentile interval of 500 resamples it agrees in many draws (the resampling's
+    noise decides it); judged at the interval's Monte Carlo extent, as the report does,
+    it almost never agrees."""
+    from springflow.analysis.stats import bootstrap_interval, mc_interval
+    from springflow.products.tables import bootstrap_uncertainty
+    from springflow.report.base import Tolerance, verdict
+
+    rng = np.random.default_rng(12)
+    tol = Tolerance("min", 0.0)
+    plain = extent = 0
+    for _ in range(200):
+        x = rng.standard_normal(500)
+        lo, hi = bootstrap_interval(x)
+        plain += verdict(0.0, -1.93, tol, (hi - lo) / 4)[0] == "agrees"
+        u, parts = bootstrap_uncertainty(lo, hi, mc_interval(x))
+        assert parts["monte_carlo"] > 0 and u == pytest.approx(sum(parts.values()))
+        extent += verdict(0.0, -1.93, tol, u)[0] == "agrees"
+    assert plain >= 40
+    assert extent <= 5

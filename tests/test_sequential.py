@@ -140,6 +140,7 @@ def test_every_batch_run_is_the_fixed_design_and_a_decided_case_its_prefix(tmp_p
 
 def _verdicts(readings: dict) -> dict:
     """The crumpling claims' verdicts and interval widths from a replay's readings."""
+    from springflow.products.tables import bootstrap_uncertainty
     from springflow.report.bands import band
     from springflow.report.base import verdict
 
@@ -149,13 +150,14 @@ def _verdicts(readings: dict) -> dict:
         out[f"tau_c_{g}"] = (verdict(t["mean"], paper, band("about"), t["sem"])[0],
                              4 * t["sem"])
     r = readings["gamma_c_ratio"]
-    out["ratio"] = (verdict(r["ratio"], 1.2, band("larger by"),
-                            (r["high"] - r["low"]) / 4)[0], r["high"] - r["low"])
+    u, _ = bootstrap_uncertainty(r["low"], r["high"], r["mc_interval"])  # as the report
+    out["ratio"] = (verdict(r["ratio"], 1.2, band("larger by"), u)[0], 4 * u)
     for fam, paper in (("amorphous", 0.04), ("regular", 0.048)):
-        lo, hi = readings["family_interval"][fam]
+        u, _ = bootstrap_uncertainty(*readings["family_interval"][fam],
+                                     readings["family_mc_interval"][fam])
         s, g = np.sqrt(1 / 6), readings["family_gamma_c"][fam]
-        out[f"strain_{fam}"] = (verdict(s * g, paper, band("= (two figures)"),
-                                        s * (hi - lo) / 4)[0], s * (hi - lo))
+        out[f"strain_{fam}"] = (verdict(s * g, paper, band("= (two figures)"), s * u)[0],
+                                4 * s * u)
     return out
 
 

@@ -18,6 +18,7 @@ from .gamma_c import (  # noqa: F401 - the crumpling analyses' one namespace
     gamma_c_by_window,
     gamma_c_readings,
 )
+from .stats import mc_interval
 
 
 def collapse_times(t: np.ndarray, rg2_over_R2: np.ndarray, threshold: float
@@ -137,6 +138,10 @@ def collapse_statistics(times: np.ndarray, collapsed: np.ndarray, window: float)
             "window": float(window)}
 
 
+TOST_LEVELS = (5.0, 95.0)
+"""The percentiles of the dt check's 90% interval (two one-sided tests at 5%)."""
+
+
 def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
                    min_fraction: float = 0.5, seed: int = 0) -> dict:
     """Whether collapse times at a larger time step agree with a reference time step.
@@ -146,7 +151,9 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
     curve up to the window; with censoring only at the window's end, the mean of
     min(tau_c, window)), which is the plain mean when every replica collapsed. The ratio
     test / reference is judged by two one-sided tests at 5% each: equivalent when its 90%
-    percentile bootstrap interval lies inside [1 - margin, 1 + margin]. Replicas are
+    percentile bootstrap interval, at its Monte Carlo extent
+    (:func:`springflow.analysis.stats.mc_interval`), lies inside [1 - margin, 1 + margin]:
+    the resampling's own noise cannot make a check pass. Replicas are
     resampled in pairs when both arms ran the same seeds (the same initial velocities),
     independently otherwise. A Gamma enters the pooled ratio (sum over Gamma of the test's
     restricted means over the reference's) only when at least ``min_fraction`` of the
@@ -189,6 +196,7 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
             b_t = t_t[rng.integers(0, len(t_t), (bootstrap, len(t_t)))].mean(axis=1)
         ratio = float(t_t.mean() / t_r.mean())
         lo, hi = (float(v) for v in np.percentile(b_t / b_r, [5.0, 95.0]))
+        mc = mc_interval(b_t / b_r, TOST_LEVELS) or [lo, hi]
         counts = min(c_r.mean(), c_t.mean()) >= min_fraction
         rows.append({"gamma": arm["gamma"], "window": w, "dt_reference": ref.get("dt"),
                      "dt_test": test.get("dt"), "replicas": [len(t_r), len(t_t)],
@@ -196,8 +204,9 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
                      "restricted_mean": [float(t_r.mean()), float(t_t.mean())],
                      "mean_collapsed": [float(t_r[c_r].mean()) if c_r.any() else None,
                                         float(t_t[c_t].mean()) if c_t.any() else None],
-                     "ratio": ratio, "low": lo, "high": hi, "paired": paired,
-                     "equivalent": bool(1 - margin <= lo and hi <= 1 + margin),
+                     "ratio": ratio, "low": lo, "high": hi, "mc_low": mc[0],
+                     "mc_high": mc[1], "paired": paired,
+                     "equivalent": bool(1 - margin <= mc[0] and mc[1] <= 1 + margin),
                      "counts": bool(counts)})
         if counts:
             pooled_ref.append(b_r)
@@ -208,11 +217,15 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
         ratio = sum(m for _, _, m in used) / sum(m for _, m, _ in used)
         b = np.sum(pooled_test, axis=0) / np.sum(pooled_ref, axis=0)
         lo, hi = (float(v) for v in np.percentile(b, [5.0, 95.0]))
-        pooled = {"ratio": float(ratio), "low": lo, "high": hi,
-                  "equivalent": bool(1 - margin <= lo and hi <= 1 + margin),
+        mc = mc_interval(b, TOST_LEVELS) or [lo, hi]
+        pooled = {"ratio": float(ratio), "low": lo, "high": hi, "mc_low": mc[0],
+                  "mc_high": mc[1],
+                  "equivalent": bool(1 - margin <= mc[0] and mc[1] <= 1 + margin),
                   "gammas": [g for g, _, _ in used]}
     return {"per_gamma": rows, "pooled": pooled, "margin": margin, "bootstrap": bootstrap,
-            "min_fraction": min_fraction, "interval": "90% percentile bootstrap (TOST, 5%)",
+            "min_fraction": min_fraction, "interval": "90% percentile bootstrap (TOST, 5%); "
+            "equivalent when its Monte Carlo extent (mc_low, mc_high: the 95% bounds of each "
+            "end over the resamples) lies inside 1 +- margin",
             "statistic": "restricted mean collapse time (mean of min(tau_c, window))"}
 
 

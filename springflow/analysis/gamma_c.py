@@ -9,7 +9,7 @@ import numpy as np
 from scipy import stats
 
 from ..defaults import DEFAULTS
-from .stats import bootstrap_interval
+from .stats import bootstrap_interval, mc_interval
 
 
 def critical_gamma(gammas: np.ndarray, fraction_collapsed: np.ndarray) -> float:
@@ -200,7 +200,7 @@ def gamma_c_readings(rows: list[dict], threshold: str,
     k0 = np.array([c.sum() for _, c in per], float)
     point = (_logistic_fit(gs, k0, n), _divergence_fit(gs, tau_of(per)))
     interval = bool(len(gs) and n.min() >= min_replicas)
-    lows, highs = [None, None], [None, None]
+    lows, highs, mcs = [None, None], [None, None], [None, None]
     if interval:
         rng = np.random.default_rng(seed)
         ks, div = np.empty((bootstrap, len(gs))), np.empty(bootstrap)
@@ -217,9 +217,11 @@ def gamma_c_readings(rows: list[dict], threshold: str,
             col = b[:, j][np.isfinite(b[:, j])]
             if len(col) >= 0.9 * bootstrap:
                 lows[j], highs[j] = (float(v) for v in np.percentile(col, [2.5, 97.5]))
+                mcs[j] = mc_interval(col)
     fk = [float(c.mean()) if len(c) else float("nan") for _, c in per]
     return {name: {"gamma_c": None if not np.isfinite(point[j]) else float(point[j]),
-                   "low": lows[j], "high": highs[j], "interval": interval and lows[j] is not None,
+                   "low": lows[j], "high": highs[j], "mc_interval": mcs[j],
+                   "interval": interval and lows[j] is not None,
                    "replicas_per_gamma": n.tolist(), "gammas": gs.tolist(),
                    "fraction_collapsed": fk,
                    "bracketed": bool(fk and min(fk) < 0.5 <= max(fk))}
@@ -243,9 +245,90 @@ def _ratio(a: float, b: float) -> float:  # a / b where both are finite and b > 
     return a / b if np.isfinite(a) and np.isfinite(b) and b > 0 else float("nan")
 
 
+def _family_value(values) -> float:
+    """A family's Gamma_c: the mean over its networks (nan if any is not finite)."""
+    return float(np.mean(values)) if len(values) and np.isfinite(values).all() else np.nan
+
+
+def _family_resamples(names: list[str], picks: np.random.Generator, resampled,
+                      bootstrap: int) -> np.ndarray:
+    """A family's Gamma_c over ``bootstrap`` resamples: its networks drawn with
+    replacement (``picks``), each draw of a network with a replica resample of its own
+    (``resampled(name, size)``), the family's value the mean over the draws (nan where
+    any fit failed)."""
+    idx = picks.integers(0, len(names), (bootstrap, len(names)))
+    vals = np.empty(idx.shape)
+    for j, k in enumerate(names):
+        hit = idx == j
+        vals[hit] = resampled(k, int(hit.sum()))
+    return vals.mean(axis=1)
+
+
+def _resampled_tau(per: list, size: int, rng: np.random.Generator) -> np.ndarray:
+    """(size, Gammas) mean collapse times of replica resamples (within each Gamma), as
+    :func:`_mean_tau` takes them: nan where fewer than half collapsed."""
+    out = np.full((size, len(per)), np.nan)
+    for j, (t, c) in enumerate(per):
+        idx = rng.integers(0, len(t), (size, len(t)))
+        cc = c[idx]
+        k = cc.sum(axis=1)
+        ok = (k > 0) & (k >= 0.5 * len(t))
+        out[ok, j] = (t[idx] * cc).sum(axis=1)[ok] / k[ok]
+    return out
+
+
+def _divergence_fits(g: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """:func:`_divergence_fit` of each row of ``tau`` (resamples x Gammas) at once: the
+    least-squares line through 1/tau_c against Gamma over each row's finite points, where
+    it reaches zero (nan with fewer than two points or a non-positive slope)."""
+    ok = np.isfinite(tau) & (tau > 0)
+    w = ok.astype(float)
+    n = w.sum(axis=1)
+    y = np.where(ok, 1.0 / np.where(ok, tau, 1.0), 0.0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        xm = (w * g).sum(axis=1) / n
+        ym = (w * y).sum(axis=1) / n
+        dx = (g - xm[:, None]) * w
+        slope = (dx * (y - ym[:, None])).sum(axis=1) / (dx * dx).sum(axis=1)
+        out = xm - ym / slope
+    out[(n < 2) | ~(slope > 0)] = np.nan
+    return out
+
+
+def _stream(seed: int, key: str) -> np.random.Generator:
+    """The resampling stream of one family or network: seeded by (seed, its name)."""
+    import zlib
+
+    return np.random.default_rng([int(seed), zlib.crc32(key.encode())])
+
+
+def _pairs(num: list[str], den: list[str], nets: dict, point: dict, resampled,
+           n_boot: int, sizes: set) -> list[dict]:
+    """The ratio for each V both families have, with its replica bootstrap (the percentile
+    interval and its Monte Carlo extent, :func:`springflow.analysis.stats.mc_interval`)."""
+    out = []
+    for V in sorted({nets[k]["V"] for k in den} & sizes):
+        a = [k for k in num if nets[k]["V"] == V]
+        b_ = [k for k in den if nets[k]["V"] == V]
+        pr = _ratio(_family_value([point[k] for k in a]), _family_value([point[k] for k in b_]))
+        num_b = np.mean([resampled(k, n_boot) for k in a], axis=0)
+        den_b = np.mean([resampled(k, n_boot) for k in b_], axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            pb = np.where(den_b > 0, num_b / den_b, np.nan)
+        pb = pb[np.isfinite(pb)]
+        mc = mc_interval(pb) if len(pb) else None
+        out.append({"V": V, "ratio": None if not np.isfinite(pr) else float(pr),
+                    "low": float(np.percentile(pb, 2.5)) if len(pb) else None,
+                    "high": float(np.percentile(pb, 97.5)) if len(pb) else None,
+                    "mc_low": mc[0] if mc else None, "mc_high": mc[1] if mc else None,
+                    "networks": a + b_})
+    return out
+
+
 def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular",
                  denominator: str = "amorphous",
-                 bootstrap: int = DEFAULTS["crumpling"]["bootstrap"], seed: int = 0) -> dict:
+                 bootstrap: int = DEFAULTS["crumpling"]["ratio_bootstrap"],
+                 seed: int = 0) -> dict:
     """The ratio of two families' Gamma_c where tau_c(Gamma) diverges (the paper's red
     lines: :func:`_divergence_fit` per network, the family's value the mean over its
     networks), from size-matched networks only: the ``denominator`` family's networks whose
@@ -255,7 +338,12 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
     The interval is a percentile bootstrap over networks (resampled within each family)
     and, inside each network, over replicas (resampled within each Gamma); with one network
     in a family it covers replicas only (``single_network``). ``pairs``: the ratio for each
-    V both families have, with its replica bootstrap.
+    V both families have, with its replica bootstrap. Each family draws from its own
+    stream and each network from its own (seeded by ``seed`` and the name), so one
+    family's interval depends on its own data alone. ``mc_interval``,
+    ``family_mc_interval`` and the pairs' ``mc_low``/``mc_high`` are the intervals at their
+    Monte Carlo extent (:func:`springflow.analysis.stats.mc_interval`), on which the
+    report judges them.
     """
     nets: dict[str, dict] = {}
     for r in collapse:
@@ -270,18 +358,14 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
            denominator: matched or den}
     data = {k: _network_samples(nets[k]["rows"], threshold) for f in fam.values() for k in f}
     point = {k: _divergence_fit(gs, _mean_tau(per)) for k, (gs, per) in data.items()}
-    rng = np.random.default_rng(seed)
+    # one stream per family (its networks' picks) and per network (its replicas): a
+    # family's resamples depend on its own data alone, so a change to the other family's
+    # runs leaves them, and that family's interval, as they were
+    picks = {f: _stream(seed, f) for f in fam}
+    streams = {k: _stream(seed, k) for k in data}
 
-    def resampled(k):
-        gs, per = data[k]
-        res = []
-        for t, c in per:
-            idx = rng.integers(0, len(t), len(t))
-            res.append((t[idx], c[idx]))
-        return _divergence_fit(gs, _mean_tau(res))
-
-    def family_value(values):  # the family's Gamma_c: the mean over its networks
-        return float(np.mean(values)) if len(values) and np.isfinite(values).all() else np.nan
+    def resampled(k, size):  # (size,) divergence fits of replica resamples of network k
+        return _divergence_fits(data[k][0], _resampled_tau(data[k][1], size, streams[k]))
 
     out = {"reading": "divergence", "threshold": threshold,
            "networks": {f: ks for f, ks in fam.items()}, "left_out": left_out,
@@ -292,35 +376,24 @@ def family_ratio(collapse: list[dict], threshold: str, numerator: str = "regular
     if not fam[numerator] or not fam[denominator]:
         return {**out, "ratio": None, "low": None, "high": None, "pairs": [],
                 "single_network": None}
-    num = family_value([point[k] for k in fam[numerator]])
-    dnm = family_value([point[k] for k in fam[denominator]])
+    num = _family_value([point[k] for k in fam[numerator]])
+    dnm = _family_value([point[k] for k in fam[denominator]])
     ratio = _ratio(num, dnm)
-    boots = np.empty(bootstrap)
-    fam_boots = {f: np.empty(bootstrap) for f in fam}
-    for b in range(bootstrap):
-        vals = {}
-        for f, ks in fam.items():
-            pick = [ks[i] for i in rng.integers(0, len(ks), len(ks))]
-            vals[f] = fam_boots[f][b] = family_value([resampled(k) for k in pick])
-        boots[b] = _ratio(vals[numerator], vals[denominator])
+    fam_boots = {f: _family_resamples(ks, picks[f], resampled, bootstrap)
+                 for f, ks in fam.items()}
+    with np.errstate(invalid="ignore", divide="ignore"):
+        boots = np.where(fam_boots[denominator] > 0,
+                         fam_boots[numerator] / fam_boots[denominator], np.nan)
     ok = boots[np.isfinite(boots)]
     # each family's Gamma_c interval from the same resamples (the critical strains read it)
     out["family_interval"] = {f: bootstrap_interval(v) for f, v in fam_boots.items()}
+    out["family_mc_interval"] = {f: mc_interval(v) for f, v in fam_boots.items()}
     out["bootstrap_failed_fraction"] = float(1 - len(ok) / bootstrap)
+    out["bootstrap"] = int(bootstrap)
+    out["mc_interval"] = mc_interval(boots)
     low, high = bootstrap_interval(boots) or (None, None)
-    pairs = []
-    for V in sorted({nets[k]["V"] for k in fam[denominator]} & sizes):
-        a = [k for k in fam[numerator] if nets[k]["V"] == V]
-        b_ = [k for k in fam[denominator] if nets[k]["V"] == V]
-        pr = _ratio(family_value([point[k] for k in a]), family_value([point[k] for k in b_]))
-        pb = np.array([_ratio(family_value([resampled(k) for k in a]),
-                              family_value([resampled(k) for k in b_]))
-                       for _ in range(max(bootstrap // 4, 50))])
-        pb = pb[np.isfinite(pb)]
-        pairs.append({"V": V, "ratio": None if not np.isfinite(pr) else float(pr),
-                      "low": float(np.percentile(pb, 2.5)) if len(pb) else None,
-                      "high": float(np.percentile(pb, 97.5)) if len(pb) else None,
-                      "networks": a + b_})
+    pairs = _pairs(fam[numerator], fam[denominator], nets, point, resampled,
+                   max(bootstrap // 4, 50), sizes)
     out["family_gamma_c"] = {f: None if not np.isfinite(v) else v
                              for f, v in ((numerator, num), (denominator, dnm))}
     return {**out, "ratio": None if not np.isfinite(ratio) else float(ratio),

@@ -40,3 +40,33 @@ def bootstrap_interval(samples: np.ndarray, failed_max: float = 0.1) -> list[flo
     ok = samples[np.isfinite(samples)]
     return [float(x) for x in np.percentile(ok, [2.5, 97.5])] \
         if len(ok) >= (1 - failed_max) * len(samples) else None
+
+
+def percentile_bounds(samples: np.ndarray, q: float,
+                      confidence: float = 0.95) -> tuple[float, float]:
+    """Distribution-free ``confidence`` bounds on the ``q``-th percentile (0 to 100) of the
+    distribution ``samples`` were drawn from (order statistics: ``scipy.stats.quantile_test``).
+
+    For bootstrap resamples this is the Monte Carlo error of a percentile interval's end:
+    with B resamples the 2.5th percentile rests on about 0.025 B of them. Where B is too
+    small for a finite bound, the resamples' extreme on that side stands in for it.
+    """
+    x = np.asarray(samples, float)
+    ci = stats.quantile_test(x, p=q / 100.0).confidence_interval(confidence)
+    lo, hi = float(ci.low), float(ci.high)
+    return (lo if np.isfinite(lo) else float(x.min()),
+            hi if np.isfinite(hi) else float(x.max()))
+
+
+def mc_interval(samples: np.ndarray, levels: tuple[float, float] = (2.5, 97.5),
+                failed_max: float = 0.1) -> list[float] | None:
+    """The percentile interval of bootstrap resamples (``levels``) at its Monte Carlo
+    extent: the lower bound of its low end and the upper bound of its high end
+    (:func:`percentile_bounds`, 95% each). It contains the plain percentile interval, and
+    a verdict judged on it cannot be decided by the resampling's own noise. None when
+    more than ``failed_max`` of the resamples failed (non-finite)."""
+    samples = np.asarray(samples, float)
+    ok = samples[np.isfinite(samples)]
+    if len(ok) < (1 - failed_max) * len(samples) or len(ok) < 2:
+        return None
+    return [percentile_bounds(ok, levels[0])[0], percentile_bounds(ok, levels[1])[1]]

@@ -68,7 +68,7 @@ def options(config: dict) -> dict:
     return {"threshold": float(c["threshold"]),
             "thresholds": [float(x) for x in c["thresholds"]],
             "plateau": float(c["plateau"]), "min_replicas": int(c["min_replicas_interval"]),
-            "bootstrap": int(c["bootstrap"]),
+            "bootstrap": int(c["bootstrap"]), "ratio_bootstrap": int(c["ratio_bootstrap"]),
             "series_network": networks.canonical(c["series_network"], config),
             "snapshot_gamma": c["snapshot_gamma"],
             "dt_check": c["dt_check"] and {"scene": c["dt_check"]["scene"],
@@ -79,8 +79,9 @@ def options(config: dict) -> dict:
 DT_NOTE = ("dt_equivalence: the runs of the dt_check scene (same network, Gammas, window and "
            "seeds, another dt) against the crumpling scenes' runs at their dt; tau_c at the "
            "primary threshold; ratio of restricted mean collapse times (test / reference) "
-           "with a 90% bootstrap interval; equivalent when the interval lies within "
-           "1 +- margin (two one-sided tests at 5%).")
+           "with a 90% bootstrap interval; equivalent when the interval, at its Monte "
+           "Carlo extent (mc_low, mc_high), lies within 1 +- margin (two one-sided tests "
+           "at 5%).")
 
 
 def common_replicas(arm: dict) -> dict:
@@ -222,7 +223,7 @@ def measure(records: dict, options: dict) -> dict:
                         "networks": sorted({c["name"] for c in rows}),
                         "definition": definition(threshold)}
     ratio = None if (end := cr.deepest_reading(keys)) is None else cr.family_ratio(
-        collapse, end, bootstrap=options.get("bootstrap", _C["bootstrap"]))
+        collapse, end, bootstrap=options.get("ratio_bootstrap", _C["ratio_bootstrap"]))
     g = options["snapshot_gamma"]
     snap_run = None if g is None else next(
         (r for r, *_ in series if abs(r["disturbance"]["gamma"] - g) < GAMMA_MATCH

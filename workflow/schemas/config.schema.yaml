@@ -560,6 +560,15 @@ properties:
         default: 20
         description: Gamma_c gets a bootstrap interval only with this many replicas per Gamma
       bootstrap: {type: integer, minimum: 10, default: 500, description: "bootstrap resamples behind the Gamma_c intervals"}
+      ratio_bootstrap:
+        type: integer
+        minimum: 200
+        default: 20000
+        description: >-
+          bootstrap resamples behind the Gamma_c ratio's and the critical strains' intervals,
+          which the report judges at their Monte Carlo extent (vectorised: about 1 s for
+          20,000 over the paper's 16 networks); at least 200, so that both ends of a 95%
+          percentile interval get finite bounds
       dt_check:
         type: [object, "null"]
         additionalProperties: false

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from ...defaults import DEFAULTS
-from . import collect, reference, row
+from . import bootstrap_uncertainty, collect, reference, row
 
 SIZE_RATIO_BAND = 0.25
 """The max/min reading of tau_c over V is judged against 1 with this band (the claim's
@@ -110,7 +110,7 @@ def gamma_c_ratio(data: dict, products: dict) -> list[dict]:
     out = []
     fr = data.get("gamma_c_family_ratio")
     if fr and fr.get("ratio") is not None:
-        u = (fr["high"] - fr["low"]) / 4 if fr.get("low") is not None else None
+        u, parts = bootstrap_uncertainty(fr.get("low"), fr.get("high"), fr.get("mc_interval"))
         n = {f: len(k) for f, k in fr["networks"].items()}
         what = ("one network per family: the interval is over replicas only"
                 if fr["single_network"] else
@@ -124,16 +124,28 @@ def gamma_c_ratio(data: dict, products: dict) -> list[dict]:
             "divergence fits fail (more than 10%), a point value")
         out.append(row("gamma_c_ratio", "divergence", fr["ratio"], u,
                        f"where tau_c (to R_g^2/R^2 < {fr['threshold']}) diverges, networks "
-                       f"{size}, {what}{left}{why}", n=sum(n.values()), setup="paper"))
+                       f"{size}, {what}{left}{why}{_mc_words(fr, parts)}",
+                       n=sum(n.values()), setup="paper", uncertainty_parts=parts))
     if (half := _half_ratio(data)) is not None:
         out.append(row("gamma_c_ratio", "half_collapsed", half[0], None,
                        f"half of the family's replicas collapsed within the window "
                        f"({half[1]})"))
     for pr in (fr or {}).get("pairs") or []:
-        u = (pr["high"] - pr["low"]) / 4 if pr.get("low") is not None else None
+        u, parts = bootstrap_uncertainty(pr.get("low"), pr.get("high"),
+                                         [pr.get("mc_low"), pr.get("mc_high")])
         out.append(row("gamma_c_ratio", f"divergence_pair:{pr['V']}", pr["ratio"], u,
-                       f"divergence, the V = {pr['V']} pair alone", V=pr["V"]))
+                       f"divergence, the V = {pr['V']} pair alone", V=pr["V"],
+                       uncertainty_parts=parts))
     return out + _pooled(data) + half_collapsed_by_window(data)
+
+
+def _mc_words(fr: dict, parts: dict | None) -> str:
+    """How a bootstrap uncertainty includes its Monte Carlo extent, in words."""
+    if not parts:
+        return ""
+    return (f"; the interval at its Monte Carlo extent over {fr.get('bootstrap', '?')} "
+            f"resamples (+{parts['monte_carlo']:.2g} on the uncertainty "
+            f"{parts['bootstrap']:.2g})")
 
 
 def _pooled(data: dict) -> list[dict]:
@@ -152,9 +164,9 @@ def _pooled(data: dict) -> list[dict]:
         ratio = r["gamma_c"] / a["gamma_c"]
         u = None
         if r.get("interval") and a.get("interval"):
-            rel = np.hypot((r["high"] - r["low"]) / 4 / r["gamma_c"],
-                           (a["high"] - a["low"]) / 4 / a["gamma_c"])
-            u = ratio * rel
+            ur, ua = (bootstrap_uncertainty(x["low"], x["high"], x.get("mc_interval"))[0]
+                      for x in (r, a))
+            u = ratio * np.hypot(ur / r["gamma_c"], ua / a["gamma_c"])
         note = "" if a["bracketed"] and r["bracketed"] else " (grid does not bracket 1/2)"
         out.append(row("gamma_c_ratio", stat, ratio, u,
                        f"{reading}, tau_c threshold {thr}: regular / amorphous, every "
@@ -191,14 +203,18 @@ def critical_strain(data: dict, products: dict) -> list[dict]:
         gc = (fr.get("family_gamma_c") or {}).get(family)
         if gc is not None:
             iv = (fr.get("family_interval") or {}).get(family)
-            u = None if not iv else float(np.sqrt(1 / 6) * (iv[1] - iv[0]) / 4)
+            mc = (fr.get("family_mc_interval") or {}).get(family)
+            u, parts = bootstrap_uncertainty(*(iv or (None, None)), mc)
+            if u is not None:
+                u = float(np.sqrt(1 / 6) * u)
+                parts = parts and {k: float(np.sqrt(1 / 6) * v) for k, v in parts.items()}
             out.append(row("critical_strain", "divergence", float(np.sqrt(1 / 6) * gc), u,
                            f"sqrt(1/6) Gamma_c, Gamma_c = {gc:.3g} where tau_c diverges "
                            f"(mean over {len(fr['networks'][family])} networks; uncertainty: "
                            "a quarter of its 95% bootstrap interval over networks and "
                            "replicas" + ("" if iv else ", not estimated: under 90% of the "
-                                         "resampled fits converge") + ")",
-                           setup="paper", family=family))
+                                         "resampled fits converge") + _mc_words(fr, parts)
+                           + ")", setup="paper", family=family, uncertainty_parts=parts))
         g = data["gamma_c"].get(family)
         if g:
             bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
