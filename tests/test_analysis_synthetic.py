@@ -424,10 +424,10 @@ def test_the_resamplings_own_noise_cannot_make_a_verdict_agree():
     """A statistic whose resamples are N(0, 1) draws: its 95% interval is [-1.96, 1.96],
     which straddles the band [-1.93, inf), so the answer is inconclusive. Judged on the
     plain percentile interval of 500 resamples it agrees in many draws (the resampling's
-    noise decides it); judged at the interval's Monte Carlo extent, as the report does,
-    it almost never agrees."""
+    noise decides it); judged on the interval at its Monte Carlo extent, as the report
+    judges a bootstrap reading, it almost never agrees."""
     from springflow.analysis.stats import bootstrap_interval, mc_interval
-    from springflow.products.tables import bootstrap_uncertainty
+    from springflow.products.tables import bootstrap_reading
     from springflow.report.base import Tolerance, verdict
 
     rng = np.random.default_rng(12)
@@ -436,9 +436,9 @@ def test_the_resamplings_own_noise_cannot_make_a_verdict_agree():
     for _ in range(200):
         x = rng.standard_normal(500)
         lo, hi = bootstrap_interval(x)
-        plain += verdict(0.0, -1.93, tol, (hi - lo) / 4)[0] == "agrees"
-        u, parts = bootstrap_uncertainty(lo, hi, mc_interval(x))
-        assert parts["monte_carlo"] > 0 and u == pytest.approx(sum(parts.values()))
-        extent += verdict(0.0, -1.93, tol, u)[0] == "agrees"
+        plain += verdict(0.0, -1.93, tol, own_interval=(lo, hi))[0] == "agrees"
+        u, iv = bootstrap_reading(0.0, lo, hi, mc_interval(x))
+        assert u == (hi - lo) / 4 and iv[0] < lo and hi < iv[1]
+        extent += verdict(0.0, -1.93, tol, u, own_interval=iv)[0] == "agrees"
     assert plain >= 40
     assert extent <= 5

@@ -140,7 +140,7 @@ def test_every_batch_run_is_the_fixed_design_and_a_decided_case_its_prefix(tmp_p
 
 def _verdicts(readings: dict) -> dict:
     """The crumpling claims' verdicts and interval widths from a replay's readings."""
-    from springflow.products.tables import bootstrap_uncertainty
+    from springflow.products.tables import bootstrap_reading
     from springflow.report.bands import band
     from springflow.report.base import verdict
 
@@ -149,15 +149,17 @@ def _verdicts(readings: dict) -> dict:
         t = readings["tau_c"][g]
         out[f"tau_c_{g}"] = (verdict(t["mean"], paper, band("about"), t["sem"])[0],
                              4 * t["sem"])
-    r = readings["gamma_c_ratio"]
-    u, _ = bootstrap_uncertainty(r["low"], r["high"], r["mc_interval"])  # as the report
-    out["ratio"] = (verdict(r["ratio"], 1.2, band("larger by"), u)[0], 4 * u)
+    r = readings["gamma_c_ratio"]  # judged as the report judges it: on its own interval
+    u, iv = bootstrap_reading(r["ratio"], r["low"], r["high"], r["mc_interval"])
+    out["ratio"] = (verdict(r["ratio"], 1.2, band("larger by"), u, own_interval=iv)[0],
+                    iv[1] - iv[0])
     for fam, paper in (("amorphous", 0.04), ("regular", 0.048)):
-        u, _ = bootstrap_uncertainty(*readings["family_interval"][fam],
-                                     readings["family_mc_interval"][fam])
         s, g = np.sqrt(1 / 6), readings["family_gamma_c"][fam]
-        out[f"strain_{fam}"] = (verdict(s * g, paper, band("= (two figures)"), s * u)[0],
-                                4 * s * u)
+        u, iv = bootstrap_reading(g, *readings["family_interval"][fam],
+                                  readings["family_mc_interval"][fam])
+        out[f"strain_{fam}"] = (verdict(s * g, paper, band("= (two figures)"), s * u,
+                                        own_interval=[s * x for x in iv])[0],
+                                s * (iv[1] - iv[0]))
     return out
 
 

@@ -365,8 +365,9 @@ def test_every_verdict_follows_from_its_numbers(small_run):
         if c["verdict"] == "not comparable":
             assert c["reason"] and c["id"] == "v_p"
         else:
+            own = c["interval"] if c.get("own_interval") else None  # a bootstrap's own
             assert verdict(c["measured_value"], c["paper_value"], tol,
-                           c["uncertainty"], c["lower_bound"])[0] == c["verdict"], c["id"]
+                           c["uncertainty"], c["lower_bound"], own)[0] == c["verdict"], c["id"]
             assert equivalence(c) == c["verdict"], c["id"]
         assert c["readings"][0]["verdict"] == c["verdict"]  # the primary reading
         for r in c["readings"]:

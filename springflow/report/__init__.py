@@ -21,14 +21,15 @@ def _band(tol: Tolerance, paper: float) -> list:
     return [lo if math.isfinite(lo) else None, hi if math.isfinite(hi) else None]
 
 
-def _interval(m, u) -> list | None:
+def _interval(m, u, own=None) -> list | None:
     if m is None or not math.isfinite(m):
         return None
-    return list(interval(m, u))
+    return list(interval(m, u) if own is None else own)
 
 
 def _reading_row(r: Reading) -> dict:
-    v, reason = verdict(r.measured, r.reference, r.tolerance, r.uncertainty, r.lower_bound)
+    v, reason = verdict(r.measured, r.reference, r.tolerance, r.uncertainty, r.lower_bound,
+                        r.interval)
 
     def fin(x):
         return None if x is None or not math.isfinite(x) else float(x)
@@ -37,8 +38,9 @@ def _reading_row(r: Reading) -> dict:
             "uncertainty": fin(r.uncertainty), "unit": r.unit,
             "reference_value": r.reference, "reference_is": r.reference_is,
             "tolerance": r.tolerance.describe(),
-            "band": _band(r.tolerance, r.reference), "interval": _interval(r.measured,
-                                                                           r.uncertainty),
+            "band": _band(r.tolerance, r.reference),
+            "interval": _interval(r.measured, r.uncertainty, r.interval),
+            "own_interval": r.interval is not None,
             "lower_bound": r.lower_bound, "setup": r.setup,
             "verdict": v, "reason": reason}
 
@@ -104,8 +106,14 @@ def _further(c: Claim, table: list[dict], primary: dict | None) -> list[Reading]
                                c.paper_value if ref is None else ref["value"], tol,
                                r.get("unit") or c.unit,
                                "paper" if ref is None else ref["is"], r["lower_bound"],
-                               sel.setup or r["setup"]))
+                               sel.setup or r["setup"], _own(r)))
     return out
+
+
+def _own(row: dict) -> tuple[float, float] | None:
+    """A table row's own 95% interval (``interval``), where it records one."""
+    iv = row.get("interval")
+    return None if not iv or row.get("value") is None else (float(iv[0]), float(iv[1]))
 
 
 def _missing(c: Claim, table: list[dict]) -> str:
@@ -137,14 +145,15 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
     claims = []
     for c in CLAIMS:
         prim = _primary(c, table)
-        m, u, how, lower = (None, None, _missing(c, table), False) if prim is None else (
-            prim["value"], prim["uncertainty"], prim["how"], prim["lower_bound"])
-        v, reason = verdict(m, c.paper_value, c.tolerance, u, lower)
+        m, u, how, lower, own = (None, None, _missing(c, table), False, None) \
+            if prim is None else (prim["value"], prim["uncertainty"], prim["how"],
+                                  prim["lower_bound"], _own(prim))
+        v, reason = verdict(m, c.paper_value, c.tolerance, u, lower, own)
         if c.not_comparable:
             v, reason = "not comparable", c.not_comparable
         readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
                                          c.paper_value, c.tolerance, c.unit,
-                                         lower_bound=lower, setup="paper"))]
+                                         lower_bound=lower, setup="paper", interval=own))]
         if c.not_comparable:
             readings[0].update(verdict=v, reason=reason)
         readings += [_reading_row(r) for r in _further(c, table, prim)]
@@ -157,7 +166,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
                        "words": c.words or None,
                        "band_reasoning": reasoning(c.words) if c.words else None,
                        "band": _band(c.tolerance, c.paper_value),
-                       "interval": _interval(m, u), "lower_bound": lower,
+                       "interval": _interval(m, u, own), "own_interval": own is not None,
+                       "lower_bound": lower,
                        "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
                                      "rule": c.tolerance.describe()},
                        "unit": c.unit, "product": c.product, "how": how,

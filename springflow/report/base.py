@@ -65,7 +65,8 @@ def interval(measured: float, uncertainty: float | None) -> tuple[float, float]:
 
 
 def verdict(measured: float | None, paper: float, tol: Tolerance,
-            uncertainty: float | None = None, lower_bound: bool = False) -> tuple[str, str]:
+            uncertainty: float | None = None, lower_bound: bool = False,
+            own_interval: tuple[float, float] | None = None) -> tuple[str, str]:
     """(verdict, reason) by the equivalence rule: 'agrees' when the measurement's 95%
     interval (:func:`interval`) lies inside the band (:meth:`Tolerance.band`),
     'disagrees' when it lies wholly outside, 'inconclusive' when it straddles an edge
@@ -74,11 +75,15 @@ def verdict(measured: float | None, paper: float, tol: Tolerance,
     verdict to inconclusive, never to agrees. ``lower_bound``: the measurement bounds the
     quantity from below (a mean restricted to a window some replicas outlived); it decides
     only where the bound alone does (agrees with a band open above, disagrees when its
-    interval lies above the band)."""
+    interval lies above the band). ``own_interval``: the measurement's own 95% interval,
+    where it is not the value +- 2 uncertainties (a percentile bootstrap, at its Monte
+    Carlo extent); it must contain the value."""
     if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
         return "not measured", "the workflow's products hold no finite value for it"
     lo, hi = tol.band(paper)
-    a, b = interval(measured, uncertainty)
+    a, b = interval(measured, uncertainty) if own_interval is None else own_interval
+    if not a <= measured <= b:
+        raise ValueError(f"interval [{a}, {b}] does not contain the value {measured}")
     if lower_bound:
         if a > hi:
             return "disagrees", human_reason(float(measured), float(paper), tol, (a, b),
@@ -315,3 +320,5 @@ class Reading:
     """``paper`` when the reading is the paper's setup (network, Gamma, statistic and
     protocol as the paper states them), else ``sensitivity``: only paper-setup readings can
     say under which reading a disagreement reproduces."""
+    interval: tuple[float, float] | None = None
+    """Its own 95% interval, where it is not the value +- 2 uncertainties."""

@@ -91,8 +91,10 @@ def to_markdown(rep: dict) -> str:
              "Each quantitative claim of *Geometry and dynamics of spring networks of spherical "
              "topology* beside what this workflow measures. Verdicts are equivalence tests "
              "computed from the product JSONs (springflow/report/): a claim agrees when the "
-             "95% interval of its measurement (measured +- 2 uncertainties; the value alone "
-             "where it is exact) lies inside the band the paper's words allow, disagrees when "
+             "95% interval of its measurement (measured +- 2 uncertainties; a percentile "
+             "bootstrap's own interval, at its Monte Carlo extent, where the reading has one; "
+             "the value alone where it is exact) lies inside the band the paper's words allow, "
+             "disagrees when "
              "it lies outside, and is inconclusive otherwise. An uncertainty never widens a "
              "band.", "",
              f"Agrees: {rep['counts']['agrees']}, disagrees: {rep['counts']['disagrees']}, "
@@ -110,13 +112,18 @@ def to_markdown(rep: dict) -> str:
     def fmt(x):
         return "–" if x is None else f"{x:.4g}"
 
+    def unc_cell(r):  # the uncertainty, with the interval where it is the reading's own
+        iv = r.get("interval") if r.get("own_interval") else None
+        return fmt(r["uncertainty"]) + ("" if not iv else
+                                         f" (95% [{iv[0]:.4g}, {iv[1]:.4g}])")
+
     def cell(text):
         return str(text).replace("|", "\\|")
 
     for c in rep["claims"]:
         why = c["reason"] or c["how"]
         note = f"; {c['note']}" if c["note"] else ""
-        unc = fmt(c["uncertainty"]) if c["uncertainty"] is not None or not c.get(
+        unc = unc_cell(c) if c["uncertainty"] is not None or not c.get(
             "no_uncertainty") else cell(f"none: {c['no_uncertainty']}")
         lines.append(f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
                      f"{cell(c['claim'])}"
@@ -144,7 +151,7 @@ def to_markdown(rep: dict) -> str:
             for r in c["readings"]:
                 lines.append(f"| {c['id']} | {cell(r['definition'])} | {cell(r['reference_is'])}"
                              f" | {fmt(r['reference_value'])} | {fmt(r['measured_value'])} | "
-                             f"{fmt(r['uncertainty'])} | {r['unit']} | **{r['verdict']}** | "
+                             f"{unc_cell(r)} | {r['unit']} | **{r['verdict']}** | "
                              f"{cell(r['reason'])} |")
     return "\n".join(lines) + "\n"
 

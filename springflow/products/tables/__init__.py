@@ -33,7 +33,7 @@ def _finite(x) -> float | None:
 def row(observable: str, statistic: str, value, uncertainty=None, how: str = "", *,
         network: str | None = None, n: int | None = None, setup: str = "sensitivity",
         lower_bound: bool = False, reference: dict | None = None, unit: str | None = None,
-        uncertainty_parts: dict | None = None, **case) -> dict:
+        interval: list | None = None, **case) -> dict:
     """One reading of a product's table.
 
     Parameters
@@ -58,9 +58,10 @@ def row(observable: str, statistic: str, value, uncertainty=None, how: str = "",
         prediction (:func:`reference`) rather than the claim's paper value and band.
     unit : str, optional
         The reading's unit where it is not its claim's.
-    uncertainty_parts : dict, optional
-        What ``uncertainty`` adds up, where it has parts (a bootstrap interval's quarter
-        and its Monte Carlo extent: :func:`bootstrap_uncertainty`).
+    interval : [low, high], optional
+        The reading's own 95% interval, where it is not the value +- 2 uncertainties (a
+        percentile bootstrap at its Monte Carlo extent: :func:`bootstrap_reading`); the
+        report judges it.
     **case
         The case keys (``gamma``, ``family``, ``remove_momentum``, ...).
     """
@@ -68,23 +69,23 @@ def row(observable: str, statistic: str, value, uncertainty=None, how: str = "",
             "case": case, "value": _finite(value), "uncertainty": _finite(uncertainty),
             "n": n, "how": how, "setup": setup, "lower_bound": bool(lower_bound),
             "reference": reference, "unit": unit,
-            **({"uncertainty_parts": uncertainty_parts} if uncertainty_parts else {})}
+            **({"interval": [float(x) for x in interval]} if interval else {})}
 
 
-def bootstrap_uncertainty(low, high, mc=None) -> tuple[float | None, dict | None]:
-    """(standard uncertainty, its parts) of a 95% percentile bootstrap interval
-    [``low``, ``high``]: a quarter of it, taken at its Monte Carlo extent ``mc`` (the low
-    end's lower and the high end's upper 95% bound,
-    :func:`springflow.analysis.stats.mc_interval`) where the product records one, so that
-    the resampling's own noise cannot decide a verdict. (None, None) without an interval;
-    the plain quarter from a product that predates the extent."""
-    if low is None or high is None:
+def bootstrap_reading(value, low, high, mc=None) -> tuple[float | None, list | None]:
+    """(standard uncertainty, own 95% interval) of a reading whose interval is a 95%
+    percentile bootstrap [``low``, ``high``]: the uncertainty a quarter of it, the interval
+    at its Monte Carlo extent ``mc`` (the low end's lower and the high end's upper 95%
+    bound, :func:`springflow.analysis.stats.mc_interval`), so that the resampling's own
+    noise cannot decide a verdict, and widened to hold ``value`` where a biased bootstrap
+    leaves it outside. (quarter, None) from a product that predates the extent: judged as
+    the value +- 2 uncertainties, as it was; (None, None) without an interval."""
+    if low is None or high is None or value is None:
         return None, None
     u = (high - low) / 4
     if not mc or mc[0] is None or mc[1] is None:
         return u, None
-    total = max((mc[1] - mc[0]) / 4, u)
-    return total, {"bootstrap": u, "monte_carlo": total - u}
+    return u, [min(mc[0], low, value), max(mc[1], high, value)]
 
 
 def reference(value: float, what: str, kind: str, tolerance: float) -> dict:

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from ...defaults import DEFAULTS
-from . import bootstrap_uncertainty, collect, reference, row
+from . import bootstrap_reading, collect, reference, row
 
 SIZE_RATIO_BAND = 0.25
 """The max/min reading of tau_c over V is judged against 1 with this band (the claim's
@@ -110,7 +110,8 @@ def gamma_c_ratio(data: dict, products: dict) -> list[dict]:
     out = []
     fr = data.get("gamma_c_family_ratio")
     if fr and fr.get("ratio") is not None:
-        u, parts = bootstrap_uncertainty(fr.get("low"), fr.get("high"), fr.get("mc_interval"))
+        u, iv = bootstrap_reading(fr["ratio"], fr.get("low"), fr.get("high"),
+                                  fr.get("mc_interval"))
         n = {f: len(k) for f, k in fr["networks"].items()}
         what = ("one network per family: the interval is over replicas only"
                 if fr["single_network"] else
@@ -124,28 +125,34 @@ def gamma_c_ratio(data: dict, products: dict) -> list[dict]:
             "divergence fits fail (more than 10%), a point value")
         out.append(row("gamma_c_ratio", "divergence", fr["ratio"], u,
                        f"where tau_c (to R_g^2/R^2 < {fr['threshold']}) diverges, networks "
-                       f"{size}, {what}{left}{why}{_mc_words(fr, parts)}",
-                       n=sum(n.values()), setup="paper", uncertainty_parts=parts))
+                       f"{size}, {what}{left}{why}{_mc_words(fr, iv)}",
+                       n=sum(n.values()), setup="paper", interval=iv))
     if (half := _half_ratio(data)) is not None:
         out.append(row("gamma_c_ratio", "half_collapsed", half[0], None,
                        f"half of the family's replicas collapsed within the window "
                        f"({half[1]})"))
     for pr in (fr or {}).get("pairs") or []:
-        u, parts = bootstrap_uncertainty(pr.get("low"), pr.get("high"),
-                                         [pr.get("mc_low"), pr.get("mc_high")])
+        u, iv = bootstrap_reading(pr["ratio"], pr.get("low"), pr.get("high"),
+                                  [pr.get("mc_low"), pr.get("mc_high")])
         out.append(row("gamma_c_ratio", f"divergence_pair:{pr['V']}", pr["ratio"], u,
-                       f"divergence, the V = {pr['V']} pair alone", V=pr["V"],
-                       uncertainty_parts=parts))
+                       f"divergence, the V = {pr['V']} pair alone{_mc_words(fr, iv)}",
+                       V=pr["V"], interval=iv))
     return out + _pooled(data) + half_collapsed_by_window(data)
 
 
-def _mc_words(fr: dict, parts: dict | None) -> str:
-    """How a bootstrap uncertainty includes its Monte Carlo extent, in words."""
-    if not parts:
+def _mc_words(fr: dict, interval: list | None) -> str:
+    """How a bootstrap reading's interval is taken, in words."""
+    if not interval:
         return ""
-    return (f"; the interval at its Monte Carlo extent over {fr.get('bootstrap', '?')} "
-            f"resamples (+{parts['monte_carlo']:.2g} on the uncertainty "
-            f"{parts['bootstrap']:.2g})")
+    return (f"; judged on its 95% percentile interval at its Monte Carlo extent over "
+            f"{fr.get('bootstrap', '?')} resamples, [{interval[0]:.4g}, {interval[1]:.4g}]")
+
+
+def _extent_u(x: dict) -> float:
+    """A quarter of a Gamma_c reading's bootstrap interval, at its Monte Carlo extent where
+    the product records one (the pooled ratio combines two such, symmetrically)."""
+    lo, hi = x.get("mc_interval") or (x["low"], x["high"])
+    return (max(hi, x["high"]) - min(lo, x["low"])) / 4
 
 
 def _pooled(data: dict) -> list[dict]:
@@ -164,8 +171,7 @@ def _pooled(data: dict) -> list[dict]:
         ratio = r["gamma_c"] / a["gamma_c"]
         u = None
         if r.get("interval") and a.get("interval"):
-            ur, ua = (bootstrap_uncertainty(x["low"], x["high"], x.get("mc_interval"))[0]
-                      for x in (r, a))
+            ur, ua = (_extent_u(x) for x in (r, a))
             u = ratio * np.hypot(ur / r["gamma_c"], ua / a["gamma_c"])
         note = "" if a["bracketed"] and r["bracketed"] else " (grid does not bracket 1/2)"
         out.append(row("gamma_c_ratio", stat, ratio, u,
@@ -204,17 +210,17 @@ def critical_strain(data: dict, products: dict) -> list[dict]:
         if gc is not None:
             iv = (fr.get("family_interval") or {}).get(family)
             mc = (fr.get("family_mc_interval") or {}).get(family)
-            u, parts = bootstrap_uncertainty(*(iv or (None, None)), mc)
-            if u is not None:
-                u = float(np.sqrt(1 / 6) * u)
-                parts = parts and {k: float(np.sqrt(1 / 6) * v) for k, v in parts.items()}
+            u, own = bootstrap_reading(gc, *(iv or (None, None)), mc)
+            s6 = float(np.sqrt(1 / 6))
+            u = None if u is None else s6 * u
+            own = own and [s6 * x for x in own]
             out.append(row("critical_strain", "divergence", float(np.sqrt(1 / 6) * gc), u,
                            f"sqrt(1/6) Gamma_c, Gamma_c = {gc:.3g} where tau_c diverges "
                            f"(mean over {len(fr['networks'][family])} networks; uncertainty: "
                            "a quarter of its 95% bootstrap interval over networks and "
                            "replicas" + ("" if iv else ", not estimated: under 90% of the "
-                                         "resampled fits converge") + _mc_words(fr, parts)
-                           + ")", setup="paper", family=family, uncertainty_parts=parts))
+                                         "resampled fits converge") + _mc_words(fr, own)
+                           + ")", setup="paper", family=family, interval=own))
         g = data["gamma_c"].get(family)
         if g:
             bound = " (an upper bound: the lowest Gamma tried)" if g.get("upper_bound") else ""
