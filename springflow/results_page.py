@@ -205,14 +205,15 @@ def page(root: Path, title: str = "Results of the default workflow",
     if rep:
         c = rep["counts"]
         lines += ["## Reproduction verdicts", "",
-                  f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, not measured: "
-                  f"{c['not measured']}, not comparable: {c.get('not comparable', 0)}.", "",
+                  f"Agrees: {c['agrees']}, disagrees: {c['disagrees']}, inconclusive: "
+                  f"{c.get('inconclusive', 0)}, not measured: {c['not measured']}, not "
+                  f"comparable: {c.get('not comparable', 0)}.", "",
                   *kinds_line(rep),
-                  *table(["claim", "kind", "paper", "measured", "uncertainty", "unit",
-                           "verdict", "readings agreeing"],
+                  *table(["claim", "kind", "paper", "measured", "uncertainty",
+                           "95% interval judged", "unit", "verdict", "readings agreeing"],
                           [[f"{x['id']}: {x['claim']}", x.get("kind", "physics"),
                             x["paper_value"], x["measured_value"], x["uncertainty"],
-                            x.get("unit", ""),
+                            _interval_cell(x), x.get("unit", ""),
                             x["verdict"] + (" (seed-sensitive)" if x["id"] in flips else ""),
                             f"{len(x.get('readings_agreeing') or [])} of "
                             f"{len(x.get('readings') or [])}"]
@@ -261,6 +262,15 @@ def _products(p: dict) -> list[str]:
             for ln in page_section(product, p[name])]
 
 
+def _interval_cell(claim: dict) -> str:
+    """A claim's 95% interval as its verdict judged it (its own, a percentile bootstrap's
+    at its Monte Carlo extent, marked so; else the value +- 2 uncertainties)."""
+    iv = claim.get("interval")
+    if not iv:
+        return "–"
+    return f"[{iv[0]:.4g}, {iv[1]:.4g}]" + (" (bootstrap)" if claim.get("own_interval") else "")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("workdir", nargs="?", default=".", type=Path)
@@ -301,3 +311,4 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
+
