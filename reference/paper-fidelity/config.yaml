@@ -5,6 +5,7 @@ crumpling:
     scene: crumpling_dt
   min_replicas_interval: 20
   plateau: 0.9
+  ratio_bootstrap: 20000
   scenes:
   - crumpling
   - crumpling_amorphous
