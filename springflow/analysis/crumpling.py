@@ -142,6 +142,26 @@ TOST_LEVELS = (5.0, 95.0)
 """The percentiles of the dt check's 90% interval (two one-sided tests at 5%)."""
 
 
+def _resampled_means(t_r: np.ndarray, t_t: np.ndarray, paired: bool, bootstrap: int,
+                     rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """(reference, test) means of ``bootstrap`` replica resamples: the same replicas of
+    both arms when they are ``paired`` (the same seeds), each arm its own otherwise."""
+    if paired:
+        idx = rng.integers(0, len(t_r), (bootstrap, len(t_r)))
+        return t_r[idx].mean(axis=1), t_t[idx].mean(axis=1)
+    return (t_r[rng.integers(0, len(t_r), (bootstrap, len(t_r)))].mean(axis=1),
+            t_t[rng.integers(0, len(t_t), (bootstrap, len(t_t)))].mean(axis=1))
+
+
+def _tost(ratios: np.ndarray, margin: float) -> dict:
+    """The 90% percentile interval of resampled ratios, its Monte Carlo extent and whether
+    that extent lies inside 1 +- ``margin`` (two one-sided tests at 5%)."""
+    lo, hi = (float(v) for v in np.percentile(ratios, TOST_LEVELS))
+    mc = mc_interval(ratios, TOST_LEVELS) or [lo, hi]
+    return {"low": lo, "high": hi, "mc_low": mc[0], "mc_high": mc[1],
+            "equivalent": bool(1 - margin <= mc[0] and mc[1] <= 1 + margin)}
+
+
 def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
                    min_fraction: float = 0.5, seed: int = 0) -> dict:
     """Whether collapse times at a larger time step agree with a reference time step.
@@ -188,15 +208,7 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
         t_r, t_t = np.minimum(t_r, w), np.minimum(t_t, w)
         paired = list(ref.get("seeds") or []) == list(test.get("seeds") or []) and \
             len(t_r) == len(t_t) and ref.get("seeds") is not None
-        if paired:
-            idx = rng.integers(0, len(t_r), (bootstrap, len(t_r)))
-            b_r, b_t = t_r[idx].mean(axis=1), t_t[idx].mean(axis=1)
-        else:
-            b_r = t_r[rng.integers(0, len(t_r), (bootstrap, len(t_r)))].mean(axis=1)
-            b_t = t_t[rng.integers(0, len(t_t), (bootstrap, len(t_t)))].mean(axis=1)
-        ratio = float(t_t.mean() / t_r.mean())
-        lo, hi = (float(v) for v in np.percentile(b_t / b_r, [5.0, 95.0]))
-        mc = mc_interval(b_t / b_r, TOST_LEVELS) or [lo, hi]
+        b_r, b_t = _resampled_means(t_r, t_t, paired, bootstrap, rng)
         counts = min(c_r.mean(), c_t.mean()) >= min_fraction
         rows.append({"gamma": arm["gamma"], "window": w, "dt_reference": ref.get("dt"),
                      "dt_test": test.get("dt"), "replicas": [len(t_r), len(t_t)],
@@ -204,10 +216,8 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
                      "restricted_mean": [float(t_r.mean()), float(t_t.mean())],
                      "mean_collapsed": [float(t_r[c_r].mean()) if c_r.any() else None,
                                         float(t_t[c_t].mean()) if c_t.any() else None],
-                     "ratio": ratio, "low": lo, "high": hi, "mc_low": mc[0],
-                     "mc_high": mc[1], "paired": paired,
-                     "equivalent": bool(1 - margin <= mc[0] and mc[1] <= 1 + margin),
-                     "counts": bool(counts)})
+                     "ratio": float(t_t.mean() / t_r.mean()),
+                     **_tost(b_t / b_r, margin), "paired": paired, "counts": bool(counts)})
         if counts:
             pooled_ref.append(b_r)
             pooled_test.append(b_t)
@@ -216,11 +226,7 @@ def dt_equivalence(arms: list[dict], margin: float = 0.1, bootstrap: int = 2000,
     if used:
         ratio = sum(m for _, _, m in used) / sum(m for _, m, _ in used)
         b = np.sum(pooled_test, axis=0) / np.sum(pooled_ref, axis=0)
-        lo, hi = (float(v) for v in np.percentile(b, [5.0, 95.0]))
-        mc = mc_interval(b, TOST_LEVELS) or [lo, hi]
-        pooled = {"ratio": float(ratio), "low": lo, "high": hi, "mc_low": mc[0],
-                  "mc_high": mc[1],
-                  "equivalent": bool(1 - margin <= mc[0] and mc[1] <= 1 + margin),
+        pooled = {"ratio": float(ratio), **_tost(b, margin),
                   "gammas": [g for g, _, _ in used]}
     return {"per_gamma": rows, "pooled": pooled, "margin": margin, "bootstrap": bootstrap,
             "min_fraction": min_fraction, "interval": "90% percentile bootstrap (TOST, 5%); "

@@ -5,6 +5,8 @@ size-matched networks, bootstrapped over networks and replicas (:func:`family_ra
 
 from __future__ import annotations
 
+import zlib
+
 import numpy as np
 from scipy import stats
 
@@ -297,8 +299,6 @@ def _divergence_fits(g: np.ndarray, tau: np.ndarray) -> np.ndarray:
 
 def _stream(seed: int, key: str) -> np.random.Generator:
     """The resampling stream of one family or network: seeded by (seed, its name)."""
-    import zlib
-
     return np.random.default_rng([int(seed), zlib.crc32(key.encode())])
 
 
@@ -316,7 +316,7 @@ def _pairs(num: list[str], den: list[str], nets: dict, point: dict, resampled,
         with np.errstate(invalid="ignore", divide="ignore"):
             pb = np.where(den_b > 0, num_b / den_b, np.nan)
         pb = pb[np.isfinite(pb)]
-        mc = mc_interval(pb) if len(pb) else None
+        mc = mc_interval(pb)  # None with fewer than two finite resamples
         out.append({"V": V, "ratio": None if not np.isfinite(pr) else float(pr),
                     "low": float(np.percentile(pb, 2.5)) if len(pb) else None,
                     "high": float(np.percentile(pb, 97.5)) if len(pb) else None,
