@@ -40,7 +40,7 @@ def check_sequential(scene: dict, where: str) -> None:
 def collapse_of(res, dt: float, R: float, threshold: float):
     """(times, collapsed) of a batch's replicas: the first time R_g^2/R^2 < ``threshold``
     in its R_g file (a retired replica's rows after its retirement masked)."""
-    from .analysis.crumpling import collapse_times
+    from .analysis.collapse import collapse_times
     from .dynamics.retirement import mask_retired
     from .lammps.outputs import read_ave_time_vector
 

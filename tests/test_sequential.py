@@ -14,7 +14,12 @@ import numpy as np
 import pytest
 
 from springflow.analysis.crumpling import collapse_times
-from springflow.analysis.sequential import batch_sizes, decide, replicas_needed
+from springflow.analysis.sequential import (
+    batch_sizes,
+    decide,
+    exact_interval,
+    replicas_needed,
+)
 from springflow.batches import check_sequential, run_batches
 from springflow.dynamics import build_ensemble
 from springflow.lammps.outputs import read_ave_time_vector
@@ -38,6 +43,41 @@ def test_decide_on_the_side_of_one_half_and_the_precision_of_the_mean():
     assert d.decided and d.relative_sem < 0.01
     noisy = np.r_[np.full(8, 20.0), np.full(7, 400.0)]
     assert not decide(noisy, np.ones(15, bool), 0.05).decided  # mean known to ~24%
+
+
+def test_the_exact_interval_is_scipys_binomtest_to_the_bit():
+    """The design's interval, computed without importing scipy.stats, is the one
+    ``scipy.stats.binomtest(...).proportion_ci(method="exact")`` gives, for every count a
+    60-replica design can reach (the NVE jobs record it; a scipy whose construction
+    differs fails here, not in a reference that no longer matches)."""
+    from scipy import stats
+
+    differ = []
+    for n in range(1, 61):
+        for k in range(n + 1):
+            for conf in (0.95, 0.9):
+                ci = stats.binomtest(k, n).proportion_ci(conf, method="exact")
+                if exact_interval(k, n, conf) != (float(ci.low), float(ci.high)):
+                    differ.append((k, n, conf))
+    assert differ == []
+    with pytest.raises(ValueError, match="k=4, n=3"):
+        exact_interval(4, 3)
+
+
+def test_a_sequential_nve_job_decides_without_importing_scipy_stats():
+    """The modules an NVE job of the sequential design runs (the collapse times, the
+    decision) import no scipy.stats: a fresh interpreter deciding one case."""
+    import subprocess
+
+    code = ("import sys, numpy as np\n"
+            "from springflow.batches import collapse_of, run_batches\n"
+            "from springflow.analysis.sequential import decide\n"
+            "d = decide(np.arange(15.0) + 1, np.ones(15, bool), 0.05)\n"
+            "assert d.fraction_low > 0.5, d\n"
+            "print(sorted(m for m in sys.modules if m.startswith('scipy.stats')))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=ROOT)
+    assert out.stdout.strip() == "[]"
 
 
 def test_more_noise_never_decides_a_case_sooner():

@@ -8,6 +8,7 @@ import numpy as np
 from scipy import stats
 
 from ..defaults import DEFAULTS
+from .collapse import collapse_times
 from .gamma_c import (  # noqa: F401 - the crumpling analyses' one namespace
     _divergence_fit,
     _logistic_fit,
@@ -19,27 +20,6 @@ from .gamma_c import (  # noqa: F401 - the crumpling analyses' one namespace
     gamma_c_readings,
 )
 from .stats import mc_interval
-
-
-def collapse_times(t: np.ndarray, rg2_over_R2: np.ndarray, threshold: float
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """tau_c per replica: the first time R_g^2/R^2 falls below ``threshold``.
-
-    Parameters
-    ----------
-    t : (T,) tau0; rg2_over_R2 : (T, R)
-
-    Returns
-    -------
-    times : (R,) collapse time, or the end of the window for a replica that did not collapse
-    collapsed : (R,) bool; False marks a right-censored replica
-    """
-    y = np.asarray(rg2_over_R2)
-    below = y < threshold
-    collapsed = below.any(axis=0)
-    first = np.argmax(below, axis=0)
-    times = np.where(collapsed, np.asarray(t)[first], np.asarray(t)[-1])
-    return times, collapsed
 
 
 @dataclass(frozen=True)

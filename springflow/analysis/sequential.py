@@ -49,6 +49,25 @@ class Decision:
     relative_sem: float | None
 
 
+def exact_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The exact (Clopper--Pearson) two-sided ``confidence`` interval of a binomial
+    proportion k/n: the numbers of ``scipy.stats.binomtest(k, n).proportion_ci(confidence,
+    method="exact")``, computed as scipy 1.17 computes them (Brent's root of the binomial
+    tail, scipy.special's boost binomial distribution) without importing scipy.stats,
+    which costs an NVE job of the sequential design about 0.5 s; tests hold the two equal
+    to the bit for every k <= n <= 60.
+    """
+    from scipy.optimize import brentq
+    from scipy.special import _ufuncs  # binom.cdf and binom.sf of scipy.stats are these
+
+    if not 0 <= k <= n or n < 1:
+        raise ValueError(f"need 0 <= k <= n and n >= 1, got k={k}, n={n}")
+    alpha = (1.0 - confidence) / 2.0
+    lo = 0.0 if k == 0 else brentq(lambda p: _ufuncs._binom_sf(k - 1, n, p) - alpha, 0, 1)
+    hi = 1.0 if k == n else brentq(lambda p: _ufuncs._binom_cdf(k, n, p) - alpha, 0, 1)
+    return float(lo), float(hi)
+
+
 def decide(times, collapsed, precision: float, confidence: float = 0.95) -> Decision:
     """Whether a case with collapse ``times`` (tau0, one per replica run so far) and
     ``collapsed`` flags (False: censored at the window) needs another batch.
@@ -61,8 +80,6 @@ def decide(times, collapsed, precision: float, confidence: float = 0.95) -> Deci
         replicas) of a case more than half of whose replicas collapse
     confidence : of the collapsed fraction's exact binomial interval
     """
-    from scipy import stats
-
     t = np.asarray(times, float)
     c = np.asarray(collapsed, bool)
     n, k = len(t), int(c.sum())
@@ -70,8 +87,7 @@ def decide(times, collapsed, precision: float, confidence: float = 0.95) -> Deci
         raise ValueError("decide: no replica has run")
     if not 0 < precision:
         raise ValueError(f"precision must be > 0, got {precision!r}")
-    ci = stats.binomtest(k, n).proportion_ci(confidence, method="exact")
-    lo, hi = float(ci.low), float(ci.high)
+    lo, hi = exact_interval(k, n, confidence)
     rsem = None
     if k >= 2:
         tc = t[c]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -128,20 +129,28 @@ def write_data(
         lines.append(f"{lo[k] - pad:.16e} {hi[k] + pad:.16e} {ax}lo {ax}hi")
     lines += ["", "Masses", "", f"1 {mass:.16e}", "", "Bond Coeffs # harmonic", ""]
     lines += [f"{t + 1} {k0[t] / 2.0:.16e} {l0[t]:.16e}" for t in range(n_types)]
-    # rows formatted from Python floats and ints (tolist): the same text as from numpy
-    # scalars, a third faster
     lines += ["", "Atoms # bond", ""]
-    rows = zip(mol.tolist(), x.tolist(), strict=True)
-    lines += [f"{i} {m} 1 {p:.16e} {q:.16e} {r:.16e}" for i, (m, (p, q, r)) in enumerate(rows, 1)]
+    lines += _rows("%d %d 1 %.16e %.16e %.16e", mol, *x.T)
     if v is not None:
         lines += ["", "Velocities", ""]
-        lines += [f"{i} {p:.16e} {q:.16e} {r:.16e}" for i, (p, q, r) in enumerate(v.tolist(), 1)]
+        lines += _rows("%d %.16e %.16e %.16e", *v.T)
     lines += ["", "Bonds", ""]
-    rows = zip(bt.tolist(), (b + 1).tolist(), strict=True)
-    lines += [f"{e} {t} {i} {j}" for e, (t, (i, j)) in enumerate(rows, 1)]
+    lines += _rows("%d %d %d %d", bt, *(b + 1).T)
     with atomic_path(path) as tmp:
         tmp.write_text("\n".join(lines) + "\n")
     return Path(path)
+
+
+def _rows(fmt: str, *columns: np.ndarray) -> list[str]:
+    """The section's rows as one text (none for no rows): row i (from 1) is ``fmt`` over
+    i and the columns' i-th values. One %-formatting of Python ints and floats (tolist)
+    gives the same text as an f-string per row, in about two thirds of its time."""
+    cols = [c.tolist() for c in columns]
+    n = len(cols[0])
+    if n == 0:
+        return []
+    values = tuple(itertools.chain.from_iterable(zip(range(1, n + 1), *cols, strict=True)))
+    return [((fmt + "\n") * n % values)[:-1]]
 
 
 _HEADER_KEYS = {"atoms", "bonds", "atom types", "bond types"}

@@ -89,6 +89,18 @@ def _dump_frames(path) -> list[dict]:
     return frames
 
 
+def _renumbered(rows: list[str], atoms: int, molecules: int) -> list[str]:
+    """Dump rows ``id mol ...`` with id shifted by ``atoms`` and mol by ``molecules``; the
+    first batch's rows (no shift) as they are: LAMMPS writes its integers plainly."""
+    if atoms == 0 and molecules == 0:
+        return rows
+    out = []
+    for r in rows:
+        a, m, rest = r.split(None, 2)
+        out.append(f"{int(a) + atoms} {int(m) + molecules} {rest}")
+    return out
+
+
 def merge_dump(paths: list[str | os.PathLike], atoms: list[int], replicas: list[int],
                out: str | os.PathLike) -> str:
     """Merge the batches' ``dump custom id mol ...`` files into ``out``: batch b's atom
@@ -102,9 +114,7 @@ def merge_dump(paths: list[str | os.PathLike], atoms: list[int], replicas: list[
         fs = [f[j] for f in frames]
         rows = []
         for b, f in enumerate(fs):
-            for r in f["atoms"]:
-                a, m, rest = r.split(None, 2)
-                rows.append(f"{int(a) + shift_a[b]} {int(m) + shift_m[b]} {rest}")
+            rows += _renumbered(f["atoms"], shift_a[b], shift_m[b])
         box = [(min(f["box"][k][0] for f in fs), max(f["box"][k][1] for f in fs))
                for k in range(3)]
         lines += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(rows)),
