@@ -7,10 +7,11 @@ that do its work.
 Runs the job's own script (``workflow/scripts/job.py`` with Snakemake's preamble, as
 Snakemake ran it; it rewrites that job's outputs) in this process, ``--repeat`` times,
 with a wall-clock timer around each of :data:`PHASES` and around the imports that precede
-the stage (the job runner and stage modules, then ``scipy.stats``, which the crumpling
-analyses and the sequential design import). Reports, per phase, the median over repeats
-of its summed seconds; a phase inside another (``write_data`` inside ``run_nve``) is
-counted in both. The LAMMPS loops are the 'Loop time' lines of the job's logs.
+the stage (the job runner and stage modules); whether the job imported ``scipy.stats``
+(about 0.5 to 0.9 s; a sequential design's NVE job no longer does) is reported. Reports,
+per phase, the median over repeats of its summed seconds; a phase inside another
+(``write_data`` inside ``run_nve``) is counted in both. The LAMMPS loops are the 'Loop
+time' lines of the job's logs.
 """
 
 from __future__ import annotations
@@ -66,12 +67,10 @@ def once(script: Path) -> dict:
     for mod, _ in PHASES:
         importlib.import_module(mod)
     acc["import stages"] = time.perf_counter() - t0
-    t = time.perf_counter()
-    importlib.import_module("scipy.stats")
-    acc["import scipy.stats"] = time.perf_counter() - t
     install(acc)
     env = runpy.run_path(str(script), run_name="__main__")
     acc["total"] = time.perf_counter() - t0
+    acc["scipy.stats imported (1 yes, 0 no)"] = float("scipy.stats" in sys.modules)
     logs = [Path(f) for f in env["snakemake"].output if str(f).endswith(".log")]
     acc["LAMMPS loops"] = sum(float(m[0]) for f in logs if f.is_file()
                               for m in LOOP.findall(f.read_text()))
