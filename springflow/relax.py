@@ -185,6 +185,57 @@ def _unreached_message(out: RelaxResult, dl_c: float, V: int) -> str:
             f"(V = {V}, {len(out.attempts)} LAMMPS runs); this is {what}")
 
 
+def _best_attempt(mesh: Mesh, s: RelaxStrategy, workdir: Path, run_opts: dict):
+    """The built start, then (up to V = ``multistart_max_V``) compressed and jittered
+    restarts until one reaches max(dl_c, restart_above).
+
+    Returns
+    -------
+    ((the best attempt's MinimizeResult, its record, its index), every attempt's record,
+    LAMMPS version)
+    """
+    rng = np.random.default_rng(s.seed)
+    best, record, version = None, [], ""
+    x0 = mesh.positions - mesh.positions.mean(axis=0)
+    starts = s.starts if s.multistart_max_V is None or mesh.V <= s.multistart_max_V else 0
+    for k in range(1 + starts):
+        if k == 0:
+            start, steps = x0, 0
+        else:
+            c = s.compressions[(k - 1) % len(s.compressions)]
+            start = c * x0 + s.jitter * rng.standard_normal(x0.shape)
+            steps = s.anneal_steps
+        try:
+            res, info = _attempt(start, mesh.bonds, s, workdir, f"attempt{k}", steps,
+                                 int(rng.integers(1, 900_000_000)), run_opts)
+        except LammpsError as exc:
+            if k == 0 or isinstance(exc, LammpsTimeout):
+                raise
+            record.append({"tag": f"attempt{k}", "error": str(exc)})
+            continue
+        info["start"] = "built" if k == 0 else f"compressed x{c:g}, jitter {s.jitter:g}"
+        record.append(info)
+        version = res.lammps_version
+        if best is None or res.max_dl < best[0].max_dl:
+            best = (res, info, k)
+        if best[0].max_dl < max(s.dl_c, s.restart_above):
+            break
+    return best, record, version
+
+
+def _probe(res, bonds: np.ndarray, s: RelaxStrategy, workdir: Path, k: int,
+           run_opts: dict) -> tuple[float, dict]:
+    """A further minimization to dl_c/10 from the kept attempt ``k``'s positions: the
+    spring energy it released (m l0^2/tau0^2) and its record; the kept positions stay."""
+    pr = minimize(res.positions, bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
+                  maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
+    releasable = spring_energy(res.positions, bonds) - spring_energy(pr.positions, bonds)
+    return releasable, {"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,
+                        "energy": pr.energy, "iterations": pr.iterations, "stop": pr.stop,
+                        "start": f"attempt{k} (kept), to dl_c/10",
+                        "released_energy": releasable, "wall_seconds": pr.wall_seconds}
+
+
 def relax(
     mesh: Mesh,
     strategy: RelaxStrategy | None = None,
@@ -223,47 +274,13 @@ def relax(
             return relax(mesh, s, tmp, executable, timeout_factor, timeout_floor_s, probe,
                          on_unreached)
     workdir = Path(workdir)
-    rng = np.random.default_rng(s.seed)
-    best, record, version = None, [], ""
     # every minimization of this relaxation: attempts, their polish and the probe
     run_opts = {"executable": executable, "timeout_factor": timeout_factor,
                 "timeout_floor_s": timeout_floor_s, "force_free_below": s.force_free_below}
-    x0 = mesh.positions - mesh.positions.mean(axis=0)
-    starts = s.starts if s.multistart_max_V is None or mesh.V <= s.multistart_max_V else 0
-    for k in range(1 + starts):
-        if k == 0:
-            start, steps = x0, 0
-        else:
-            c = s.compressions[(k - 1) % len(s.compressions)]
-            start = c * x0 + s.jitter * rng.standard_normal(x0.shape)
-            steps = s.anneal_steps
-        try:
-            res, info = _attempt(start, mesh.bonds, s, workdir, f"attempt{k}", steps,
-                                 int(rng.integers(1, 900_000_000)), run_opts)
-        except LammpsError as exc:
-            if k == 0 or isinstance(exc, LammpsTimeout):
-                raise
-            record.append({"tag": f"attempt{k}", "error": str(exc)})
-            continue
-        info["start"] = "built" if k == 0 else f"compressed x{c:g}, jitter {s.jitter:g}"
-        record.append(info)
-        version = res.lammps_version
-        if best is None or res.max_dl < best[0].max_dl:
-            best = (res, info, k)
-        if best[0].max_dl < max(s.dl_c, s.restart_above):
-            break
-    res, info, k = best
+    (res, info, k), record, version = _best_attempt(mesh, s, workdir, run_opts)
     fmax = residual_force_max(res.positions, mesh.bonds)
-    releasable, probe_info = None, None
-    if probe:
-        pr = minimize(res.positions, mesh.bonds, dl_c=s.dl_c / 10, style=s.polish or s.minimizer,
-                      maxiter=s.maxiter, workdir=workdir, tag="probe", **run_opts)
-        releasable = (spring_energy(res.positions, mesh.bonds)
-                      - spring_energy(pr.positions, mesh.bonds))
-        probe_info = ({"tag": "probe", "minimizer": pr.style, "max_dl": pr.max_dl,
-                       "energy": pr.energy, "iterations": pr.iterations, "stop": pr.stop,
-                       "start": f"attempt{k} (kept), to dl_c/10",
-                       "released_energy": releasable, "wall_seconds": pr.wall_seconds})
+    releasable, probe_info = (_probe(res, mesh.bonds, s, workdir, k, run_opts) if probe
+                              else (None, None))
     out = RelaxResult(
         positions=res.positions, max_dl=res.max_dl, energy=res.energy,
         iterations=sum(a.get("iterations", 0) for a in record),

@@ -97,8 +97,9 @@ def _invocations(run: dict) -> str:
     inv, jobs = run.get("invocations") or [], run.get("jobs_run") or []
     if len(inv) <= 1:
         return "1 invocation"
-    each = [f"{i['wall_seconds']:.0f} s" + (f" for {j['jobs']} jobs" if j else "")
-            for i, j in zip(inv, [*jobs, *[None] * len(inv)][:len(inv)], strict=True)]
+    each = [f"{i['wall_seconds']:.0f} s" + (f" for {jobs[n]['jobs']} jobs"
+                                             if n < len(jobs) and jobs[n] else "")
+            for n, i in enumerate(inv)]
     return f"{len(inv)} invocations ({', '.join(each)})"
 
 

@@ -13,10 +13,6 @@ INPUTS_DIR = Path(__file__).resolve().parents[2] / "lammps_inputs"
 """The LAMMPS input scripts (``in.*``, ``obs.*``) of the package; the runner starts them."""
 
 
-def _inputs_dir() -> Path:
-    return INPUTS_DIR
-
-
 SHM_DIR = Path("/dev/shm")
 """Where MPICH keeps the shared-memory segment of each process (``mpich_shm_<pid hex>_*``):
 removed by MPICH at a clean exit, left behind by a killed one."""
@@ -64,7 +60,7 @@ def portable_command(cmd: list[str]) -> str:
     from ..io import without_workdir
 
     parts = [Path(cmd[0]).name, *cmd[1:]] if cmd else []
-    text = " ".join(parts).replace(str(_inputs_dir()), "lammps_inputs")
+    text = " ".join(parts).replace(str(INPUTS_DIR), "lammps_inputs")
     return without_workdir(text)
 
 
