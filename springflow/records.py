@@ -48,7 +48,9 @@ class Run(Record):
                  universes: dict | None = None):
         super().__init__(data, path)
         self._series = dict(series or {})
-        self._universes = dict(universes or {})
+        # keyed (kind, positions_only); a Universe given directly serves both
+        self._universes = {(k, p): u for k, u in (universes or {}).items()
+                           for p in (False, True)}
 
     def _checked(self, path: str) -> str:
         """``path``, vouched for by the NVE job's manifest (a run made in memory, for
@@ -118,20 +120,24 @@ class Run(Record):
             self._series["speeds"] = (t, counts, edges, v2)
         return self._series["speeds"]
 
-    def universe(self, kind: str):
-        """MDAnalysis Universe of the run's ``velocities`` or ``frames`` dump."""
-        if kind not in self._universes:
+    def universe(self, kind: str, positions_only: bool = False):
+        """MDAnalysis Universe of the run's ``velocities`` or ``frames`` dump;
+        ``positions_only``: its topology the dump's own (no bonds or masses), for
+        analyses of positions alone (:func:`springflow.trajectory.open_universe`)."""
+        key = (kind, positions_only)
+        if key not in self._universes:
             from .trajectory import open_universe
 
             # checked against the NVE job's checksums (written once LAMMPS had finished):
             # complete, so open_universe need not parse the last frame to prove it
-            self._universes[kind] = open_universe(
+            self._universes[key] = open_universe(
                 self._checked(self["data"]), self._checked(self["files"][kind]), self["dt"],
-                verified=self.path is not None, shifted=True)  # analyses use distances
-        return self._universes[kind]
+                verified=self.path is not None, shifted=True,  # analyses use distances
+                positions_only=positions_only)
+        return self._universes[key]
 
     def has(self, observable: str) -> bool:
-        return observable in self._universes or observable in self._series or \
+        return (observable, False) in self._universes or observable in self._series or \
             observable in self.get("files", {})
 
 

@@ -21,7 +21,7 @@ import numpy as np
 
 
 def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
-                  verified: bool = False, shifted: bool = False):
+                  verified: bool = False, shifted: bool = False, positions_only: bool = False):
     """MDAnalysis Universe of a springflow ensemble data file and one of its dumps.
 
     Positions are the dump's (each frame's box corner, which MDAnalysis subtracts, added
@@ -29,7 +29,10 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     to the origin (for analyses that only use distances). ``verified``: the dump's bytes
     were checked against its NVE job's manifest after LAMMPS finished
     (:meth:`springflow.records.Run.universe`), so it is complete and its last frame is
-    not parsed again to prove it (seconds for a 60-replica dump).
+    not parsed again to prove it (seconds for a 60-replica dump). ``positions_only``: the
+    dump's first frame is the topology (atom ids and types, no bonds or masses), for
+    analyses of positions alone; the same positions, without parsing the data file's
+    sections (about 0.7 s for 57,240 atoms); its header's atom count is still checked.
 
     Raises
     ------
@@ -40,8 +43,15 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     import MDAnalysis as mda
 
     try:
-        u = mda.Universe(str(data), str(dump), format="LAMMPSDUMP",
-                         atom_style="id resid type x y z", dt=float(dt))
+        if positions_only:
+            u = mda.Universe(str(dump), topology_format="LAMMPSDUMP", format="LAMMPSDUMP",
+                             dt=float(dt))
+            if len(u.atoms) != _data_atoms(data):
+                raise ValueError(f"{len(u.atoms)} atoms in the dump, {_data_atoms(data)} in "
+                                 f"its data file {data}")
+        else:
+            u = mda.Universe(str(data), str(dump), format="LAMMPSDUMP",
+                             atom_style="id resid type x y z", dt=float(dt))
         n_frames = len(u.trajectory)
         if not verified:
             _check_frame_complete(dump, u.trajectory._offsets[n_frames - 1], len(u.atoms))
@@ -52,6 +62,16 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     if not shifted:
         u.trajectory.add_transformations(_BoxCorner(dump, u.trajectory._offsets))
     return u
+
+
+def _data_atoms(data: str | os.PathLike) -> int:
+    """The atom count a LAMMPS data file's header declares."""
+    with open(data) as fh:
+        for _, line in zip(range(50), fh, strict=False):
+            words = line.split("#")[0].split()
+            if len(words) == 2 and words[1] == "atoms":
+                return int(words[0])
+    raise ValueError(f"{data}: no atom count in its header")
 
 
 class _BoxCorner:

@@ -142,3 +142,24 @@ def test_ovito_shows_the_bonded_network_over_time(moving):
     one = ovito_pipeline(run.data, run.files["frames"], replica=1).compute(len(text) - 1)
     assert one.particles.count == V
     assert set(np.asarray(one.particles["Molecule Identifier"])) == {2}
+
+
+def test_a_positions_only_universe_reads_the_same_frames_and_checks_the_atom_count(
+        moving, tmp_path):
+    """The dump's own topology (``positions_only``) gives the positions and times of the
+    data-file topology to the bit, shifted or not, and a data file declaring another atom
+    count is refused."""
+    run = moving
+    for shifted in (False, True):
+        full = open_universe(run.data, run.files["frames"], 0.01, shifted=shifted)
+        light = open_universe(run.data, run.files["frames"], 0.01, shifted=shifted,
+                              positions_only=True)
+        assert len(light.trajectory) == len(full.trajectory) > 1
+        for a, b in zip(full.trajectory, light.trajectory, strict=True):
+            assert a.time == b.time and np.array_equal(a.positions, b.positions)
+    text = open(run.data).read()
+    n = len(_parse(run.files["frames"])[0][2])
+    wrong = tmp_path / "wrong.data"
+    wrong.write_text(text.replace(f"\n{n} atoms\n", f"\n{n + 1} atoms\n", 1))
+    with pytest.raises(ValueError, match=f"{n} atoms in the dump, {n + 1}"):
+        open_universe(wrong, run.files["frames"], 0.01, positions_only=True)

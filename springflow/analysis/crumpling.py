@@ -238,6 +238,8 @@ def rms_bond_strain(frames, bonds: np.ndarray, onset: np.ndarray, late: float) -
     R = len(onset)
     l_start, acc = None, [[] for _ in range(R)]
     for t, xr in frames:
+        if l_start is not None and np.all(t >= onset):
+            break  # every replica's averaging has stopped: the later frames are not read
         ln = np.linalg.norm(xr[:, bonds[:, 1]] - xr[:, bonds[:, 0]], axis=2)
         if l_start is None:
             l_start = ln

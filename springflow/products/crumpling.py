@@ -60,7 +60,8 @@ def rms_bond_strain(run, bonds, threshold: float) -> dict | None:
     V, R = run["V"], run["replicas"]
     onset = cr.first_below(t_rg, y, threshold)
     return cr.rms_bond_strain(((t, x.reshape(R, V, 3)) for t, _, x in
-                               frames(run.universe("frames"), "positions")), bonds, onset, LATE)
+                               frames(run.universe("frames", positions_only=True), "positions")),
+                              bonds, onset, LATE)
 
 
 def options(config: dict) -> dict:
@@ -178,7 +179,8 @@ def snapshots_of(run) -> list[tuple[float, object]]:
     from ..trajectory import frames
 
     V, out, last = run["V"], [], None
-    for k, (t, _, x) in enumerate(frames(run.universe("frames"), "positions")):
+    for k, (t, _, x) in enumerate(frames(run.universe("frames", positions_only=True),
+                                         "positions")):
         if k == 0:
             out.append((t, x[:V].copy()))
         last = (t, x[:V].copy())
