@@ -42,13 +42,16 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     """
     import MDAnalysis as mda
 
+    from .lammps.datafile import data_header
+
     try:
         if positions_only:
             u = mda.Universe(str(dump), topology_format="LAMMPSDUMP", format="LAMMPSDUMP",
                              dt=float(dt))
-            if len(u.atoms) != _data_atoms(data):
-                raise ValueError(f"{len(u.atoms)} atoms in the dump, {_data_atoms(data)} in "
-                                 f"its data file {data}")
+            n_data = data_header(data)["atoms"]
+            if len(u.atoms) != n_data:
+                raise ValueError(f"{len(u.atoms)} atoms in the dump, {n_data} in its data "
+                                 f"file {data}")
         else:
             u = mda.Universe(str(data), str(dump), format="LAMMPSDUMP",
                              atom_style="id resid type x y z", dt=float(dt))
@@ -62,16 +65,6 @@ def open_universe(data: str | os.PathLike, dump: str | os.PathLike, dt: float,
     if not shifted:
         u.trajectory.add_transformations(_BoxCorner(dump, u.trajectory._offsets))
     return u
-
-
-def _data_atoms(data: str | os.PathLike) -> int:
-    """The atom count a LAMMPS data file's header declares."""
-    with open(data) as fh:
-        for _, line in zip(range(50), fh, strict=False):
-            words = line.split("#")[0].split()
-            if len(words) == 2 and words[1] == "atoms":
-                return int(words[0])
-    raise ValueError(f"{data}: no atom count in its header")
 
 
 class _BoxCorner:

@@ -172,25 +172,8 @@ def read_data(path: str | os.PathLike) -> DataFile:
     if not path.is_file():
         raise FileNotFoundError(f"data file not found: {path}")
     lines = path.read_text().splitlines()
-    header: dict[str, int] = {}
-    box = np.zeros((3, 2))
-    i = 1
-    while i < len(lines):
-        s = lines[i].split("#")[0].strip()
-        if s in _SECTIONS:
-            break
-        toks = s.split()
-        if len(toks) >= 2:
-            key = " ".join(t for t in toks if not _isnum(t))
-            if key in _HEADER_KEYS:
-                header[key] = int(toks[0])
-            for k, ax in enumerate("xyz"):
-                if key == f"{ax}lo {ax}hi":
-                    box[k] = [float(toks[0]), float(toks[1])]
-        i += 1
-    for key in ("atoms", "bonds", "atom types", "bond types"):
-        if key not in header:
-            raise ValueError(f"{path}: header has no '{key}' line (corrupt or not a data file)")
+    header, box, read = _parse_header(path, lines[1:])
+    i = 1 + read
     sections: dict[str, list[list[str]]] = {}
     while i < len(lines):
         name = lines[i].split("#")[0].strip()
@@ -252,6 +235,44 @@ def read_data(path: str | os.PathLike) -> DataFile:
         masses=masses,
         box=box,
     )
+
+
+def data_header(path: str | os.PathLike) -> dict[str, int]:
+    """The counts a data file's header declares (``atoms``, ``bonds``, ``atom types``,
+    ``bond types``), read up to its first section only.
+
+    Raises
+    ------
+    ValueError
+        If a count is missing (corrupt or not a data file).
+    """
+    with open(path) as fh:
+        return _parse_header(Path(path), itertools.islice(fh, 1, None))[0]
+
+
+def _parse_header(path: Path, lines) -> tuple[dict[str, int], np.ndarray, int]:
+    """(counts, box (3, 2), lines read) of a data file's header, from its second line up
+    to its first section's name (not read)."""
+    header: dict[str, int] = {}
+    box = np.zeros((3, 2))
+    read = 0
+    for line in lines:
+        s = line.split("#")[0].strip()
+        if s in _SECTIONS:
+            break
+        read += 1
+        toks = s.split()
+        if len(toks) >= 2:
+            key = " ".join(t for t in toks if not _isnum(t))
+            if key in _HEADER_KEYS:
+                header[key] = int(toks[0])
+            for k, ax in enumerate("xyz"):
+                if key == f"{ax}lo {ax}hi":
+                    box[k] = [float(toks[0]), float(toks[1])]
+    for key in ("atoms", "bonds", "atom types", "bond types"):
+        if key not in header:
+            raise ValueError(f"{path}: header has no '{key}' line (corrupt or not a data file)")
+    return header, box, read
 
 
 def _check_bonds(path: Path, bonds: np.ndarray, types: np.ndarray, ntypes: int) -> None:
