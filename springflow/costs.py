@@ -35,7 +35,29 @@ def nve_minutes(V: int, replicas: int, steps: int,
                 atom_steps_per_second: float = CONSERVATIVE_RATE) -> int:
     """Runtime request of an NVE job: its atom-steps at a conservative rate, doubled, plus a
     minute of start-up, in whole minutes (at least 2)."""
-    return int(max(2, 1 + 2 * V * replicas * steps / atom_steps_per_second / 60))
+    return int(max(2, 1 + 2 * nve_seconds(V, replicas, steps, atom_steps_per_second) / 60))
+
+
+CLUSTER_JOB_SECONDS = 10.0
+"""What a job of its own costs on a cluster before its work, s: on the one-node SLURM
+cluster of ``profiles/slurm/local`` an NVE job of 0.4 s of work held its allocation 7 s (the
+executor's submission and polling, Snakemake's start inside the job; benchmarks/RESULTS.md
+section y); a real cluster's queue adds to that. Jobs estimated to work less than this are
+grouped on a cluster (:func:`small_on_cluster`)."""
+
+
+def nve_seconds(V: int, replicas: int, steps: int,
+                atom_steps_per_second: float = CONSERVATIVE_RATE) -> float:
+    """An NVE job's LAMMPS time at a conservative rate, s (the runtime request's basis)."""
+    return V * replicas * steps / atom_steps_per_second
+
+
+def small_on_cluster(seconds: float, nprocs: int = 1) -> bool:
+    """Whether a job of ``seconds`` of estimated work on ``nprocs`` ranks costs more as a
+    cluster job of its own than its work (:data:`CLUSTER_JOB_SECONDS`): such jobs share a
+    group job (``profiles/slurm``: ``group-components``). A multi-rank job is never small:
+    it asked for an allocation of its own."""
+    return nprocs == 1 and seconds < CLUSTER_JOB_SECONDS
 
 
 def nve_priority(V: int, replicas: int, steps: int) -> int:

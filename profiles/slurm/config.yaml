@@ -4,6 +4,15 @@
 # per-rule resources (tasks, memory, runtime from atom-steps) are set in the rules.
 executor: slurm
 jobs: 100
+# Jobs whose work costs less than a cluster job of their own (springflow.costs:
+# small_on_cluster; 7 s of allocation for 0.4 s of work on the local cluster) share group
+# jobs: up to 20 builds (rules build_mesh and plan, group small_build) or 20 NVE jobs of
+# small scenes (group small_nve) per submission, run one after another on one core (cores:
+# the width Snakemake lays a group job's jobs out in; it limits nothing else here).
+cores: 1
+group-components:
+  - small_build=20
+  - small_nve=20
 latency-wait: 60
 rerun-incomplete: true
 default-resources:

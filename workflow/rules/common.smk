@@ -94,12 +94,30 @@ def every_file():
 
 
 # resources of the nve rules (dynamics.smk)
+def scene_jobs(scene):
+    """(V, replicas, steps) of each network of a scene's NVE jobs, before any job runs."""
+    sc = config["scenes"][scene]
+    return [(networks.size(network_spec(n)), sc["replicas"],
+             int(round(sc["duration"] / sfc.estimated_dt(config, scene, n))))
+            for n in sc["networks"]]
+
+
 def scene_priority(scene):
     """The priority of a scene's NVE rule: its largest job's atom-steps (springflow.costs)."""
-    sc = config["scenes"][scene]
-    return max(costs.nve_priority(networks.size(network_spec(n)), sc["replicas"],
-                                  int(round(sc["duration"] / sfc.estimated_dt(config, scene, n))))
-               for n in sc["networks"])
+    return max(costs.nve_priority(*job) for job in scene_jobs(scene))
+
+
+# cluster job groups (profiles/slurm: group-components; ignored in local execution): the
+# jobs whose work costs less than a cluster job of their own (springflow.costs)
+SMALL_BUILD = "small_build"
+"""build_mesh and plan: a network's construction in Python, seconds at most."""
+
+
+def scene_group(scene):
+    """"small_nve" for a scene whose every job is small on a cluster, else no group."""
+    small = all(costs.small_on_cluster(costs.nve_seconds(*job), LAMMPS["nprocs"])
+                for job in scene_jobs(scene))
+    return "small_nve" if small else None
 
 
 def nve_minutes(w):

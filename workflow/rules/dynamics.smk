@@ -38,8 +38,10 @@ for _scene, _sc in (config.get("scenes") or {}).items():
                                                  config["scenes"][w.scene]["replicas"]),
             runtime=nve_minutes,
             **NVE_MPI,
-        # the scenes of the longest jobs first
+        # the scenes of the longest jobs first; on a cluster, a scene of small jobs shares
+        # group jobs
         priority: scene_priority(_scene)
+        group: scene_group(_scene)
         log:
             "logs/nve/{scene}/{network}/{case}.log",
         benchmark:

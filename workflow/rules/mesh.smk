@@ -28,6 +28,7 @@ rule build_mesh:
     params:
         stage="build",
         job=job_params("build"),
+    group: SMALL_BUILD
     log:
         "logs/build_mesh/{network}.log",
     benchmark:
@@ -44,6 +45,7 @@ rule plan:
     params:
         stage="plan",
         job=job_params("plan"),
+    group: SMALL_BUILD
     log:
         "logs/plan/{network}.log",
     benchmark:
