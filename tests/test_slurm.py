@@ -113,20 +113,27 @@ def test_profile_run_submits_every_job_and_matches_a_local_run(tmp_path, root, s
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     steps = int(re.findall(r"(\d+) of \d+ steps \(100%\) done", proc.stderr)[-1])
     jobs = jobs_since(slurm_env, first)
-    # every job but the local target rule `all` went through sbatch and completed
-    assert len(jobs) == steps - 1, (steps, jobs)
     assert all(j["state"] == "COMPLETED" for j in jobs), jobs
     rules = [j["comment"] for j in jobs]
-    assert sum(r.startswith("rule_nve_") for r in rules) == 5  # 2 x 2 ratio, 1 crumple
-    assert {"rule_energy_ratio", "rule_crumpling", "rule_shapes",
-            "rule_reproduction_report"} <= {r.split("_wildcards")[0] for r in rules}
-    # the resources the profile computes: tasks, mem_mb, runtime of an NVE job
-    nve = next(j for j in jobs if j["comment"].startswith("rule_nve_") and "ratio" in
-               j["comment"])
-    V = networks.size(networks.resolve("r20", SMALL))
+    # the small jobs share group jobs (springflow.costs.small_on_cluster): the two builds
+    # one, the five NVE jobs (2 x 2 ratio, 1 crumple) another; every other job but the
+    # local target rule `all` went through sbatch alone
+    assert sorted(r for r in rules if r.startswith("rule_small_")) == [
+        "rule_small_build_build_mesh", "rule_small_nve_nve_crumple_nve_ratio"], rules
+    assert len(jobs) == steps - 1 - (2 + 5) + 2, (steps, jobs)
+    assert not any(r.startswith("rule_nve_") for r in rules), rules
+    assert {"rule_minimize", "rule_modes", "rule_energy_ratio", "rule_crumpling",
+            "rule_shapes", "rule_reproduction_report"} <= {r.split("_wildcards")[0]
+                                                           for r in rules}
+    # the resources the profile computes for the NVE group job: its jobs one after another
+    # on one core, the runtime their estimates' sum, the memory their largest estimate
+    nve = next(j for j in jobs if j["comment"].startswith("rule_small_nve"))
+    sizes = {n: networks.size(networks.resolve(n, SMALL)) for n in ("r20", "chiral")}
+    ratio = [(V, 2, 1000) for V in sizes.values() for _ in range(2)]
+    crumple = [(sizes["r20"], 3, 2000)]
     assert nve["cpus"] == "1"
-    assert nve["mem"] in (f"{nve_memory_mb(V, 2)}M", f"{nve_memory_mb(72, 2)}M")
-    assert nve["limit"] == f"{estimated_minutes(V, 2, 1000)}:00"
+    assert nve["mem"] == f"{max(nve_memory_mb(V, r) for V, r, _ in ratio + crumple)}M"
+    assert nve["limit"] == f"{sum(estimated_minutes(*job) for job in ratio + crumple)}:00"
     lines, same = compare(local, cluster)
     assert same, "\n".join(lines)
 
@@ -221,7 +228,10 @@ def test_two_mpi_ranks_inside_the_allocation(tmp_path, root, slurm_env):
         run = "results/ratio/regular_p2_q1/gamma0.1/run.json"
         proc = snakemake(work, root, slurm_env, run)
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-        nve = next(j for j in jobs_since(slurm_env, first) if j["comment"].startswith("rule_nve"))
+        # on one rank the scene's one short job is a small_nve group job of its own; on two
+        # ranks it never is (costs.small_on_cluster)
+        prefix = "rule_small_nve_nve_ratio" if ranks == 1 else "rule_nve_ratio"
+        nve = next(j for j in jobs_since(slurm_env, first) if j["comment"].startswith(prefix))
         assert nve["cpus"] == str(ranks)
         rec = json.loads((work / run).read_text())
         log = (work / rec["log"]).read_text()
