@@ -60,6 +60,19 @@ def small_on_cluster(seconds: float, nprocs: int = 1) -> bool:
     return nprocs == 1 and seconds < CLUSTER_JOB_SECONDS
 
 
+GROUP_JOBS = 20
+"""Jobs per cluster group job at most: the small jobs of a group are laid out in chunks of
+this many (in the config's order), one group job each, run one after another on one core;
+more chunks run side by side."""
+
+
+def chunks(keys: list, size: int = GROUP_JOBS) -> dict:
+    """{key: its chunk's index} for ``keys`` in order: as few chunks of at most ``size``
+    keys as hold them all, their sizes differing by one at most (41 keys: 14, 14, 13)."""
+    n = -(-len(keys) // size)
+    return {key: i * n // len(keys) for i, key in enumerate(keys)}
+
+
 def nve_priority(V: int, replicas: int, steps: int) -> int:
     """A scene's Snakemake priority from the atom-steps of its largest job: 10 per decade
     (0 for 1e6 atom-steps or fewer), so that the scenes of the longest jobs start first and

@@ -88,10 +88,33 @@ def test_only_jobs_smaller_than_a_cluster_job_share_group_jobs(tmp_path, root, n
     proc = snakemake(tmp_path, root, "-n", profile=root / "profiles/slurm")
     assert proc.returncode == 0, proc.stderr[-2000:]
     groups = _groups(proc.stdout + proc.stderr)
-    assert sorted(groups.get("small_build", [])) == ["build_mesh", "build_mesh"], groups
-    assert groups.get("small_nve", []) == (["nve_quick", "nve_quick"] if nprocs == 1
-                                           else []), groups
-    assert set(groups) <= {"small_build", "small_nve"}, groups
+    assert sorted(groups.get("small_build_0", [])) == ["build_mesh", "build_mesh"], groups
+    assert groups.get("small_nve_0", []) == (["nve_quick", "nve_quick"] if nprocs == 1
+                                             else []), groups
+    assert set(groups) <= {"small_build_0", "small_nve_0"}, groups
+
+
+def test_the_default_configs_small_jobs_come_in_chunks_of_at_most_group_jobs(tmp_path,
+                                                                              root):
+    """The default config's small jobs: every build in a small_build chunk, each chunk one
+    group job of at most costs.GROUP_JOBS jobs, the chunks' sizes within one of each other
+    (Snakemake's own group-components chunking would merge them all into one group job:
+    it merges its chunks again at each update of the DAG)."""
+    from springflow.costs import GROUP_JOBS
+
+    (tmp_path / "config.yaml").write_text((root / "config.yaml").read_text())
+    proc = snakemake(tmp_path, root, "-n", profile=root / "profiles/slurm")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    out = proc.stdout + proc.stderr
+    groups = _groups(out)
+    n_builds = len(re.findall(r"\n\s+rule build_mesh:", out))
+    assert n_builds > GROUP_JOBS  # the case the chunks are for
+    for name in ("small_build", "small_nve"):
+        sizes = [len(rules) for gid, rules in groups.items() if gid.startswith(name + "_")]
+        assert len(sizes) > 1 and max(sizes) <= GROUP_JOBS, groups
+        assert max(sizes) - min(sizes) <= 1, sizes
+    assert sum(r.count("build_mesh") for g, r in groups.items()
+               if g.startswith("small_build_")) == n_builds
 
 
 def test_cluster_jobs_reads_squeue_times_and_names_group_jobs(root):

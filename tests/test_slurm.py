@@ -119,7 +119,7 @@ def test_profile_run_submits_every_job_and_matches_a_local_run(tmp_path, root, s
     # one, the five NVE jobs (2 x 2 ratio, 1 crumple) another; every other job but the
     # local target rule `all` went through sbatch alone
     assert sorted(r for r in rules if r.startswith("rule_small_")) == [
-        "rule_small_build_build_mesh", "rule_small_nve_nve_crumple_nve_ratio"], rules
+        "rule_small_build_0_build_mesh", "rule_small_nve_0_nve_crumple_nve_ratio"], rules
     assert len(jobs) == steps - 1 - (2 + 5) + 2, (steps, jobs)
     assert not any(r.startswith("rule_nve_") for r in rules), rules
     assert {"rule_minimize", "rule_modes", "rule_energy_ratio", "rule_crumpling",
@@ -230,7 +230,7 @@ def test_two_mpi_ranks_inside_the_allocation(tmp_path, root, slurm_env):
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
         # on one rank the scene's one short job is a small_nve group job of its own; on two
         # ranks it never is (costs.small_on_cluster)
-        prefix = "rule_small_nve_nve_ratio" if ranks == 1 else "rule_nve_ratio"
+        prefix = "rule_small_nve_0_nve_ratio" if ranks == 1 else "rule_nve_ratio"
         nve = next(j for j in jobs_since(slurm_env, first) if j["comment"].startswith(prefix))
         assert nve["cpus"] == str(ranks)
         rec = json.loads((work / run).read_text())

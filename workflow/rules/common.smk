@@ -2,6 +2,7 @@
 # Parsing builds nothing: names resolve through springflow.networks, dt is checked against
 # cheap bounds (springflow.config.check_scene_dt).
 
+import functools
 import os
 import re
 
@@ -82,6 +83,7 @@ def all_products():
     return [f for name in enabled_products(config) for f in layout.figure_files(name)]
 
 
+@functools.cache
 def every_file():
     """Every file of every job the products and the report are made from: the target
     rule all requests them, so that deleting any one makes Snakemake remake it (and what
@@ -108,16 +110,53 @@ def scene_priority(scene):
 
 
 # cluster job groups (profiles/slurm: group-components; ignored in local execution): the
-# jobs whose work costs less than a cluster job of their own (springflow.costs)
+# jobs whose work costs less than a cluster job of their own (springflow.costs), in chunks
+# of costs.GROUP_JOBS, one group id each ("small_build_0", ...). The profile's count for
+# "small_build" or "small_nve" applies to every chunk (Snakemake's parent_groupids, as for a
+# group with wildcards); it must be at least the chunk's size for a chunk to be one group
+# job. Snakemake's own chunking (group_into_chunks) is not relied on: it merges its chunks
+# again each time the DAG is updated, one group job of every small build in the end.
 SMALL_BUILD = "small_build"
 """build_mesh and plan: a network's construction in Python, seconds at most."""
+SMALL_NVE = "small_nve"
+"""The NVE jobs of scenes whose every job is small on a cluster."""
+
+
+def _small_scene(scene):
+    return all(costs.small_on_cluster(costs.nve_seconds(*job), LAMMPS["nprocs"])
+               for job in scene_jobs(scene))
+
+
+@functools.cache
+def _small_groups():
+    """{(stage, wildcards...): group id} of the config's small jobs (its whole tree, the
+    jobs of :func:`every_file`, in sorted order: the same ids in every Snakemake process
+    of the run, the one inside a group job included), each chunk's id counted under its
+    group's name for the profile's group-components."""
+    jobs = [job for job in map(pipeline.job_of, every_file()) if job]
+    builds = sorted({w["network"] for stage, w in jobs if stage in ("build", "plan")})
+    nves = sorted({(w["scene"], w["network"], w["case"]) for stage, w in jobs
+                   if stage == "nve" and _small_scene(w["scene"])})
+    ids = {}
+    for name, kind, keys in ((SMALL_BUILD, "build", builds), (SMALL_NVE, "nve", nves)):
+        for job, k in costs.chunks([(kind, key) for key in keys]).items():
+            ids[job] = f"{name}_{k}"
+            workflow.parent_groupids[ids[job]] = name
+    return ids
+
+
+def build_group(w):
+    """A network's build and plan: its chunk of the small_build group."""
+    return _small_groups().get(("build", w.network), f"{SMALL_BUILD}_0")
 
 
 def scene_group(scene):
-    """"small_nve" for a scene whose every job is small on a cluster, else no group."""
-    small = all(costs.small_on_cluster(costs.nve_seconds(*job), LAMMPS["nprocs"])
-                for job in scene_jobs(scene))
-    return "small_nve" if small else None
+    """For a scene whose every job is small on a cluster, its jobs' group (their chunk's
+    id, from the job's wildcards); else no group."""
+    if not _small_scene(scene):
+        return None
+    return lambda w: _small_groups().get(("nve", (scene, w.network, w.case)),
+                                         f"{SMALL_NVE}_0")
 
 
 def nve_minutes(w):

@@ -28,7 +28,7 @@ rule build_mesh:
     params:
         stage="build",
         job=job_params("build"),
-    group: SMALL_BUILD
+    group: build_group
     log:
         "logs/build_mesh/{network}.log",
     benchmark:
@@ -45,7 +45,7 @@ rule plan:
     params:
         stage="plan",
         job=job_params("plan"),
-    group: SMALL_BUILD
+    group: build_group
     log:
         "logs/plan/{network}.log",
     benchmark:
