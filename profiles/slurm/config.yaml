@@ -6,9 +6,12 @@ executor: slurm
 jobs: 100
 # Jobs whose work costs less than a cluster job of their own (springflow.costs:
 # small_on_cluster; 7 s of allocation for 0.4 s of work on the local cluster) share group
-# jobs: up to 20 builds (rules build_mesh and plan, group small_build) or 20 NVE jobs of
-# small scenes (group small_nve) per submission, run one after another on one core (cores:
-# the width Snakemake lays a group job's jobs out in; it limits nothing else here).
+# jobs: the builds (rules build_mesh and plan, group small_build) and the NVE jobs of small
+# scenes (group small_nve), laid out by the workflow in chunks of at most 20
+# (costs.GROUP_JOBS; ids small_build_0, ...), one group job each, run one after another on
+# one core (cores: the width Snakemake lays a group job's jobs out in; it limits nothing
+# else here). The counts below apply to every chunk: at least a chunk's size makes it one
+# group job; 1 turns the group off.
 cores: 1
 group-components:
   - small_build=20
