@@ -62,7 +62,7 @@ def small_on_cluster(seconds: float, nprocs: int = 1) -> bool:
 
 GROUP_JOBS = 20
 """Jobs per cluster group job at most: the small jobs of a group are laid out in chunks of
-this many (in the config's order), one group job each, run one after another on one core;
+this many (sorted, :func:`chunks`), one group job each, run one after another on one core;
 more chunks run side by side."""
 
 

@@ -122,7 +122,9 @@ SMALL_NVE = "small_nve"
 """The NVE jobs of scenes whose every job is small on a cluster."""
 
 
+@functools.cache
 def _small_scene(scene):
+    """Whether every NVE job of ``scene`` is small on a cluster (costs.small_on_cluster)."""
     return all(costs.small_on_cluster(costs.nve_seconds(*job), LAMMPS["nprocs"])
                for job in scene_jobs(scene))
 
