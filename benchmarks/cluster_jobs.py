@@ -17,6 +17,8 @@ import json
 import subprocess
 from collections import defaultdict
 
+from springflow.costs import GROUPS
+
 
 def seconds(elapsed: str) -> int:
     """SLURM's elapsed time ([D-]H:MM:SS or M:SS) in seconds."""
@@ -31,7 +33,7 @@ def seconds(elapsed: str) -> int:
 def kind(comment: str) -> str:
     """A job's rule, or ``group <name>`` for a group job (comment ``rule_small_...``)."""
     name = comment.removeprefix("rule_").split("_wildcards_")[0]
-    for group in ("small_build", "small_nve"):
+    for group in GROUPS:
         if name.startswith(group + "_"):
             return f"group {group}"
     return name

@@ -65,6 +65,15 @@ GROUP_JOBS = 20
 this many (sorted, :func:`chunks`), one group job each, run one after another on one core;
 more chunks run side by side."""
 
+SMALL_BUILD = "small_build"
+"""The cluster group of the builds (rules build_mesh and plan): a network's construction
+in Python, seconds at most. Its chunks' ids are ``small_build_0``, ``small_build_1``, ..."""
+SMALL_NVE = "small_nve"
+"""The cluster group of the NVE jobs of scenes whose every job is small on a cluster
+(:func:`small_on_cluster`); chunks ``small_nve_0``, ..."""
+GROUPS = (SMALL_BUILD, SMALL_NVE)
+"""The cluster groups, by name (``profiles/slurm``'s group-components count each)."""
+
 
 def chunks(keys: list, size: int = GROUP_JOBS) -> dict:
     """{key: its chunk's index} for ``keys`` in order: as few chunks of at most ``size``

@@ -92,6 +92,12 @@ def test_only_jobs_smaller_than_a_cluster_job_share_group_jobs(tmp_path, root, n
     assert groups.get("small_nve_0", []) == (["nve_quick", "nve_quick"] if nprocs == 1
                                              else []), groups
     assert set(groups) <= {"small_build_0", "small_nve_0"}, groups
+    # a network outside the config's tree, named by hand: a group of its own, not chunk 0
+    proc = snakemake(tmp_path, root, "-n", "results/meshes/regular_p3_q0/network.data",
+                     profile=root / "profiles/slurm")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert _groups(proc.stdout + proc.stderr) == {"small_build_regular_p3_q0":
+                                                  ["build_mesh"]}
 
 
 def test_the_default_configs_small_jobs_come_in_chunks_of_at_most_group_jobs(tmp_path,

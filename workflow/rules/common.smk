@@ -116,10 +116,7 @@ def scene_priority(scene):
 # group with wildcards); it must be at least the chunk's size for a chunk to be one group
 # job. Snakemake's own chunking (group_into_chunks) is not relied on: it merges its chunks
 # again each time the DAG is updated, one group job of every small build in the end.
-SMALL_BUILD = "small_build"
-"""build_mesh and plan: a network's construction in Python, seconds at most."""
-SMALL_NVE = "small_nve"
-"""The NVE jobs of scenes whose every job is small on a cluster."""
+SMALL_BUILD, SMALL_NVE = costs.SMALL_BUILD, costs.SMALL_NVE
 
 
 @functools.cache
@@ -148,17 +145,20 @@ def _small_groups():
 
 
 def build_group(w):
-    """A network's build and plan: its chunk of the small_build group."""
-    return _small_groups().get(("build", w.network), f"{SMALL_BUILD}_0")
+    """A network's build and plan: its chunk of the small_build group. A network outside
+    the config's tree (a target named by hand) has a group of its own, its build and plan:
+    no chunk grows past costs.GROUP_JOBS."""
+    return _small_groups().get(("build", w.network), f"{SMALL_BUILD}_{w.network}")
 
 
 def scene_group(scene):
     """For a scene whose every job is small on a cluster, its jobs' group (their chunk's
-    id, from the job's wildcards); else no group."""
+    id, from the job's wildcards; a job outside the config's tree a group of its own);
+    else no group."""
     if not _small_scene(scene):
         return None
     return lambda w: _small_groups().get(("nve", (scene, w.network, w.case)),
-                                         f"{SMALL_NVE}_0")
+                                         f"{SMALL_NVE}_{scene}_{w.network}_{w.case}")
 
 
 def nve_minutes(w):
