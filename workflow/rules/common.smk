@@ -96,12 +96,16 @@ def every_file():
 
 
 # resources of the nve rules (dynamics.smk)
-def scene_jobs(scene):
-    """(V, replicas, steps) of each network of a scene's NVE jobs, before any job runs."""
+def nve_job(scene, network):
+    """(V, replicas, steps) of a scene's NVE job on ``network``, before any job runs."""
     sc = config["scenes"][scene]
-    return [(networks.size(network_spec(n)), sc["replicas"],
-             int(round(sc["duration"] / sfc.estimated_dt(config, scene, n))))
-            for n in sc["networks"]]
+    return (networks.size(network_spec(network)), sc["replicas"],
+            int(round(sc["duration"] / sfc.estimated_dt(config, scene, network))))
+
+
+def scene_jobs(scene):
+    """(V, replicas, steps) of each network of a scene's NVE jobs (:func:`nve_job`)."""
+    return [nve_job(scene, n) for n in config["scenes"][scene]["networks"]]
 
 
 def scene_priority(scene):
@@ -116,7 +120,6 @@ def scene_priority(scene):
 # group with wildcards); it must be at least the chunk's size for a chunk to be one group
 # job. Snakemake's own chunking (group_into_chunks) is not relied on: it merges its chunks
 # again each time the DAG is updated, one group job of every small build in the end.
-SMALL_BUILD, SMALL_NVE = costs.SMALL_BUILD, costs.SMALL_NVE
 
 
 @functools.cache
@@ -137,7 +140,8 @@ def _small_groups():
     nves = sorted({(w["scene"], w["network"], w["case"]) for stage, w in jobs
                    if stage == "nve" and _small_scene(w["scene"])})
     ids = {}
-    for name, kind, keys in ((SMALL_BUILD, "build", builds), (SMALL_NVE, "nve", nves)):
+    for name, kind, keys in ((costs.SMALL_BUILD, "build", builds),
+                             (costs.SMALL_NVE, "nve", nves)):
         for job, k in costs.chunks([(kind, key) for key in keys]).items():
             ids[job] = f"{name}_{k}"
             workflow.parent_groupids[ids[job]] = name
@@ -148,7 +152,7 @@ def build_group(w):
     """A network's build and plan: its chunk of the small_build group. A network outside
     the config's tree (a target named by hand) has a group of its own, its build and plan:
     no chunk grows past costs.GROUP_JOBS."""
-    return _small_groups().get(("build", w.network), f"{SMALL_BUILD}_{w.network}")
+    return _small_groups().get(("build", w.network), f"{costs.SMALL_BUILD}_{w.network}")
 
 
 def scene_group(scene):
@@ -158,11 +162,9 @@ def scene_group(scene):
     if not _small_scene(scene):
         return None
     return lambda w: _small_groups().get(("nve", (scene, w.network, w.case)),
-                                         f"{SMALL_NVE}_{scene}_{w.network}_{w.case}")
+                                         f"{costs.SMALL_NVE}_{scene}_{w.network}_{w.case}")
 
 
 def nve_minutes(w):
-    sc = config["scenes"][w.scene]
-    steps = int(round(sc["duration"] / sfc.estimated_dt(config, w.scene, w.network)))
-    return costs.nve_minutes(networks.size(network_spec(w.network)), sc["replicas"], steps)
+    return costs.nve_minutes(*nve_job(w.scene, w.network))
 
