@@ -228,6 +228,32 @@ def run_lammps(
     LammpsError
         Quoting the LAMMPS ``ERROR`` line, or naming the exit code or signal.
     """
+    script, log, cmd = _command(script, variables, log, executable, nprocs)
+    sweep_shared_memory()  # what killed runs before this one left behind
+    t0 = time.perf_counter()
+    # its own process group (a timeout ends the launcher and its ranks together), and a
+    # parent-death signal: if this process dies (its job killed), LAMMPS dies with it
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, stdin=subprocess.DEVNULL, start_new_session=True,
+                            preexec_fn=die_with_parent,
+                            env=lammps_env(cmd, single_rank=nprocs == 1))
+    try:
+        stdout, stderr = _wait(proc, script, log, timeout, on_progress, progress_s)
+    except BaseException:
+        _kill_group(proc)
+        raise
+    finally:
+        sweep_shared_memory(proc.pid)
+    proc = subprocess.CompletedProcess(cmd, proc.returncode, stdout, stderr)
+    wall = time.perf_counter() - t0
+    text = log.read_text(errors="replace") if log.is_file() else ""
+    _check_finished(proc, text, script, log)
+    warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
+    return LammpsRun(cmd, log, text, wall, warnings)
+
+
+def _command(script, variables, log, executable, nprocs) -> tuple[Path, Path, list[str]]:
+    """The input script and log paths resolved, and the command line that runs them."""
     script = Path(script)
     if not script.is_absolute() and not script.exists():
         script = INPUTS_DIR / script
@@ -249,41 +275,37 @@ def run_lammps(
     cmd += ["-in", str(script), "-log", str(log), "-screen", "none", "-nocite"]
     for k, v in variables.items():
         cmd += ["-var", str(k), str(v)]
-    sweep_shared_memory()  # what killed runs before this one left behind
-    t0 = time.perf_counter()
-    # its own process group (a timeout ends the launcher and its ranks together), and a
-    # parent-death signal: if this process dies (its job killed), LAMMPS dies with it
-    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, stdin=subprocess.DEVNULL, start_new_session=True,
-                            preexec_fn=die_with_parent,
-                            env=lammps_env(cmd, single_rank=nprocs == 1))
+    return script, log, cmd
+
+
+def _wait(proc: subprocess.Popen, script: Path, log: Path, timeout: float | None,
+          on_progress: Callable[[str], None] | None, progress_s: float) -> tuple[str, str]:
+    """Wait for ``proc``, calling ``on_progress`` with the log every ``progress_s`` s; kill
+    its process group and raise :class:`LammpsTimeout` after ``timeout`` s."""
     deadline = None if timeout is None else time.monotonic() + timeout
-    try:
-        while True:
-            wait = None if on_progress is None else progress_s
-            if deadline is not None:
-                left = max(0.0, deadline - time.monotonic())
-                wait = left if wait is None else min(wait, left)
-            try:
-                stdout, stderr = proc.communicate(timeout=wait)
-                break
-            except subprocess.TimeoutExpired as exc:
-                if deadline is not None and time.monotonic() >= deadline:
-                    _kill_group(proc)
-                    raise LammpsTimeout(
-                        f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
-                        "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s if "
-                        "the machine is busy)", log) from exc
-                if on_progress is not None and log.is_file():
-                    on_progress(log.read_text(errors="replace"))
-    except BaseException:
-        _kill_group(proc)
-        raise
-    finally:
-        sweep_shared_memory(proc.pid)
-    proc = subprocess.CompletedProcess(cmd, proc.returncode, stdout, stderr)
-    wall = time.perf_counter() - t0
-    text = log.read_text(errors="replace") if log.is_file() else ""
+    while True:
+        wait = None if on_progress is None else progress_s
+        if deadline is not None:
+            left = max(0.0, deadline - time.monotonic())
+            wait = left if wait is None else min(wait, left)
+        try:
+            return proc.communicate(timeout=wait)
+        except subprocess.TimeoutExpired as exc:
+            if deadline is not None and time.monotonic() >= deadline:
+                _kill_group(proc)
+                raise LammpsTimeout(
+                    f"LAMMPS run of {script.name} killed after its {timeout:.0f} s "
+                    "timeout (raise lammps.timeout_factor or lammps.timeout_floor_s if "
+                    "the machine is busy)", log) from exc
+            if on_progress is not None and log.is_file():
+                on_progress(log.read_text(errors="replace"))
+
+
+def _check_finished(proc: subprocess.CompletedProcess, text: str, script: Path,
+                    log: Path) -> None:
+    """Raise :class:`LammpsError` unless the run exited cleanly and finished its log:
+    quoting its ``ERROR`` line, naming its exit code or signal, or saying it wrote no
+    LAMMPS log (``text`` is the log's content)."""
     err = _error_line(text, proc.stdout, proc.stderr)
     if err:
         raise LammpsError(f"LAMMPS {script.name} failed: {err}", log)
@@ -299,13 +321,11 @@ def run_lammps(
         raise LammpsError(f"LAMMPS {script.name} {how}: {' | '.join(tail)}", log)
     if "Total wall time" not in text:
         if not text.startswith("LAMMPS ("):
-            raise LammpsError(f"{cmd[0]} ran {script.name} but wrote no LAMMPS log (exit "
-                              f"status {proc.returncode}): it may not be LAMMPS; point "
+            raise LammpsError(f"{proc.args[0]} ran {script.name} but wrote no LAMMPS log "
+                              f"(exit status {proc.returncode}): it may not be LAMMPS; point "
                               "lammps.executable or $SPRINGFLOW_LMP at a LAMMPS binary, or "
                               "unset them to use the lammps wheel's", log)
         raise LammpsError(f"LAMMPS {script.name} ended without finishing its log", log)
-    warnings = [ln.strip() for ln in text.splitlines() if ln.startswith("WARNING")]
-    return LammpsRun(cmd, log, text, wall, warnings)
 
 
 def ghost_cutoff(positions: np.ndarray, bonds: np.ndarray) -> str:
