@@ -199,28 +199,14 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         spec = NVERun(**fields) if spec is None else replace(spec, **fields)
     except TypeError as exc:
         raise ValueError(f"run_nve: {exc}") from None
-    dt, steps, observables = spec.dt, spec.steps, spec.observables
-    label, minimum_energy, halt_rg = spec.label, spec.minimum_energy, spec.halt_rg
+    obs = _checked_observables(spec)
+    label, minimum_energy = spec.label, spec.minimum_energy
     retire_rg = float(spec.retire_rg or 0.0)
-    k0, l0, bond_types = spec.k0, spec.l0, spec.bond_types
-    velocity_log_per_decade = spec.velocity_log_per_decade
-    obs = dict(observables or {})
-    unknown = set(obs) - set(OBSERVABLES)
-    if unknown:
-        raise ValueError(f"unknown observables {sorted(unknown)}; allowed: {OBSERVABLES}")
-    if not (np.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be > 0, got {dt!r}")
-    if not isinstance(steps, int) or steps < 1:
-        raise ValueError(f"steps must be a positive integer, got {steps!r}")
-    for k, v in obs.items():
-        if not isinstance(v, int) or v < 1:
-            raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
-                             f"got {v!r}")
     segment = 0
     if retire_rg > 0:
-        segment = retirement.segment_steps(spec.segment_steps or max(1, steps // 100),
-                                           obs.get("rg", 0), steps)
-    dist = disturbance_energies(ensemble, minimum_energy, k0, l0, bond_types)
+        segment = retirement.segment_steps(spec.segment_steps or max(1, spec.steps // 100),
+                                           obs.get("rg", 0), spec.steps)
+    dist = disturbance_energies(ensemble, minimum_energy, spec.k0, spec.l0, spec.bond_types)
     if spec.releasable_energy is not None:
         check_residual(spec.releasable_energy, float(dist.min()), spec.residual_fraction,
                        where=label, residual_force=spec.residual_force,
@@ -229,31 +215,34 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     workdir.mkdir(parents=True, exist_ok=True)
     data = write_data(workdir / "ensemble.data", ensemble.positions, ensemble.bonds,
                       molecules=ensemble.molecules, velocities=ensemble.velocities,
-                      k0=k0, l0=l0, bond_types=bond_types,
+                      k0=spec.k0, l0=spec.l0, bond_types=spec.bond_types,
                       title=f"springflow ensemble {label}")
-    progress = spec.progress_every or max(1, steps // 100)
-    variables = {
-        "data": data, "prefix": f"{workdir}/", "dt": repr(float(dt)), "steps": steps,
-        "comm_cutoff": ghost_cutoff(ensemble.positions, ensemble.bonds),
-        "progress_every": progress,
-        "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
-        "virial": int(bool(spec.virial)),
-        "vel_every": obs.get("velocities", 0) if not velocity_log_per_decade else 0,
-        "vel_log": velocity_log_per_decade if "velocities" in obs else 0,
-        "frames_every": obs.get("frames", 0), "halt_rg": halt_rg,
-        "retire_rg": repr(retire_rg), "segment_steps": segment or 1000,
-        "speeds_cadence": obs.get("speeds", 0) if not velocity_log_per_decade else 0,
-        "speeds_log": velocity_log_per_decade if "speeds" in obs else 0,
-    }
     width = float(spec.speed_width or speed_bin_width(ensemble))
-    variables["speed_width"] = repr(width)
+    variables = _nve_variables(spec, ensemble, obs, data, workdir, segment, width)
     run = run_lammps("in.nve", variables, workdir / "nve.log", cwd=workdir,
                      executable=spec.executable, nprocs=spec.nprocs,
-                     timeout=lammps_timeout(len(ensemble.positions) * steps,
+                     timeout=lammps_timeout(len(ensemble.positions) * spec.steps,
                                             spec.timeout_factor, spec.timeout_floor_s),
                      on_progress=None if not spec.progress_s else ProgressReporter(
-                         steps, label, ensemble.replicas * minimum_energy),
+                         spec.steps, label, ensemble.replicas * minimum_energy),
                      progress_s=spec.progress_s or 10.0)
+    res = _read_back(run, spec, ensemble, obs, workdir, dist, data, width)
+    err = res.max_rel_energy_error
+    if spec.energy_tolerance is not None and not err <= spec.energy_tolerance:
+        raise EnergyConservationError(
+            f"{label}: relative energy error {err:.3e} exceeds the tolerance "
+            f"{spec.energy_tolerance:.1e} at dt = {spec.dt} tau0 (LAMMPS log: {run.log}); "
+            "reduce dt (the error of velocity-Verlet scales as dt^2)", error=err)
+    return res
+
+
+def _read_back(run, spec: NVERun, ensemble: Ensemble, obs: dict[str, int], workdir, dist,
+               data, width: float) -> NVEResult:
+    """The :class:`NVEResult` of a finished ``in.nve`` run: its thermo blocks, output
+    files, retirements, end check and energy error (``dist``: each replica's disturbance
+    energy, k0 l0^2)."""
+    label, minimum_energy = spec.label, spec.minimum_energy
+    retire_rg = float(spec.retire_rg or 0.0)
     try:
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:
@@ -264,42 +253,85 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
     E = th["TotEng"]
     e_min_total = ensemble.replicas * minimum_energy
     err = relative_energy_error(E, e_min_total) if E[0] != e_min_total else float("nan")
-    files = {}
-    wanted = {k: REGISTRY[k].files[0] for k in obs}
-    if "energies" in obs and spec.virial:  # obs.virial rides on the energies cadence
-        wanted["virial"] = REGISTRY["energies"].files[1]
-    for k, name in wanted.items():
-        p = workdir / name
-        if not p.is_file():
-            raise LammpsError(f"NVE run {label}: expected output {p.name} is missing", run.log)
-        files[k] = str(p)
+    files = _output_files(workdir, obs, spec, run.log)
     retired, pe, done = None, th["PotEng"], False
     if retire_rg:
         try:
             retired, err, pe = retirement.read_back(
-                run.log_text, files["rg"], retire_rg, steps, ensemble.molecules, blocks,
+                run.log_text, files["rg"], retire_rg, spec.steps, ensemble.molecules, blocks,
                 dist, minimum_energy)
         except ValueError as exc:
             raise LammpsError(f"NVE run {label}: {exc}", run.log) from exc
         done = all(r is not None for r in retired)
-    halted = check_end(run.log_text, int(th["Step"][-1]), steps, halt_rg > 0, label, done)
+    halted = check_end(run.log_text, int(th["Step"][-1]), spec.steps, spec.halt_rg > 0, label,
+                       done)
     ev = None
     if "energies" in files:
         es, ev = read_ave_time_vector(files["energies"])
         ev = retirement.mask_retired(es, ev, retired)
         err = max(err, relative_energy_error(ev[:, :, 0] + ev[:, :, 1], minimum_energy))
-    res = NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
-                    data=str(data), log=str(run.log), lammps_version=run.version,
-                    command=run.command, wall_seconds=run.wall_seconds,
-                    loop_seconds=loop_time(run.log_text, every=bool(retire_rg)),
-                    steps=int(th["Step"][-1]), halted=halted, retired_at_step=retired,
-                    disturbance_energy=dist,
-                    basin=basin_record(pe, None if ev is None else ev[:, :, 1],
-                                       minimum_energy, dist),
-                    speeds=initial_speeds(ensemble, width) if "speeds" in obs else {})
-    if spec.energy_tolerance is not None and not err <= spec.energy_tolerance:
-        raise EnergyConservationError(
-            f"{label}: relative energy error {err:.3e} exceeds the tolerance "
-            f"{spec.energy_tolerance:.1e} at dt = {dt} tau0 (LAMMPS log: {run.log}); "
-            "reduce dt (the error of velocity-Verlet scales as dt^2)", error=err)
-    return res
+    return NVEResult(times=th["Time"], etotal=E, max_rel_energy_error=err, files=files,
+                     data=str(data), log=str(run.log), lammps_version=run.version,
+                     command=run.command, wall_seconds=run.wall_seconds,
+                     loop_seconds=loop_time(run.log_text, every=bool(retire_rg)),
+                     steps=int(th["Step"][-1]), halted=halted, retired_at_step=retired,
+                     disturbance_energy=dist,
+                     basin=basin_record(pe, None if ev is None else ev[:, :, 1],
+                                        minimum_energy, dist),
+                     speeds=initial_speeds(ensemble, width) if "speeds" in obs else {})
+
+
+def _checked_observables(spec: NVERun) -> dict[str, int]:
+    """``spec.observables`` as {name: cadence in steps}, after checking it, ``dt`` and
+    ``steps`` (ValueError naming the bad value)."""
+    obs = dict(spec.observables or {})
+    unknown = set(obs) - set(OBSERVABLES)
+    if unknown:
+        raise ValueError(f"unknown observables {sorted(unknown)}; allowed: {OBSERVABLES}")
+    if not (np.isfinite(spec.dt) and spec.dt > 0):
+        raise ValueError(f"dt must be > 0, got {spec.dt!r}")
+    if not isinstance(spec.steps, int) or spec.steps < 1:
+        raise ValueError(f"steps must be a positive integer, got {spec.steps!r}")
+    for k, v in obs.items():
+        if not isinstance(v, int) or v < 1:
+            raise ValueError(f"observable {k}: cadence must be a positive integer of steps, "
+                             f"got {v!r}")
+    return obs
+
+
+def _nve_variables(spec: NVERun, ensemble: Ensemble, obs: dict[str, int], data, workdir,
+                   segment: int, width: float) -> dict[str, object]:
+    """The ``-var`` values of ``in.nve`` for ``spec`` (cadences in steps; 0 switches an
+    output off); ``segment`` is the retirement segment in steps (0 without retirement),
+    ``width`` the speed histograms' bin width, l0/tau0."""
+    steps, retire_rg = spec.steps, float(spec.retire_rg or 0.0)
+    log_per_decade = spec.velocity_log_per_decade
+    return {
+        "data": data, "prefix": f"{workdir}/", "dt": repr(float(spec.dt)), "steps": steps,
+        "comm_cutoff": ghost_cutoff(ensemble.positions, ensemble.bonds),
+        "progress_every": spec.progress_every or max(1, steps // 100),
+        "energies_every": obs.get("energies", 0), "rg_every": obs.get("rg", 0),
+        "virial": int(bool(spec.virial)),
+        "vel_every": obs.get("velocities", 0) if not log_per_decade else 0,
+        "vel_log": log_per_decade if "velocities" in obs else 0,
+        "frames_every": obs.get("frames", 0), "halt_rg": spec.halt_rg,
+        "retire_rg": repr(retire_rg), "segment_steps": segment or 1000,
+        "speeds_cadence": obs.get("speeds", 0) if not log_per_decade else 0,
+        "speeds_log": log_per_decade if "speeds" in obs else 0,
+        "speed_width": repr(width),
+    }
+
+
+def _output_files(workdir, obs: dict[str, int], spec: NVERun, log) -> dict[str, str]:
+    """{observable: path} of the files the run was asked for; LammpsError if one is
+    missing."""
+    wanted = {k: REGISTRY[k].files[0] for k in obs}
+    if "energies" in obs and spec.virial:  # obs.virial rides on the energies cadence
+        wanted["virial"] = REGISTRY["energies"].files[1]
+    files = {}
+    for k, name in wanted.items():
+        p = workdir / name
+        if not p.is_file():
+            raise LammpsError(f"NVE run {spec.label}: expected output {p.name} is missing", log)
+        files[k] = str(p)
+    return files
