@@ -3,7 +3,7 @@ LAMMPS runs of error against dt and of the stiff and extreme cases."""
 
 from __future__ import annotations
 
-import functools
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -120,6 +120,52 @@ STABILITY_NETWORKS = {"base": {"kind": "regular", "p": 3, "q": 1},
 """The networks of the stability experiment besides the large one ((large_p, 0))."""
 
 
+@dataclass
+class _StabilityRuns:
+    """Where and how the stability cases run: ``work`` their directory, ``budget`` the
+    relative energy error allowed, ``c`` the error coefficient of velocity-Verlet."""
+
+    work: Path
+    budget: float
+    c: float
+    executable: object = None
+    timeouts: dict = field(default_factory=dict)
+
+    def nve(self, tag, x, bonds, dt, gamma=0.1, k0=1.0, types=None, duration=5.0,
+            force=False, minimum_energy=0.0, releasable=None) -> dict:
+        """One uniform-disturbance replica run for ``duration`` tau0; refused before the run
+        (DtRefused) unless ``force`` when dt's predicted error exceeds the budget."""
+        kb = k0 if types is None else np.asarray(k0)[types - 1]
+        omega = largest_frequency(x, bonds, kb)
+        if not force:
+            check_dt(dt, omega, self.budget, self.c, where=tag)
+        ens = build_ensemble(x, bonds, {"kind": "uniform", "gamma": gamma}, 1, 1)
+        steps = max(1, int(round(duration / dt)))
+        res = run_nve(ens, dt=dt, steps=steps, workdir=self.work / tag,
+                      energy_tolerance=self.budget, progress_every=max(1, steps // 400),
+                      label=tag, k0=k0, bond_types=types, executable=self.executable,
+                      minimum_energy=minimum_energy, releasable_energy=releasable,
+                      **self.timeouts)
+        return {"max_rel_energy_error": res.max_rel_energy_error, "steps": steps}
+
+    def row(self, case, network, k0, gamma, dt, omega) -> dict:
+        """A case's row before its run: the dt limit and the error predicted at ``dt``."""
+        return {"case": case, "network": network, "k0": k0, "gamma": gamma, "dt": dt,
+                "dt_limit": dt_limit(omega), "predicted_error": predicted_error(dt, omega, self.c),
+                "max_rel_energy_error": None}
+
+    def dt_ok(self, omega: float) -> float:
+        """The dt of the budget at ``omega``, to 3 significant digits."""
+        return float(f"{dt_for_budget(self.budget, omega, self.c):.3g}")
+
+    def case(self, row: dict, fn) -> dict:
+        """``row`` completed by running ``fn``: its outcome, how it was detected, advice."""
+        return _case(row, fn, budget=self.budget)
+
+
+_NET31 = {"kind": "regular", "p": 3, "q": 1}
+
+
 def stability_cases(workdir: str, meshes: dict,
                     budget: float = DEFAULTS["stability"]["energy_budget"],
                     c: float = DEFAULTS["integrator"]["error_coefficient"],
@@ -130,93 +176,97 @@ def stability_cases(workdir: str, meshes: dict,
     ``meshes``: the built networks {"base": (3,1), "smallest": (1,0), "large":
     (large_p, 0)} (:data:`STABILITY_NETWORKS`).
     """
-    work = Path(workdir)
-    remove_tree(work)
+    runs = _StabilityRuns(Path(workdir), budget, c, executable, dict(timeouts or {}))
+    remove_tree(runs.work)
     base = meshes["base"]
-    relaxed = relax(base, RelaxStrategy(dl_c=1e-10), work / "relax31", executable,
-                    **(timeouts or {})).positions
-    rows = []
-    case = functools.partial(_case, budget=budget)
-
+    relaxed = relax(base, RelaxStrategy(dl_c=1e-10), runs.work / "relax31", executable,
+                    **runs.timeouts).positions
     # every start is a relaxed regular network or a deformation of one; regular networks
     # relax stress-free, so their minimum energy is 0 (measured where relaxed)
-    def nve(tag, x, bonds, dt, gamma=0.1, k0=1.0, types=None, duration=5.0, force=False,
-            tol=budget, minimum_energy=0.0, releasable=None):
-        kb = k0 if types is None else np.asarray(k0)[types - 1]
-        omega = largest_frequency(x, bonds, kb)
-        if not force:
-            check_dt(dt, omega, tol, c, where=tag)
-        ens = build_ensemble(x, bonds, {"kind": "uniform", "gamma": gamma}, 1, 1)
-        steps = max(1, int(round(duration / dt)))
-        res = run_nve(ens, dt=dt, steps=steps, workdir=work / tag, energy_tolerance=tol,
-                      progress_every=max(1, steps // 400), label=tag, k0=k0,
-                      bond_types=types, executable=executable,
-                      minimum_energy=minimum_energy, releasable_energy=releasable,
-                      **(timeouts or {}))
-        return {"max_rel_energy_error": res.max_rel_energy_error, "steps": steps}
+    return (_stiff_cases(runs, relaxed, base.bonds)
+            + _heterogeneous_cases(runs, relaxed, base.bonds)
+            + _disturbance_cases(runs, relaxed, base.bonds)
+            + _network_cases(runs, meshes, relaxed, base.bonds, large_p)
+            + [_loose_case(runs, base, relaxed)])
 
-    def row(case, network, k0, gamma, dt, omega):
-        return {"case": case, "network": network, "k0": k0, "gamma": gamma, "dt": dt,
-                "dt_limit": dt_limit(omega), "predicted_error": predicted_error(dt, omega, c),
-                "max_rel_energy_error": None}
 
-    net31 = {"kind": "regular", "p": 3, "q": 1}
+def _stiff_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
+    """(3,1) at k0 = 1, 100, 1e4: the budget's dt, 1.2x the limit (refused, then run
+    anyway) and half the limit."""
+    rows = []
     for k0 in (1.0, 100.0, 1e4):
-        om = largest_frequency(relaxed, base.bonds, k0)
-        dt_ok = float(f"{dt_for_budget(budget, om, c):.3g}")
-        for label, dt, force in (("budget dt", dt_ok, False),
+        om = largest_frequency(relaxed, bonds, k0)
+        for label, dt, force in (("budget dt", runs.dt_ok(om), False),
                                  ("1.2 x limit", 1.2 * dt_limit(om), False),
                                  ("1.2 x limit, run anyway", 1.2 * dt_limit(om), True),
                                  ("0.5 x limit", 0.5 * dt_limit(om), True)):
             name = "reference k0=1 (the unit)" if k0 == 1.0 else f"stiff k0={k0:g}"
-            r = row(f"{name}, {label}", net31, k0, 0.1, dt, om)
-            rows.append(case(r, lambda dt=dt, force=force, k0=k0, label=label: nve(
-                f"k{k0:g}_{label.replace(' ', '_').replace(',', '')}", relaxed, base.bonds,
+            r = runs.row(f"{name}, {label}", _NET31, k0, 0.1, dt, om)
+            rows.append(runs.case(r, lambda dt=dt, force=force, k0=k0, label=label: runs.nve(
+                f"k{k0:g}_{label.replace(' ', '_').replace(',', '')}", relaxed, bonds,
                 dt, k0=k0, force=force)))
+    return rows
+
+
+def _heterogeneous_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
+    """(3,1) with 10% of its bonds (seeded draw) 10 and 1000 times stiffer."""
+    rows = []
     rng = np.random.default_rng(3)
     for ratio in (10.0, 1e3):
-        types = np.where(rng.random(base.E) < 0.1, 2, 1)
+        types = np.where(rng.random(len(bonds)) < 0.1, 2, 1)
         kb = np.array([1.0, ratio])[types - 1]
-        om = largest_frequency(relaxed, base.bonds, kb)
-        dt_ok = float(f"{dt_for_budget(budget, om, c):.3g}")
-        r = row(f"heterogeneous k ratio {ratio:g} (10% stiff)", net31, [1.0, ratio], 0.1,
-                dt_ok, om)
-        rows.append(case(r, lambda types=types, ratio=ratio, dt_ok=dt_ok: nve(
-            f"het{ratio:g}", relaxed, base.bonds, dt_ok, k0=[1.0, ratio], types=types)))
-    om1 = largest_frequency(relaxed, base.bonds)
-    dt1 = float(f"{dt_for_budget(budget, om1, c):.3g}")
-    for g in (1e-6, 1.0, 3.0):
-        r = row(f"disturbance Gamma={g:g}", net31, 1.0, g, dt1, om1)
-        rows.append(case(r, lambda g=g: nve(f"gamma{g:g}", relaxed, base.bonds, dt1,
-                                             gamma=g)))
-    ico = meshes["smallest"]
+        om = largest_frequency(relaxed, bonds, kb)
+        dt_ok = runs.dt_ok(om)
+        r = runs.row(f"heterogeneous k ratio {ratio:g} (10% stiff)", _NET31, [1.0, ratio],
+                     0.1, dt_ok, om)
+        rows.append(runs.case(r, lambda types=types, ratio=ratio, dt_ok=dt_ok: runs.nve(
+            f"het{ratio:g}", relaxed, bonds, dt_ok, k0=[1.0, ratio], types=types)))
+    return rows
+
+
+def _disturbance_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
+    """(3,1) disturbed at Gamma = 1e-6, 1 and 3, at the budget's dt."""
+    om1 = largest_frequency(relaxed, bonds)
+    dt1 = runs.dt_ok(om1)
+    return [runs.case(runs.row(f"disturbance Gamma={g:g}", _NET31, 1.0, g, dt1, om1),
+                      lambda g=g: runs.nve(f"gamma{g:g}", relaxed, bonds, dt1, gamma=g))
+            for g in (1e-6, 1.0, 3.0)]
+
+
+def _network_cases(runs: _StabilityRuns, meshes: dict, relaxed, bonds, large_p) -> list[dict]:
+    """The smallest network (1,0), a large unrelaxed (large_p, 0) and (3,1) compressed to
+    0.7, each at its budget's dt."""
+    ico, big, squeezed = meshes["smallest"], meshes["large"], 0.7 * relaxed
     omi = largest_frequency(ico.positions, ico.bonds)
-    dti = float(f"{dt_for_budget(budget, omi, c):.3g}")
-    rows.append(case(row("smallest network (1,0)", {"kind": "regular", "p": 1, "q": 0}, 1.0,
-                          0.1, dti, omi),
-                      lambda: nve("ico", ico.positions, ico.bonds, dti)))
-    big = meshes["large"]
     omb = largest_frequency(big.positions, big.bonds)
-    dtb = float(f"{dt_for_budget(budget, omb, c):.3g}")
-    rows.append(case(row(f"large network ({large_p},0), V={big.V}, unrelaxed (prestressed)",
-                          {"kind": "regular", "p": large_p, "q": 0}, 1.0, 0.1, dtb, omb),
-                      lambda: nve("large", big.positions, big.bonds, dtb, duration=2.0)))
-    squeezed = 0.7 * relaxed
-    oms = largest_frequency(squeezed, base.bonds)
-    dts = float(f"{dt_for_budget(budget, oms, c):.3g}")
-    rows.append(case(row("strongly prestressed start (compressed to 0.7)", net31, 1.0, 0.1,
-                          dts, oms), lambda: nve("squeezed", squeezed, base.bonds, dts)))
-    # tiny Gamma on a network relaxed only to dl_c = 1e-3: the unfinished relaxation
-    # would release more energy than the disturbance brings
-    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), work / "loose", executable,
-                  on_unreached="ignore", **(timeouts or {}))
+    oms = largest_frequency(squeezed, bonds)
+    dti, dtb, dts = runs.dt_ok(omi), runs.dt_ok(omb), runs.dt_ok(oms)
+    return [
+        runs.case(runs.row("smallest network (1,0)", {"kind": "regular", "p": 1, "q": 0}, 1.0,
+                           0.1, dti, omi),
+                  lambda: runs.nve("ico", ico.positions, ico.bonds, dti)),
+        runs.case(runs.row(f"large network ({large_p},0), V={big.V}, unrelaxed (prestressed)",
+                           {"kind": "regular", "p": large_p, "q": 0}, 1.0, 0.1, dtb, omb),
+                  lambda: runs.nve("large", big.positions, big.bonds, dtb, duration=2.0)),
+        runs.case(runs.row("strongly prestressed start (compressed to 0.7)", _NET31, 1.0, 0.1,
+                           dts, oms), lambda: runs.nve("squeezed", squeezed, bonds, dts)),
+    ]
+
+
+def _loose_case(runs: _StabilityRuns, base, relaxed) -> dict:
+    """Gamma = 1e-6 on (3,1) relaxed only to dl_c = 1e-3 (at the dt of the fully
+    ``relaxed`` network): the unfinished relaxation would release more energy than the
+    disturbance brings."""
+    om1 = largest_frequency(relaxed, base.bonds)
+    dt1 = runs.dt_ok(om1)
+    loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), runs.work / "loose",
+                  runs.executable, on_unreached="ignore", **runs.timeouts)
     res_e = spring_energy(loose.positions, base.bonds)
     dist_e = 0.5 * base.V * 1e-12
-    r = row("Gamma=1e-6 on a network relaxed to dl_c=1e-3", net31, 1.0, 1e-6, dt1, om1)
+    r = runs.row("Gamma=1e-6 on a network relaxed to dl_c=1e-3", _NET31, 1.0, 1e-6, dt1, om1)
     r.update(residual_over_disturbance=res_e / dist_e,
              releasable_over_disturbance=loose.releasable_energy / dist_e,
              residual_force_max=loose.residual_force_max)
-    rows.append(case(r, lambda: nve("loose", loose.positions, base.bonds, dt1, gamma=1e-6,
-                                     minimum_energy=res_e,
-                                     releasable=loose.releasable_energy)))
-    return rows
+    return runs.case(r, lambda: runs.nve("loose", loose.positions, base.bonds, dt1,
+                                         gamma=1e-6, minimum_energy=res_e,
+                                         releasable=loose.releasable_energy))
