@@ -41,10 +41,24 @@ def trace_colours(gammas: list[float]) -> dict[float, tuple]:
 
 def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=None,
                    dt_eq=None, gamma_c=None, family_ratio=None):
+    """Top: R_g^2/R^2 against time per Gamma, and two snapshots of replica 0; bottom: the
+    collapse time against Gamma per family, and the dt check when it has per-Gamma rows."""
     plt.rcParams.update(STYLE)
     fig = plt.figure(figsize=(13, 6.2), constrained_layout=True)
     gs = fig.add_gridspec(2, 12)
-    ax = fig.add_subplot(gs[0, :6])
+    name = _traces_panel(fig.add_subplot(gs[0, :6]), series, snapshots, threshold)
+    _snapshot_panels(fig, gs, snapshots, triangles, snap_run, name)
+    width = 4 if dt_eq and dt_eq.get("per_gamma") else 6
+    for k, fam in enumerate(sorted(networks.FAMILIES)):
+        _collapse_panel(fig.add_subplot(gs[1, width * k:width * (k + 1)]), fam, collapse,
+                        family_ratio, gamma_c)
+    if width == 4:
+        plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
+    return fig
+
+
+def _traces_panel(ax, series, snapshots, threshold) -> str:
+    """R_g^2/R^2 against time, one colour per Gamma shown; returns the network's label."""
     ran = sorted({r["disturbance"]["gamma"] for r, *_ in series})
     gammas = shown_gammas(ran)
     colour = trace_colours(gammas)
@@ -72,6 +86,11 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
                 + ("" if gammas == ran else
                    f" Shown: {len(gammas)} of the {len(ran)} Γ run, evenly spaced (more "
                    "colours of one scale would not be told apart); (d) and (e) have all."))
+    return name
+
+
+def _snapshot_panels(fig, gs, snapshots, triangles, snap_run, name) -> None:
+    """Replica 0 before and after its collapse: the triangulated surface, centred."""
     from matplotlib import colors
 
     from .shapes import draw_surface
@@ -95,58 +114,56 @@ def plot_crumpling(series, collapse, snapshots, threshold, snap_run, triangles=N
         caption(a3, f"Replica 0 of {name} at Γ = {snap_run['disturbance']['gamma']:g}, "
                     f"t = {ts:.0f} τ0: the triangulated surface, centred"
                     + (" (before the collapse)." if k == 0 else " (after the collapse)."))
-    width = 4 if dt_eq and dt_eq.get("per_gamma") else 6
-    for k, fam in enumerate(sorted(networks.FAMILIES)):
-        ax = fig.add_subplot(gs[1, width * k:width * (k + 1)])
-        rows = [c for c in collapse if c["family"] == fam]
-        names = list(dict.fromkeys(c["name"] for c in rows))
-        grid = sorted({c["gamma"] for c in rows})
-        censored_shown = partial_shown = False
-        for j, name in enumerate(names):
-            sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
-            g = np.array([c["gamma"] for c in sel])
-            win = np.array([c["window"] for c in sel], float)
-            mean, err, part, none = _durations(sel)
-            ok = ~none
-            step = 0.5 * (grid[-1] - grid[0]) / max(1, len(grid) - 1) / max(1, len(names))
-            gx = dodge(g, j, len(names), step, log=False)
-            label = network_title(sel[0]["network"], sel[0]["V"]) + strain_tag(sel[0])
-            for sub, mfc in ((ok & ~part, f"C{j}"), (ok & part, "white")):
-                if sub.any():  # the network's legend entry on the first set drawn
-                    ax.errorbar(gx[sub], mean[sub], yerr=err[sub], fmt="o", ms=3, capsize=2,
-                                color=f"C{j}", mfc=mfc, ls="none", label=label)
-                    label = None
-            for seg in _adjacent_segments(g[ok], grid):
-                ax.plot(gx[ok][seg], mean[ok][seg], "-", lw=0.9, color=f"C{j}")
-            if none.any():
-                ax.plot(gx[none], win[none], "v", color=f"C{j}", mfc="none")
-                censored_shown = True
-            partial_shown = partial_shown or bool((ok & part).any())
-        if censored_shown:
-            ax.plot([], [], "v", color="0.4", mfc="none", label="none collapsed within the window")
-        if partial_shown:
-            ax.plot([], [], "o", color="k", mfc="white",
-                    label="some outlived the window: a lower bound")
-        _gamma_c_marks(ax, fam, family_ratio, gamma_c)
-        ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
-               ylabel=r"mean $\tau_c$ ($\tau_0$), 95% interval", title=f"{fam} networks")
-        ax.legend(fontsize=6)
-        caption(ax, f"Collapse time τ_c of the {fam} networks against Γ, the report's "
-                    "statistic: the mean over the replicas of the time until R_g²/R² passes "
-                    "the deepest threshold (the end of the collapse), with its 95% interval "
-                    "(± 2 standard errors); open circles: some replicas outlived the window, "
-                    "so the mean is restricted to it, a lower bound. Open triangles at the "
-                    "window's length: no replica collapsed. " + DODGE_NOTE.capitalize()
-                    + " (the networks share the Γ grid). Lines join only "
-                    "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c where τ_c(Γ) "
-                    "diverges (the paper's red lines: 1/τ_c extrapolated to zero per network, "
-                    "the mean over the family's size-matched networks), the grey band its "
-                    "95% bootstrap interval; black triangle at the top: the Γ at which half "
-                    "of the family's replicas collapse within the window (the two can "
-                    "coincide).")
-    if width == 4:
-        plot_dt_check(fig.add_subplot(gs[1, 8:]), dt_eq)
-    return fig
+
+
+def _collapse_panel(ax, fam, collapse, family_ratio, gamma_c) -> None:
+    """The mean collapse time against Gamma of one family's networks, with Gamma_c."""
+    rows = [c for c in collapse if c["family"] == fam]
+    names = list(dict.fromkeys(c["name"] for c in rows))
+    grid = sorted({c["gamma"] for c in rows})
+    censored_shown = partial_shown = False
+    for j, name in enumerate(names):
+        sel = sorted((c for c in rows if c["name"] == name), key=lambda c: c["gamma"])
+        g = np.array([c["gamma"] for c in sel])
+        win = np.array([c["window"] for c in sel], float)
+        mean, err, part, none = _durations(sel)
+        ok = ~none
+        step = 0.5 * (grid[-1] - grid[0]) / max(1, len(grid) - 1) / max(1, len(names))
+        gx = dodge(g, j, len(names), step, log=False)
+        label = network_title(sel[0]["network"], sel[0]["V"]) + strain_tag(sel[0])
+        for sub, mfc in ((ok & ~part, f"C{j}"), (ok & part, "white")):
+            if sub.any():  # the network's legend entry on the first set drawn
+                ax.errorbar(gx[sub], mean[sub], yerr=err[sub], fmt="o", ms=3, capsize=2,
+                            color=f"C{j}", mfc=mfc, ls="none", label=label)
+                label = None
+        for seg in _adjacent_segments(g[ok], grid):
+            ax.plot(gx[ok][seg], mean[ok][seg], "-", lw=0.9, color=f"C{j}")
+        if none.any():
+            ax.plot(gx[none], win[none], "v", color=f"C{j}", mfc="none")
+            censored_shown = True
+        partial_shown = partial_shown or bool((ok & part).any())
+    if censored_shown:
+        ax.plot([], [], "v", color="0.4", mfc="none", label="none collapsed within the window")
+    if partial_shown:
+        ax.plot([], [], "o", color="k", mfc="white",
+                label="some outlived the window: a lower bound")
+    _gamma_c_marks(ax, fam, family_ratio, gamma_c)
+    ax.set(yscale="log", xlabel=r"disturbance $\Gamma$ (dimensionless)",
+           ylabel=r"mean $\tau_c$ ($\tau_0$), 95% interval", title=f"{fam} networks")
+    ax.legend(fontsize=6)
+    caption(ax, f"Collapse time τ_c of the {fam} networks against Γ, the report's "
+                "statistic: the mean over the replicas of the time until R_g²/R² passes "
+                "the deepest threshold (the end of the collapse), with its 95% interval "
+                "(± 2 standard errors); open circles: some replicas outlived the window, "
+                "so the mean is restricted to it, a lower bound. Open triangles at the "
+                "window's length: no replica collapsed. " + DODGE_NOTE.capitalize()
+                + " (the networks share the Γ grid). Lines join only "
+                "Gammas adjacent on the panel's grid. Dashed vertical: Γ_c where τ_c(Γ) "
+                "diverges (the paper's red lines: 1/τ_c extrapolated to zero per network, "
+                "the mean over the family's size-matched networks), the grey band its "
+                "95% bootstrap interval; black triangle at the top: the Γ at which half "
+                "of the family's replicas collapse within the window (the two can "
+                "coincide).")
 
 
 def _gamma_c_marks(ax, fam: str, family_ratio, gamma_c) -> None:

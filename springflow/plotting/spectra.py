@@ -33,48 +33,71 @@ def plot_spectra(panels, table, breathing):
     for row, (run, t, ek, spec, dom, wM, tmax, T) in zip(axes, panels, strict=False):
         g = run["disturbance"]["gamma"]
         lab = rf"$\Gamma$ = {g:g}, {networks.label(run['network'])}"
-        ax = row[0]
-        sel = t <= 200
-        # the energy's decade in the axis label, not as an offset text over the inset
-        p = int(np.floor(np.log10(np.nanmax(np.abs(ek[sel])) or 1.0)))
-        p = p if abs(p) >= 3 else 0
-        unit = r"$k_0\ell_0^2$" if p == 0 else rf"$10^{{{p}}}\,k_0\ell_0^2$"
-        ax.plot(t[sel], ek[sel] / 10.0 ** p, lw=0.5)
-        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=rf"$E_K$ ({unit})", title=lab)
-        ins = ax.inset_axes([0.55, 0.6, 0.42, 0.35])
-        z = (t >= 100) & (t <= 110)
-        ins.plot(t[z], ek[z] / 10.0 ** p, lw=0.7)
-        ins.tick_params(labelsize=6)
-        caption(ax, f"Kinetic energy E_K(t) of {lab.replace('$', '').replace(chr(92), '')} "
-                    "(one replica) over the first 200 τ0; inset: 100 ≤ t ≤ 110.")
-        ax = row[1]
-        ax.semilogy(spec.omega, spec.amplitude + 1e-300, lw=0.5, label=r"$t\in[0,1000]$")
-        amp_d = np.interp(dom, spec.omega, spec.amplitude)
-        ax.plot(dom, amp_d, "o", color="g", ms=3, label=r"dominant, $t\in[0,200]$")
-        ax.axvline(wM, color="r", lw=0.8, label=rf"$\omega_M$ = {wM:.2f} (period {2*np.pi/wM:.2f})")
-        ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel=r"$|\mathrm{FT}\,E_K|$ ($k_0\ell_0^2$)",
-               xlim=(0, 1.5 * wM))
-        ax.legend(fontsize=6)
-        caption(ax, "Fourier amplitude of E_K(t) over t ∈ [0, 1000]; green dots: the dominant "
-                    "frequencies of t ∈ [0, 200]; red: ω_M, the highest-frequency peak of the "
-                    "spectrum above the amplitude cut (the bound of the spectrum), with its "
-                    "period 2π/ω_M.")
-        ax = row[2]
-        ax.plot(tmax, T, ".", ms=1.5)
-        ax.axhline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
-        ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$T_i$ ($\tau_0$)", yscale="log")
-        _plain_log_ticks(ax.yaxis)
-        caption(ax, "T_i: the separations of adjacent maxima of E_K(t), against the "
-                    "time of the maximum; red: 2π/ω_M.")
-        ax = row[3]
-        ax.hist(T, bins=np.logspace(np.log10(max(T.min(), 1e-3)), np.log10(T.max()), 60))
-        ax.axvline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
-        ax.set(xscale="log", xlabel=r"$T_i$ ($\tau_0$)", ylabel="count")
-        _plain_log_ticks(ax.xaxis)
-        ax.legend(fontsize=6)
-        caption(ax, "Histogram of the T_i on the left (log bins); red: 2π/ω_M.")
+        _energy_panel(row[0], t, ek, lab)
+        _spectrum_panel(row[1], spec, dom, wM)
+        _separations_panel(row[2], tmax, T, wM)
+        _separations_histogram(row[3], T, wM)
     last = axes[-1]
-    ax = last[0]
+    _period_table_panel(last[0], table)
+    _breathing_panel(last[1], breathing)
+    _breathing_modes_panel(last[2], breathing)
+    return fig
+
+
+def _energy_panel(ax, t, ek, lab) -> None:
+    """E_K(t) of one replica over the first 200 tau0, with an inset of 100 <= t <= 110."""
+    sel = t <= 200
+    # the energy's decade in the axis label, not as an offset text over the inset
+    p = int(np.floor(np.log10(np.nanmax(np.abs(ek[sel])) or 1.0)))
+    p = p if abs(p) >= 3 else 0
+    unit = r"$k_0\ell_0^2$" if p == 0 else rf"$10^{{{p}}}\,k_0\ell_0^2$"
+    ax.plot(t[sel], ek[sel] / 10.0 ** p, lw=0.5)
+    ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=rf"$E_K$ ({unit})", title=lab)
+    ins = ax.inset_axes([0.55, 0.6, 0.42, 0.35])
+    z = (t >= 100) & (t <= 110)
+    ins.plot(t[z], ek[z] / 10.0 ** p, lw=0.7)
+    ins.tick_params(labelsize=6)
+    caption(ax, f"Kinetic energy E_K(t) of {lab.replace('$', '').replace(chr(92), '')} "
+                "(one replica) over the first 200 τ0; inset: 100 ≤ t ≤ 110.")
+
+
+def _spectrum_panel(ax, spec, dom, wM) -> None:
+    """The Fourier amplitude of E_K, the early dominant frequencies and omega_M."""
+    ax.semilogy(spec.omega, spec.amplitude + 1e-300, lw=0.5, label=r"$t\in[0,1000]$")
+    amp_d = np.interp(dom, spec.omega, spec.amplitude)
+    ax.plot(dom, amp_d, "o", color="g", ms=3, label=r"dominant, $t\in[0,200]$")
+    ax.axvline(wM, color="r", lw=0.8, label=rf"$\omega_M$ = {wM:.2f} (period {2*np.pi/wM:.2f})")
+    ax.set(xlabel=r"$\omega$ ($\tau_0^{-1}$)", ylabel=r"$|\mathrm{FT}\,E_K|$ ($k_0\ell_0^2$)",
+           xlim=(0, 1.5 * wM))
+    ax.legend(fontsize=6)
+    caption(ax, "Fourier amplitude of E_K(t) over t ∈ [0, 1000]; green dots: the dominant "
+                "frequencies of t ∈ [0, 200]; red: ω_M, the highest-frequency peak of the "
+                "spectrum above the amplitude cut (the bound of the spectrum), with its "
+                "period 2π/ω_M.")
+
+
+def _separations_panel(ax, tmax, T, wM) -> None:
+    """T_i, the separations of adjacent maxima of E_K, against time."""
+    ax.plot(tmax, T, ".", ms=1.5)
+    ax.axhline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
+    ax.set(xlabel=r"$t$ ($\tau_0$)", ylabel=r"$T_i$ ($\tau_0$)", yscale="log")
+    _plain_log_ticks(ax.yaxis)
+    caption(ax, "T_i: the separations of adjacent maxima of E_K(t), against the "
+                "time of the maximum; red: 2π/ω_M.")
+
+
+def _separations_histogram(ax, T, wM) -> None:
+    """The histogram of the T_i (log bins)."""
+    ax.hist(T, bins=np.logspace(np.log10(max(T.min(), 1e-3)), np.log10(T.max()), 60))
+    ax.axvline(2 * np.pi / wM, color="r", lw=0.8, label=r"$2\pi/\omega_M$")
+    ax.set(xscale="log", xlabel=r"$T_i$ ($\tau_0$)", ylabel="count")
+    _plain_log_ticks(ax.xaxis)
+    ax.legend(fontsize=6)
+    caption(ax, "Histogram of the T_i on the left (log bins); red: 2π/ω_M.")
+
+
+def _period_table_panel(ax, table) -> None:
+    """2 pi / omega_M of every network and Gamma of the table, against the paper's band."""
     names = list(dict.fromkeys(r["name"] for r in table))
     gammas = sorted({r["gamma"] for r in table})
     for k, g in enumerate(gammas):
@@ -91,7 +114,10 @@ def plot_spectra(panels, table, breathing):
     ax.legend(fontsize=6, ncol=4, loc="upper center")
     caption(ax, "The period 2π/ω_M of every network (x) and Γ (colour); shaded: the paper's "
                 "1.4 ± 0.1 τ0.")
-    ax = last[1]
+
+
+def _breathing_panel(ax, breathing) -> None:
+    """R_g(t) of each breathing run."""
     for b in breathing:
         ax.plot(b["t"], b["rg"], lw=0.7,
                 label=f"{networks.label(b['network'])}, radial {b['amplitude']:g} ℓ0: "
@@ -101,7 +127,10 @@ def plot_spectra(panels, table, breathing):
     caption(ax, "Radius of gyration R_g(t) after a radial (breathing) displacement of the "
                 "relaxed network by the amplitude given (ℓ0); ω_g: the dominant frequency of "
                 "R_g(t).")
-    ax = last[2]
+
+
+def _breathing_modes_panel(ax, breathing) -> None:
+    """The readings of omega_g per breathing run beside the Hessian's modes."""
     for k, b in enumerate(breathing):
         hw = b.get("hessian_omegas") or []
         ax.plot([k] * len(hw), hw, "_", ms=12, color="C0",
@@ -135,4 +164,3 @@ def plot_spectra(panels, table, breathing):
                 "size: overlap; a zero mode of a flat-faced network, omega = 0, has no place "
                 "on the log axis and is left out) and the lowest Hessian frequencies (bars); "
                 "dotted: the paper's 0.86.")
-    return fig
