@@ -35,54 +35,71 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
     harmonic = any(c["gamma"] <= HARMONIC_GAMMA for c in cases)  # the references panel
     axes = list(np.atleast_1d(top.subplots(1, max(len(names), 1)))[:len(names)]) \
         + list(bottom.subplots(1, 5 if harmonic else 4))
-    colours = plt.get_cmap("viridis")
-    gammas = sorted({c["gamma"] for c in cases})
+    t_end = series[-1][1][-1] if series else None  # the last series' end (one time grid)
     for ax, name in zip(axes, names, strict=False):
-        for run, t, ek, ep in series:
-            if run["network"]["name"] != name:
-                continue
-            g = run["disturbance"]["gamma"]
-            col = colours(gammas.index(g) / max(1, len(gammas) - 1) * 0.85)
-            above = (ep - run["minimum_energy"]).mean(axis=1)
-            ok = (t > 0) & (above > 0)
-            ratio = np.divide(ek.mean(axis=1), above, out=np.full_like(above, np.nan),
-                              where=above > 0)
-            tb, rb = log_bins(t[ok], ratio[ok], TIME_BINS)
-            ax.plot(tb, rb, color=col, lw=1.1, label=rf"$\Gamma$ = {g:g}")
-        case = next(c for c in cases if c["name"] == name)
-        V = case["V"]
-        ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: their own panel)")
-        ax.axvspan(late_time, t[-1], color="0.9", zorder=0, label="late window")
-        own = [c for c in cases if c["name"] == name]
-        for j, c in enumerate(own):
-            ax.errorbar(dodge(t[-1] * 1.15, j, len(own), 0.04), c["late_ratio"],
-                        yerr=c["late_ratio_err"], fmt="o", ms=3, capsize=2,
-                        label="late mean (shaded window)" if j == 0 else None,
-                        color=colours(gammas.index(c["gamma"]) / max(1, len(gammas) - 1)
-                                      * 0.85))
-        top_y = max([1.3] + [1.03 * (c["late_ratio"] + (c["late_ratio_err"] or 0))
-                             for c in own])
-        low_y = min([0.8] + [0.97 * (c["late_ratio"] - (c["late_ratio_err"] or 0))
-                             for c in own])
-        sf = "stress-free" if case["stress_free"] else \
-            f"strained, max strain {100 * case['max_strain']:.2g}%"
-        ax.set(xscale="log", xlabel=r"time $t$ ($\tau_0$)",
-               ylabel=r"$E_K/(E_P - E_{\min})$",
-               title=f"{_label(case['network'], V)}\n{sf}".replace(" (", "\n("),
-               ylim=(low_y, top_y))
-        caption(ax, f"E_K/(E_P − E_min) of {_label(case['network'], V)} ({sf}) against "
-                    "time, the mean over replicas averaged in each of "
-                    f"{TIME_BINS} logarithmic time bins, one colour per Γ (E_min: the relaxed "
-                    "network's energy). Shaded: the late window the late means are taken "
-                    f"over (t ≥ {late_time:g} τ0); points at the right edge: those late means "
-                    "with their block-averaged standard errors, one per Γ side by side. Red: "
-                    "1; the equipartition references are told apart in the 'equipartition "
-                    "references' panel.")
+        _ratio_panel(ax, name, series, cases, late_time, t_end)
     if names:  # the same Gamma colours in every panel: one legend, under the top row
         handles, labels = axes[0].get_legend_handles_labels()
         top.legend(handles, labels, loc="outside lower center", ncol=len(labels),
                    fontsize=7, frameon=False)
-    ax = axes[len(names)]
+    _strain_panel(axes[len(names)], strain)
+    _gamma_panel(axes[len(names) + 1], gamma_scan)
+    _window_panel(axes[len(names) + 2], window_scan)
+    if harmonic:
+        _references_panel(axes[len(names) + 3], cases)
+    _virial_panel(axes[-1], cases)
+    return fig
+
+
+def _ratio_panel(ax, name, series, cases, late_time, t_end) -> None:
+    """E_K/(E_P - E_min) of network ``name`` against time, one colour per Gamma, with its
+    late means at the right edge (``t_end``, tau0)."""
+    colours = plt.get_cmap("viridis")
+    gammas = sorted({c["gamma"] for c in cases})
+    for run, t, ek, ep in series:
+        if run["network"]["name"] != name:
+            continue
+        g = run["disturbance"]["gamma"]
+        col = colours(gammas.index(g) / max(1, len(gammas) - 1) * 0.85)
+        above = (ep - run["minimum_energy"]).mean(axis=1)
+        ok = (t > 0) & (above > 0)
+        ratio = np.divide(ek.mean(axis=1), above, out=np.full_like(above, np.nan),
+                          where=above > 0)
+        tb, rb = log_bins(t[ok], ratio[ok], TIME_BINS)
+        ax.plot(tb, rb, color=col, lw=1.1, label=rf"$\Gamma$ = {g:g}")
+    case = next(c for c in cases if c["name"] == name)
+    V = case["V"]
+    ax.axhline(1.0, color="r", lw=0.8, label="1 (the references: their own panel)")
+    ax.axvspan(late_time, t_end, color="0.9", zorder=0, label="late window")
+    own = [c for c in cases if c["name"] == name]
+    for j, c in enumerate(own):
+        ax.errorbar(dodge(t_end * 1.15, j, len(own), 0.04), c["late_ratio"],
+                    yerr=c["late_ratio_err"], fmt="o", ms=3, capsize=2,
+                    label="late mean (shaded window)" if j == 0 else None,
+                    color=colours(gammas.index(c["gamma"]) / max(1, len(gammas) - 1)
+                                  * 0.85))
+    top_y = max([1.3] + [1.03 * (c["late_ratio"] + (c["late_ratio_err"] or 0))
+                         for c in own])
+    low_y = min([0.8] + [0.97 * (c["late_ratio"] - (c["late_ratio_err"] or 0))
+                         for c in own])
+    sf = "stress-free" if case["stress_free"] else \
+        f"strained, max strain {100 * case['max_strain']:.2g}%"
+    ax.set(xscale="log", xlabel=r"time $t$ ($\tau_0$)",
+           ylabel=r"$E_K/(E_P - E_{\min})$",
+           title=f"{_label(case['network'], V)}\n{sf}".replace(" (", "\n("),
+           ylim=(low_y, top_y))
+    caption(ax, f"E_K/(E_P − E_min) of {_label(case['network'], V)} ({sf}) against "
+                "time, the mean over replicas averaged in each of "
+                f"{TIME_BINS} logarithmic time bins, one colour per Γ (E_min: the relaxed "
+                "network's energy). Shaded: the late window the late means are taken "
+                f"over (t ≥ {late_time:g} τ0); points at the right edge: those late means "
+                "with their block-averaged standard errors, one per Γ side by side. Red: "
+                "1; the equipartition references are told apart in the 'equipartition "
+                "references' panel.")
+
+
+def _strain_panel(ax, strain) -> None:
+    """The late mean squared bond strain against Gamma, with the law (V/2E) Gamma^2."""
     snames = list(dict.fromkeys(s["name"] for s in strain))
     for k, name in enumerate(snames):
         rows = sorted((s for s in strain if s["name"] == name), key=lambda s: s["gamma"])
@@ -107,12 +124,6 @@ def plot_energy_ratio(series, cases, strain, late_time: float, gamma_scan=(),
                 "above E_min), against Γ, one marker per network (standard errors over "
                 "replicas); line: the equipartition law (V/2E) Γ² with each network's V and "
                 f"number of springs E; {DODGE_NOTE}.")
-    _gamma_panel(axes[len(names) + 1], gamma_scan)
-    _window_panel(axes[len(names) + 2], window_scan)
-    if harmonic:
-        _references_panel(axes[len(names) + 3], cases)
-    _virial_panel(axes[-1], cases)
-    return fig
 
 
 TIME_BINS = 40

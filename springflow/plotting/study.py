@@ -24,28 +24,41 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
     for ax, groups, key, xlabel in ((axes[0], by_V, "V", "number of particles V"),
                                     (axes[1], by_n7, "n7",
                                      "number of seven-fold vertices (bins)")):
-        xs = np.array([g[key] for g in groups], float)
-        f = np.array([g["fraction"] for g in groups])
-        err = np.array([[g["fraction"] - g["ci95_low"] for g in groups],
-                        [g["ci95_high"] - g["fraction"] for g in groups]])
-        bins = [g.get(f"{key}_range") for g in groups]
-        xerr = None if key == "V" or None in bins else np.array(
-            [[x - r[0] for x, r in zip(xs, bins, strict=True)],
-             [(r[1] if r[1] is not None else x) - x for x, r in zip(xs, bins, strict=True)]])
-        ax.errorbar(xs, f, yerr=err, xerr=xerr, fmt="o-", capsize=3,
-                    label="after multi-start\n(method multistart in d)")
-        for g in groups:
-            ax.annotate(f"{g['stress_free']}/{g['networks']}", (g[key], g["fraction"]),
-                        textcoords="offset points", xytext=(4, 4), fontsize=7)
-        ax.set(xlabel=xlabel, ylabel="fraction stress-free", ylim=(-0.05, 1.1))
-        ax.legend(loc="upper right", fontsize=7)
-        caption(ax, f"Fraction of the amorphous networks that relax stress-free (max strain ≤ "
-                    f"{STRESS_FREE_STRAIN:g}) after the multi-start search, against {xlabel}, "
-                    "with 95% Wilson intervals; labels: stress-free/networks."
-                    + (" The networks are binned by their seven-fold count: each point "
-                       "stands at its bin's mean count, its horizontal bar spanning the bin."
-                       if key == "n7" else ""))
-    ax = axes[2]
+        _fraction_panel(ax, groups, key, xlabel)
+    _strain_panel(fig, axes[2], rows)
+    _methods_panel(axes[3], methods)
+    return fig
+
+
+def _fraction_panel(ax, groups, key, xlabel) -> None:
+    """The fraction stress-free after the multi-start search against ``key`` (V or the
+    seven-fold count, binned), with 95% Wilson intervals."""
+    xs = np.array([g[key] for g in groups], float)
+    f = np.array([g["fraction"] for g in groups])
+    err = np.array([[g["fraction"] - g["ci95_low"] for g in groups],
+                    [g["ci95_high"] - g["fraction"] for g in groups]])
+    bins = [g.get(f"{key}_range") for g in groups]
+    xerr = None if key == "V" or None in bins else np.array(
+        [[x - r[0] for x, r in zip(xs, bins, strict=True)],
+         [(r[1] if r[1] is not None else x) - x for x, r in zip(xs, bins, strict=True)]])
+    ax.errorbar(xs, f, yerr=err, xerr=xerr, fmt="o-", capsize=3,
+                label="after multi-start\n(method multistart in d)")
+    for g in groups:
+        ax.annotate(f"{g['stress_free']}/{g['networks']}", (g[key], g["fraction"]),
+                    textcoords="offset points", xytext=(4, 4), fontsize=7)
+    ax.set(xlabel=xlabel, ylabel="fraction stress-free", ylim=(-0.05, 1.1))
+    ax.legend(loc="upper right", fontsize=7)
+    caption(ax, f"Fraction of the amorphous networks that relax stress-free (max strain ≤ "
+                f"{STRESS_FREE_STRAIN:g}) after the multi-start search, against {xlabel}, "
+                "with 95% Wilson intervals; labels: stress-free/networks."
+                + (" The networks are binned by their seven-fold count: each point "
+                   "stands at its bin's mean count, its horizontal bar spanning the bin."
+                   if key == "n7" else ""))
+
+
+def _strain_panel(fig, ax, rows) -> None:
+    """Every network's residual max strain against its seven-fold count, after the
+    multi-start search and by direct minimization."""
     n7 = np.array([r["n7"] for r in rows])
     s = np.array([max(r["max_strain"], 1e-16) for r in rows])
     sd = np.array([max(r["direct_max_strain"], 1e-16) for r in rows])
@@ -61,7 +74,10 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                 "seven-fold vertices: after the multi-start search (filled, colour V) and by "
                 "direct minimization of the built network (open grey); dashed: the "
                 "stress-free threshold.")
-    ax = axes[3]
+
+
+def _methods_panel(ax, methods) -> None:
+    """Each stress-free method's success rate against V, CPU seconds in the legend."""
     names = list(dict.fromkeys(m["method"] for m in methods))
     sizes = sorted({m["V"] for m in methods})
     step = 0.8 / max(len(names), 1)
@@ -99,4 +115,3 @@ def plot_stress_free_study(rows: list[dict], by_V: list[dict], by_n7: list[dict]
                 "is stress-free but not a sphere-like polyhedron). Direct: one descent from "
                 "the built network, which is why it can differ from (a), which is "
                 "multi-start.")
-    return fig
