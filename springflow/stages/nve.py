@@ -65,7 +65,6 @@ def run_scene_files(job) -> dict:
     from ..dynamics.scene import atom_steps, scene_start
     from ..dynamics.start import recorded_omega_max
     from ..scenes import case_seed
-    from ..simulate import run_nve
 
     w, config, workdir = job.wildcards, job.config, job.workdir
     scene_name, network, case = w["scene"], w["network"], w["case"]
@@ -88,24 +87,12 @@ def run_scene_files(job) -> dict:
     begun = scene_start(relaxed, disturbance, scene["replicas"],
                         seed, scene["remove_momentum"],
                         dt, scene["energy_tolerance"], c, label, omega)
-    start, ens, proto = begun.start, begun.ensemble, begun.protocol
+    start, proto = begun.start, begun.protocol
     run = nve_spec(scene, dt, workdir, label, start, releasable, lammps,
                    virial=bool(job.params.get("virial", True)))
     remove_tree(workdir)
-    design = None
-    if scene.get("sequential"):  # batches of the fixed design's replicas until decided
-        from dataclasses import replace
-
-        from ..batches import run_batches
-
-        ens, res, batches = run_batches(
-            relaxed, disturbance, scene["replicas"], seed, proto, run,
-            scene["sequential"], start.R, float(scene["halt_below"]))
-        begun = replace(begun, ensemble=ens)
-        design = {"kind": "sequential", **scene["sequential"],
-                  "max_replicas": int(scene["replicas"]), "batches": batches}
-    else:
-        res = run_nve(ens, run)
+    begun, res, design = _integrate(begun, relaxed, scene, seed, run)
+    ens = begun.ensemble
     integrated = atom_steps(ens.molecules, res.steps, res.retired_at_step)
     rec = {
         "scene": scene_name, "case": case,
@@ -137,6 +124,27 @@ def run_scene_files(job) -> dict:
     print(f"{scene_name}/{network}/{case}: {rec['steps_run']} steps, "
           f"energy error {rec['max_rel_energy_error']:.2e}")
     return rec
+
+
+def _integrate(begun, relaxed, scene: dict, seed: int, run):
+    """Run the scene's ensemble: in one LAMMPS run (the fixed design), or in batches of the
+    fixed design's replicas until decided (``scene["sequential"]``). Returns the start
+    (holding the ensemble that ran), the NVEResult and the sequential design's record
+    (None for the fixed design)."""
+    from ..simulate import run_nve
+
+    if not scene.get("sequential"):
+        return begun, run_nve(begun.ensemble, run), None
+    from dataclasses import replace
+
+    from ..batches import run_batches
+
+    ens, res, batches = run_batches(
+        relaxed, scene["disturbance"], scene["replicas"], seed, begun.protocol, run,
+        scene["sequential"], begun.start.R, float(scene["halt_below"]))
+    design = {"kind": "sequential", **scene["sequential"],
+              "max_replicas": int(scene["replicas"]), "batches": batches}
+    return replace(begun, ensemble=ens), res, design
 
 
 def _run_fields(scene: dict, run, res, start, dt: float, from_budget: bool,
