@@ -199,28 +199,9 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
 
     workdir, dest = Path(workdir), Path(dest)
     res = workdir / "results"
-    rep_json = res / "report" / "reproduction.json"
-    if not rep_json.is_file():
-        raise FileNotFoundError(f"{rep_json}: the run has no reproduction report")
-    rep = json.loads(rep_json.read_text())
+    rep, want = _paper_report(res / "report" / "reproduction.json")
     prov = rep.get("provenance") or {}
-    want = expected(ROOT)["config_hash"]
-    if prov.get("config_hash") != want:
-        raise ValueError(f"{rep_json}: config hash {prov.get('config_hash')} is not "
-                         f"{PAPER_CONFIG}'s {want}")
-    files = list(time_file) if isinstance(time_file, list | tuple) else [time_file]
-    parts = [time_v(f) for f in files]
-    if parts[-1]["exit_status"] != 0:  # earlier invocations may have been interrupted
-        raise ValueError(f"{files[-1]}: the run's last invocation exited with "
-                         f"{parts[-1]['exit_status']}")
-    ran = jobs_run(workdir)
-    if ran and len(ran) != len(parts):  # each time file is shown beside its log's jobs
-        raise ValueError(f"{len(parts)} --time file(s) for the {len(ran)} invocation(s) "
-                         f"that ran jobs in {workdir}/.snakemake/log: give one per "
-                         "invocation, in the order they ran")
-    timing = {"wall_seconds": sum(t["wall_seconds"] for t in parts),
-              "cpu_seconds": sum(t["cpu_seconds"] for t in parts),
-              "max_rss_kb": max(t["max_rss_kb"] for t in parts)}
+    parts, timing, ran = _timing(time_file, workdir)
     pred = _portable(json.loads(Path(prediction).read_text()))
     figures = sorted((res / "figures").glob("*.json"))
     commits = sorted({(json.loads(f.read_text()).get("provenance") or {}).get("commit")
@@ -228,20 +209,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
     run_commits = sorted({r.get("provenance", {}).get("commit")
                           for r in _run_records(res)} - {None})
     tmp = dest.with_name(f".{dest.name}.tmp")  # built aside, moved in place when complete
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    (tmp / "products").mkdir(parents=True)
-    for name in REPORT_FILES:
-        shutil.copyfile(res / "report" / name, tmp / name)
-    from .integrity import checked
-
-    for f in figures:
-        checked(f)  # the product is the one its job wrote (its manifest vouches for it)
-        shutil.copyfile(f, tmp / "products" / f.name)
-        for extra in (f.with_suffix(".png"), f.with_suffix(".caption.md")):
-            if extra.is_file():
-                shutil.copyfile(extra, tmp / "products" / extra.name)
-    shutil.copyfile(res / "configs" / f"{want}.yaml", tmp / "config.yaml")
+    _copy_run(res, tmp, figures, want)
     # the commit the runs were made at (the report may have been remade later)
     commit = run_commits[0] if len(run_commits) == 1 else prov.get("commit")
     out = {"commit": commit, "report_commit": prov.get("commit"), "dirty": prov.get("dirty"),
@@ -271,6 +239,59 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
         shutil.rmtree(dest)
     tmp.rename(dest)
     return out
+
+
+def _paper_report(rep_json: Path) -> tuple[dict, str]:
+    """The run's reproduction report and config.paper.yaml's hash; FileNotFoundError or
+    ValueError when the report is missing or was made from another config."""
+    if not rep_json.is_file():
+        raise FileNotFoundError(f"{rep_json}: the run has no reproduction report")
+    rep = json.loads(rep_json.read_text())
+    prov = rep.get("provenance") or {}
+    want = expected(ROOT)["config_hash"]
+    if prov.get("config_hash") != want:
+        raise ValueError(f"{rep_json}: config hash {prov.get('config_hash')} is not "
+                         f"{PAPER_CONFIG}'s {want}")
+    return rep, want
+
+
+def _timing(time_file, workdir: Path) -> tuple[list[dict], dict, list]:
+    """Each invocation's ``time -v`` report, their sum (wall, CPU, peak memory) and the
+    jobs each invocation ran; ValueError unless the last exited with 0 and there is one
+    report per invocation that ran jobs."""
+    files = list(time_file) if isinstance(time_file, list | tuple) else [time_file]
+    parts = [time_v(f) for f in files]
+    if parts[-1]["exit_status"] != 0:  # earlier invocations may have been interrupted
+        raise ValueError(f"{files[-1]}: the run's last invocation exited with "
+                         f"{parts[-1]['exit_status']}")
+    ran = jobs_run(workdir)
+    if ran and len(ran) != len(parts):  # each time file is shown beside its log's jobs
+        raise ValueError(f"{len(parts)} --time file(s) for the {len(ran)} invocation(s) "
+                         f"that ran jobs in {workdir}/.snakemake/log: give one per "
+                         "invocation, in the order they ran")
+    timing = {"wall_seconds": sum(t["wall_seconds"] for t in parts),
+              "cpu_seconds": sum(t["cpu_seconds"] for t in parts),
+              "max_rss_kb": max(t["max_rss_kb"] for t in parts)}
+    return parts, timing, ran
+
+
+def _copy_run(res: Path, tmp: Path, figures: list[Path], config_hash: str) -> None:
+    """Copy the report, the checked product JSONs with their PNGs and captions, and the
+    merged config from the run's ``res`` into a fresh ``tmp``."""
+    from .integrity import checked
+
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    (tmp / "products").mkdir(parents=True)
+    for name in REPORT_FILES:
+        shutil.copyfile(res / "report" / name, tmp / name)
+    for f in figures:
+        checked(f)  # the product is the one its job wrote (its manifest vouches for it)
+        shutil.copyfile(f, tmp / "products" / f.name)
+        for extra in (f.with_suffix(".png"), f.with_suffix(".caption.md")):
+            if extra.is_file():
+                shutil.copyfile(extra, tmp / "products" / extra.name)
+    shutil.copyfile(res / "configs" / f"{config_hash}.yaml", tmp / "config.yaml")
 
 
 def lineage(dest: Path, rep: dict) -> dict:
