@@ -142,56 +142,8 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
     if products is None:
         products = _load(product_jsons)
     table = readings_table(products)
-    claims = []
-    for c in CLAIMS:
-        prim = _primary(c, table)
-        m, u, how, lower, own = (None, None, _missing(c, table), False, None) \
-            if prim is None else (prim["value"], prim["uncertainty"], prim["how"],
-                                  prim["lower_bound"], _own(prim))
-        v, reason = verdict(m, c.paper_value, c.tolerance, u, lower, own)
-        if c.not_comparable:
-            v, reason = "not comparable", c.not_comparable
-        readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
-                                         c.paper_value, c.tolerance, c.unit,
-                                         lower_bound=lower, setup="paper", interval=own))]
-        if c.not_comparable:
-            readings[0].update(verdict=v, reason=reason)
-        readings += [_reading_row(r) for r in _further(c, table, prim)]
-        claims.append({"id": c.id, "section": c.section, "claim": c.claim,
-                       "kind": _kind(c, table),
-                       "paper_value": c.paper_value,
-                       "measured_value": m, "uncertainty": u,
-                       "no_uncertainty": c.exact or None,
-                       "theorem": c.theorem or None,
-                       "words": c.words or None,
-                       "band_reasoning": reasoning(c.words) if c.words else None,
-                       "band": _band(c.tolerance, c.paper_value),
-                       "interval": _interval(m, u, own), "own_interval": own is not None,
-                       "lower_bound": lower,
-                       "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
-                                     "rule": c.tolerance.describe()},
-                       "unit": c.unit, "product": c.product, "how": how,
-                       "selects": {"primary": [s.describe() for s in c.primaries],
-                                   "readings": [s.describe() for s in c.readings]},
-                       "quote": c.quote, "statistic": c.statistic,
-                       "depends_on": list(c.depends_on),
-                       "note": c.note,
-                       "command": "snakemake --cores 2 " + "".join(
-                           f"--configfile {f} " for f in configfiles)
-                       + f"results/figures/{c.product}.json",
-                       "verdict": v, "reason": reason, "readings": readings,
-                       "readings_agreeing": [r["definition"] for r in readings
-                                             if r["verdict"] == "agrees"]})
-    changed = []
-    for c, rec in zip(CLAIMS, claims, strict=True):
-        old = next((r for r in rec["readings"][1:] if c.previous
-                    and r["definition"].startswith(c.previous)), None)
-        rec["previous_primary"] = None if old is None else {
-            "definition": old["definition"], "verdict": old["verdict"],
-            "measured_value": old["measured_value"]}
-        if old is not None and old["verdict"] != rec["verdict"]:
-            changed.append({"id": c.id, "from": old["verdict"], "to": rec["verdict"],
-                            "previous": old["definition"], "primary": rec["how"]})
+    claims = [_claim_record(c, table, configfiles) for c in CLAIMS]
+    changed = _changes_from_previous(claims)
     replicas = _replicas(products)
     for c in claims:  # the replicas behind each statistical verdict, beside it
         r = replicas.get(c["product"])
@@ -210,6 +162,65 @@ def build_report(product_jsons: dict[str, str], products: dict | None = None,
             "changed_from_previous_primary": changed,
             "reconciliation": reconciliation(claims),
             "products": product_jsons, "replicas": replicas, "readings": table}
+
+
+def _claim_record(c, table: list[dict], configfiles: tuple[str, ...]) -> dict:
+    """One claim's record: its primary reading's verdict (an equivalence test against the
+    paper's band), its further readings, and what it selects from the readings table."""
+    prim = _primary(c, table)
+    m, u, how, lower, own = (None, None, _missing(c, table), False, None) \
+        if prim is None else (prim["value"], prim["uncertainty"], prim["how"],
+                              prim["lower_bound"], _own(prim))
+    v, reason = verdict(m, c.paper_value, c.tolerance, u, lower, own)
+    if c.not_comparable:
+        v, reason = "not comparable", c.not_comparable
+    readings = [_reading_row(Reading(f"primary: {how}" if how else "primary", m, u,
+                                     c.paper_value, c.tolerance, c.unit,
+                                     lower_bound=lower, setup="paper", interval=own))]
+    if c.not_comparable:
+        readings[0].update(verdict=v, reason=reason)
+    readings += [_reading_row(r) for r in _further(c, table, prim)]
+    return {"id": c.id, "section": c.section, "claim": c.claim,
+            "kind": _kind(c, table),
+            "paper_value": c.paper_value,
+            "measured_value": m, "uncertainty": u,
+            "no_uncertainty": c.exact or None,
+            "theorem": c.theorem or None,
+            "words": c.words or None,
+            "band_reasoning": reasoning(c.words) if c.words else None,
+            "band": _band(c.tolerance, c.paper_value),
+            "interval": _interval(m, u, own), "own_interval": own is not None,
+            "lower_bound": lower,
+            "tolerance": {"kind": c.tolerance.kind, "value": c.tolerance.value,
+                          "rule": c.tolerance.describe()},
+            "unit": c.unit, "product": c.product, "how": how,
+            "selects": {"primary": [s.describe() for s in c.primaries],
+                        "readings": [s.describe() for s in c.readings]},
+            "quote": c.quote, "statistic": c.statistic,
+            "depends_on": list(c.depends_on),
+            "note": c.note,
+            "command": "snakemake --cores 2 " + "".join(
+                f"--configfile {f} " for f in configfiles)
+            + f"results/figures/{c.product}.json",
+            "verdict": v, "reason": reason, "readings": readings,
+            "readings_agreeing": [r["definition"] for r in readings
+                                  if r["verdict"] == "agrees"]}
+
+
+def _changes_from_previous(claims: list[dict]) -> list[dict]:
+    """Set each claim's ``previous_primary`` (its previous primary definition's reading,
+    when the claim names one) and list the claims whose verdict that change moved."""
+    changed = []
+    for c, rec in zip(CLAIMS, claims, strict=True):
+        old = next((r for r in rec["readings"][1:] if c.previous
+                    and r["definition"].startswith(c.previous)), None)
+        rec["previous_primary"] = None if old is None else {
+            "definition": old["definition"], "verdict": old["verdict"],
+            "measured_value": old["measured_value"]}
+        if old is not None and old["verdict"] != rec["verdict"]:
+            changed.append({"id": c.id, "from": old["verdict"], "to": rec["verdict"],
+                            "previous": old["definition"], "primary": rec["how"]})
+    return changed
 
 
 def reconciliation(claims: list[dict]) -> list[dict]:
