@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import html
+import re
+
 
 def _provenance_line(p: dict | None) -> list[str]:
     if not p:
@@ -109,51 +112,67 @@ def to_markdown(rep: dict) -> str:
              "| replicas | reason | figure | command |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 
-    def fmt(x):
-        return "–" if x is None else f"{x:.4g}"
-
-    def unc_cell(r):  # the uncertainty, with the interval where it is the reading's own
-        iv = r.get("interval") if r.get("own_interval") else None
-        return fmt(r["uncertainty"]) + ("" if not iv else
-                                         f" (95% [{iv[0]:.4g}, {iv[1]:.4g}])")
-
-    def cell(text):
-        return str(text).replace("|", "\\|")
-
-    for c in rep["claims"]:
-        why = c["reason"] or c["how"]
-        note = f"; {c['note']}" if c["note"] else ""
-        unc = unc_cell(c) if c["uncertainty"] is not None or not c.get(
-            "no_uncertainty") else cell(f"none: {c['no_uncertainty']}")
-        lines.append(f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
-                     f"{cell(c['claim'])}"
-                     + (f" (band from the words '{cell(c['words'])}')" if c.get("words")
-                        else "") + " | "
-                     f"{fmt(c['paper_value'])} | {fmt(c['measured_value'])} | "
-                     f"{unc} | {c.get('unit', '')} | **{c['verdict']}** | "
-                     f"{_replicas_cell(c)} | {cell(why + note)} | "
-                     f"[{c['product']}]({rep.get('figures', '../figures')}/{c['product']}.png) | "
-                     f"`{c['command']}` |")
+    lines += [_claim_row(c, rep.get("figures", "../figures")) for c in rep["claims"]]
     lines += changed_lines(rep) + reconciliation_lines(rep) + figure_lines(rep)
-    more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
-    if more:
-        lines += ["", "## Readings", "",
-                  "Where a claim can be read more than one way, or a measurement compared with "
-                  "more than one prediction, each reading has its own verdict (the first row "
-                  "of each claim is the table above).", "",
-                  "| id | reading | judged against | reference | measured | uncertainty | "
-                  "unit | verdict | reason |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-        for c in more:
-            fits = c.get("readings_agreeing") or []
-            lines.append(f"| {c['id']} | *{len(fits)} of {len(c['readings'])} readings agree "
-                         f"with their reference* | | | | | | | |")
-            for r in c["readings"]:
-                lines.append(f"| {c['id']} | {cell(r['definition'])} | {cell(r['reference_is'])}"
-                             f" | {fmt(r['reference_value'])} | {fmt(r['measured_value'])} | "
-                             f"{unc_cell(r)} | {r['unit']} | **{r['verdict']}** | "
-                             f"{cell(r['reason'])} |")
+    lines += _readings_lines(rep)
     return "\n".join(lines) + "\n"
+
+
+def _fmt(x) -> str:
+    """A number to 4 significant digits; a dash for none."""
+    return "–" if x is None else f"{x:.4g}"
+
+
+def _unc_cell(r: dict) -> str:
+    """The uncertainty, with the interval where it is the reading's own."""
+    iv = r.get("interval") if r.get("own_interval") else None
+    return _fmt(r["uncertainty"]) + ("" if not iv else f" (95% [{iv[0]:.4g}, {iv[1]:.4g}])")
+
+
+def _cell(text) -> str:
+    """Text for a markdown table cell (its pipes escaped)."""
+    return str(text).replace("|", "\\|")
+
+
+def _claim_row(c: dict, figures: str) -> str:
+    """A claim's row of the claim-by-claim table (``figures``: where its figure is)."""
+    why = c["reason"] or c["how"]
+    note = f"; {c['note']}" if c["note"] else ""
+    unc = _unc_cell(c) if c["uncertainty"] is not None or not c.get(
+        "no_uncertainty") else _cell(f"none: {c['no_uncertainty']}")
+    return (f"| {c['id']} | {c.get('kind', 'physics')} | {c['section']} | "
+            f"{_cell(c['claim'])}"
+            + (f" (band from the words '{_cell(c['words'])}')" if c.get("words") else "")
+            + " | "
+            f"{_fmt(c['paper_value'])} | {_fmt(c['measured_value'])} | "
+            f"{unc} | {c.get('unit', '')} | **{c['verdict']}** | "
+            f"{_replicas_cell(c)} | {_cell(why + note)} | "
+            f"[{c['product']}]({figures}/{c['product']}.png) | "
+            f"`{c['command']}` |")
+
+
+def _readings_lines(rep: dict) -> list[str]:
+    """The readings table: every reading of the claims that have more than one."""
+    more = [c for c in rep["claims"] if len(c.get("readings") or []) > 1]
+    if not more:
+        return []
+    lines = ["", "## Readings", "",
+             "Where a claim can be read more than one way, or a measurement compared with "
+             "more than one prediction, each reading has its own verdict (the first row "
+             "of each claim is the table above).", "",
+             "| id | reading | judged against | reference | measured | uncertainty | "
+             "unit | verdict | reason |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for c in more:
+        fits = c.get("readings_agreeing") or []
+        lines.append(f"| {c['id']} | *{len(fits)} of {len(c['readings'])} readings agree "
+                     f"with their reference* | | | | | | | |")
+        for r in c["readings"]:
+            lines.append(f"| {c['id']} | {_cell(r['definition'])} | {_cell(r['reference_is'])}"
+                         f" | {_fmt(r['reference_value'])} | {_fmt(r['measured_value'])} | "
+                         f"{_unc_cell(r)} | {r['unit']} | **{r['verdict']}** | "
+                         f"{_cell(r['reason'])} |")
+    return lines
 
 
 def summary_figure(rep: dict) -> list[str]:
@@ -218,44 +237,18 @@ def reconciliation_lines(rep: dict) -> list[str]:
 
 
 def to_html(md_table: str) -> str:
-    import html
-    import re
-
-    def inline(text: str) -> str:
-        """The markdown the report uses, as html: **strong**, *emphasis*, `code`."""
-        t = html.escape(text)
-        t = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", t)
-        t = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", t)
-        t = re.sub(r"\[([^\]]+)\]\(([^)\s]+)\)", r"<a href='\2'>\1</a>", t)
-        return re.sub(r"`(.+?)`", r"<code>\1</code>", t)
-
-    def table(block: list[str]) -> str:
-        rows = [ln for ln in block if "---" not in ln]
-        cells = [[inline(c.strip().replace("\\|", "|"))
-                  for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
-        head = "".join(f"<th>{c}</th>" for c in cells[0])
-        def td(c):
-            m = re.fullmatch(r"<strong>(agrees|disagrees|inconclusive|not measured|"
-                             r"not comparable)"
-                             r"</strong>", c)
-            return f"<td class='{m.group(1).replace(' ', '-')}'>{c}</td>" if m else \
-                f"<td>{c}</td>"
-        body = "".join("<tr>" + "".join(td(c) for c in r) + "</tr>" for r in cells[1:])
-        return f"<table><tr>{head}</tr>{body}</table>"
-
-    def slug(text: str) -> str:
-        return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
-
+    """The report's markdown as a standalone html page, with a navigation bar of its
+    sections."""
     parts, block, items, sections = [], [], [], []
     for ln in md_table.splitlines() + [""]:
         if ln.startswith("|"):
             block.append(ln)
             continue
         if block:
-            parts.append(table(block))
+            parts.append(_html_table(block))
             block = []
         if ln.startswith("- "):
-            items.append(f"<li>{inline(ln[2:])}</li>")
+            items.append(f"<li>{_inline(ln[2:])}</li>")
             continue
         if items:
             parts.append(f"<ul>{''.join(items)}</ul>")
@@ -264,25 +257,59 @@ def to_html(md_table: str) -> str:
             parts.append(f"<figure><img src='{html.escape(img.group(2))}' "
                          f"alt='{html.escape(img.group(1))}'></figure>")
         elif ln.startswith("### "):
-            parts.append(f"<h3 id='{slug(ln[4:])}'>{inline(ln[4:])}</h3>")
+            parts.append(f"<h3 id='{_slug(ln[4:])}'>{_inline(ln[4:])}</h3>")
         elif ln.startswith("## "):
             sections.append(ln[3:])
-            parts.append(f"<h2 id='{slug(ln[3:])}'>{inline(ln[3:])}</h2>")
+            parts.append(f"<h2 id='{_slug(ln[3:])}'>{_inline(ln[3:])}</h2>")
         elif ln.startswith("# "):
-            parts.append(f"<h1>{inline(ln[2:])}</h1>")
+            parts.append(f"<h1>{_inline(ln[2:])}</h1>")
         elif ln:
-            parts.append(f"<p>{inline(ln)}</p>")
-    nav = "".join(f"<a href='#{slug(t)}'>{html.escape(t)}</a>" for t in sections)
+            parts.append(f"<p>{_inline(ln)}</p>")
+    nav = "".join(f"<a href='#{_slug(t)}'>{html.escape(t)}</a>" for t in sections)
     return ("<!doctype html><html><head><meta charset='utf-8'><title>Reproduction report"
-            "</title><style>body{font-family:sans-serif;max-width:1400px;margin:auto;"
-            "padding:0 1em;line-height:1.35}table{border-collapse:collapse;width:100%}"
-            "td,th{border:1px solid #bbb;padding:3px 6px;font-size:13px;vertical-align:top;"
-            "overflow-wrap:anywhere}th{background:#f2f2f2}td:nth-child(4){min-width:16em}"
-            "td.agrees{background:#e3f4e3}td.disagrees{background:#fbe0e0}"
-            "td.inconclusive{background:#fff4d6}"
-            "td.not-measured,td.not-comparable{background:#eeeeee}"
-            "code{font-size:11px}li{margin:.3em 0}figure{margin:1em 0}"
-            "figure img{max-width:100%;height:auto}nav{position:sticky;top:0;"
-            "background:#fff;padding:.4em 0;border-bottom:1px solid #ddd;font-size:13px}"
-            "nav a{margin-right:1em}</style></head><body>"
+            f"</title><style>{_HTML_STYLE}</style></head><body>"
             f"<nav>{nav}</nav>{''.join(parts)}</body></html>\n")
+
+
+_HTML_STYLE = ("body{font-family:sans-serif;max-width:1400px;margin:auto;"
+               "padding:0 1em;line-height:1.35}table{border-collapse:collapse;width:100%}"
+               "td,th{border:1px solid #bbb;padding:3px 6px;font-size:13px;vertical-align:top;"
+               "overflow-wrap:anywhere}th{background:#f2f2f2}td:nth-child(4){min-width:16em}"
+               "td.agrees{background:#e3f4e3}td.disagrees{background:#fbe0e0}"
+               "td.inconclusive{background:#fff4d6}"
+               "td.not-measured,td.not-comparable{background:#eeeeee}"
+               "code{font-size:11px}li{margin:.3em 0}figure{margin:1em 0}"
+               "figure img{max-width:100%;height:auto}nav{position:sticky;top:0;"
+               "background:#fff;padding:.4em 0;border-bottom:1px solid #ddd;font-size:13px}"
+               "nav a{margin-right:1em}")
+
+
+def _inline(text: str) -> str:
+    """The markdown the report uses, as html: **strong**, *emphasis*, links, `code`."""
+    t = html.escape(text)
+    t = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", t)
+    t = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", t)
+    t = re.sub(r"\[([^\]]+)\]\(([^)\s]+)\)", r"<a href='\2'>\1</a>", t)
+    return re.sub(r"`(.+?)`", r"<code>\1</code>", t)
+
+
+def _html_table(block: list[str]) -> str:
+    """A markdown table (its lines) as html; a verdict cell gets its verdict's class."""
+    rows = [ln for ln in block if "---" not in ln]
+    cells = [[_inline(c.strip().replace("\\|", "|"))
+              for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])] for r in rows]
+    head = "".join(f"<th>{c}</th>" for c in cells[0])
+    body = "".join("<tr>" + "".join(_td(c) for c in r) + "</tr>" for r in cells[1:])
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def _td(c: str) -> str:
+    """A table cell; a verdict's cell carries the verdict as its class (its colour)."""
+    m = re.fullmatch(r"<strong>(agrees|disagrees|inconclusive|not measured|"
+                     r"not comparable)"
+                     r"</strong>", c)
+    return f"<td class='{m.group(1).replace(' ', '-')}'>{c}</td>" if m else f"<td>{c}</td>"
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
