@@ -55,46 +55,8 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
     oop_max = max([r["out_of_plane_max"] or 0.0 for r in rows] + [1e-12])
     norm = colors.Normalize(0.0, oop_max)
     for k, (mesh, row) in enumerate(zip(meshes, rows, strict=True)):
-        ax = fig.add_subplot(nrow, ncol, k + 1, projection="3d")
-        x = mesh.positions - mesh.positions.mean(axis=0)
-        z = coordination(mesh.bonds, mesh.V)
-        tri = mesh.triangles
-        if networks.icosahedral(row["network"]):
-            d = out_of_plane(x, np.flatnonzero(z == 5)).distance
-            face_c = cmap(norm(d[tri].mean(axis=1)))
-        else:
-            face_c = np.tile(colors.to_rgba("0.85"), (len(tri), 1))
-        draw_surface(ax, x, tri, face_c, eye)
-        if networks.icosahedral(row["network"]):
-            icosahedral_frame(ax, x, np.flatnonzero(z == 5), eye)
-        outward = x / np.linalg.norm(x, axis=1, keepdims=True)
-        front = outward @ eye > 0.1
-        for zz, col in DEFECT_COLOURS.items():  # every disclination: behind the surface open
-            for sel, face, tag in (((z == zz) & front, col, ""),
-                                   ((z == zz) & ~front, "none", ", behind")):
-                if sel.any():
-                    ax.scatter(*(1.02 * x[sel]).T, s=14 if face != "none" else 10,
-                               facecolors=face, edgecolors=col if face == "none" else "k",
-                               linewidths=0.6 if face == "none" else 0.3, depthshade=False,
-                               label=DEFECT_LABELS[zz] + tag)
-        r = np.abs(x).max()
-        ax.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
-        ax.set_box_aspect((1, 1, 1))
-        ax.view_init(*view)
-        ax.set_axis_off()
-        ax.set_title(_title(row))
-        caption(ax, f"{network_title(row['network'], row['V'])}, relaxed to its lowest-energy "
-                    "shape (max strain in the title; stress-free: ≤ 1e-9). "
-                    + (f"Its start: {row['network']['b']}% of the way from the flat-faced "
-                       "shape to the spherical projection. "
-                       if row["network"].get("kind") == "blended" else "")
-                    + ("Faces coloured by their particles' mean distance from the plane of "
-                       "the icosahedral reference triangle (colour bar); red lines: the "
-                       "edges of those reference triangles between the twelve five-fold "
-                       "vertices, on the visible side (the paper's frame). "
-                       if networks.icosahedral(row["network"]) else "Faces grey. ")
-                    + "Disclinations marked by coordination (5-fold red, 7-fold blue); "
-                      "those behind the surface open.")
+        _network_panel(fig.add_subplot(nrow, ncol, k + 1, projection="3d"), mesh, row, view,
+                       eye, cmap, norm)
     key = {}  # one legend for every panel: each kind of marker once
     for ax in fig.axes:
         for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
@@ -112,6 +74,51 @@ def plot_shapes(meshes: list[Mesh], rows: list[dict], view=(20.0, 35.0)):
     fig.subplots_adjust(left=0.01, right=0.99, top=1 - 0.45 / fig.get_figheight(),
                         bottom=0.75 / fig.get_figheight(), wspace=0.02, hspace=0.15)
     return fig
+
+
+def _network_panel(ax, mesh: Mesh, row: dict, view, eye, cmap, norm) -> None:
+    """One relaxed network, centred: its shaded surface (a regular network's faces
+    coloured by their distance from the icosahedral frame, ``norm`` in l0), the frame, and
+    its disclinations, those behind the surface open."""
+    x = mesh.positions - mesh.positions.mean(axis=0)
+    z = coordination(mesh.bonds, mesh.V)
+    tri = mesh.triangles
+    if networks.icosahedral(row["network"]):
+        d = out_of_plane(x, np.flatnonzero(z == 5)).distance
+        face_c = cmap(norm(d[tri].mean(axis=1)))
+    else:
+        face_c = np.tile(colors.to_rgba("0.85"), (len(tri), 1))
+    draw_surface(ax, x, tri, face_c, eye)
+    if networks.icosahedral(row["network"]):
+        icosahedral_frame(ax, x, np.flatnonzero(z == 5), eye)
+    outward = x / np.linalg.norm(x, axis=1, keepdims=True)
+    front = outward @ eye > 0.1
+    for zz, col in DEFECT_COLOURS.items():  # every disclination: behind the surface open
+        for sel, face, tag in (((z == zz) & front, col, ""),
+                               ((z == zz) & ~front, "none", ", behind")):
+            if sel.any():
+                ax.scatter(*(1.02 * x[sel]).T, s=14 if face != "none" else 10,
+                           facecolors=face, edgecolors=col if face == "none" else "k",
+                           linewidths=0.6 if face == "none" else 0.3, depthshade=False,
+                           label=DEFECT_LABELS[zz] + tag)
+    r = np.abs(x).max()
+    ax.set(xlim=(-r, r), ylim=(-r, r), zlim=(-r, r))
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(*view)
+    ax.set_axis_off()
+    ax.set_title(_title(row))
+    caption(ax, f"{network_title(row['network'], row['V'])}, relaxed to its lowest-energy "
+                "shape (max strain in the title; stress-free: ≤ 1e-9). "
+                + (f"Its start: {row['network']['b']}% of the way from the flat-faced "
+                   "shape to the spherical projection. "
+                   if row["network"].get("kind") == "blended" else "")
+                + ("Faces coloured by their particles' mean distance from the plane of "
+                   "the icosahedral reference triangle (colour bar); red lines: the "
+                   "edges of those reference triangles between the twelve five-fold "
+                   "vertices, on the visible side (the paper's frame). "
+                   if networks.icosahedral(row["network"]) else "Faces grey. ")
+                + "Disclinations marked by coordination (5-fold red, 7-fold blue); "
+                  "those behind the surface open.")
 
 
 GRID_COLUMNS = 4
