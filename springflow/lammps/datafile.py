@@ -173,7 +173,31 @@ def read_data(path: str | os.PathLike) -> DataFile:
         raise FileNotFoundError(f"data file not found: {path}")
     lines = path.read_text().splitlines()
     header, box, read = _parse_header(path, lines[1:])
-    i = 1 + read
+    sections = _sections(path, lines, 1 + read)
+    _check_counts(path, header, sections)
+    n = header["atoms"]
+    atoms, vel, br, coeffs, masses = _parse_rows(path, sections, n)
+    if len(br) and (br[:, 2:].min() < 1 or br[:, 2:].max() > n):
+        raise ValueError(f"{path}: a bond names an atom outside 1..{n}")
+    bonds = np.sort(br[:, 2:] - 1, axis=1)
+    _check_bonds(path, bonds, br[:, 1], header["bond types"])
+    if not np.all(np.isfinite(atoms[:, 3:6])):
+        raise ValueError(f"{path}: non-finite coordinates")
+    return DataFile(
+        positions=atoms[:, 3:6],
+        molecules=atoms[:, 1].astype(int),
+        bonds=bonds,
+        bond_types=br[:, 1].astype(int),
+        bond_coeffs=coeffs.reshape(-1, 2),
+        velocities=vel,
+        masses=masses,
+        box=box,
+    )
+
+
+def _sections(path: Path, lines: list[str], i: int) -> dict[str, list[list[str]]]:
+    """{section name: its rows split into tokens} from line ``i`` on; ValueError on a line
+    that is neither a section name nor blank."""
     sections: dict[str, list[list[str]]] = {}
     while i < len(lines):
         name = lines[i].split("#")[0].strip()
@@ -190,8 +214,14 @@ def read_data(path: str | os.PathLike) -> DataFile:
             rows.append(lines[i].split("#")[0].split())
             i += 1
         sections[name] = rows
-    n, nb = header["atoms"], header["bonds"]
-    expect = {"Masses": header["atom types"], "Atoms": n, "Bonds": nb,
+    return sections
+
+
+def _check_counts(path: Path, header: dict, sections: dict) -> None:
+    """ValueError unless each section holds the rows its header count announces (Bond
+    Coeffs may be absent: set in the input script instead)."""
+    expect = {"Masses": header["atom types"], "Atoms": header["atoms"],
+              "Bonds": header["bonds"],
               "Bond Coeffs": header["bond types"]}
     for name, count in expect.items():
         got = len(sections.get(name, []))
@@ -200,6 +230,12 @@ def read_data(path: str | os.PathLike) -> DataFile:
         if got != count:
             raise ValueError(f"{path}: section '{name}' has {got} rows, header announces "
                              f"{count} (truncated or corrupt file)")
+
+
+def _parse_rows(path: Path, sections: dict, n: int):
+    """The Atoms rows sorted by id (checked to be 1..n), Velocities in the same order (or
+    None), the Bonds rows, Bond Coeffs and Masses, as arrays; ValueError on a row that
+    does not parse."""
     try:
         atoms = np.array([[float(t) for t in r[:6]] for r in sections["Atoms"]])
         order = np.argsort(atoms[:, 0])
@@ -219,22 +255,7 @@ def read_data(path: str | os.PathLike) -> DataFile:
         masses = np.array([float(r[1]) for r in sections["Masses"]])
     except (ValueError, IndexError) as exc:
         raise ValueError(f"{path}: corrupt data file ({exc})") from exc
-    if len(br) and (br[:, 2:].min() < 1 or br[:, 2:].max() > n):
-        raise ValueError(f"{path}: a bond names an atom outside 1..{n}")
-    bonds = np.sort(br[:, 2:] - 1, axis=1)
-    _check_bonds(path, bonds, br[:, 1], header["bond types"])
-    if not np.all(np.isfinite(atoms[:, 3:6])):
-        raise ValueError(f"{path}: non-finite coordinates")
-    return DataFile(
-        positions=atoms[:, 3:6],
-        molecules=atoms[:, 1].astype(int),
-        bonds=bonds,
-        bond_types=br[:, 1].astype(int),
-        bond_coeffs=coeffs.reshape(-1, 2),
-        velocities=vel,
-        masses=masses,
-        box=box,
-    )
+    return atoms, vel, br, coeffs, masses
 
 
 def data_header(path: str | os.PathLike) -> dict[str, int]:
