@@ -320,7 +320,6 @@ def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
     - wall: the summed job wall over the run's concurrency (summed job wall / wall), which
       carries the scheduler and the two cores' sharing.
     """
-    import numpy as np
     from workflow_share import cpu_seconds, rule_wall
 
     results = run_dir / "results"
@@ -332,43 +331,12 @@ def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
     walls = rule_wall(log)
     jobs = nve_jobs_measured(results)
     rate = loop_rate or sum(j["atom_steps"] for j in jobs) / sum(j["loop"] for j in jobs)
-    A = np.array([[1.0, j["atoms"]] for j in jobs])
-    out_loop = np.array([j["wall"] - j["loop"] for j in jobs])
-    (a, b), *_ = np.linalg.lstsq(A, out_loop, rcond=None)
-    rows = atom_steps(cfg, collapse)
-    atoms_of = {}
-    for name, sc in (cfg.get("scenes") or {}).items():
-        for net in sc["networks"]:
-            atoms_of[(name, net)] = networks.size(networks.resolve(net, cfg)) * sc["replicas"]
-    nve = sum(r["atom_steps"] for r in rows) / rate
-    nve_fixed = sum(max(a + b * atoms_of[(r["scene"], r["network"])], 0.0) for r in rows)
-    stages = {"nve": nve + nve_fixed}
+    nve, (a, b) = _nve_seconds(cfg, collapse, jobs, rate)
+    stages = {"nve": nve}
     relax, _ = predict_relaxations(cfg, calibration(results), calibration_stops(results))
     stages["minimize"] = relax
-    st, cst = cfg.get("stress_free_study") or {}, cal_cfg.get("stress_free_study") or {}
-    n_m = len(st.get("methods") or {}) * len(st.get("method_sizes") or [])
-    n_cm = len(cst.get("methods") or {}) * len(cst.get("method_sizes") or [])
-    per_budget = 1.0
-    if "stress_free_method" in walls and n_cm:
-        per_budget = walls["stress_free_method"][1] / (n_cm * float(cst.get("cpu_budget_s",
-                                                                            60.0)))
-    stages["stress_free_method"] = n_m * float(st.get("cpu_budget_s", 60.0)) * per_budget
-    nets, cnets = len(relaxation_networks(cfg)), len(relaxation_networks(cal_cfg))
-    for rule, (n, w) in walls.items():
-        if rule in stages or rule in ("all",):
-            continue
-        scenes = product_scenes(cal_cfg, rule)
-        if scenes and replica_cases(cal_cfg, scenes):
-            stages[rule] = w * replica_cases(cfg, scenes) / replica_cases(cal_cfg, scenes)
-        elif rule == "build_mesh" and job_walls(log, rule):  # per network, as relaxations
-            stages[rule], _ = predict_relaxations(cfg, job_walls(log, rule))
-        elif rule == "relax_path":
-            stages[rule] = w * nets / max(cnets, 1)
-        elif rule == "work_precision_network":
-            k = len((cfg.get("work_precision") or {}).get("networks", []))
-            stages[rule] = w / n * k
-        else:
-            stages[rule] = w
+    stages["stress_free_method"] = _stress_free_seconds(cfg, cal_cfg, walls)
+    stages.update(_other_stages(cfg, cal_cfg, walls, log, set(stages)))
     time_file = run_dir / "time.txt"
     # the run's summed job wall, from the same sources as the stages (benchmark files where
     # the rule has them: finer than the log's 1 s stamps)
@@ -389,6 +357,63 @@ def predict_workflow(cfg: dict, cal_cfg: dict, run_dir: Path,
             "calibration_job_seconds": cal_sum, "calibration_wall_seconds": cal_wall,
             "concurrency": concurrency, "job_seconds": total,
             "wall_seconds": total / concurrency}
+
+
+def _nve_seconds(cfg: dict, collapse, jobs: list[dict], rate: float):
+    """Job seconds of ``cfg``'s NVE jobs: their atom-steps at ``rate`` plus a cost outside
+    the loop linear in a job's atoms, fitted to the calibration's ``jobs`` (least squares);
+    returns the seconds and the fit's (intercept s, s per atom)."""
+    import numpy as np
+
+    A = np.array([[1.0, j["atoms"]] for j in jobs])
+    out_loop = np.array([j["wall"] - j["loop"] for j in jobs])
+    (a, b), *_ = np.linalg.lstsq(A, out_loop, rcond=None)
+    rows = atom_steps(cfg, collapse)
+    atoms_of = {}
+    for name, sc in (cfg.get("scenes") or {}).items():
+        for net in sc["networks"]:
+            atoms_of[(name, net)] = networks.size(networks.resolve(net, cfg)) * sc["replicas"]
+    nve = sum(r["atom_steps"] for r in rows) / rate
+    nve_fixed = sum(max(a + b * atoms_of[(r["scene"], r["network"])], 0.0) for r in rows)
+    return nve + nve_fixed, (a, b)
+
+
+def _stress_free_seconds(cfg: dict, cal_cfg: dict, walls: dict) -> float:
+    """The stress-free methods' job seconds: their CPU budget times the calibration's
+    measured wall per budget second."""
+    st, cst = cfg.get("stress_free_study") or {}, cal_cfg.get("stress_free_study") or {}
+    n_m = len(st.get("methods") or {}) * len(st.get("method_sizes") or [])
+    n_cm = len(cst.get("methods") or {}) * len(cst.get("method_sizes") or [])
+    per_budget = 1.0
+    if "stress_free_method" in walls and n_cm:
+        per_budget = walls["stress_free_method"][1] / (n_cm * float(cst.get("cpu_budget_s",
+                                                                            60.0)))
+    return n_m * float(st.get("cpu_budget_s", 60.0)) * per_budget
+
+
+def _other_stages(cfg: dict, cal_cfg: dict, walls: dict, log: Path, priced: set) -> dict:
+    """Job seconds of every other rule of the calibration (``priced``: rules already
+    priced): products scaled by the replica-cases they read, builds per network as
+    relaxations, relaxation paths by networks, work-precision by its networks, the rest
+    as measured."""
+    nets, cnets = len(relaxation_networks(cfg)), len(relaxation_networks(cal_cfg))
+    stages = {}
+    for rule, (n, w) in walls.items():
+        if rule in priced or rule in ("all",):
+            continue
+        scenes = product_scenes(cal_cfg, rule)
+        if scenes and replica_cases(cal_cfg, scenes):
+            stages[rule] = w * replica_cases(cfg, scenes) / replica_cases(cal_cfg, scenes)
+        elif rule == "build_mesh" and job_walls(log, rule):  # per network, as relaxations
+            stages[rule], _ = predict_relaxations(cfg, job_walls(log, rule))
+        elif rule == "relax_path":
+            stages[rule] = w * nets / max(cnets, 1)
+        elif rule == "work_precision_network":
+            k = len((cfg.get("work_precision") or {}).get("networks", []))
+            stages[rule] = w / n * k
+        else:
+            stages[rule] = w
+    return stages
 
 
 def job_walls(snakemake_log: Path, rule: str) -> dict[str, float]:
@@ -542,49 +567,62 @@ def main(argv=None) -> int:
             "halting_priced": any(r["priced_from"] for r in rows),
             "halting_priced_from": _priced_counts(rows)}
     if cal:
-        fixed, measured = nve_fixed_cost(Path(cal[0]))
-        pred.update(nve_fixed_seconds_per_job=fixed, nve_fixed_jobs_measured=measured,
-                    nve_seconds_2cores=pred["nve_seconds_2cores"] + fixed * len(rows) / 2)
-        print(f"NVE fixed cost: {fixed:.2f} s per job outside the loop (mean of {measured} "
-              f"jobs of {cal[0]}): {fixed * len(rows) / 7200:.2f} h on 2 cores")
-        secs, guessed = predict_relaxations(cfg, calibration(Path(cal[0])),
-                                            calibration_stops(Path(cal[0])))
-        st = cfg.get("stress_free_study") or {}
-        methods = len(st.get("methods") or {}) * len(st.get("method_sizes") or []) * float(
-            st.get("cpu_budget_s", 60.0))
-        print(f"relaxations: {secs / 60:.1f} core-min ({len(guessed)} networks priced from "
-              f"the measured per-particle cost of their kind), stress-free methods at most "
-              f"{methods / 60:.1f} core-min (their budget): "
-              f"{(secs + methods) / 7200:.2f} h on 2 cores")
-        pred.update(calibration=cal[0], relaxation_core_seconds=secs, networks_guessed=guessed,
-                    methods_core_seconds=methods, relax_seconds_2cores=(secs + methods) / 2)
+        pred.update(_calibrated(cfg, cal[0], len(rows), pred["nve_seconds_2cores"]))
     pred["total_seconds_2cores"] = pred["nve_seconds_2cores"] + pred.get(
         "relax_seconds_2cores", 0.0)
     print(f"dynamics and relaxations alone: {pred['total_seconds_2cores']:.0f} s on 2 cores")
     if wf:
-        import yaml
-
-        cfgs = sorted((wf[0] / "results" / "configs").glob("*.yaml"),
-                      key=lambda f: f.stat().st_mtime)
-        if not cfgs:
-            raise UserError(f"--workflow={wf[0]}: no results/configs/*.yaml (the config "
-                            "the run validated)")
-        cal_cfg = yaml.safe_load(cfgs[-1].read_text())  # the run's own validated config
-        # a rate given on the command line (the loop rate of an earlier run of this config,
-        # whose jobs are larger than the calibration run's) replaces the run's own
-        w = predict_workflow(cfg, cal_cfg, wf[0], collapse, a.rate)
-        print(f"\nthe whole workflow, priced from the run in {wf[0]} (concurrency "
-              f"{w['concurrency']:.2f}, NVE loops at {w['workflow_rate_atom_steps_per_s']:.3g} "
-              "atom-steps/s per core):")
-        for k, v in sorted(w["stage_job_seconds"].items(), key=lambda kv: -kv[1]):
-            if v >= 1:
-                print(f"  {k:28s} {v:8.0f} job-s")
+        w = _whole_workflow(cfg, wf[0], collapse, a.rate)
         pred.update(w, dynamics_and_relaxations_seconds_2cores=pred["total_seconds_2cores"],
                     total_seconds_2cores=w["wall_seconds"])
     print(f"predicted: {pred['total_seconds_2cores']:.0f} s on 2 cores")
     if out_json:
         Path(out_json[0]).write_text(json.dumps(pred, indent=2) + "\n")
     return 0
+
+
+def _calibrated(cfg: dict, cal: str, n_jobs: int, nve_seconds_2cores: float) -> dict:
+    """The prediction's terms priced from an earlier run's ``cal`` (its results/): the NVE
+    jobs' fixed cost, the relaxations and the stress-free methods (printed as they go)."""
+    fixed, measured = nve_fixed_cost(Path(cal))
+    out = dict(nve_fixed_seconds_per_job=fixed, nve_fixed_jobs_measured=measured,
+               nve_seconds_2cores=nve_seconds_2cores + fixed * n_jobs / 2)
+    print(f"NVE fixed cost: {fixed:.2f} s per job outside the loop (mean of {measured} "
+          f"jobs of {cal}): {fixed * n_jobs / 7200:.2f} h on 2 cores")
+    secs, guessed = predict_relaxations(cfg, calibration(Path(cal)), calibration_stops(Path(cal)))
+    st = cfg.get("stress_free_study") or {}
+    methods = len(st.get("methods") or {}) * len(st.get("method_sizes") or []) * float(
+        st.get("cpu_budget_s", 60.0))
+    print(f"relaxations: {secs / 60:.1f} core-min ({len(guessed)} networks priced from "
+          f"the measured per-particle cost of their kind), stress-free methods at most "
+          f"{methods / 60:.1f} core-min (their budget): "
+          f"{(secs + methods) / 7200:.2f} h on 2 cores")
+    out.update(calibration=cal, relaxation_core_seconds=secs, networks_guessed=guessed,
+               methods_core_seconds=methods, relax_seconds_2cores=(secs + methods) / 2)
+    return out
+
+
+def _whole_workflow(cfg: dict, run_dir: Path, collapse, rate: float | None) -> dict:
+    """:func:`predict_workflow` calibrated on the finished run in ``run_dir`` (its own
+    validated config), with its stages printed."""
+    import yaml
+
+    cfgs = sorted((run_dir / "results" / "configs").glob("*.yaml"),
+                  key=lambda f: f.stat().st_mtime)
+    if not cfgs:
+        raise UserError(f"--workflow={run_dir}: no results/configs/*.yaml (the config "
+                        "the run validated)")
+    cal_cfg = yaml.safe_load(cfgs[-1].read_text())  # the run's own validated config
+    # a rate given on the command line (the loop rate of an earlier run of this config,
+    # whose jobs are larger than the calibration run's) replaces the run's own
+    w = predict_workflow(cfg, cal_cfg, run_dir, collapse, rate)
+    print(f"\nthe whole workflow, priced from the run in {run_dir} (concurrency "
+          f"{w['concurrency']:.2f}, NVE loops at {w['workflow_rate_atom_steps_per_s']:.3g} "
+          "atom-steps/s per core):")
+    for k, v in sorted(w["stage_job_seconds"].items(), key=lambda kv: -kv[1]):
+        if v >= 1:
+            print(f"  {k:28s} {v:8.0f} job-s")
+    return w
 
 
 if __name__ == "__main__":
