@@ -123,6 +123,26 @@ def _residual(x, bonds, lengths):
     return np.linalg.norm(d, axis=1) - lengths
 
 
+def _correct(y: np.ndarray, bonds: np.ndarray, target: np.ndarray, tol: float,
+             newton_max: int) -> tuple[np.ndarray, bool, int]:
+    """Newton's corrections of the predicted positions ``y`` (V, 3) until every edge
+    length is within ``tol`` of ``target`` (E,), l0: the positions, whether they
+    converged, and the corrections it took (at most ``newton_max``)."""
+    ok, iters = False, 0
+    for iters in range(1, newton_max + 1):  # noqa: B007 - counts the corrections
+        g = _residual(y, bonds, target)
+        if np.max(np.abs(g)) < tol:
+            ok = True
+            break
+        dy = _min_norm(rigidity_matrix(y, bonds), -g)
+        if dy is None:
+            break
+        y = y + dy.reshape(-1, 3)
+        if not np.all(np.isfinite(y)):
+            break
+    return y, ok, iters
+
+
 def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 1.0,
                           step: float = 0.02, min_step: float = 1e-5, tol: float = 1e-11,
                           newton_max: int = 12, cpu_budget_s: float | None = None,
@@ -160,19 +180,8 @@ def continue_rest_lengths(positions: np.ndarray, bonds: np.ndarray, l0: float = 
             if tangent is None:
                 stop = "singular rigidity matrix"
                 break
-            y, ok, iters = x + h * tangent.reshape(-1, 3), False, 0
-            target = start + (t + h) * dl
-            for iters in range(1, newton_max + 1):  # noqa: B007 - counts the corrections
-                g = _residual(y, bonds, target)
-                if np.max(np.abs(g)) < tol:
-                    ok = True
-                    break
-                dy = _min_norm(rigidity_matrix(y, bonds), -g)
-                if dy is None:
-                    break
-                y = y + dy.reshape(-1, 3)
-                if not np.all(np.isfinite(y)):
-                    break
+            y, ok, iters = _correct(x + h * tangent.reshape(-1, 3), bonds,
+                                    start + (t + h) * dl, tol, newton_max)
             if ok:
                 x, t, n = y, t + h, n + 1
                 history.append((k + t, float(smallest_singular_values(
