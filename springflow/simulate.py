@@ -181,6 +181,11 @@ class NVERun:
     residual_fraction: float = DEFAULTS["scene"]["residual_fraction"]
     residual_force: float | None = None
 
+    @property
+    def retire(self) -> float:
+        """``retire_rg`` as a number, 0 when unset (no retirement), l0."""
+        return float(self.retire_rg or 0.0)
+
 
 def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResult:
     """Integrate an ensemble with LAMMPS NVE velocity-Verlet.
@@ -201,9 +206,8 @@ def run_nve(ensemble: Ensemble, spec: NVERun | None = None, **fields) -> NVEResu
         raise ValueError(f"run_nve: {exc}") from None
     obs = _checked_observables(spec)
     label, minimum_energy = spec.label, spec.minimum_energy
-    retire_rg = float(spec.retire_rg or 0.0)
     segment = 0
-    if retire_rg > 0:
+    if spec.retire > 0:
         segment = retirement.segment_steps(spec.segment_steps or max(1, spec.steps // 100),
                                            obs.get("rg", 0), spec.steps)
     dist = disturbance_energies(ensemble, minimum_energy, spec.k0, spec.l0, spec.bond_types)
@@ -241,8 +245,7 @@ def _read_back(run, spec: NVERun, ensemble: Ensemble, obs: dict[str, int], workd
     """The :class:`NVEResult` of a finished ``in.nve`` run: its thermo blocks, output
     files, retirements, end check and energy error (``dist``: each replica's disturbance
     energy, k0 l0^2)."""
-    label, minimum_energy = spec.label, spec.minimum_energy
-    retire_rg = float(spec.retire_rg or 0.0)
+    label, minimum_energy, retire_rg = spec.label, spec.minimum_energy, spec.retire
     try:
         blocks = thermo_blocks(run.log_text)
     except ValueError as exc:
@@ -304,7 +307,7 @@ def _nve_variables(spec: NVERun, ensemble: Ensemble, obs: dict[str, int], data, 
     """The ``-var`` values of ``in.nve`` for ``spec`` (cadences in steps; 0 switches an
     output off); ``segment`` is the retirement segment in steps (0 without retirement),
     ``width`` the speed histograms' bin width, l0/tau0."""
-    steps, retire_rg = spec.steps, float(spec.retire_rg or 0.0)
+    steps = spec.steps
     log_per_decade = spec.velocity_log_per_decade
     return {
         "data": data, "prefix": f"{workdir}/", "dt": repr(float(spec.dt)), "steps": steps,
@@ -315,7 +318,7 @@ def _nve_variables(spec: NVERun, ensemble: Ensemble, obs: dict[str, int], data, 
         "vel_every": obs.get("velocities", 0) if not log_per_decade else 0,
         "vel_log": log_per_decade if "velocities" in obs else 0,
         "frames_every": obs.get("frames", 0), "halt_rg": spec.halt_rg,
-        "retire_rg": repr(retire_rg), "segment_steps": segment or 1000,
+        "retire_rg": repr(spec.retire), "segment_steps": segment or 1000,
         "speeds_cadence": obs.get("speeds", 0) if not log_per_decade else 0,
         "speeds_log": log_per_decade if "speeds" in obs else 0,
         "speed_width": repr(width),
