@@ -181,13 +181,14 @@ def stability_cases(workdir: str, meshes: dict,
     base = meshes["base"]
     relaxed = relax(base, RelaxStrategy(dl_c=1e-10), runs.work / "relax31", executable,
                     **runs.timeouts).positions
+    om1 = largest_frequency(relaxed, base.bonds)  # k0 = 1: the dt of the Gamma cases
     # every start is a relaxed regular network or a deformation of one; regular networks
     # relax stress-free, so their minimum energy is 0 (measured where relaxed)
     return (_stiff_cases(runs, relaxed, base.bonds)
             + _heterogeneous_cases(runs, relaxed, base.bonds)
-            + _disturbance_cases(runs, relaxed, base.bonds)
+            + _disturbance_cases(runs, relaxed, base.bonds, om1)
             + _network_cases(runs, meshes, relaxed, base.bonds, large_p)
-            + [_loose_case(runs, base, relaxed)])
+            + [_loose_case(runs, base, om1)])
 
 
 def _stiff_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
@@ -224,9 +225,9 @@ def _heterogeneous_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
     return rows
 
 
-def _disturbance_cases(runs: _StabilityRuns, relaxed, bonds) -> list[dict]:
-    """(3,1) disturbed at Gamma = 1e-6, 1 and 3, at the budget's dt."""
-    om1 = largest_frequency(relaxed, bonds)
+def _disturbance_cases(runs: _StabilityRuns, relaxed, bonds, om1: float) -> list[dict]:
+    """(3,1) disturbed at Gamma = 1e-6, 1 and 3, at the budget's dt (``om1``: omega_max of
+    ``relaxed``, tau0^-1)."""
     dt1 = runs.dt_ok(om1)
     return [runs.case(runs.row(f"disturbance Gamma={g:g}", _NET31, 1.0, g, dt1, om1),
                       lambda g=g: runs.nve(f"gamma{g:g}", relaxed, bonds, dt1, gamma=g))
@@ -253,11 +254,10 @@ def _network_cases(runs: _StabilityRuns, meshes: dict, relaxed, bonds, large_p) 
     ]
 
 
-def _loose_case(runs: _StabilityRuns, base, relaxed) -> dict:
-    """Gamma = 1e-6 on (3,1) relaxed only to dl_c = 1e-3 (at the dt of the fully
-    ``relaxed`` network): the unfinished relaxation would release more energy than the
-    disturbance brings."""
-    om1 = largest_frequency(relaxed, base.bonds)
+def _loose_case(runs: _StabilityRuns, base, om1: float) -> dict:
+    """Gamma = 1e-6 on (3,1) relaxed only to dl_c = 1e-3, at the dt of the fully relaxed
+    network (``om1``, its omega_max): the unfinished relaxation would release more energy
+    than the disturbance brings."""
     dt1 = runs.dt_ok(om1)
     loose = relax(base, RelaxStrategy(dl_c=1e-3, polish=None), runs.work / "loose",
                   runs.executable, on_unreached="ignore", **runs.timeouts)
