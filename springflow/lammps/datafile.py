@@ -83,35 +83,9 @@ def write_data(
     -------
     Path of the written file.
     """
-    x = np.asarray(positions, float)
-    b = np.asarray(bonds)
-    if x.ndim != 2 or x.shape[1] != 3 or len(x) == 0:
-        raise ValueError(f"positions must have shape (N, 3) with N >= 1, got {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("positions contain NaN or inf")
-    if b.ndim != 2 or b.shape[1] != 2 or not np.issubdtype(b.dtype, np.integer):
-        raise ValueError(f"bonds must be an (E, 2) integer array, got shape {b.shape}")
-    if b.size and (b.min() < 0 or b.max() >= len(x)):
-        raise ValueError(f"bonds index a particle outside 0..{len(x) - 1}")
-    if np.any(b[:, 0] == b[:, 1]):
-        raise ValueError("a bond joins a particle to itself")
-    k0 = np.atleast_1d(np.asarray(k0, float))
-    l0 = np.atleast_1d(np.asarray(l0, float))
-    if k0.shape != l0.shape:
-        if k0.size == 1:
-            k0 = np.full(l0.shape, k0[0])
-        elif l0.size == 1:
-            l0 = np.full(k0.shape, l0[0])
-        else:
-            raise ValueError(f"k0 and l0 have different numbers of types: {k0.size} != {l0.size}")
-    if not (np.all(np.isfinite(k0)) and np.all(k0 > 0)):
-        raise ValueError(f"k0 must be positive and finite, got {k0}")
-    if not (np.all(np.isfinite(l0)) and np.all(l0 > 0)):
-        raise ValueError(f"l0 must be positive and finite, got {l0}")
+    x, b = _checked_network(positions, bonds)
+    k0, l0, bt = _checked_springs(k0, l0, bond_types, len(b))
     n_types = k0.size
-    bt = np.ones(len(b), int) if bond_types is None else np.asarray(bond_types, int)
-    if bt.shape != (len(b),) or (bt.size and (bt.min() < 1 or bt.max() > n_types)):
-        raise ValueError(f"bond_types must be (E,) integers in 1..{n_types}")
     mol = np.ones(len(x), int) if molecules is None else np.asarray(molecules, int)
     if mol.shape != (len(x),) or mol.min() < 1:
         raise ValueError("molecules must be (N,) integers >= 1")
@@ -139,6 +113,47 @@ def write_data(
     with atomic_path(path) as tmp:
         tmp.write_text("\n".join(lines) + "\n")
     return Path(path)
+
+
+def _checked_network(positions, bonds) -> tuple[np.ndarray, np.ndarray]:
+    """Positions (N, 3) and bonds (E, 2) as arrays; ValueError unless the positions are
+    finite and every bond joins two distinct particles of 0..N-1."""
+    x = np.asarray(positions, float)
+    b = np.asarray(bonds)
+    if x.ndim != 2 or x.shape[1] != 3 or len(x) == 0:
+        raise ValueError(f"positions must have shape (N, 3) with N >= 1, got {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("positions contain NaN or inf")
+    if b.ndim != 2 or b.shape[1] != 2 or not np.issubdtype(b.dtype, np.integer):
+        raise ValueError(f"bonds must be an (E, 2) integer array, got shape {b.shape}")
+    if b.size and (b.min() < 0 or b.max() >= len(x)):
+        raise ValueError(f"bonds index a particle outside 0..{len(x) - 1}")
+    if np.any(b[:, 0] == b[:, 1]):
+        raise ValueError("a bond joins a particle to itself")
+    return x, b
+
+
+def _checked_springs(k0, l0, bond_types, n_bonds: int):
+    """k0 and l0 per bond type (a scalar broadcast to the other's types) and each bond's
+    type (default 1); ValueError unless both are positive and finite and every type is
+    one of them."""
+    k0 = np.atleast_1d(np.asarray(k0, float))
+    l0 = np.atleast_1d(np.asarray(l0, float))
+    if k0.shape != l0.shape:
+        if k0.size == 1:
+            k0 = np.full(l0.shape, k0[0])
+        elif l0.size == 1:
+            l0 = np.full(k0.shape, l0[0])
+        else:
+            raise ValueError(f"k0 and l0 have different numbers of types: {k0.size} != {l0.size}")
+    if not (np.all(np.isfinite(k0)) and np.all(k0 > 0)):
+        raise ValueError(f"k0 must be positive and finite, got {k0}")
+    if not (np.all(np.isfinite(l0)) and np.all(l0 > 0)):
+        raise ValueError(f"l0 must be positive and finite, got {l0}")
+    bt = np.ones(n_bonds, int) if bond_types is None else np.asarray(bond_types, int)
+    if bt.shape != (n_bonds,) or (bt.size and (bt.min() < 1 or bt.max() > k0.size)):
+        raise ValueError(f"bond_types must be (E,) integers in 1..{k0.size}")
+    return k0, l0, bt
 
 
 def _rows(fmt: str, *columns: np.ndarray) -> list[str]:
