@@ -31,10 +31,10 @@ relaxation:
   accept_unconverged: true  # strained minima are reported (stress_free: false), not failures
   multistart_max_V: 500     # no multi-start above this V: measured, none of 12 starts improved
                             # on the direct relaxation at V = 1000 or 1002 (130-190 s each)
-  force_free_below: 1.0e-13 # stop a minimization once max|F_i|/k0 < 1e-13, only for the
-  force_free_kinds: [amorphous]  # amorphous networks above the multi-start cap: measured on
-  force_free_min_V: 501     # all 28 of the paper run, the same classification, positions
-                            # within 1.2e-10 l0, 308 s to 17 s (benchmarks/RESULTS.md u); not
+  force_free_below: 1.0e-13 # stop a minimization once max|F_i|/k0 < 1e-13, only for
+  force_free_kinds: [amorphous]  # amorphous networks of V >= 100: measured on all 91 of the
+  force_free_min_V: 100     # paper run, the same classification and kept attempt, positions
+                            # within 1.4e-10 l0, 631 s to 174 s (benchmarks/RESULTS.md u); not
                             # for soft ones (V = 50, blended, (10,0)), whose shapes still move
 
 # Product 'shapes' (paper Fig. 1).
