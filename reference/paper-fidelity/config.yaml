@@ -81,7 +81,7 @@ relaxation:
   force_free_below: 1.0e-13
   force_free_kinds:
   - amorphous
-  force_free_min_V: 501
+  force_free_min_V: 100
   jitter: 0.05
   maxiter: 100000
   minimizer: cg
