@@ -17,7 +17,6 @@ this reads what two runs wrote, so it checks the files a run's later jobs read.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import sys
 from collections import defaultdict
@@ -25,27 +24,23 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # predict_cost
 
 import numpy as np  # noqa: E402
+from predict_cost import calibration  # noqa: E402
 
 from springflow.lammps.datafile import read_data  # noqa: E402
+from springflow.layout import RELAXED  # noqa: E402
 
 CLASSIFICATION = ("reached_dl_c", "force_free", "stress_free", "best_attempt")
 
 
-def _job_seconds(run: Path, name: str) -> float | None:
-    tsv = run / "results" / "benchmarks" / "minimize" / f"{name}.tsv"
-    if not tsv.is_file():
-        return None
-    with tsv.open() as fh:
-        return float(next(csv.DictReader(fh, delimiter="\t"))["s"])
-
-
-def one(old: Path, new: Path, name: str) -> dict:
-    """The two relaxations of network ``name``: classification, displacement, wall."""
+def one(old: Path, new: Path, name: str, seconds: tuple[dict, dict] = ({}, {})) -> dict:
+    """The two relaxations of network ``name``: classification, displacement, and the job
+    wall from ``seconds`` ({network: s} of each run, :func:`predict_cost.calibration`)."""
     recs, pos = [], []
     for run in (old, new):
-        d = run / "results" / "relaxed" / name
+        d = run / RELAXED.format(network=name)
         recs.append(json.loads((d / "relax.json").read_text()))
         pos.append(read_data(d / "minimized.data").positions)
     if pos[0].shape != pos[1].shape:
@@ -57,7 +52,7 @@ def one(old: Path, new: Path, name: str) -> dict:
             "max_displacement": float(np.max(np.linalg.norm(pos[0] - pos[1], axis=1))),
             "max_strain_change": abs(a["max_strain"] - b["max_strain"]),
             "stop_new": "force_free_below" in b["strategy"],
-            "job_seconds": [_job_seconds(old, name), _job_seconds(new, name)]}
+            "job_seconds": [seconds[0].get(name), seconds[1].get(name)]}
 
 
 def by_size(rows: list[dict]) -> list[dict]:
@@ -81,10 +76,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     names = args.names or sorted(
-        p.name for p in (args.old / "results" / "relaxed").iterdir()
+        p.name for p in (args.old / Path(RELAXED).parent).iterdir()
         if (p / "relax.json").is_file()
-        and (args.new / "results" / "relaxed" / p.name / "relax.json").is_file())
-    rows = [one(args.old, args.new, n) for n in names]
+        and (args.new / RELAXED.format(network=p.name) / "relax.json").is_file())
+    seconds = (calibration(args.old / "results"), calibration(args.new / "results"))
+    rows = [one(args.old, args.new, n, seconds) for n in names]
     print("| V | networks | classification and kept attempt the same | largest displacement, "
           "l0 | largest change of max strain | job wall s, old | new |")
     print("| --- | --- | --- | --- | --- | --- | --- |")

@@ -38,13 +38,14 @@ def test_relaxed_diff_reports_displacement_attempt_and_wall(rd, tmp_path, capsys
     _run(new, "a", x + [[0, 0, 2e-6], [0, 0, 0], [0, 0, 0]], 3, 0.0100001, True, 1.5)
     _run(old, "b", x, 1, 0.02, False, 2.0)
     _run(new, "b", x, 1, 0.02, True, 1.0)
-    r = rd.one(old, new, "a")
+    seconds = (rd.calibration(old / "results"), rd.calibration(new / "results"))
+    r = rd.one(old, new, "a", seconds)
     assert r["same"] and r["stop_new"] and r["job_seconds"] == [4.0, 1.5]
     # read back from the data files (17 significant digits)
     assert r["max_displacement"] == pytest.approx(2e-6, rel=1e-9)
     assert r["max_strain_change"] == pytest.approx(1e-7)
     assert rd.one(old, new, "b")["max_displacement"] == 0.0
-    [g] = rd.by_size([r, rd.one(old, new, "b")])
+    [g] = rd.by_size([r, rd.one(old, new, "b", seconds)])
     assert (g["networks"], g["same"], g["job_seconds"]) == (2, 2, [6.0, 2.5])
     assert rd.main([str(old), str(new)]) == 0
     # another kept attempt is a changed answer: reported, and the exit status says so
