@@ -1,3 +1,6 @@
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -245,3 +248,31 @@ def test_the_force_free_stop_applies_only_to_the_networks_its_scope_admits():
     assert "force_free_below" not in method["relaxation"]
     with pytest.raises(ValueError, match="force_free_kinds"):
         relax_strategy(scoped["relaxation"])
+
+
+def test_lammps_log_names_its_files_relative_to_the_run(tmp_path, monkeypatch):
+    """LAMMPS echoes its commands into the log kept with the results: the run's files
+    (``include``, ``read_data``, ``write_data``) appear there relative to its working
+    directory, which is reached through a symbolic link here (``..`` is walked
+    physically), and the minimization still reads and writes the right files."""
+    from springflow.lammps.process import INPUTS_DIR
+    from springflow.lammps.runner import relative_to_run
+
+    real = tmp_path / "real" / "deep"
+    real.mkdir(parents=True)
+    (tmp_path / "link").symlink_to(real)
+    monkeypatch.chdir(tmp_path)
+    m = regular(2, 1)
+    res = minimize(m.positions, m.bonds, dl_c=1e-8, style="cg", workdir=Path("link/run"))
+    log = next((real / "run").glob("*.log")).read_text()
+    assert "read_data" in log and "write_data" in log and "include" in log
+    for absolute in (str(tmp_path), str(real)):
+        assert absolute not in log
+    # the package's scripts, outside this working directory, by a path that climbs to them
+    assert not re.search(r"(?<![\w.])" + re.escape(str(INPUTS_DIR)), log)
+    assert re.search(r"include\s+\.\./\S*lammps_inputs/in\.setup", log)
+    assert np.abs(bond_strain(res.positions, m.bonds)).max() < 1e-8
+    # the rule itself: only absolute paths change, a folder keeps its trailing slash
+    assert relative_to_run(f"{real}/run/", real) == "run/"
+    assert relative_to_run(real / "a.data", real / "run") == "../a.data"
+    assert relative_to_run("1e-8", real) == "1e-8" and relative_to_run(3, real) == 3

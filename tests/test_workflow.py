@@ -14,6 +14,7 @@ import yaml
 from conftest import snakemake
 
 from springflow import networks
+from springflow.lammps.process import INPUTS_DIR
 from springflow.report import CLAIMS, Tolerance, verdict
 
 pytestmark = [pytest.mark.workflow, pytest.mark.lammps]
@@ -641,14 +642,22 @@ def test_the_runs_table_lists_every_run(small_run):
 
 def test_no_record_holds_an_absolute_machine_path(small_run):
     """Every record, manifest, product and report of a run names files relative to the
-    working directory (LAMMPS's own logs, which echo its commands, aside)."""
+    working directory, and so do LAMMPS's own logs, which echo its commands (their
+    ``include``, ``read_data`` and output files relative to the run's folder; the package's
+    input scripts, installed outside this test's working directory, are reached by a
+    relative path that climbs to them, never by an absolute one)."""
     root = str(small_run.resolve())
-    found = []
+    inputs = re.compile(r"(?<![\w.])" + re.escape(str(INPUTS_DIR)))
+    found, logs = [], 0
     for p in (small_run / "results").rglob("*"):
-        if p.is_file() and p.suffix in (".json", ".md", ".html", ".sha256", ".yaml", ".csv"):
-            if root in p.read_text(errors="replace"):
+        if p.is_file() and p.suffix in (".json", ".md", ".html", ".sha256", ".yaml", ".csv",
+                                        ".log"):
+            text = p.read_text(errors="replace")
+            logs += p.suffix == ".log" and text.startswith("LAMMPS (")
+            if root in text or inputs.search(text):
                 found.append(str(p.relative_to(small_run)))
     assert not found, found
+    assert logs > 10  # the LAMMPS logs were among the files read
 
 
 def test_the_html_report_colours_verdicts_and_links_every_figure(small_run):

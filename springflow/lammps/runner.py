@@ -228,7 +228,7 @@ def run_lammps(
     LammpsError
         Quoting the LAMMPS ``ERROR`` line, or naming the exit code or signal.
     """
-    script, log, cmd = _command(script, variables, log, executable, nprocs)
+    script, log, cmd = _command(script, variables, log, executable, nprocs, cwd)
     sweep_shared_memory()  # what killed runs before this one left behind
     t0 = time.perf_counter()
     # its own process group (a timeout ends the launcher and its ranks together), and a
@@ -252,8 +252,24 @@ def run_lammps(
     return LammpsRun(cmd, log, text, wall, warnings)
 
 
-def _command(script, variables, log, executable, nprocs) -> tuple[Path, Path, list[str]]:
-    """The input script and log paths resolved, and the command line that runs them."""
+def relative_to_run(value: object, cwd: str | os.PathLike | None = None) -> object:
+    """A ``-var`` value as LAMMPS gets it: an absolute path (a path object, or a string
+    starting with ``/``) relative to the run's working directory ``cwd`` (default: this
+    process's), its trailing ``/`` kept; anything else unchanged. LAMMPS echoes the
+    commands that use a value into its log, which is kept with the results and must name
+    no absolute machine path."""
+    text = os.fspath(value) if isinstance(value, os.PathLike) else value
+    if not (isinstance(text, str) and os.path.isabs(text)):
+        return value
+    # both sides with symbolic links resolved: the kernel walks ``..`` physically
+    rel = os.path.relpath(os.path.realpath(text), os.path.realpath(cwd or os.getcwd()))
+    return f"{rel}/" if text.endswith("/") else rel
+
+
+def _command(script, variables, log, executable, nprocs, cwd=None
+             ) -> tuple[Path, Path, list[str]]:
+    """The input script and log paths resolved, and the command line that runs them (its
+    ``-var`` paths relative to ``cwd``, see :func:`relative_to_run`)."""
     script = Path(script)
     if not script.is_absolute() and not script.exists():
         script = INPUTS_DIR / script
@@ -263,12 +279,13 @@ def _command(script, variables, log, executable, nprocs) -> tuple[Path, Path, li
         raise ValueError(f"nprocs must be a positive integer, got {nprocs!r}")
     log = Path(log).resolve()
     log.parent.mkdir(parents=True, exist_ok=True)
-    variables = {"inputs": str(INPUTS_DIR), **variables}
+    variables = {"inputs": INPUTS_DIR, **variables}
     for k, v in variables.items():
         if any(c.isspace() for c in str(v)):
             raise ValueError(f"LAMMPS variable {k} = {str(v)!r} contains white space: LAMMPS "
                              "splits its input lines at spaces, so file paths must have none "
                              "(move the project or results to a path without spaces)")
+    variables = {k: relative_to_run(v, cwd) for k, v in variables.items()}
     cmd = find_lmp(executable)
     if nprocs > 1:
         cmd = [*mpi_launcher(nprocs), *cmd]
