@@ -28,9 +28,10 @@ from .cli import tool
 
 IGNORED = frozenset({"provenance", "config_hash", "lammps_version", "lammps_command",
                      "wall_seconds", "loop_seconds", "atom_steps_per_second",
-                     "build_seconds", "workdir", "products"})
+                     "build_seconds", "workdir", "products", "linear_algebra"})
 """Keys whose values are provenance or timing (``products`` of the report: its input
-paths); every ``*_seconds`` key is a timing too (:func:`ignored`)."""
+paths; ``linear_algebra``: the machine's BLAS kernels); every ``*_seconds`` key is a
+timing too (:func:`ignored`)."""
 
 
 def ignored(key) -> bool:

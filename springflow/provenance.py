@@ -48,6 +48,19 @@ def provenance(config: dict | None, lammps_version: str | list | None = None) ->
             "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")}
 
 
+def linear_algebra() -> list[dict]:
+    """The BLAS libraries loaded in this process and the kernels each dispatched to
+    (threadpoolctl's ``internal_api``, ``version``, ``architecture`` and the library's file
+    name). OpenBLAS picks its kernels when it is loaded, from the CPU (``OPENBLAS_CORETYPE``
+    overrides the choice); the amorphous build's relaxation on the sphere (L-BFGS-B and
+    FIRE) amplifies their round-off into another network, so a mesh record keeps them."""
+    from threadpoolctl import threadpool_info
+
+    return [{"api": i.get("internal_api"), "version": i.get("version"),
+             "architecture": i.get("architecture"), "library": Path(i["filepath"]).name}
+            for i in threadpool_info() if i.get("user_api") == "blas"]
+
+
 def keep_config(config: dict) -> Path:
     """Keep the merged config a job ran with as ``results/configs/<hash>.yaml`` (once)."""
     from .io import atomic_path

@@ -218,6 +218,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
            "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],
            "max_rss_kb": timing["max_rss_kb"], "machine": machine(),
+           "mesh_linear_algebra": mesh_linear_algebra(res),
            "invocations": [{k: t[k] for k in ("wall_seconds", "cpu_seconds", "max_rss_kb",
                                               "exit_status")} for t in parts],
            "target_seconds": TARGET_SECONDS,
@@ -328,6 +329,24 @@ def _portable(obj):
     if isinstance(obj, str) and obj.startswith("/") and " " not in obj:
         return Path(obj).name
     return obj
+
+
+def mesh_linear_algebra(res: Path) -> list[dict] | None:
+    """The BLAS kernels the run's networks were built on, read from its mesh records
+    (``results/meshes/*/topology.json``): each distinct library entry once, with the
+    networks built on it; None when no record names them (a run before they were kept).
+    Amorphous networks are the same to the bit only on the same kernels (RESULTS.md
+    section aa)."""
+    seen: dict[str, dict] = {}
+    for p in sorted(res.glob("meshes/*/topology.json")):
+        try:
+            rec = json.loads(p.read_text())
+        except (OSError, ValueError):
+            continue
+        for lib in rec.get("linear_algebra") or []:
+            entry = seen.setdefault(json.dumps(lib, sort_keys=True), {**lib, "networks": []})
+            entry["networks"].append(p.parent.name)
+    return list(seen.values()) or None
 
 
 def _run_records(res: Path):

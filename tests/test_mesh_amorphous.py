@@ -1,3 +1,9 @@
+import json
+import os
+import platform
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -48,3 +54,24 @@ def test_relaxation_makes_spacing_uniform():
 def test_bad_amorphous_input(n, seed, match):
     with pytest.raises(ValueError, match=match):
         amorphous(n, seed)
+
+
+@pytest.mark.skipif(platform.machine() != "x86_64", reason="OpenBLAS x86 kernel names")
+def test_the_build_names_the_blas_kernels_it_ran_on():
+    """A build's record names the kernels OpenBLAS dispatched to, which the amorphous
+    relaxation's round-off depends on (RESULTS.md section aa): forced to another kernel
+    with ``OPENBLAS_CORETYPE`` before the library loads, the record says that one."""
+    code = ("import json; from springflow.mesh import amorphous; "
+            "from springflow.provenance import linear_algebra; amorphous(30, 1); "
+            "print(json.dumps(linear_algebra()))")
+    out = {}
+    for core in ("Sandybridge", "Nehalem"):
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env={**os.environ, "OPENBLAS_CORETYPE": core}, timeout=300)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        out[core] = json.loads(proc.stdout.splitlines()[-1])
+    if not any(lib["api"] == "openblas" for lib in out["Nehalem"]):
+        pytest.skip("numpy and scipy are not linked to OpenBLAS here")
+    for core, libs in out.items():
+        assert libs and all("/" not in lib["library"] for lib in libs)  # no machine path
+        assert {lib["architecture"] for lib in libs if lib["api"] == "openblas"} == {core}

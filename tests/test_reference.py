@@ -14,6 +14,7 @@ from springflow.reference import (
     REFERENCE_DIR,
     RESHIP_PENDING,
     expected,
+    mesh_linear_algebra,
     paper_config,
     ship,
     shipped,
@@ -280,6 +281,30 @@ def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, 
     assert again["history"][0]["rebuilds"] == rebuilt and "rebuilds" not in again
     third = ship(tmp_path / "run", dest, [last], pred)
     assert len(third["history"]) == 2
+
+
+def test_ship_records_the_blas_kernels_the_networks_were_built_on(tmp_path, root):
+    """provenance.json names each BLAS kernel the run's mesh records name, once, with the
+    networks built on it, read from the records themselves; a run whose records name none
+    ships None."""
+    run = _finished_run(tmp_path / "run", root)
+    pred = tmp_path / "pred.json"
+    pred.write_text(json.dumps({"total_seconds_2cores": 4000.0}))
+    (tmp_path / "time.txt").write_text(TIME_V)
+    meshes = run / "results" / "meshes"
+    haswell = {"api": "openblas", "version": "0.3.31", "architecture": "Haswell",
+               "library": "libscipy_openblas64_.so"}
+    for name, libs in (("a", [haswell]), ("b", [haswell, {**haswell, "architecture": "Zen"}]),
+                       ("c", None)):
+        (meshes / name).mkdir(parents=True)
+        (meshes / name / "topology.json").write_text(json.dumps({"linear_algebra": libs}))
+    out = ship(run, tmp_path / "ref", tmp_path / "time.txt", pred)
+    assert out["mesh_linear_algebra"] == [{**haswell, "networks": ["a", "b"]},
+                                          {**haswell, "architecture": "Zen", "networks": ["b"]}]
+    assert json.loads((tmp_path / "ref" / "provenance.json").read_text())[
+        "mesh_linear_algebra"] == out["mesh_linear_algebra"]
+    shutil.rmtree(meshes)
+    assert mesh_linear_algebra(run / "results") is None
 
 
 def test_results_page_repeats_the_last_performance_targets_table(root):

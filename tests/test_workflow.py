@@ -640,6 +640,20 @@ def test_the_runs_table_lists_every_run(small_run):
     assert len(list(csv.DictReader(out.open()))) == len(records)
 
 
+def test_every_mesh_record_names_the_blas_kernels_it_was_built_on(small_run):
+    """Each network's topology.json names the BLAS libraries its build loaded and the
+    kernels they dispatched to, by file name (RESULTS.md section aa: an amorphous network
+    is the same to the bit only on the same kernels)."""
+    records = sorted((small_run / "results" / "meshes").glob("*/topology.json"))
+    assert records
+    for p in records:
+        libs = json.loads(p.read_text())["linear_algebra"]
+        assert libs, p
+        for lib in libs:
+            assert lib["api"] and lib["version"] and lib["architecture"], (p, lib)
+            assert "/" not in lib["library"], (p, lib)
+
+
 def test_no_record_holds_an_absolute_machine_path(small_run):
     """Every record, manifest, product and report of a run names files relative to the
     working directory, and so do LAMMPS's own logs, which echo its commands (their

@@ -11,6 +11,7 @@ from ..io import sha256, write_json
 from ..lammps.datafile import read_data, write_data
 from ..mesh.io import load_mesh, save_mesh
 from ..mesh.topology import topology
+from ..provenance import linear_algebra
 from ..records import rel
 
 
@@ -67,4 +68,5 @@ def build_mesh_files(job) -> None:
     save_mesh(mesh, npz)
     write_json(info, {"network": {"name": name, **spec}, "topology": topo.as_dict(),
                       "meta": mesh.meta, "build_seconds": time.perf_counter() - t0,
+                      "linear_algebra": linear_algebra(),  # the kernels the build ran on
                       "checksums": {Path(p).name: sha256(p) for p in (data, npz)}})
