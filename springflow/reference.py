@@ -208,6 +208,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
                       for f in figures} - {None})
     run_commits = sorted({r.get("provenance", {}).get("commit")
                           for r in _run_records(res)} - {None})
+    kernels = mesh_linear_algebra(res)
     tmp = dest.with_name(f".{dest.name}.tmp")  # built aside, moved in place when complete
     _copy_run(res, tmp, figures, want)
     # the commit the runs were made at (the report may have been remade later)
@@ -218,7 +219,7 @@ def ship(workdir: Path, dest: Path, time_file: Path | list[Path], prediction: Pa
            "command": f"/usr/bin/time -v snakemake --cores 2 --configfile {PAPER_CONFIG}",
            "wall_seconds": timing["wall_seconds"], "cpu_seconds": timing["cpu_seconds"],
            "max_rss_kb": timing["max_rss_kb"], "machine": machine(),
-           "mesh_linear_algebra": mesh_linear_algebra(res),
+           "mesh_linear_algebra": kernels,
            "invocations": [{k: t[k] for k in ("wall_seconds", "cpu_seconds", "max_rss_kb",
                                               "exit_status")} for t in parts],
            "target_seconds": TARGET_SECONDS,
@@ -333,17 +334,16 @@ def _portable(obj):
 
 def mesh_linear_algebra(res: Path) -> list[dict] | None:
     """The BLAS kernels the run's networks were built on, read from its mesh records
-    (``results/meshes/*/topology.json``): each distinct library entry once, with the
-    networks built on it; None when no record names them (a run before they were kept).
-    Amorphous networks are the same to the bit only on the same kernels (RESULTS.md
-    section aa)."""
+    (``results/meshes/*/topology.json``, each after its manifest has vouched for it): each
+    distinct library entry once, with the networks built on it; None when no record names
+    them (a run before they were kept). Amorphous networks are the same to the bit only on
+    the same kernels (RESULTS.md section aa). A record its manifest refuses raises
+    :class:`springflow.io.CorruptFile`."""
+    from .integrity import read_json
+
     seen: dict[str, dict] = {}
     for p in sorted(res.glob("meshes/*/topology.json")):
-        try:
-            rec = json.loads(p.read_text())
-        except (OSError, ValueError):
-            continue
-        for lib in rec.get("linear_algebra") or []:
+        for lib in read_json(p).get("linear_algebra") or []:
             entry = seen.setdefault(json.dumps(lib, sort_keys=True), {**lib, "networks": []})
             entry["networks"].append(p.parent.name)
     return list(seen.values()) or None

@@ -285,8 +285,11 @@ def test_ship_takes_interrupted_invocations_but_not_an_unfinished_run(tmp_path, 
 
 def test_ship_records_the_blas_kernels_the_networks_were_built_on(tmp_path, root):
     """provenance.json names each BLAS kernel the run's mesh records name, once, with the
-    networks built on it, read from the records themselves; a run whose records name none
-    ships None."""
+    networks built on it, read from the records their manifests vouch for; a record
+    changed after its job refuses the ship; a run whose records name none ships None."""
+    from springflow.integrity import stage_of, write_manifest
+    from springflow.io import CorruptFile
+
     run = _finished_run(tmp_path / "run", root)
     pred = tmp_path / "pred.json"
     pred.write_text(json.dumps({"total_seconds_2cores": 4000.0}))
@@ -297,7 +300,16 @@ def test_ship_records_the_blas_kernels_the_networks_were_built_on(tmp_path, root
     for name, libs in (("a", [haswell]), ("b", [haswell, {**haswell, "architecture": "Zen"}]),
                        ("c", None)):
         (meshes / name).mkdir(parents=True)
-        (meshes / name / "topology.json").write_text(json.dumps({"linear_algebra": libs}))
+        record = meshes / name / "topology.json"
+        record.write_text(json.dumps({"linear_algebra": libs}))
+        stage, w = stage_of(record)
+        write_manifest(record, [], {"stage": stage, **w})
+    good = (meshes / "c" / "topology.json").read_text()
+    (meshes / "c" / "topology.json").write_text(json.dumps({"linear_algebra": [haswell]}))
+    with pytest.raises(CorruptFile):
+        ship(run, tmp_path / "ref", tmp_path / "time.txt", pred)
+    assert not (tmp_path / "ref").exists() and not list(tmp_path.glob(".ref*"))
+    (meshes / "c" / "topology.json").write_text(good)
     out = ship(run, tmp_path / "ref", tmp_path / "time.txt", pred)
     assert out["mesh_linear_algebra"] == [{**haswell, "networks": ["a", "b"]},
                                           {**haswell, "architecture": "Zen", "networks": ["b"]}]
