@@ -81,10 +81,11 @@ def main(argv: list[str] | None = None) -> int:
         and (args.new / RELAXED.format(network=p.name) / "relax.json").is_file())
     seconds = (calibration(args.old / "results"), calibration(args.new / "results"))
     rows = [one(args.old, args.new, n, seconds) for n in names]
+    sizes = by_size(rows)
     print("| V | networks | classification and kept attempt the same | largest displacement, "
           "l0 | largest change of max strain | job wall s, old | new |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
-    for g in by_size(rows):
+    for g in sizes:
         print(f"| {g['V']} | {g['networks']} | {g['same']} | {g['max_displacement']:.2g} | "
               f"{g['max_strain_change']:.2g} | {g['job_seconds'][0]:.1f} | "
               f"{g['job_seconds'][1]:.1f} |")
@@ -92,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
         if not r["same"]:
             print(f"{r['name']}: changed {r['changed']}")
     if args.json:
-        args.json.write_text(json.dumps({"networks": rows, "by_size": by_size(rows)},
+        args.json.write_text(json.dumps({"networks": rows, "by_size": sizes},
                                         indent=1) + "\n")
     return 0 if all(r["same"] for r in rows) else 1
 
