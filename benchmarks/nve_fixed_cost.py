@@ -8,17 +8,27 @@ time of its LAMMPS logs ('Loop time of T'); ``predict_cost.nve_fixed_cost`` pric
 fixed cost from the same :func:`jobs`. Prints the mean (and median) per job of job wall
 minus loops, the mean of LAMMPS outside its loops and of the Python job around LAMMPS, for
 the crumpling scenes (segmented by retirement) and the others apart, with the atom-steps
-per loop-second per core.
+per loop-second per core. A second table splits LAMMPS's own start-up from the same logs:
+LAMMPS starts, loop segments, the CPU seconds its ``read_data`` reports and, within them,
+the seconds its special-neighbour lists took ('special bonds CPU': the build inside
+``read_data``, and the rebuilds after it by ``special_bonds`` and ``delete_bonds``).
 """
 
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 
 import numpy as np
 from workflow_share import LOOP  # benchmarks/: the 'Loop time' reader of the other scripts
+
+READ_DATA = re.compile(r"^\s*read_data CPU = ([\d.eE+-]+) seconds", re.M)
+SPECIAL = re.compile(r"^\s*special bonds CPU = ([\d.eE+-]+) seconds", re.M)
+SPECIAL_IN_READ = re.compile(
+    r"^\s*special bonds CPU = ([\d.eE+-]+) seconds\n\s*read_data CPU", re.M)
+START = re.compile(r"^Total wall time:", re.M)
 
 
 def jobs(results: Path) -> list[dict]:
@@ -30,12 +40,21 @@ def jobs(results: Path) -> list[dict]:
         if len(rows) < 2 or not (job / "run.json").is_file():
             continue
         prov = json.loads((job / "run.json").read_text())["provenance"]
-        loops = sum(float(m.group(1)) for lg in (job / "lammps").glob("*.log")
-                    for m in LOOP.finditer(lg.read_text(errors="replace")))
+        logs = [lg.read_text(errors="replace") for lg in (job / "lammps").glob("*.log")]
         out.append({"scene": scene, "wall": float(rows[-1].split("\t")[0]),
-                    "lammps": float(prov["wall_seconds"]), "loops": loops,
-                    "atom_steps": float(prov.get("atom_steps") or 0.0)})
+                    "lammps": float(prov["wall_seconds"]), "loops": _sum(LOOP, logs),
+                    "atom_steps": float(prov.get("atom_steps") or 0.0),
+                    "starts": sum(len(START.findall(t)) for t in logs),
+                    "segments": sum(len(LOOP.findall(t)) for t in logs),
+                    "read_data": _sum(READ_DATA, logs),
+                    "special_in_read": _sum(SPECIAL_IN_READ, logs),
+                    "special_after": _sum(SPECIAL, logs) - _sum(SPECIAL_IN_READ, logs)})
     return out
+
+
+def _sum(pattern: re.Pattern, texts: list[str]) -> float:
+    """Sum of the first group of every match of ``pattern`` in ``texts`` (seconds)."""
+    return sum(float(m.group(1)) for t in texts for m in pattern.finditer(t))
 
 
 def main(argv: list[str]) -> None:
@@ -56,6 +75,16 @@ def main(argv: list[str]) -> None:
               f"{np.median(a['wall'] - a['loops']):.2f} | "
               f"{np.mean(a['lammps'] - a['loops']):.2f} | {np.mean(a['wall'] - a['lammps']):.2f} "
               f"| {a['atom_steps'].sum() / a['loops'].sum():.3g} |")
+    print("\n| jobs | LAMMPS starts/job | loop segments/job | read_data CPU s/job | "
+          "of it special bonds | special bonds rebuilt after |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for name, sel in groups.items():
+        if not sel:
+            continue
+        m = {k: float(np.mean([r[k] for r in sel])) for k in
+             ("starts", "segments", "read_data", "special_in_read", "special_after")}
+        print(f"| {name} | {m['starts']:.2f} | {m['segments']:.0f} | {m['read_data']:.3f} | "
+              f"{m['special_in_read']:.3f} | {m['special_after']:.3f} |")
 
 
 if __name__ == "__main__":

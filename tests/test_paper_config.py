@@ -337,6 +337,41 @@ def test_predict_cost_answers_a_user_error_in_one_line(root, tmp_path, args, mes
     assert re.search(message, proc.stderr), proc.stderr
 
 
+def test_nve_fixed_cost_reads_lammps_start_up_from_its_logs(root, tmp_path, monkeypatch):
+    """benchmarks/nve_fixed_cost.py: a job's loops, LAMMPS starts and segments, and the
+    read_data and special-neighbour seconds LAMMPS printed, from lines as LAMMPS writes
+    them (the build inside read_data apart from the rebuild by special_bonds after it)."""
+    import importlib.util
+    import json
+
+    monkeypatch.syspath_prepend(str(root / "benchmarks"))  # its workflow_share
+    spec = importlib.util.spec_from_file_location("nve_fixed_cost",
+                                                  root / "benchmarks" / "nve_fixed_cost.py")
+    fc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fc)
+    job = tmp_path / "crumpling" / "net" / "gamma0.1"
+    (job / "lammps").mkdir(parents=True)
+    (job / "run.json").write_text(json.dumps({"provenance": {"wall_seconds": 3.0,
+                                                             "atom_steps": 100}}))
+    (job / "lammps" / "nve.log").write_text(
+        "Finding 1-2 1-3 1-4 neighbors ...\n  special bond factors lj:    0        0        0\n"
+        "    36 = max # of special neighbors\n  special bonds CPU = 0.068 seconds\n"
+        "  read_data CPU = 0.344 seconds\n\nspecial_bonds   lj/coul 1.0 1.0 1.0\n"
+        "Finding 1-2 1-3 1-4 neighbors ...\n  special bonds CPU = 0.007 seconds\n"
+        "Loop time of 1.5 on 1 procs for 250 steps with 19080 atoms\n\n"
+        "Loop time of 0.25 on 1 procs for 250 steps with 19080 atoms\n\n"
+        "Total wall time: 0:00:03\n")
+    b = tmp_path / "benchmarks" / "nve" / "crumpling" / "net"
+    b.mkdir(parents=True)
+    (b / "gamma0.1.tsv").write_text("s\th:m:s\n3.5\t0:00:03\n")
+    [j] = fc.jobs(tmp_path)
+    assert j["loops"] == pytest.approx(1.75) and j["wall"] == 3.5 and j["lammps"] == 3.0
+    assert (j["starts"], j["segments"]) == (1, 2)
+    assert j["read_data"] == pytest.approx(0.344)
+    assert j["special_in_read"] == pytest.approx(0.068)
+    assert j["special_after"] == pytest.approx(0.007)
+
+
 def test_breakdown_sums_every_rules_benchmark_files(root, tmp_path):
     """benchmarks/breakdown.py: jobs, wall and CPU seconds by rule and by NVE scene from
     the benchmark files of a run, with the atom-steps its run records hold."""
