@@ -46,27 +46,49 @@ def test_decide_on_the_side_of_one_half_and_the_precision_of_the_mean():
 
 
 def test_the_exact_interval_is_scipys_binomtest_to_the_bit():
-    """The design's interval, computed without importing scipy.stats, is the one
-    ``scipy.stats.binomtest(...).proportion_ci(method="exact")`` gives, for every count a
-    60-replica design can reach (the NVE jobs record it; a scipy whose construction
-    differs fails here, not in a reference that no longer matches)."""
+    """The design's interval is the one ``scipy.stats.binomtest(...).proportion_ci(method=
+    "exact")`` gives: at 0.95 read from the shipped table for every count a 60-replica
+    design can reach, and past it (n = 61, 62) and at 0.9 computed without scipy.stats
+    (the NVE jobs record it; a scipy whose construction differs fails here, not in a
+    reference that no longer matches)."""
     from scipy import stats
 
+    from springflow.analysis.exact_interval_table import MAX_N
+
+    assert MAX_N == 60
     differ = []
-    for n in range(1, 61):
+    for n in range(1, 63):
         for k in range(n + 1):
-            for conf in (0.95, 0.9):
+            for conf in ((0.95, 0.9) if n <= 60 else (0.95,)):
                 ci = stats.binomtest(k, n).proportion_ci(conf, method="exact")
                 if exact_interval(k, n, conf) != (float(ci.low), float(ci.high)):
                     differ.append((k, n, conf))
     assert differ == []
     with pytest.raises(ValueError, match="k=4, n=3"):
         exact_interval(4, 3)
+    with pytest.raises(ValueError, match="k=-1, n=3"):
+        exact_interval(-1, 3)  # the table would have read LOW[3][-1]
 
 
-def test_a_sequential_nve_job_decides_without_importing_scipy_stats():
+def test_the_interval_table_is_what_its_writer_writes(tmp_path):
+    """springflow/analysis/exact_interval_table.py holds the numbers its writer computes
+    now, each float exactly: the text apart from the scipy version in its docstring."""
+    import re
+
+    from springflow.analysis.sequential import interval_table_source
+
+    shipped = (ROOT / "springflow" / "analysis" / "exact_interval_table.py").read_text()
+
+    def unversioned(text: str) -> str:
+        return re.sub(r"with scipy \S+", "with scipy X", text)
+
+    assert unversioned(interval_table_source()) == unversioned(shipped)
+
+
+def test_a_sequential_nve_job_decides_without_importing_scipy():
     """The modules an NVE job of the sequential design runs (the collapse times, the
-    decision) import no scipy.stats: a fresh interpreter deciding one case."""
+    decision) import no scipy at all (its special functions and root finder cost such a
+    job about 0.5 s): a fresh interpreter deciding one case."""
     import subprocess
 
     code = ("import sys, numpy as np\n"
@@ -74,7 +96,7 @@ def test_a_sequential_nve_job_decides_without_importing_scipy_stats():
             "from springflow.analysis.sequential import decide\n"
             "d = decide(np.arange(15.0) + 1, np.ones(15, bool), 0.05)\n"
             "assert d.fraction_low > 0.5, d\n"
-            "print(sorted(m for m in sys.modules if m.startswith('scipy.stats')))\n")
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=ROOT)
     assert out.stdout.strip() == "[]"

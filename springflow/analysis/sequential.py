@@ -49,14 +49,37 @@ class Decision:
     relative_sem: float | None
 
 
+TABLE_CONFIDENCE = 0.95
+"""The confidence of the design's decisions (:func:`decide`'s default), the one
+:mod:`springflow.analysis.exact_interval_table` holds."""
+
+
 def exact_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
     """The exact (Clopper--Pearson) two-sided ``confidence`` interval of a binomial
     proportion k/n: the numbers of ``scipy.stats.binomtest(k, n).proportion_ci(confidence,
-    method="exact")``, computed as scipy 1.17 computes them (Brent's root of the binomial
-    tail, scipy.special's boost binomial distribution) without importing scipy.stats,
-    which costs an NVE job of the sequential design about 0.5 s; tests hold the two equal
-    to the bit for every k <= n <= 60.
+    method="exact")``.
+
+    At the design's confidence (0.95) and n up to the table's ``MAX_N`` (60) they are read
+    from :mod:`springflow.analysis.exact_interval_table`, which :func:`interval_table_source`
+    wrote from :func:`scipy_exact_interval`: an NVE job of the sequential design then
+    imports no scipy, whose special functions and root finder cost it about 0.5 s (a test
+    holds the table equal to ``binomtest`` to the bit). Any other (confidence, n) is
+    computed by :func:`scipy_exact_interval`.
     """
+    if not 0 <= k <= n or n < 1:
+        raise ValueError(f"need 0 <= k <= n and n >= 1, got k={k}, n={n}")
+    if confidence == TABLE_CONFIDENCE:
+        from .exact_interval_table import HIGH, LOW, MAX_N
+
+        if n <= MAX_N:
+            return LOW[n][k], HIGH[n][k]
+    return scipy_exact_interval(k, n, confidence)
+
+
+def scipy_exact_interval(k: int, n: int, confidence: float) -> tuple[float, float]:
+    """:func:`exact_interval` as scipy 1.17's ``binomtest`` computes it: Brent's root of
+    the binomial tail (scipy.special's boost binomial distribution), without importing
+    scipy.stats (tests hold the two equal to the bit for every k <= n <= 60)."""
     from scipy.optimize import brentq
     from scipy.special import _ufuncs  # binom.cdf and binom.sf of scipy.stats are these
 
@@ -66,6 +89,35 @@ def exact_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, flo
     lo = 0.0 if k == 0 else brentq(lambda p: _ufuncs._binom_sf(k - 1, n, p) - alpha, 0, 1)
     hi = 1.0 if k == n else brentq(lambda p: _ufuncs._binom_cdf(k, n, p) - alpha, 0, 1)
     return float(lo), float(hi)
+
+
+def interval_table_source(max_n: int = 60) -> str:
+    """The text of :mod:`springflow.analysis.exact_interval_table`: LOW[n][k] and
+    HIGH[n][k] of :func:`scipy_exact_interval` at :data:`TABLE_CONFIDENCE` for every
+    k <= n <= ``max_n`` (row 0 empty), each float written exactly (``repr``)."""
+    import textwrap
+
+    import scipy
+
+    rows = [[scipy_exact_interval(k, n, TABLE_CONFIDENCE) for k in range(n + 1)]
+            for n in range(1, max_n + 1)]
+
+    def table(i: int) -> str:
+        lines = ["(", "    (),"]
+        for row in rows:
+            lines += textwrap.wrap(", ".join(repr(r[i]) for r in row) + ",",
+                                   width=99, initial_indent="    (",
+                                   subsequent_indent="     ", break_long_words=False)
+            lines[-1] += "),"
+        return "\n".join(lines + [")"])
+
+    return (f'"""Exact (Clopper--Pearson) {TABLE_CONFIDENCE:.0%} intervals of a binomial '
+            f"proportion k/n,\nk <= n <= {max_n}: LOW[n][k], HIGH[n][k].\n\n"
+            f"Written by ``python -m springflow.analysis.sequential`` with scipy "
+            f"{scipy.__version__}\n(:func:`springflow.analysis.sequential."
+            "interval_table_source`); do not edit.\ntests/test_sequential.py holds every "
+            'entry equal to scipy.stats.binomtest to the bit."""\n\n'
+            f"MAX_N = {max_n}\nLOW = {table(0)}\nHIGH = {table(1)}\n")
 
 
 def decide(times, collapsed, precision: float, confidence: float = 0.95) -> Decision:
@@ -133,3 +185,11 @@ def replicas_needed(times, collapsed, replicas: int, batch: int, precision: floa
         if d.decided:
             return n, d
     return n, d
+
+
+if __name__ == "__main__":
+    from pathlib import Path
+
+    from ..io import write_text
+
+    write_text(Path(__file__).with_name("exact_interval_table.py"), interval_table_source())
