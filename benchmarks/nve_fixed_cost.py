@@ -64,28 +64,26 @@ def main(argv: list[str]) -> None:
     groups = {"all": rows,
               "crumpling scenes": [r for r in rows if r["scene"].startswith("crumpling")],
               "other scenes": [r for r in rows if not r["scene"].startswith("crumpling")]}
-    print("| jobs | n | outside loops s/job | median | LAMMPS outside loops | Python job | "
-          "atom-steps/s per core |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    cost, start = [], []
     for name, sel in groups.items():
         if not sel:
             continue
         a = {k: np.array([r[k] for r in sel]) for k in sel[0] if k != "scene"}
-        print(f"| {name} | {len(sel)} | {np.mean(a['wall'] - a['loops']):.2f} | "
-              f"{np.median(a['wall'] - a['loops']):.2f} | "
-              f"{np.mean(a['lammps'] - a['loops']):.2f} | {np.mean(a['wall'] - a['lammps']):.2f} "
-              f"| {a['atom_steps'].sum() / a['loops'].sum():.3g} |")
+        cost.append(f"| {name} | {len(sel)} | {np.mean(a['wall'] - a['loops']):.2f} | "
+                    f"{np.median(a['wall'] - a['loops']):.2f} | "
+                    f"{np.mean(a['lammps'] - a['loops']):.2f} | "
+                    f"{np.mean(a['wall'] - a['lammps']):.2f} | "
+                    f"{a['atom_steps'].sum() / a['loops'].sum():.3g} |")
+        start.append(f"| {name} | {a['starts'].mean():.2f} | {a['segments'].mean():.0f} | "
+                     f"{a['read_data'].mean():.3f} | {a['special_in_read'].mean():.3f} | "
+                     f"{a['special_after'].mean():.3f} |")
+    print("| jobs | n | outside loops s/job | median | LAMMPS outside loops | Python job | "
+          "atom-steps/s per core |\n| --- | --- | --- | --- | --- | --- | --- |")
+    print("\n".join(cost))
     print("\n| jobs | LAMMPS starts/job | loop segments/job | read_data CPU s/job | "
-          "of it special bonds | special bonds rebuilt after |")
-    print("| --- | --- | --- | --- | --- | --- |")
-    for name, sel in groups.items():
-        if not sel:
-            continue
-        m = {k: float(np.mean([r[k] for r in sel])) for k in
-             ("starts", "segments", "read_data", "special_in_read", "special_after")}
-        print(f"| {name} | {m['starts']:.2f} | {m['segments']:.0f} | {m['read_data']:.3f} | "
-              f"{m['special_in_read']:.3f} | {m['special_after']:.3f} |")
-
+          "of it special bonds | special bonds rebuilt after |\n"
+          "| --- | --- | --- | --- | --- | --- |")
+    print("\n".join(start))
 
 if __name__ == "__main__":
     main(sys.argv[1:])
