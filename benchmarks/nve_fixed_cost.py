@@ -41,14 +41,15 @@ def jobs(results: Path) -> list[dict]:
             continue
         prov = json.loads((job / "run.json").read_text())["provenance"]
         logs = [lg.read_text(errors="replace") for lg in (job / "lammps").glob("*.log")]
+        in_read = _sum(SPECIAL_IN_READ, logs)
         out.append({"scene": scene, "wall": float(rows[-1].split("\t")[0]),
                     "lammps": float(prov["wall_seconds"]), "loops": _sum(LOOP, logs),
                     "atom_steps": float(prov.get("atom_steps") or 0.0),
                     "starts": sum(len(START.findall(t)) for t in logs),
                     "segments": sum(len(LOOP.findall(t)) for t in logs),
                     "read_data": _sum(READ_DATA, logs),
-                    "special_in_read": _sum(SPECIAL_IN_READ, logs),
-                    "special_after": _sum(SPECIAL, logs) - _sum(SPECIAL_IN_READ, logs)})
+                    "special_in_read": in_read,
+                    "special_after": _sum(SPECIAL, logs) - in_read})
     return out
 
 
@@ -84,6 +85,7 @@ def main(argv: list[str]) -> None:
           "of it special bonds | special bonds rebuilt after |\n"
           "| --- | --- | --- | --- | --- | --- |")
     print("\n".join(start))
+
 
 if __name__ == "__main__":
     main(sys.argv[1:])

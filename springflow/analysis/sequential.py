@@ -54,7 +54,13 @@ TABLE_CONFIDENCE = 0.95
 :mod:`springflow.analysis.exact_interval_table` holds."""
 
 
-def exact_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+def _check_counts(k: int, n: int) -> None:
+    """Refuse a count the interval has no meaning for (k collapsed of n replicas)."""
+    if not 0 <= k <= n or n < 1:
+        raise ValueError(f"need 0 <= k <= n and n >= 1, got k={k}, n={n}")
+
+
+def exact_interval(k: int, n: int, confidence: float = TABLE_CONFIDENCE) -> tuple[float, float]:
     """The exact (Clopper--Pearson) two-sided ``confidence`` interval of a binomial
     proportion k/n: the numbers of ``scipy.stats.binomtest(k, n).proportion_ci(confidence,
     method="exact")``.
@@ -66,8 +72,7 @@ def exact_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, flo
     holds the table equal to ``binomtest`` to the bit). Any other (confidence, n) is
     computed by :func:`scipy_exact_interval`.
     """
-    if not 0 <= k <= n or n < 1:
-        raise ValueError(f"need 0 <= k <= n and n >= 1, got k={k}, n={n}")
+    _check_counts(k, n)
     if confidence == TABLE_CONFIDENCE:
         from .exact_interval_table import HIGH, LOW, MAX_N
 
@@ -83,8 +88,7 @@ def scipy_exact_interval(k: int, n: int, confidence: float) -> tuple[float, floa
     from scipy.optimize import brentq
     from scipy.special import _ufuncs  # binom.cdf and binom.sf of scipy.stats are these
 
-    if not 0 <= k <= n or n < 1:
-        raise ValueError(f"need 0 <= k <= n and n >= 1, got k={k}, n={n}")
+    _check_counts(k, n)
     alpha = (1.0 - confidence) / 2.0
     lo = 0.0 if k == 0 else brentq(lambda p: _ufuncs._binom_sf(k - 1, n, p) - alpha, 0, 1)
     hi = 1.0 if k == n else brentq(lambda p: _ufuncs._binom_cdf(k, n, p) - alpha, 0, 1)
@@ -120,7 +124,7 @@ def interval_table_source(max_n: int = 60) -> str:
             f"MAX_N = {max_n}\nLOW = {table(0)}\nHIGH = {table(1)}\n")
 
 
-def decide(times, collapsed, precision: float, confidence: float = 0.95) -> Decision:
+def decide(times, collapsed, precision: float, confidence: float = TABLE_CONFIDENCE) -> Decision:
     """Whether a case with collapse ``times`` (tau0, one per replica run so far) and
     ``collapsed`` flags (False: censored at the window) needs another batch.
 
@@ -169,7 +173,7 @@ def batch_sizes(replicas: int, batch: int) -> list[int]:
 
 
 def replicas_needed(times, collapsed, replicas: int, batch: int, precision: float,
-                    confidence: float = 0.95) -> tuple[int, Decision]:
+                    confidence: float = TABLE_CONFIDENCE) -> tuple[int, Decision]:
     """(replicas the sequential design runs, its last decision) for a case whose fixed
     design of ``replicas`` gave ``times`` and ``collapsed`` in replica order: the first
     batch boundary at which :func:`decide` says decided, else all of them. Exact for the
